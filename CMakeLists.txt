@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.25)
+project(msdm VERSION 0.1.0 LANGUAGES CXX)
+
+# msdm: Micro-Scale Dynamic Model wear toolkit. One project; every dependency is a Debian
+# package found with find_package (scripts/debian-packages.txt lists them).
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(MSDM_WERROR "Treat warnings as errors" OFF)
+option(MSDM_WITH_FEM "Build the deal.II reference (fem_reference/)" ON)
+
+# Floating-point contraction is switched off so that a result does not depend on whether the
+# compiler fused a multiply-add; together with fixed summation orders this keeps runs
+# bit-identical across thread counts and builds.
+set(MSDM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(MSDM_WERROR)
+  list(APPEND MSDM_WARNINGS -Werror)
+endif()
+add_library(msdm_build_flags INTERFACE)
+target_compile_options(msdm_build_flags INTERFACE ${MSDM_WARNINGS} -ffp-contract=off)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(GSL REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+if(MSDM_WITH_FEM)
+  find_package(deal.II 9.4 REQUIRED HINTS /usr/share/deal.II/cmake)
+  message(STATUS "deal.II ${DEAL_II_VERSION} found (used by fem_reference/)")
+endif()
+
+enable_testing()
+include(GoogleTest)
+
+add_subdirectory(msdm)
+add_subdirectory(reports)
+add_subdirectory(bench)

@@ -1,0 +1,3 @@
+# Benchmarks (never part of the test run): make bench.
+add_executable(msdm_bench_engine bench_engine.cpp)
+target_link_libraries(msdm_bench_engine PRIVATE msdm_core benchmark::benchmark msdm_build_flags)

@@ -1,0 +1,85 @@
+// Engine throughput: site-steps per second of undamped symplectic Euler on moore lattices with
+// the full bond law (return mapping, fracture checks), clamped edges, a small smooth initial
+// displacement so bonds do work. Counters: site_steps_per_s (per run, all threads) and
+// bytes_per_site. Run with --benchmark_repetitions=5 and quote medians; compare against the
+// LAMMPS peer with bench/run_engine_bench.sh, which runs both side by side.
+
+#include "msdm/integrator.hpp"
+#include "msdm/parallel.hpp"
+
+#include <benchmark/benchmark.h>
+#include <cmath>
+
+namespace {
+
+using namespace msdm;
+
+Lattice make_lattice(int nx, int ny) {
+  Material m;
+  m.name = "HR_steel";
+  m.E_Pa = 211e9;
+  m.sigma_y_Pa = 340e6;
+  m.sigma_T_Pa = 418e6;
+  m.eps_f = 0.36;
+  m.eps_T = 0.36;
+  m.rho_kg_m3 = 7850;
+  LatticeSpec spec;
+  spec.stencil = Stencil::moore;
+  spec.l0_m = 1e-5;
+  spec.t_m = 1e-5;
+  BodyLayout layout;
+  layout.body = {"plate", nx, ny, 0, 0.0, 0.0, false};
+  layout.phase.assign(std::size_t(nx) * ny, 0);
+  Lattice lat = build_lattice(spec, {m}, {layout});
+  const Body& b = lat.bodies[0];
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const std::size_t s = b.site(i, j);
+      if (i == 0 || j == 0 || i == nx - 1 || j == ny - 1)
+        lat.fix[s] = kFixXY;
+      else
+        lat.y[s] +=
+            1e-3 * spec.l0_m * std::sin(M_PI * i / (nx - 1)) * std::sin(M_PI * j / (ny - 1));
+    }
+  return lat;
+}
+
+void BM_MooreStep(benchmark::State& state) {
+  const int nx = int(state.range(0)), ny = int(state.range(1));
+  set_threads(int(state.range(2)));
+  Lattice lat = make_lattice(nx, ny);
+  ForceField ff(lat);
+  ff.evaluate(lat, {});
+  SymplecticEuler integ(0.5 * estimate_stable_step(lat, false).dt_critical_s);
+  for (auto _ : state)
+    integ.step(lat, ff, {});
+  const double sites = double(lat.size());
+  state.counters["site_steps_per_s"] =
+      benchmark::Counter(sites * double(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["bytes_per_site"] = bytes_per_site(lat);
+}
+
+BENCHMARK(BM_MooreStep)
+    ->ArgNames({"nx", "ny", "threads"})
+    ->Args({200, 50, 1})
+    ->Args({200, 50, 2})
+    ->Args({2000, 500, 1})
+    ->Args({2000, 500, 2})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
+
+// Memory target: a 10^7-site lattice in at most 4 GiB (256 bytes per site). Built once and
+// reported, not timed.
+void BM_TenMillionSitesMemory(benchmark::State& state) {
+  for (auto _ : state) {
+    Lattice lat = make_lattice(4000, 2500);
+    state.counters["bytes_per_site"] = bytes_per_site(lat);
+    state.counters["GiB"] = bytes_per_site(lat) * double(lat.size()) / (1024.0 * 1024 * 1024);
+    benchmark::DoNotOptimize(lat.x.data());
+  }
+}
+BENCHMARK(BM_TenMillionSitesMemory)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+} // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,47 @@
+#pragma once
+// Case files (TOML) and the materials table, read and validated in full before anything is
+// computed or written. One case file drives the engine and the FEM reference.
+
+#include "msdm/lattice.hpp"
+#include "msdm/material.hpp"
+#include "msdm/relaxation.hpp"
+
+#include <map>
+#include <string>
+
+namespace msdm {
+
+struct MaterialTable {
+  std::string file;
+  std::map<std::string, Material> by_name;
+};
+MaterialTable read_materials(const std::string& path);
+
+// Lattice, bond-law and solver sections shared by every problem.
+struct PressedSandCase {
+  std::string file; // the case file as given
+  std::string title;
+  std::string materials_file;
+  LatticeSpec lattice; // spacing already divided by 'refine'
+  int refine = 1;
+  Material block_material, grain_material;
+  int nx = 0, ny = 0;   // block sites (after refinement)
+  int grain_n = 0;      // grain edge in sites (after refinement)
+  double force_N = 0.0; // total downward force on the grain's top row
+  bool grain_guided = true;
+  RelaxationOptions solver;
+  InputLocation dt_location; // where solver.dt_s was given, for the stable-limit check
+  std::string toml_json;     // the case file echoed as JSON
+};
+
+struct CaseFile {
+  std::string problem; // "pressed_sand"
+  PressedSandCase pressed_sand;
+};
+
+CaseFile read_case(const std::string& path);
+
+// The materials table used when a case does not name one.
+std::string default_materials_path(const std::string& case_path);
+
+} // namespace msdm

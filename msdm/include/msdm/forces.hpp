@@ -1,0 +1,82 @@
+#pragma once
+// Force evaluation: bonds (with the bond law's state update), contact between bodies and
+// external loads. Results land in Lattice::fx, fy.
+//
+// Bonds are done in two passes so that nothing is scattered: pass 1 updates each owned bond
+// and stores its force/length; pass 2 gathers, per site and in the fixed mirror-paired
+// direction order, coef * (r_q - r_p). Contact is also gathered per site (each pair is
+// evaluated from both ends, symmetrically). Any thread count gives the same bits.
+
+#include "msdm/lattice.hpp"
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace msdm {
+
+struct PointLoad {
+  std::size_t site;
+  double fx_N, fy_N;
+};
+
+// A uniform grid of cells of edge >= contact range over the contact-capable sites.
+class CellList {
+public:
+  void build(const Lattice& lat, double cell_m);
+  // Calls visit(q) for every site in the 3x3 cells around (x, y).
+  template <class Visit> void for_each_near(double x, double y, Visit&& visit) const;
+  bool empty() const { return sites_.empty(); }
+
+private:
+  double x0_ = 0, y0_ = 0, h_ = 1;
+  int nx_ = 0, ny_ = 0;
+  std::vector<std::uint32_t> start_; // nx*ny + 1 offsets into sites_
+  std::vector<std::uint32_t> sites_;
+};
+
+struct ForceStats {
+  std::size_t contacts = 0;     // contacting pairs (each counted once)
+  std::size_t newly_broken = 0; // bonds that broke during this evaluation
+};
+
+class ForceField {
+public:
+  explicit ForceField(const Lattice& lat);
+  // Updates bond states to the current positions and writes total forces (bonds + contact +
+  // loads). Fixed degrees of freedom keep their force (a reaction), the integrator ignores it.
+  ForceStats evaluate(Lattice& lat, const std::vector<PointLoad>& loads);
+  // Contact is only searched between different bodies, and only if there are several.
+  bool has_contact() const { return contact_; }
+  // Energy stored in contact overlaps, 1/2 k (l0 - r)^2 per pair (J).
+  double contact_energy(const Lattice& lat);
+
+private:
+  bool contact_ = false;
+  CellList cells_;
+  std::vector<std::uint32_t> contact_sites_;
+  std::vector<std::uint8_t> broken_before_;
+};
+
+// Elastic energy stored in live bonds, 1/2 k_e (l - l_r)^2 each (J).
+double bond_energy(const Lattice& lat);
+double kinetic_energy(const Lattice& lat);
+
+template <class Visit> void CellList::for_each_near(double x, double y, Visit&& visit) const {
+  const int ci = int(std::floor((x - x0_) / h_));
+  const int cj = int(std::floor((y - y0_) / h_));
+  for (int j = cj - 1; j <= cj + 1; ++j) {
+    if (j < 0 || j >= ny_)
+      continue;
+    for (int i = ci - 1; i <= ci + 1; ++i) {
+      if (i < 0 || i >= nx_)
+        continue;
+      const std::size_t c = std::size_t(j) * nx_ + i;
+      for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k)
+        visit(sites_[k]);
+    }
+  }
+}
+
+} // namespace msdm

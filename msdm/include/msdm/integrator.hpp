@@ -1,0 +1,42 @@
+#pragma once
+// Time integration (model.md section 1, "Motion"): symplectic Euler, v += F/m dt; r += v dt,
+// with the stable step estimated from the lattice instead of chosen by trial.
+
+#include "msdm/forces.hpp"
+#include "msdm/input_error.hpp"
+#include "msdm/lattice.hpp"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace msdm {
+
+struct StableStep {
+  double omega_max_rad_s = 0.0; // Gershgorin bound on the highest lattice frequency
+  double dt_critical_s = 0.0;   // 2 / omega_max: symplectic Euler is unstable above it
+  std::size_t stiffest_site = 0;
+};
+
+// Gershgorin bound of the largest eigenvalue of M^-1 K for the elastic bond stiffnesses,
+// plus an allowance of two contacts per contact-capable site when bodies can touch. The
+// bound is exact for a uniform chain and an upper bound otherwise, so dt_critical is safe.
+StableStep estimate_stable_step(const Lattice& lat, bool with_contact);
+
+// Advances positions and velocities by one step; forces must be current on entry and are
+// current on exit. Fixed degrees of freedom do not move.
+class SymplecticEuler {
+public:
+  SymplecticEuler(double dt_s) : dt_(dt_s) {}
+  ForceStats step(Lattice& lat, ForceField& ff, const std::vector<PointLoad>& loads);
+  double dt() const { return dt_; }
+
+private:
+  double dt_;
+};
+
+// Throws InputError naming 'key' when dt is not in (0, dt_critical].
+void check_time_step(double dt_s, const StableStep& limit, const InputLocation& where,
+                     const std::string& key);
+
+} // namespace msdm

@@ -1,0 +1,100 @@
+#pragma once
+// The lattice state: sites in structure-of-arrays form and bonds per owning site in stencil
+// slot order (architecture.md, "The engine"). Plain data; the physics lives in forces.hpp,
+// integrator.hpp and relaxation.hpp.
+
+#include "msdm/bond_law.hpp"
+#include "msdm/material.hpp"
+#include "msdm/stencil.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace msdm {
+
+inline constexpr std::int32_t kNoSite = -1;
+
+// Fixed-site boundary conditions, per degree of freedom.
+inline constexpr std::uint8_t kFixX = 1;
+inline constexpr std::uint8_t kFixY = 2;
+inline constexpr std::uint8_t kFixXY = kFixX | kFixY;
+
+// A body is a rectangular grid of sites; sites of different bodies are never bonded and
+// interact only by contact.
+struct Body {
+  std::string name;
+  int nx = 0, ny = 0;
+  std::size_t first_site = 0;
+  // Reference position of site (i, j) is ((i + i0) l0, (j + j0) l0). Offsets in sites, not
+  // metres, so that a body centred on x = 0 (i0 = -(nx-1)/2) is mirror-exact in floating point.
+  double i0 = 0.0, j0 = 0.0;
+  bool contact = true; // takes part in contact with other bodies
+  std::size_t site(int i, int j) const { return first_site + std::size_t(j) * nx + i; }
+  std::size_t size() const { return std::size_t(nx) * ny; }
+};
+
+struct LatticeSpec {
+  Stencil stencil = Stencil::moore;
+  PlaneMode plane = PlaneMode::stress;
+  double l0_m = 0.0;
+  double t_m = 0.0;
+  double mass_scale = 1.0; // factor on every site mass (time compression, model.md section 1)
+  BondLawOptions law;
+};
+
+struct Lattice {
+  LatticeSpec spec;
+  std::vector<Material> phases; // phase index -> material
+  std::vector<Body> bodies;
+
+  // Sites.
+  std::vector<double> X, Y;   // reference positions (m)
+  std::vector<double> x, y;   // current positions (m)
+  std::vector<double> vx, vy; // velocities (m/s)
+  std::vector<double> fx, fy; // total force of the last evaluation (N)
+  std::vector<double> mass;   // kg
+  std::vector<std::uint8_t> phase, fix, body;
+  std::vector<std::int32_t> neighbour; // site * ndir + direction -> site or kNoSite
+
+  // Owned bonds: index site * nown + slot.
+  std::vector<BondParams> bond_classes;
+  std::vector<std::uint8_t> bond_class, bond_flags;
+  std::vector<double> rest_m, alpha_m;
+  std::vector<double> coef; // force / length of the last evaluation (N/m), 0 when broken
+
+  // Contact stiffness per ordered phase pair, phases.size()^2 entries.
+  std::vector<double> contact_k_N_m;
+
+  int ndir() const { return direction_count(spec.stencil); }
+  int nown() const { return owned_count(spec.stencil); }
+  std::size_t size() const { return X.size(); }
+  std::size_t bond_index(std::size_t site, int dir) const;
+  double contact_k(std::size_t p, std::size_t q) const {
+    return contact_k_N_m[phase[p] * phases.size() + phase[q]];
+  }
+};
+
+// Builds a lattice from bodies with a per-site phase; sets masses, bonds (calibrated to the
+// phases' moduli) and contact stiffnesses. 'phase_of' gives each site's phase index.
+struct BodyLayout {
+  Body body;
+  std::vector<std::uint8_t> phase; // nx * ny entries, row-major from (0, 0)
+};
+Lattice build_lattice(const LatticeSpec& spec, std::vector<Material> phases,
+                      const std::vector<BodyLayout>& layouts);
+
+// Parameters of a bond between phases a and b along a nearest or diagonal direction.
+// same_phase selects the like law; otherwise the unlike (series half-bond) law.
+BondParams make_bond_params(const LatticeSpec& spec, const Material& a, const Material& b,
+                            bool same_phase, bool diagonal);
+
+// Nearest-direction elastic stiffness between materials a and b (N/m): c E t with the
+// harmonic-mean modulus 2 Ea Eb / (Ea + Eb), which is E for a like pair. Contact uses it.
+double nearest_stiffness(const LatticeSpec& spec, const Material& a, const Material& b);
+
+// Bytes of state the lattice holds per site (benchmarks and the memory target).
+double bytes_per_site(const Lattice& lat);
+
+} // namespace msdm

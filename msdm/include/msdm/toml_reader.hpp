@@ -1,0 +1,74 @@
+#pragma once
+// Validated access to one TOML table of a case file.
+//
+// A section first declares every key it understands (allow); any other key is an error, so a
+// typo never silently falls back to a default. Getters check type and range and throw
+// InputError with file, line, the dotted key, the value and the allowed range.
+
+#include "msdm/input_error.hpp"
+
+#include <initializer_list>
+#include <optional>
+#include <string>
+#include <toml++/toml.h>
+#include <vector>
+
+namespace msdm {
+
+struct Range {
+  double lo = -INFINITY, hi = INFINITY;
+  bool lo_open = false, hi_open = false;
+  std::string why; // appended to the message: what the range protects
+  static Range positive(std::string why = {}) { return {0.0, INFINITY, true, false, why}; }
+  static Range closed(double lo, double hi, std::string why = {}) {
+    return {lo, hi, false, false, why};
+  }
+  // (lo, hi]
+  static Range open_closed(double lo, double hi, std::string why = {}) {
+    return {lo, hi, true, false, why};
+  }
+  // (lo, hi)
+  static Range open(double lo, double hi, std::string why = {}) {
+    return {lo, hi, true, true, why};
+  }
+  bool contains(double v) const {
+    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+  }
+  std::string describe() const;
+};
+
+class TomlReader {
+public:
+  TomlReader(const toml::table& table, std::string file, std::string prefix, int line);
+
+  // Declares the keys this section accepts; throws on any other.
+  void allow(std::initializer_list<const char*> keys) const;
+
+  bool has(const char* key) const { return table_.contains(key); }
+  double number(const char* key, const Range& r) const;
+  double number(const char* key, double fallback, const Range& r) const;
+  long integer(const char* key, long lo, long hi, const std::string& why = {}) const;
+  long integer(const char* key, long fallback, long lo, long hi, const std::string& why = {}) const;
+  bool boolean(const char* key, bool fallback) const;
+  std::string string(const char* key) const;
+  std::string string(const char* key, const std::string& fallback) const;
+  std::string choice(const char* key, const std::string& fallback,
+                     std::initializer_list<const char*> allowed) const;
+  // A sub-table; an empty one when absent and not required.
+  TomlReader table(const char* key, bool required) const;
+
+  InputLocation where(const char* key) const;
+  std::string dotted(const char* key) const;
+  [[noreturn]] void fail(const char* key, const std::string& value,
+                         const std::string& allowed) const;
+
+private:
+  const toml::table& table_;
+  std::string file_, prefix_;
+  int line_;
+};
+
+// Parses a TOML file; syntax errors become InputError with the parser's line.
+toml::table parse_toml_file(const std::string& path);
+
+} // namespace msdm

@@ -1,0 +1,78 @@
+#include "msdm/integrator.hpp"
+
+#include "msdm/input_error.hpp"
+#include "msdm/parallel.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+namespace msdm {
+
+StableStep estimate_stable_step(const Lattice& lat, bool with_contact) {
+  const std::size_t n = lat.size();
+  const int ndir = lat.ndir();
+  const std::size_t nph = lat.phases.size();
+  StableStep out;
+  double worst = 0.0;
+  for (std::size_t p = 0; p < n; ++p) {
+    // Row sums of |K| for the x and y rows of site p: each bond contributes
+    // 2 k (n_i^2 + |n_x n_y|) (diagonal block plus the neighbour's block).
+    double row_x = 0.0, row_y = 0.0;
+    for (int d = 0; d < ndir; ++d) {
+      if (lat.neighbour[p * ndir + d] == kNoSite)
+        continue;
+      const std::size_t b = lat.bond_index(p, d);
+      if (lat.bond_flags[b] != kBondLive)
+        continue;
+      const double k = lat.bond_classes[lat.bond_class[b]].k_e_N_m;
+      const double nx = kDirections[d].di, ny = kDirections[d].dj;
+      const double nn = nx * nx + ny * ny;
+      row_x += 2.0 * k * (nx * nx + std::abs(nx * ny)) / nn;
+      row_y += 2.0 * k * (ny * ny + std::abs(nx * ny)) / nn;
+    }
+    if (with_contact && lat.bodies[lat.body[p]].contact) {
+      double kc = 0.0;
+      for (std::size_t b = 0; b < nph; ++b)
+        kc = std::max(kc, lat.contact_k_N_m[lat.phase[p] * nph + b]);
+      row_x += 2.0 * 2.0 * kc;
+      row_y += 2.0 * 2.0 * kc;
+    }
+    const double w2 = std::max(row_x, row_y) / lat.mass[p];
+    if (w2 > worst) {
+      worst = w2;
+      out.stiffest_site = p;
+    }
+  }
+  out.omega_max_rad_s = std::sqrt(worst);
+  out.dt_critical_s = worst > 0.0 ? 2.0 / out.omega_max_rad_s : INFINITY;
+  return out;
+}
+
+ForceStats SymplecticEuler::step(Lattice& lat, ForceField& ff,
+                                 const std::vector<PointLoad>& loads) {
+  const double dt = dt_;
+  parallel_for(lat.size(), [&](std::size_t p) {
+    const double inv_m = 1.0 / lat.mass[p];
+    if (!(lat.fix[p] & kFixX)) {
+      lat.vx[p] += dt * lat.fx[p] * inv_m;
+      lat.x[p] += dt * lat.vx[p];
+    }
+    if (!(lat.fix[p] & kFixY)) {
+      lat.vy[p] += dt * lat.fy[p] * inv_m;
+      lat.y[p] += dt * lat.vy[p];
+    }
+  });
+  return ff.evaluate(lat, loads);
+}
+
+void check_time_step(double dt_s, const StableStep& limit, const InputLocation& where,
+                     const std::string& key) {
+  if (!(dt_s > 0.0) || dt_s > limit.dt_critical_s)
+    throw InputError(where, key, fmt::format("{:.6g}", dt_s),
+                     fmt::format("must be in (0, {:.6g}] s, the stable limit 2/omega_max of this "
+                                 "lattice (omega_max = {:.6g} rad/s)",
+                                 limit.dt_critical_s, limit.omega_max_rad_s));
+}
+
+} // namespace msdm

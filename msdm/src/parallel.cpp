@@ -1,0 +1,14 @@
+#include "msdm/parallel.hpp"
+
+#include <omp.h>
+
+namespace msdm {
+
+int max_threads() {
+  return omp_get_max_threads();
+}
+void set_threads(int n) {
+  omp_set_num_threads(n);
+}
+
+} // namespace msdm

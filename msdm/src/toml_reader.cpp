@@ -1,0 +1,180 @@
+#include "msdm/toml_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <fstream>
+#include <sstream>
+
+namespace msdm {
+
+std::string Range::describe() const {
+  auto num = [](double v) { return fmt::format("{:g}", v); };
+  std::string s;
+  if (std::isinf(lo) && std::isinf(hi))
+    s = "any number";
+  else if (std::isinf(hi))
+    s = fmt::format("must be {} {}", lo_open ? ">" : ">=", num(lo));
+  else if (std::isinf(lo))
+    s = fmt::format("must be {} {}", hi_open ? "<" : "<=", num(hi));
+  else
+    s = fmt::format("must be in {}{}, {}{}", lo_open ? "(" : "[", num(lo), num(hi),
+                    hi_open ? ")" : "]");
+  if (!why.empty())
+    s += " (" + why + ")";
+  return s;
+}
+
+TomlReader::TomlReader(const toml::table& table, std::string file, std::string prefix, int line)
+    : table_(table), file_(std::move(file)), prefix_(std::move(prefix)), line_(line) {}
+
+std::string TomlReader::dotted(const char* key) const {
+  return prefix_.empty() ? std::string(key) : prefix_ + "." + key;
+}
+
+InputLocation TomlReader::where(const char* key) const {
+  InputLocation w{file_, line_};
+  if (const toml::node* n = table_.get(key))
+    w.line = int(n->source().begin.line);
+  return w;
+}
+
+void TomlReader::fail(const char* key, const std::string& value, const std::string& allowed) const {
+  throw InputError(where(key), dotted(key), value, allowed);
+}
+
+void TomlReader::allow(std::initializer_list<const char*> keys) const {
+  for (const auto& [k, node] : table_) {
+    const std::string name(k.str());
+    const bool known =
+        std::any_of(keys.begin(), keys.end(), [&](const char* a) { return name == a; });
+    if (known)
+      continue;
+    std::string list;
+    for (const char* a : keys)
+      list += (list.empty() ? "" : ", ") + std::string(a);
+    InputLocation w{file_, int(node.source().begin.line)};
+    throw InputError(w, dotted(name.c_str()), "(unknown key)",
+                     "not a key of this section; allowed: " + list);
+  }
+}
+
+namespace {
+// A value as the user would recognise it: numbers in shortest round-trip form, strings quoted.
+std::string show(const toml::node& n) {
+  if (n.is_table())
+    return "(a table)";
+  if (n.is_array())
+    return "(an array)";
+  if (auto f = n.value_exact<double>())
+    return fmt::format("{}", *f);
+  if (auto i = n.value_exact<int64_t>())
+    return fmt::format("{}", *i);
+  if (auto s = n.value_exact<std::string>())
+    return "\"" + *s + "\"";
+  std::ostringstream os;
+  n.visit([&](auto&& v) { os << v; });
+  return os.str();
+}
+} // namespace
+
+double TomlReader::number(const char* key, const Range& r) const {
+  const toml::node* n = table_.get(key);
+  if (!n)
+    fail(key, "(missing)", "required; " + r.describe());
+  double v;
+  if (auto f = n->value_exact<double>())
+    v = *f;
+  else if (auto i = n->value_exact<int64_t>())
+    v = double(*i);
+  else
+    fail(key, show(*n), "must be a number; " + r.describe());
+  if (!std::isfinite(v) || !r.contains(v))
+    fail(key, show(*n), r.describe());
+  return v;
+}
+
+double TomlReader::number(const char* key, double fallback, const Range& r) const {
+  return has(key) ? number(key, r) : fallback;
+}
+
+long TomlReader::integer(const char* key, long lo, long hi, const std::string& why) const {
+  const toml::node* n = table_.get(key);
+  const std::string range =
+      fmt::format("must be an integer in [{}, {}]{}", lo, hi, why.empty() ? "" : " (" + why + ")");
+  if (!n)
+    fail(key, "(missing)", "required; " + range);
+  auto i = n->value_exact<int64_t>();
+  if (!i || *i < lo || *i > hi)
+    fail(key, show(*n), range);
+  return long(*i);
+}
+
+long TomlReader::integer(const char* key, long fallback, long lo, long hi,
+                         const std::string& why) const {
+  return has(key) ? integer(key, lo, hi, why) : fallback;
+}
+
+bool TomlReader::boolean(const char* key, bool fallback) const {
+  const toml::node* n = table_.get(key);
+  if (!n)
+    return fallback;
+  auto b = n->value_exact<bool>();
+  if (!b)
+    fail(key, show(*n), "must be true or false");
+  return *b;
+}
+
+std::string TomlReader::string(const char* key) const {
+  const toml::node* n = table_.get(key);
+  if (!n)
+    fail(key, "(missing)", "required; a string");
+  auto s = n->value_exact<std::string>();
+  if (!s)
+    fail(key, show(*n), "must be a string");
+  return *s;
+}
+
+std::string TomlReader::string(const char* key, const std::string& fallback) const {
+  return has(key) ? string(key) : fallback;
+}
+
+std::string TomlReader::choice(const char* key, const std::string& fallback,
+                               std::initializer_list<const char*> allowed) const {
+  const std::string v = string(key, fallback);
+  std::string list;
+  for (const char* a : allowed) {
+    if (v == a)
+      return v;
+    list += (list.empty() ? "\"" : ", \"") + std::string(a) + "\"";
+  }
+  fail(key, "\"" + v + "\"", "must be one of " + list);
+}
+
+TomlReader TomlReader::table(const char* key, bool required) const {
+  static const toml::table empty;
+  const toml::node* n = table_.get(key);
+  if (!n) {
+    if (required)
+      fail(key, "(missing)", "required section");
+    return TomlReader(empty, file_, dotted(key), line_);
+  }
+  const toml::table* t = n->as_table();
+  if (!t)
+    fail(key, show(*n), "must be a table ([" + dotted(key) + "])");
+  return TomlReader(*t, file_, dotted(key), int(n->source().begin.line));
+}
+
+toml::table parse_toml_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in)
+    throw InputError({path, 0}, "(file)", "\"" + path + "\"", "cannot be opened for reading");
+  try {
+    return toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw InputError({path, int(e.source().begin.line)}, "(syntax)", std::string(e.description()),
+                     "not valid TOML");
+  }
+}
+
+} // namespace msdm

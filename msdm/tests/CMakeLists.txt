@@ -1,0 +1,33 @@
+# Tests by label: 'unit' (fast, one piece), 'verification' (against analytic or exact
+# answers), 'slow' (opt-in: make test-all). The default test command runs all but 'slow'.
+# Verification tests run OpenMP on both cores; PROCESSORS 2 keeps ctest -j2 from running
+# two of them at once (oversubscribed OpenMP spin-waits slow both down many times).
+function(msdm_test name label processors)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE msdm_core GTest::gtest GTest::gtest_main msdm_build_flags)
+  target_compile_definitions(${name} PRIVATE MSDM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS ${label} PROCESSORS ${processors} ENVIRONMENT OMP_NUM_THREADS=${processors})
+endfunction()
+
+msdm_test(msdm_unit_tests unit 1
+  test_bond_law.cpp
+  test_case_errors.cpp
+  test_cell_list.cpp
+)
+msdm_test(msdm_verification_tests verification 2
+  test_patch.cpp
+  test_effective_constants.cpp
+  test_energy.cpp
+  test_pressed_sand.cpp
+)
+
+# The tool end to end: exit codes and the run folder.
+add_test(NAME msdm_cli_bad_input_exit_code
+  COMMAND ${CMAKE_COMMAND} -DMSDM=$<TARGET_FILE:msdm> -DSRC=${PROJECT_SOURCE_DIR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_bad -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.cmake)
+add_test(NAME msdm_cli_run_pressed_sand
+  COMMAND ${CMAKE_COMMAND} -DMSDM=$<TARGET_FILE:msdm> -DSRC=${PROJECT_SOURCE_DIR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_run -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_run.cmake)
+set_tests_properties(msdm_cli_bad_input_exit_code msdm_cli_run_pressed_sand
+  PROPERTIES LABELS unit)

@@ -1,0 +1,44 @@
+# Bad input through the tool: exit code 2, a message naming file, line and key, and no run
+# folder at all. Invoked by ctest with -DMSDM=<tool> -DSRC=<source dir> -DOUT=<scratch dir>.
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
+file(COPY ${SRC}/cases/materials.toml DESTINATION ${OUT})
+file(READ ${SRC}/cases/pressed_sand.toml good)
+
+function(expect_refused name text expected)
+  file(WRITE ${OUT}/${name}.toml "${text}")
+  execute_process(COMMAND ${MSDM} run ${OUT}/${name}.toml --out ${OUT}/run_${name}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 2)
+    message(FATAL_ERROR "${name}: exit code ${rc}, expected 2\n${out}${err}")
+  endif()
+  string(FIND "${err}" "${expected}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "${name}: message lacks '${expected}':\n${err}")
+  endif()
+  if(EXISTS ${OUT}/run_${name})
+    message(FATAL_ERROR "${name}: a run folder was written for bad input")
+  endif()
+endfunction()
+
+string(REPLACE "nx = 100" "nx = 100\nny_typo = 3" unknown "${good}")
+expect_refused(unknown_key "${unknown}" "key 'block.ny_typo' = (unknown key)")
+string(REPLACE "force_N = 0.02" "force_N = -0.02" negative "${good}")
+expect_refused(negative_force "${negative}" "key 'grain.force_N' = -0.02: must be > 0")
+string(REPLACE "[solver]" "[solver]\ndt_s = 1.0" big_dt "${good}")
+expect_refused(dt_above_limit "${big_dt}" "key 'solver.dt_s' = 1: must be in (0, ")
+
+# Command-line errors are bad input too.
+execute_process(COMMAND ${MSDM} run RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+if(NOT rc EQUAL 2)
+  message(FATAL_ERROR "missing arguments: exit code ${rc}, expected 2")
+endif()
+execute_process(COMMAND ${MSDM} calibrate Unobtainium --materials ${SRC}/cases/materials.toml
+                RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "known: Al6061")
+  message(FATAL_ERROR "unknown material: exit code ${rc}\n${err}")
+endif()
+execute_process(COMMAND ${MSDM} --help RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "calibrate")
+  message(FATAL_ERROR "--help: exit code ${rc}\n${out}")
+endif()

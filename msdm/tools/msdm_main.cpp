@@ -1,0 +1,126 @@
+// msdm: the Micro-Scale Dynamic Model engine's command-line tool.
+//   msdm run CASE --out DIR     solve a case and write its run folder
+//   msdm check CASE             validate a case file and print what it resolves to
+//   msdm calibrate MATERIAL     effective elastic constants of the lattice, measured vs analytic
+// Exit codes: 0 success, 1 the run failed (e.g. no convergence), 2 bad input.
+
+#include "msdm/calibration.hpp"
+#include "msdm/case_spec.hpp"
+#include "msdm/input_error.hpp"
+#include "msdm/parallel.hpp"
+#include "msdm/pressed_sand.hpp"
+#include "run_pressed_sand.hpp"
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <fmt/format.h>
+
+namespace {
+
+using namespace msdm;
+
+int calibrate(const std::string& material, const std::string& stencil, const std::string& plane,
+              const std::string& materials_file) {
+  if (!std::filesystem::exists(materials_file))
+    throw InputError({}, "--materials", "\"" + materials_file + "\"",
+                     "materials table not found (run from the repository root or pass "
+                     "--materials cases/materials.toml)");
+  const MaterialTable table = read_materials(materials_file);
+  auto it = table.by_name.find(material);
+  if (it == table.by_name.end()) {
+    std::string known;
+    for (const auto& [n, m] : table.by_name)
+      known += (known.empty() ? "" : ", ") + n;
+    throw InputError({}, "MATERIAL", "\"" + material + "\"",
+                     "not in " + materials_file + "; known: " + known);
+  }
+  LatticeSpec spec;
+  spec.stencil = stencil == "moore" ? Stencil::moore : Stencil::von_neumann;
+  spec.plane = plane == "stress" ? PlaneMode::stress : PlaneMode::strain;
+  spec.l0_m = 1e-5;
+  spec.t_m = 1e-5;
+  const ElasticConstants a = analytic_constants(spec, it->second);
+  const ElasticConstants m = measure_constants(spec, it->second);
+  fmt::print("{}: {} stencil, plane {}, E = {:.6g} GPa in the table\n", material, stencil, plane,
+             it->second.E_Pa / 1e9);
+  // Differences relative to C11 for stiffnesses and absolute for ratios, so a zero analytic
+  // value (C12 = C44 = 0 on the von Neumann lattice) still gives a meaningful column.
+  fmt::print("{:>16} {:>14} {:>14} {:>12}\n", "", "measured", "analytic", "difference");
+  auto row = [](const char* name, double mv, double av, double unit, double scale) {
+    fmt::print("{:>16} {:>14.8g} {:>14.8g} {:>12.2e}\n", name, mv / unit, av / unit,
+               (mv - av) / scale);
+  };
+  row("C11 [GPa]", m.C11_Pa, a.C11_Pa, 1e9, a.C11_Pa);
+  row("C12 [GPa]", m.C12_Pa, a.C12_Pa, 1e9, a.C11_Pa);
+  row("C44 [GPa]", m.C44_Pa, a.C44_Pa, 1e9, a.C11_Pa);
+  row("E [GPa]", m.E_Pa, a.E_Pa, 1e9, a.E_Pa);
+  row("nu", m.nu, a.nu, 1.0, 1.0);
+  row("2C44/(C11-C12)", m.isotropy_ratio(), a.isotropy_ratio(), 1.0, 1.0);
+  fmt::print("(difference: relative to C11 for C's, to E for E, absolute for ratios)\n");
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"msdm: Micro-Scale Dynamic Model for abrasive wear (Elalem & Li), with "
+               "verification and validation tools"};
+  app.require_subcommand(1);
+  app.fallthrough(); // global options (--threads) may follow the subcommand
+  app.set_version_flag("--version", std::string("msdm ") + MSDM_VERSION);
+  int threads = 0;
+  app.add_option("--threads", threads,
+                 "OpenMP threads (default: all cores); results do not "
+                 "depend on it")
+      ->check(CLI::Range(1, 1024));
+
+  std::string case_file;
+  std::filesystem::path out;
+  bool quiet = false;
+  auto* run = app.add_subcommand("run", "solve a case file and write a run folder");
+  run->add_option("case", case_file, "case file (TOML), e.g. cases/pressed_sand.toml")->required();
+  run->add_option("--out", out, "run folder to write (created if missing)")->required();
+  run->add_flag("--quiet", quiet, "no progress output");
+
+  auto* check = app.add_subcommand("check", "validate a case file without running it");
+  check->add_option("case", case_file, "case file (TOML)")->required();
+
+  std::string material, stencil = "moore", plane = "stress", materials = "cases/materials.toml";
+  auto* cal = app.add_subcommand("calibrate", "effective elastic constants of the lattice, "
+                                              "measured by homogeneous strain tests");
+  cal->add_option("material", material, "material name in the materials table")->required();
+  cal->add_option("--stencil", stencil, "lattice stencil")
+      ->check(CLI::IsMember({"moore", "von_neumann"}));
+  cal->add_option("--plane", plane, "2D assumption used to calibrate the bonds")
+      ->check(CLI::IsMember({"stress", "strain"}));
+  cal->add_option("--materials", materials, "materials table");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  if (threads > 0)
+    set_threads(threads);
+
+  try {
+    if (*cal)
+      return calibrate(material, stencil, plane, materials);
+    const CaseFile cf = read_case(case_file);
+    if (*check) {
+      const PressedSandProblem prob = build_pressed_sand(cf.pressed_sand);
+      fmt::print("{}: valid {} case, {} sites, stable dt {:.4g} s\n", case_file, cf.problem,
+                 prob.lattice.size(), prob.limit.dt_critical_s);
+      return 0;
+    }
+    tools::RunOptions opt{out, quiet, threads};
+    return tools::run_pressed_sand(cf.pressed_sand, opt);
+  } catch (const InputError& e) {
+    fmt::print(stderr, "msdm: error: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "msdm: failed: {}\n", e.what());
+    return 1;
+  }
+}

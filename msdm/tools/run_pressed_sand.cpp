@@ -1,0 +1,145 @@
+#include "run_pressed_sand.hpp"
+
+#include "msdm/calibration.hpp"
+#include "msdm/parallel.hpp"
+#include "msdm/pressed_sand.hpp"
+#include "msdm_reports/atomic_file.hpp"
+#include "msdm_reports/lattice_vtu.hpp"
+#include "msdm_reports/site_csv.hpp"
+#include "terminal_progress.hpp"
+
+#include <chrono>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+namespace msdm::tools {
+
+namespace {
+
+using json = nlohmann::json;
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+json material_json(const Material& m) {
+  return {{"name", m.name},
+          {"E_Pa", m.E_Pa},
+          {"sigma_y_Pa", m.sigma_y_Pa},
+          {"sigma_T_Pa", m.sigma_T_Pa},
+          {"eps_y", m.eps_y()},
+          {"eps_T", m.eps_T},
+          {"eps_f", m.eps_f},
+          {"Ep_Pa", m.Ep_Pa()},
+          {"rho_kg_m3", m.rho_kg_m3},
+          {"poisson", m.poisson},
+          {"brittle", m.brittle},
+          {"source", m.source}};
+}
+
+json constants_json(const ElasticConstants& c) {
+  return {{"C11_Pa", c.C11_Pa}, {"C12_Pa", c.C12_Pa}, {"C44_Pa", c.C44_Pa},
+          {"E_Pa", c.E_Pa},     {"nu", c.nu},         {"isotropy_ratio", c.isotropy_ratio()}};
+}
+
+json bond_class_json(const BondParams& p) {
+  auto finite = [](double v) { return std::isinf(v) ? json(nullptr) : json(v); };
+  return {{"unlike", p.unlike},       {"L_m", p.L_m},
+          {"k_e_N_m", p.k_e_N_m},     {"k_p_N_m", p.k_p_N_m},
+          {"H_N_m", p.H_N_m},         {"f_y0_N", finite(p.f_y0_N)},
+          {"eps_f", finite(p.eps_f)}, {"eps_cf", finite(p.eps_cf)},
+          {"k_c_N_m", p.k_c_N_m},     {"f_interface_N", finite(p.f_interface_N)}};
+}
+
+} // namespace
+
+int run_pressed_sand(const PressedSandCase& c, const RunOptions& opt) {
+  const auto t_start = Clock::now();
+  // Everything that can reject the input happens before the run folder is touched.
+  PressedSandProblem prob = build_pressed_sand(c);
+  const double t_build = seconds_since(t_start);
+
+  TerminalProgress progress(opt.quiet);
+  const auto t_solve0 = Clock::now();
+  PressedSandResult res = solve_pressed_sand(prob, c, [&](std::size_t it, double r) {
+    progress.update(fmt::format("relaxing: iteration {:>8}  residual/load {:.3e} (target {:.1e})",
+                                it, r, c.solver.tolerance));
+  });
+  progress.done();
+  const double t_solve = seconds_since(t_solve0);
+
+  const auto t_out0 = Clock::now();
+  std::filesystem::create_directories(opt.out);
+  const Lattice& lat = prob.lattice;
+  reports::write_site_csv(opt.out / "sites.csv", lat, res.site_strain);
+  reports::write_lattice_vtu(opt.out / "lattice.vtu", lat, res.site_strain, res.cell_strain);
+  const double t_out = seconds_since(t_out0);
+
+  const RelaxationResult& rr = res.relaxation;
+  json bond_classes = json::array();
+  for (const BondParams& p : lat.bond_classes)
+    bond_classes.push_back(bond_class_json(p));
+  LatticeSpec block_spec = c.lattice;
+  json summary = {
+      {"tool", "msdm run"},
+      {"version", MSDM_VERSION},
+      {"problem", "pressed_sand"},
+      {"case_file", c.file},
+      {"materials_file", c.materials_file},
+      {"inputs", json::parse(c.toml_json)},
+      {"threads", max_threads()},
+      {"lattice",
+       {{"stencil", std::string(to_string(c.lattice.stencil))},
+        {"plane", std::string(to_string(c.lattice.plane))},
+        {"spacing_m", c.lattice.l0_m},
+        {"thickness_m", c.lattice.t_m},
+        {"refine", c.refine},
+        {"block_sites", {c.nx, c.ny}},
+        {"grain_sites", c.grain_n},
+        {"sites", lat.size()},
+        {"bytes_per_site", bytes_per_site(lat)},
+        {"bond_classes", bond_classes}}},
+      {"materials",
+       {{"block", material_json(c.block_material)}, {"grain", material_json(c.grain_material)}}},
+      {"effective_constants_block",
+       {{"analytic", constants_json(analytic_constants(block_spec, c.block_material))},
+        {"measured", constants_json(measure_constants(block_spec, c.block_material))}}},
+      {"load", {{"force_N", c.force_N}, {"grain_guided", c.grain_guided}}},
+      {"solver",
+       {{"method", "dynamic relaxation, adaptive viscous damping"},
+        {"tolerance", c.solver.tolerance},
+        {"dt_s", rr.dt_s},
+        {"dt_critical_s", prob.limit.dt_critical_s},
+        {"iterations", rr.iterations},
+        {"residual_N", rr.residual_N},
+        {"relative_residual", rr.relative_residual},
+        {"converged", rr.converged},
+        {"contacts", rr.contacts},
+        {"broken_bonds", rr.broken_bonds}}},
+      {"results",
+       {{"reaction_N", res.reaction_N},
+        {"min_tr_eps", res.min_tr_eps},
+        {"min_tr_eps_at_m", {lat.X[res.min_tr_eps_site], lat.Y[res.min_tr_eps_site]}},
+        {"max_tr_eps", res.max_tr_eps}}},
+      {"timings_s", {{"build", t_build}, {"solve", t_solve}, {"output", t_out}}},
+      {"files", {"sites.csv", "lattice.vtu"}},
+  };
+  reports::write_text_atomically(opt.out / "summary.json", summary.dump(2) + "\n");
+
+  fmt::print("pressed sand: {} x {} block ({}), {} x {} grain ({}), F = {:g} N, {} stencil\n", c.nx,
+             c.ny, c.block_material.name, c.grain_n, c.grain_n, c.grain_material.name, c.force_N,
+             to_string(c.lattice.stencil));
+  fmt::print("  relaxation: {} iterations, residual/load {:.2e} ({}), {:.2f} s\n", rr.iterations,
+             rr.relative_residual, rr.converged ? "converged" : "NOT converged", t_solve);
+  fmt::print("  reaction {:.6g} N of {:.6g} N; tr(eps) in block from {:.4e} to {:.4e}\n",
+             res.reaction_N, c.force_N, res.min_tr_eps, res.max_tr_eps);
+  fmt::print("  wrote {}/{{summary.json, sites.csv, lattice.vtu}}\n", opt.out.string());
+  if (!rr.converged) {
+    fmt::print(stderr, "msdm: the relaxation did not reach the tolerance {:g} in {} iterations\n",
+               c.solver.tolerance, c.solver.max_iterations);
+    return 1;
+  }
+  return 0;
+}
+
+} // namespace msdm::tools

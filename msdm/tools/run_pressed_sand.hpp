@@ -1,0 +1,19 @@
+#pragma once
+
+#include "msdm/case_spec.hpp"
+
+#include <filesystem>
+
+namespace msdm::tools {
+
+struct RunOptions {
+  std::filesystem::path out;
+  bool quiet = false;
+  int threads = 0;
+};
+
+// Solves the case and writes summary.json, sites.csv and lattice.vtu into opt.out.
+// Returns the process exit code (0, or 1 when the solver did not converge).
+int run_pressed_sand(const PressedSandCase& c, const RunOptions& opt);
+
+} // namespace msdm::tools

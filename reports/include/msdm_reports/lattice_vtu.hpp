@@ -1,0 +1,21 @@
+#pragma once
+// The lattice as one VTK unstructured grid (.vtu) that ParaView opens:
+// - points: sites at their reference positions, with point data displacement (apply "Warp By
+//   Vector" to see the deformed shape), tr_eps, det_F_minus_1, phase, body, fixed;
+// - cells of kind 0: lattice squares (VTK_QUAD) with cell_volumetric_strain (area change);
+// - cells of kind 1: bonds (VTK_LINE) with bond_broken (0/1), bond_plastic_strain and
+//   bond_force_N.
+// Arrays that do not apply to a cell kind hold NaN (or -1 for integers); threshold on 'kind'
+// to see one of them.
+
+#include "msdm/lattice.hpp"
+#include "msdm/strain.hpp"
+
+#include <filesystem>
+
+namespace msdm::reports {
+
+void write_lattice_vtu(const std::filesystem::path& path, const Lattice& lat,
+                       const SiteStrain& site, const CellStrain& cells);
+
+} // namespace msdm::reports

@@ -1,0 +1,125 @@
+#include "msdm_reports/lattice_vtu.hpp"
+
+#include "msdm_reports/atomic_file.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkIntArray.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
+namespace msdm::reports {
+
+namespace {
+template <class A> vtkSmartPointer<A> named(const char* name, int components, vtkIdType n) {
+  auto a = vtkSmartPointer<A>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(components);
+  a->SetNumberOfTuples(n);
+  return a;
+}
+} // namespace
+
+void write_lattice_vtu(const std::filesystem::path& path, const Lattice& lat,
+                       const SiteStrain& site, const CellStrain& cells) {
+  const vtkIdType n = vtkIdType(lat.size());
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  auto disp = named<vtkDoubleArray>("displacement", 3, n);
+  auto tr = named<vtkDoubleArray>("tr_eps", 1, n);
+  auto det = named<vtkDoubleArray>("det_F_minus_1", 1, n);
+  auto phase = named<vtkIntArray>("phase", 1, n);
+  auto body = named<vtkIntArray>("body", 1, n);
+  auto fixed = named<vtkIntArray>("fixed", 1, n);
+  for (vtkIdType s = 0; s < n; ++s) {
+    points->SetPoint(s, lat.X[s], lat.Y[s], 0.0);
+    disp->SetTuple3(s, lat.x[s] - lat.X[s], lat.y[s] - lat.Y[s], 0.0);
+    tr->SetValue(s, site.tr_eps[s]);
+    det->SetValue(s, site.det_F_minus_1[s]);
+    phase->SetValue(s, lat.phase[s]);
+    body->SetValue(s, lat.body[s]);
+    fixed->SetValue(s, lat.fix[s]);
+  }
+  grid->SetPoints(points);
+  for (auto a : {vtkDataArray::SafeDownCast(disp), vtkDataArray::SafeDownCast(tr),
+                 vtkDataArray::SafeDownCast(det), vtkDataArray::SafeDownCast(phase),
+                 vtkDataArray::SafeDownCast(body), vtkDataArray::SafeDownCast(fixed)})
+    grid->GetPointData()->AddArray(a);
+  grid->GetPointData()->SetActiveScalars("tr_eps");
+  grid->GetPointData()->SetActiveVectors("displacement");
+
+  // Cells first (quads), then bonds (lines).
+  const int nown = lat.nown();
+  const int ndir = lat.ndir();
+  std::vector<std::pair<vtkIdType, vtkIdType>> bonds;
+  std::vector<std::size_t> bond_ids;
+  for (std::size_t p = 0; p < lat.size(); ++p)
+    for (int slot = 0; slot < nown; ++slot) {
+      const std::size_t b = p * nown + slot;
+      if (!(lat.bond_flags[b] & kBondPresent))
+        continue;
+      bonds.emplace_back(vtkIdType(p), lat.neighbour[p * ndir + kSlotDirection[slot]]);
+      bond_ids.push_back(b);
+    }
+  const vtkIdType nq = vtkIdType(cells.corners.size());
+  const vtkIdType nb = vtkIdType(bonds.size());
+  grid->Allocate(nq + nb);
+  for (const auto& c : cells.corners) {
+    const vtkIdType ids[4] = {vtkIdType(c[0]), vtkIdType(c[1]), vtkIdType(c[2]), vtkIdType(c[3])};
+    grid->InsertNextCell(VTK_QUAD, 4, ids);
+  }
+  for (const auto& [a, b] : bonds) {
+    const vtkIdType ids[2] = {a, b};
+    grid->InsertNextCell(VTK_LINE, 2, ids);
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  auto kind = named<vtkUnsignedCharArray>("kind", 1, nq + nb);
+  auto cell_eps = named<vtkDoubleArray>("cell_volumetric_strain", 1, nq + nb);
+  auto broken = named<vtkIntArray>("bond_broken", 1, nq + nb);
+  auto plastic = named<vtkDoubleArray>("bond_plastic_strain", 1, nq + nb);
+  auto force = named<vtkDoubleArray>("bond_force_N", 1, nq + nb);
+  for (vtkIdType c = 0; c < nq; ++c) {
+    kind->SetValue(c, 0);
+    cell_eps->SetValue(c, cells.area_change[c]);
+    broken->SetValue(c, -1);
+    plastic->SetValue(c, nan);
+    force->SetValue(c, nan);
+  }
+  for (vtkIdType k = 0; k < nb; ++k) {
+    const std::size_t b = bond_ids[k];
+    const BondParams& bp = lat.bond_classes[lat.bond_class[b]];
+    const std::size_t p = std::size_t(bonds[k].first), q = std::size_t(bonds[k].second);
+    const double l = std::hypot(lat.x[q] - lat.x[p], lat.y[q] - lat.y[p]);
+    kind->SetValue(nq + k, 1);
+    cell_eps->SetValue(nq + k, nan);
+    broken->SetValue(nq + k, (lat.bond_flags[b] & kBondBroken) ? 1 : 0);
+    plastic->SetValue(nq + k, lat.alpha_m[b] / bp.L_m);
+    force->SetValue(nq + k, lat.coef[b] * l);
+  }
+  for (auto a : {vtkDataArray::SafeDownCast(kind), vtkDataArray::SafeDownCast(cell_eps),
+                 vtkDataArray::SafeDownCast(broken), vtkDataArray::SafeDownCast(plastic),
+                 vtkDataArray::SafeDownCast(force)})
+    grid->GetCellData()->AddArray(a);
+
+  write_atomically(path, [&](const std::filesystem::path& tmp) {
+    auto writer = vtkSmartPointer<vtkXMLUnstructuredGridWriter>::New();
+    writer->SetFileName(tmp.c_str());
+    writer->SetInputData(grid);
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();
+    if (writer->Write() != 1)
+      throw std::runtime_error("VTK could not write " + tmp.string());
+  });
+}
+
+} // namespace msdm::reports
