@@ -12,6 +12,10 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(MSDM_WERROR "Treat warnings as errors" OFF)
+# The tools are built and run on the same machine (also in CI), so the kernels may use its
+# vector units. Results stay bit-identical across thread counts; across machines with
+# different instruction sets they may differ in the last bits.
+option(MSDM_NATIVE "Compile for this machine's instruction set (-march=native)" ON)
 option(MSDM_WITH_FEM "Build the deal.II reference (fem_reference/)" ON)
 
 # Floating-point contraction is switched off so that a result does not depend on whether the
@@ -22,7 +26,12 @@ if(MSDM_WERROR)
   list(APPEND MSDM_WARNINGS -Werror)
 endif()
 add_library(msdm_build_flags INTERFACE)
-target_compile_options(msdm_build_flags INTERFACE ${MSDM_WARNINGS} -ffp-contract=off)
+# -fno-math-errno: sqrt need not set errno, which lets loops with sqrt vectorize; the
+# results are the same correctly rounded values.
+target_compile_options(msdm_build_flags INTERFACE ${MSDM_WARNINGS} -ffp-contract=off -fno-math-errno)
+if(MSDM_NATIVE)
+  target_compile_options(msdm_build_flags INTERFACE -march=native)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)

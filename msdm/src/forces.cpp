@@ -50,7 +50,7 @@ void CellList::build(const Lattice& lat, double cell_m) {
   sites_.swap(sorted);
 }
 
-ForceField::ForceField(const Lattice& lat) {
+ForceField::ForceField(const Lattice& lat, BondKernel kernel) : kernel_(kernel), classes_(lat) {
   std::size_t contact_bodies = 0;
   for (const Body& b : lat.bodies)
     contact_bodies += b.contact ? 1 : 0;
@@ -62,51 +62,9 @@ ForceField::ForceField(const Lattice& lat) {
 }
 
 ForceStats ForceField::evaluate(Lattice& lat, const std::vector<PointLoad>& loads) {
-  const std::size_t n = lat.size();
-  const int nown = lat.nown();
-  const int ndir = lat.ndir();
-  const BondLawOptions law = lat.spec.law;
   ForceStats stats;
-  broken_before_ = lat.bond_flags;
-
-  // Pass 1: owned bonds.
-  parallel_for(n, [&](std::size_t p) {
-    for (int slot = 0; slot < nown; ++slot) {
-      const std::size_t b = p * nown + slot;
-      if (lat.bond_flags[b] != kBondLive) {
-        lat.coef[b] = 0.0;
-        continue;
-      }
-      const std::size_t q = std::size_t(lat.neighbour[p * ndir + kSlotDirection[slot]]);
-      const double dx = lat.x[q] - lat.x[p];
-      const double dy = lat.y[q] - lat.y[p];
-      const double l = std::sqrt(dx * dx + dy * dy);
-      const double f = update_bond(lat.bond_classes[lat.bond_class[b]], law, l, lat.rest_m[b],
-                                   lat.alpha_m[b], lat.bond_flags[b]);
-      lat.coef[b] = f / l;
-    }
-  });
-
-  // Pass 2: gather, in mirror pairs.
-  parallel_for(n, [&](std::size_t p) {
-    double gx[8] = {0, 0, 0, 0, 0, 0, 0, 0}, gy[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-    for (int d = 0; d < ndir; ++d) {
-      const std::int32_t q = lat.neighbour[p * ndir + d];
-      if (q == kNoSite)
-        continue;
-      const double c = lat.coef[lat.bond_index(p, d)];
-      gx[d] = c * (lat.x[q] - lat.x[p]);
-      gy[d] = c * (lat.y[q] - lat.y[p]);
-    }
-    double sx = (gx[0] + gx[1]) + gx[2] + gx[3];
-    double sy = (gy[0] + gy[1]) + gy[2] + gy[3];
-    if (ndir == 8) {
-      sx += (gx[4] + gx[5]) + (gx[6] + gx[7]);
-      sy += (gy[4] + gy[5]) + (gy[6] + gy[7]);
-    }
-    lat.fx[p] = sx;
-    lat.fy[p] = sy;
-  });
+  stats.newly_broken =
+      kernel_ == BondKernel::fast ? update_bonds_fast(lat, classes_) : update_bonds_reference(lat);
 
   if (contact_) {
     const double range = lat.spec.l0_m;
@@ -144,9 +102,6 @@ ForceStats ForceField::evaluate(Lattice& lat, const std::vector<PointLoad>& load
     lat.fx[pl.site] += pl.fx_N;
     lat.fy[pl.site] += pl.fy_N;
   }
-
-  for (std::size_t b = 0; b < lat.bond_flags.size(); ++b)
-    stats.newly_broken += (lat.bond_flags[b] & kBondBroken) && !(broken_before_[b] & kBondBroken);
   return stats;
 }
 
@@ -156,7 +111,7 @@ double bond_energy(const Lattice& lat) {
   return deterministic_sum(lat.size(), [&](std::size_t p) {
     double e = 0.0;
     for (int slot = 0; slot < nown; ++slot) {
-      const std::size_t b = p * nown + slot;
+      const std::size_t b = lat.bond(p, slot);
       if (lat.bond_flags[b] != kBondLive)
         continue;
       const std::size_t q = std::size_t(lat.neighbour[p * ndir + kSlotDirection[slot]]);

@@ -49,19 +49,32 @@ StableStep estimate_stable_step(const Lattice& lat, bool with_contact) {
   return out;
 }
 
+namespace {
+// Branch-free so that it vectorizes; a fixed degree of freedom keeps its velocity and
+// position bits exactly (the selects pick the old values).
+void kick_drift_chunk(std::size_t begin, std::size_t end, double dt, double* __restrict x,
+                      double* __restrict y, double* __restrict vx, double* __restrict vy,
+                      const double* __restrict fx, const double* __restrict fy,
+                      const double* __restrict m, const std::uint8_t* __restrict fix) {
+#pragma omp simd
+  for (std::size_t p = begin; p < end; ++p) {
+    const double inv_m = 1.0 / m[p];
+    const double vx1 = vx[p] + dt * fx[p] * inv_m;
+    const double vy1 = vy[p] + dt * fy[p] * inv_m;
+    const bool free_x = !(fix[p] & kFixX), free_y = !(fix[p] & kFixY);
+    vx[p] = free_x ? vx1 : vx[p];
+    vy[p] = free_y ? vy1 : vy[p];
+    x[p] = free_x ? x[p] + dt * vx1 : x[p];
+    y[p] = free_y ? y[p] + dt * vy1 : y[p];
+  }
+}
+} // namespace
+
 ForceStats SymplecticEuler::step(Lattice& lat, ForceField& ff,
                                  const std::vector<PointLoad>& loads) {
-  const double dt = dt_;
-  parallel_for(lat.size(), [&](std::size_t p) {
-    const double inv_m = 1.0 / lat.mass[p];
-    if (!(lat.fix[p] & kFixX)) {
-      lat.vx[p] += dt * lat.fx[p] * inv_m;
-      lat.x[p] += dt * lat.vx[p];
-    }
-    if (!(lat.fix[p] & kFixY)) {
-      lat.vy[p] += dt * lat.fy[p] * inv_m;
-      lat.y[p] += dt * lat.vy[p];
-    }
+  chunked_for(0, lat.size(), [&](std::size_t b, std::size_t e) {
+    kick_drift_chunk(b, e, dt_, lat.x.data(), lat.y.data(), lat.vx.data(), lat.vy.data(),
+                     lat.fx.data(), lat.fy.data(), lat.mass.data(), lat.fix.data());
   });
   return ff.evaluate(lat, loads);
 }

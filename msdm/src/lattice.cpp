@@ -7,9 +7,9 @@ namespace msdm {
 
 std::size_t Lattice::bond_index(std::size_t site, int dir) const {
   if (kOwns[dir])
-    return site * nown() + kOwnedSlot[dir];
+    return bond(site, kOwnedSlot[dir]);
   const std::int32_t q = neighbour[site * ndir() + dir];
-  return std::size_t(q) * nown() + kOwnedSlot[dir];
+  return bond(std::size_t(q), kOwnedSlot[dir]);
 }
 
 namespace {
@@ -43,6 +43,7 @@ BondParams make_bond_params(const LatticeSpec& spec, const Material& a, const Ma
       p.f_y0_N = p.k_e_N_m * a.eps_y() * p.L_m;
       p.H_N_m = hardening_modulus(p.k_e_N_m, p.k_p_N_m);
       p.thesis_hardening = p.k_p_N_m / p.k_e_N_m;
+      p.inv_ke_plus_H = 1.0 / (p.k_e_N_m + p.H_N_m);
     }
     return p;
   }
@@ -64,6 +65,7 @@ BondParams make_bond_params(const LatticeSpec& spec, const Material& a, const Ma
     p.H_N_m = hardening_modulus(k_m, k_mp);
     p.k_p_N_m = p.k_c_N_m * k_mp / (p.k_c_N_m + k_mp);
     p.thesis_hardening = p.k_p_N_m / p.k_e_N_m;
+    p.inv_ke_plus_H = 1.0 / (p.k_e_N_m + p.H_N_m);
   }
   return p;
 }
@@ -144,7 +146,7 @@ Lattice build_lattice(const LatticeSpec& spec, std::vector<Material> phases,
                                                     lat.phases[lat.phase[q]],
                                                     lat.phase[s] == lat.phase[q], diag));
       }
-      const std::size_t bi = s * nown + slot;
+      const std::size_t bi = lat.bond(s, slot);
       lat.bond_class[bi] = std::uint8_t(class_of[key]);
       lat.bond_flags[bi] = kBondPresent;
       lat.rest_m[bi] = lat.bond_classes[class_of[key]].L_m;

@@ -14,6 +14,7 @@ msdm_test(msdm_unit_tests unit 1
   test_bond_law.cpp
   test_case_errors.cpp
   test_cell_list.cpp
+  test_bond_kernels.cpp
 )
 msdm_test(msdm_verification_tests verification 2
   test_patch.cpp

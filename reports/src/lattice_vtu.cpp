@@ -65,7 +65,7 @@ void write_lattice_vtu(const std::filesystem::path& path, const Lattice& lat,
   std::vector<std::size_t> bond_ids;
   for (std::size_t p = 0; p < lat.size(); ++p)
     for (int slot = 0; slot < nown; ++slot) {
-      const std::size_t b = p * nown + slot;
+      const std::size_t b = lat.bond(p, slot);
       if (!(lat.bond_flags[b] & kBondPresent))
         continue;
       bonds.emplace_back(vtkIdType(p), lat.neighbour[p * ndir + kSlotDirection[slot]]);

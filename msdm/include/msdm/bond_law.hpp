@@ -44,6 +44,7 @@ struct BondParams {
   double k_e_N_m = 0.0;          // elastic stiffness (series stiffness for unlike bonds)
   double k_p_N_m = 0.0;          // loading tangent past yield
   double H_N_m = 0.0;            // isotropic hardening modulus per unit plastic stretch
+  double inv_ke_plus_H = 0.0;    // 1 / (k_e + H), the return mapping divisor, precomputed
   double f_y0_N = kNever;        // initial yield force; kNever for brittle phases
   double thesis_hardening = 0.0; // k_p / k_e, the yield-window growth of the thesis update
   // Fracture. Like bonds: eps_f of the bond's material, against the bond strain (l - L)/L or
@@ -73,7 +74,7 @@ inline double update_bond(const BondParams& p, const BondLawOptions& opt, double
     if (opt.plasticity == Plasticity::return_mapping) {
       const double f_y = p.f_y0_N + p.H_N_m * alpha_m;
       if (abs_f > f_y) {
-        const double dgamma = (abs_f - f_y) / (p.k_e_N_m + p.H_N_m);
+        const double dgamma = (abs_f - f_y) * p.inv_ke_plus_H;
         rest_m += sign * dgamma;
         alpha_m += dgamma;
         f -= sign * p.k_e_N_m * dgamma;

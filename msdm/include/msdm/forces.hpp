@@ -2,11 +2,12 @@
 // Force evaluation: bonds (with the bond law's state update), contact between bodies and
 // external loads. Results land in Lattice::fx, fy.
 //
-// Bonds are done in two passes so that nothing is scattered: pass 1 updates each owned bond
-// and stores its force/length; pass 2 gathers, per site and in the fixed mirror-paired
-// direction order, coef * (r_q - r_p). Contact is also gathered per site (each pair is
-// evaluated from both ends, symmetrically). Any thread count gives the same bits.
+// Bonds are done in two passes so that nothing is scattered (bond_kernels.hpp): pass 1 updates
+// each owned bond and stores its force/length; pass 2 gathers, per site and in the fixed
+// mirror-paired direction order, coef * (r_q - r_p). Contact is also gathered per site (each
+// pair is evaluated from both ends, symmetrically). Any thread count gives the same bits.
 
+#include "msdm/bond_kernels.hpp"
 #include "msdm/lattice.hpp"
 
 #include <cmath>
@@ -43,7 +44,7 @@ struct ForceStats {
 
 class ForceField {
 public:
-  explicit ForceField(const Lattice& lat);
+  explicit ForceField(const Lattice& lat, BondKernel kernel = BondKernel::fast);
   // Updates bond states to the current positions and writes total forces (bonds + contact +
   // loads). Fixed degrees of freedom keep their force (a reaction), the integrator ignores it.
   ForceStats evaluate(Lattice& lat, const std::vector<PointLoad>& loads);
@@ -53,10 +54,11 @@ public:
   double contact_energy(const Lattice& lat);
 
 private:
+  BondKernel kernel_;
+  BondClassTable classes_;
   bool contact_ = false;
   CellList cells_;
   std::vector<std::uint32_t> contact_sites_;
-  std::vector<std::uint8_t> broken_before_;
 };
 
 // Elastic energy stored in live bonds, 1/2 k_e (l - l_r)^2 each (J).

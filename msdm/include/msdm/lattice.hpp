@@ -58,7 +58,8 @@ struct Lattice {
   std::vector<std::uint8_t> phase, fix, body;
   std::vector<std::int32_t> neighbour; // site * ndir + direction -> site or kNoSite
 
-  // Owned bonds: index site * nown + slot.
+  // Owned bonds, slot-major: index slot * size() + site (see bond()), so that the force
+  // kernel's per-slot loops over sites read contiguous memory.
   std::vector<BondParams> bond_classes;
   std::vector<std::uint8_t> bond_class, bond_flags;
   std::vector<double> rest_m, alpha_m;
@@ -70,6 +71,10 @@ struct Lattice {
   int ndir() const { return direction_count(spec.stencil); }
   int nown() const { return owned_count(spec.stencil); }
   std::size_t size() const { return X.size(); }
+  // Index of the bond in owned slot 'slot' of 'site'.
+  std::size_t bond(std::size_t site, int slot) const { return std::size_t(slot) * size() + site; }
+  // Index of the bond from 'site' along stencil direction 'dir' (owned by it or by the
+  // neighbour); the neighbour must exist.
   std::size_t bond_index(std::size_t site, int dir) const;
   double contact_k(std::size_t p, std::size_t q) const {
     return contact_k_N_m[phase[p] * phases.size() + phase[q]];

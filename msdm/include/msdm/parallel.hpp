@@ -23,6 +23,35 @@ template <class Body> void parallel_for(std::size_t n, Body&& body) {
 
 inline constexpr std::size_t kReductionBlock = 4096;
 
+// Calls chunk(b, e) on consecutive ranges of at most kChunk indices covering [begin, end),
+// in parallel. Hot kernels take their arrays as __restrict parameters of 'chunk' so that
+// the compiler vectorizes them (restrict is lost on pointers captured into OpenMP regions).
+inline constexpr std::size_t kChunk = 2048;
+template <class Chunk> void chunked_for(std::size_t begin, std::size_t end, Chunk&& chunk) {
+  if (end <= begin)
+    return;
+  const std::size_t nchunks = (end - begin + kChunk - 1) / kChunk;
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < nchunks; ++k) {
+    const std::size_t b = begin + k * kChunk;
+    chunk(b, b + kChunk < end ? b + kChunk : end);
+  }
+}
+// The same, summing the chunks' integer results (integer sums are exact in any order).
+template <class Chunk>
+std::size_t chunked_count(std::size_t begin, std::size_t end, Chunk&& chunk) {
+  if (end <= begin)
+    return 0;
+  const std::size_t nchunks = (end - begin + kChunk - 1) / kChunk;
+  std::size_t total = 0;
+#pragma omp parallel for schedule(static) reduction(+ : total)
+  for (std::size_t k = 0; k < nchunks; ++k) {
+    const std::size_t b = begin + k * kChunk;
+    total += chunk(b, b + kChunk < end ? b + kChunk : end);
+  }
+  return total;
+}
+
 template <class Term> double deterministic_sum(std::size_t n, Term&& term) {
   const std::size_t nblocks = (n + kReductionBlock - 1) / kReductionBlock;
   std::vector<double> partial(nblocks, 0.0);

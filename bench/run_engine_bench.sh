@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# Engine throughput against a peer, side by side on this machine (issue 2's performance
+# target): msdm's symplectic Euler step with the full bond law on a 200 x 50 moore lattice,
+# one thread, against LAMMPS (Debian package 'lammps') running the same lattice as harmonic
+# bonds with fix nve on one core. Runs alternate, medians are compared; the target is a ratio
+# of at least 2. Also reports the 2000 x 500 lattice, 2 threads, and bytes per site against the
+# 256-byte target (a 10^7-site lattice in at most 4 GiB).
+# Usage: bench/run_engine_bench.sh [BUILD_DIR] [REPEATS]
+set -euo pipefail
+build=${1:-build}
+repeats=${2:-5}
+here=$(cd "$(dirname "$0")" && pwd)
+engine="$build/bench/msdm_bench_engine"
+[ -x "$engine" ] || { echo "build first: $engine is missing (make build)"; exit 2; }
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+median() { sort -g | awk '{a[NR]=$1} END {print (NR%2 ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2)}'; }
+
+engine_rate() { # filter -> site_steps_per_s of one run
+  OMP_NUM_THREADS=${2:-1} "$engine" --benchmark_filter="$1" --benchmark_format=json 2>/dev/null |
+    python3 -c 'import json,sys; print(json.load(sys.stdin)["benchmarks"][0]["site_steps_per_s"])'
+}
+
+lammps_rate() { # one run of the peer at 200 x 50
+  local steps=20000
+  (cd "$tmp" && OMP_NUM_THREADS=1 lmp -in "$here/lammps_square_lattice.in" -var NX 200 -var NY 50 \
+     -var STEPS $steps -log none -screen "$tmp/lmp.out" >/dev/null 2>&1)
+  awk -v s=$steps '/^Loop time of/ {t=$4; n=$(NF-1)} END {printf "%.6g\n", n * s / t}' "$tmp/lmp.out"
+}
+
+have_lammps=1
+command -v lmp >/dev/null 2>&1 || have_lammps=0
+: > "$tmp/msdm"; : > "$tmp/lammps"
+for k in $(seq "$repeats"); do
+  engine_rate 'MooreStep/nx:200/ny:50/threads:1/' >> "$tmp/msdm"
+  [ $have_lammps = 1 ] && lammps_rate >> "$tmp/lammps"
+  echo "  run $k/$repeats done" >&2
+done
+mega() { awk -v v="$1" 'BEGIN {printf "%.1f", v / 1e6}'; }
+m=$(median < "$tmp/msdm")
+echo "msdm   200 x 50 moore, 1 thread : $(mega "$m") M site-steps/s (median of $repeats)"
+if [ $have_lammps = 1 ]; then
+  l=$(median < "$tmp/lammps")
+  echo "LAMMPS 200 x 50, 8 harmonic bonds, 1 core: $(mega "$l") M site-steps/s (median of $repeats)"
+  awk -v m="$m" -v l="$l" 'BEGIN {r = m / l; printf "ratio msdm/LAMMPS: %.2f (target >= 2: %s)\n", r, (r >= 2) ? "met" : "NOT met"}'
+else
+  echo "LAMMPS not installed (apt-get install lammps): no peer ratio"
+fi
+echo "msdm 2000 x 500, 1 thread : $(mega "$(engine_rate 'MooreStep/nx:2000/ny:500/threads:1/')") M site-steps/s"
+echo "msdm 2000 x 500, 2 threads: $(mega "$(engine_rate 'MooreStep/nx:2000/ny:500/threads:2/' 2)") M site-steps/s"
+"$engine" --benchmark_filter=TenMillion --benchmark_format=json 2>/dev/null | python3 -c '
+import json,sys
+b=json.load(sys.stdin)["benchmarks"][0]
+print("memory: %.0f bytes/site (target <= 256); 10^7 sites: %.2f GiB (target <= 4)" % (b["bytes_per_site"], b["GiB"]))'

@@ -1,0 +1,307 @@
+#include "msdm/bond_kernels.hpp"
+
+#include "msdm/parallel.hpp"
+
+#include <cmath>
+#include <type_traits>
+
+namespace msdm {
+
+BondClassTable::BondClassTable(const Lattice& lat) {
+  for (const BondParams& p : lat.bond_classes) {
+    k_e.push_back(p.k_e_N_m);
+    H.push_back(p.H_N_m);
+    f_y0.push_back(p.f_y0_N);
+    inv_ke_plus_H.push_back(p.inv_ke_plus_H);
+    L.push_back(p.L_m);
+    eps_f_L.push_back(p.eps_f * p.L_m);
+    all_like = all_like && !p.unlike;
+  }
+  // The class of each (body, slot) when all its present bonds share one.
+  const std::size_t n = lat.size();
+  for (const Body& b : lat.bodies)
+    for (int slot = 0; slot < 4; ++slot) {
+      int cls = -1;
+      bool one = true;
+      if (slot < lat.nown())
+        for (std::size_t s = b.first_site; s < b.first_site + b.size(); ++s) {
+          const std::size_t k = std::size_t(slot) * n + s;
+          if (!(lat.bond_flags[k] & kBondPresent))
+            continue;
+          if (cls < 0)
+            cls = lat.bond_class[k];
+          one = one && cls == lat.bond_class[k];
+        }
+      uniform_class.push_back(one ? cls : -1);
+    }
+}
+
+namespace {
+
+// Sum of the gathered components in mirror pairs (see stencil.hpp): the order matters for the
+// exact mirror symmetry and must be the same in both kernels.
+inline double pair_sum(const double* g, int ndir) {
+  double s = (g[0] + g[1]) + g[2] + g[3];
+  if (ndir == 8)
+    s += (g[4] + g[5]) + (g[6] + g[7]);
+  return s;
+}
+
+// Gather for one site through the neighbour table (reference kernel; also the fast kernel's
+// path for the first and last row of a body, where grid offsets would leave the body).
+inline void gather_site(Lattice& lat, std::size_t p) {
+  const int ndir = lat.ndir();
+  double gx[8] = {0, 0, 0, 0, 0, 0, 0, 0}, gy[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  for (int d = 0; d < ndir; ++d) {
+    const std::int32_t q = lat.neighbour[p * ndir + d];
+    if (q == kNoSite)
+      continue;
+    const double c = lat.coef[lat.bond_index(p, d)];
+    gx[d] = c * (lat.x[q] - lat.x[p]);
+    gy[d] = c * (lat.y[q] - lat.y[p]);
+  }
+  lat.fx[p] = pair_sum(gx, ndir);
+  lat.fy[p] = pair_sum(gy, ndir);
+}
+
+} // namespace
+
+std::size_t update_bonds_reference(Lattice& lat) {
+  const std::size_t n = lat.size();
+  const int nown = lat.nown();
+  const int ndir = lat.ndir();
+  const BondLawOptions law = lat.spec.law;
+  std::size_t broken = 0;
+#pragma omp parallel for schedule(static) reduction(+ : broken)
+  for (std::size_t p = 0; p < n; ++p)
+    for (int slot = 0; slot < nown; ++slot) {
+      const std::size_t b = lat.bond(p, slot);
+      if (lat.bond_flags[b] != kBondLive) {
+        lat.coef[b] = 0.0;
+        continue;
+      }
+      const std::size_t q = std::size_t(lat.neighbour[p * ndir + kSlotDirection[slot]]);
+      const double dx = lat.x[q] - lat.x[p];
+      const double dy = lat.y[q] - lat.y[p];
+      const double l = std::sqrt(dx * dx + dy * dy);
+      const double f = update_bond(lat.bond_classes[lat.bond_class[b]], law, l, lat.rest_m[b],
+                                   lat.alpha_m[b], lat.bond_flags[b]);
+      lat.coef[b] = f / l;
+      broken += (lat.bond_flags[b] & kBondBroken) ? 1 : 0;
+    }
+  parallel_for(n, [&](std::size_t p) { gather_site(lat, p); });
+  return broken;
+}
+
+namespace {
+
+// Pass 1 for one slot of one body over sites [begin, end), neighbour at p + off.
+// Default law (return mapping, total-strain fracture, like bonds): branch-free form of
+// update_bond(). With dgamma = 0 the updates add exact zeros, so the values are the same bits
+// as update_bond's branches produce.
+
+// Uniform: every bond of the range has class 'uc', so its parameters are loop constants
+// instead of gathers.
+template <bool Symmetric, bool Uniform>
+std::size_t
+slot_chunk_default(std::size_t begin, std::size_t end, std::size_t off, const double* __restrict x,
+                   const double* __restrict y, double* __restrict rest, double* __restrict alpha,
+                   double* __restrict coef, std::uint8_t* __restrict flags,
+                   const std::uint8_t* __restrict cls, const BondClassTable& t, int uc) {
+  const double* __restrict ke_t = t.k_e.data();
+  const double* __restrict H_t = t.H.data();
+  const double* __restrict fy0_t = t.f_y0.data();
+  const double* __restrict L_t = t.L.data();
+  const double* __restrict efL_t = t.eps_f_L.data();
+  const double* __restrict inv_t = t.inv_ke_plus_H.data();
+  // Loop constants for a uniform range (loaded once: the vectorizer will not hoist them).
+  const int u = Uniform ? uc : 0;
+  const double ke_u = ke_t[u], H_u = H_t[u], fy0_u = fy0_t[u], L_u = L_t[u], efL_u = efL_t[u],
+               inv_u = inv_t[u];
+  std::size_t broken = 0;
+#pragma omp simd reduction(+ : broken)
+  for (std::size_t p = begin; p < end; ++p) {
+    const std::size_t q = p + off;
+    const double dx = x[q] - x[p];
+    const double dy = y[q] - y[p];
+    const double l = std::sqrt(dx * dx + dy * dy);
+    const int c = Uniform ? 0 : cls[p];
+    const double ke = Uniform ? ke_u : ke_t[c];
+    const double H = Uniform ? H_u : H_t[c];
+    const double fy0 = Uniform ? fy0_u : fy0_t[c];
+    const double L = Uniform ? L_u : L_t[c];
+    const double efL = Uniform ? efL_u : efL_t[c];
+    const double inv = Uniform ? inv_u : inv_t[c];
+    const double r0 = rest[p], a0 = alpha[p];
+    const bool live = flags[p] == kBondLive;
+    double f = ke * (l - r0);
+    const double sign = f > 0.0 ? 1.0 : -1.0;
+    const double abs_f = f * sign;
+    const double f_y = fy0 + H * a0;
+    const bool over = (Symmetric || f > 0.0) && abs_f > f_y;
+    const double dgamma = over ? (abs_f - f_y) * inv : 0.0;
+    const double r1 = r0 + sign * dgamma;
+    const double a1 = a0 + dgamma;
+    f -= sign * ke * dgamma;
+    const bool breaks = (l - L) > efL;
+    rest[p] = live ? r1 : r0;
+    alpha[p] = live ? a1 : a0;
+    flags[p] = (live && breaks) ? std::uint8_t(flags[p] | kBondBroken) : flags[p];
+    coef[p] = (live && !breaks) ? f / l : 0.0;
+    broken += (live && breaks) ? 1 : 0;
+  }
+  return broken;
+}
+
+template <bool Symmetric, bool Uniform>
+std::size_t slot_pass_default(Lattice& lat, const BondClassTable& t, int slot, std::size_t begin,
+                              std::size_t end, std::size_t off, int uc) {
+  const std::size_t n = lat.size();
+  const std::size_t o = std::size_t(slot) * n;
+  double* rest = lat.rest_m.data() + o;
+  double* alpha = lat.alpha_m.data() + o;
+  double* coef = lat.coef.data() + o;
+  std::uint8_t* flags = lat.bond_flags.data() + o;
+  const std::uint8_t* cls = lat.bond_class.data() + o;
+  const double* x = lat.x.data();
+  const double* y = lat.y.data();
+  return chunked_count(begin, end, [&](std::size_t b, std::size_t e) {
+    return slot_chunk_default<Symmetric, Uniform>(b, e, off, x, y, rest, alpha, coef, flags, cls, t,
+                                                  uc);
+  });
+}
+
+// Pass 1 for any law: update_bond() itself, with grid offsets instead of the neighbour table.
+std::size_t slot_pass_general(Lattice& lat, int slot, std::size_t begin, std::size_t end,
+                              std::size_t off) {
+  const BondLawOptions law = lat.spec.law;
+  std::size_t broken = 0;
+#pragma omp parallel for schedule(static) reduction(+ : broken)
+  for (std::size_t p = begin; p < end; ++p) {
+    const std::size_t b = lat.bond(p, slot);
+    if (lat.bond_flags[b] != kBondLive) {
+      lat.coef[b] = 0.0;
+      continue;
+    }
+    const std::size_t q = p + off;
+    const double dx = lat.x[q] - lat.x[p];
+    const double dy = lat.y[q] - lat.y[p];
+    const double l = std::sqrt(dx * dx + dy * dy);
+    const double f = update_bond(lat.bond_classes[lat.bond_class[b]], law, l, lat.rest_m[b],
+                                 lat.alpha_m[b], lat.bond_flags[b]);
+    lat.coef[b] = f / l;
+    broken += (lat.bond_flags[b] & kBondBroken) ? 1 : 0;
+  }
+  return broken;
+}
+
+// Pass 2 over sites [begin, end) of a body whose 8 (or 4) neighbours all lie inside the body
+// at grid offsets; edge columns wrap to sites of the neighbouring row, whose bond there is
+// absent (coef 0), so they contribute exact zeros.
+template <int NDIR>
+void gather_chunk(std::size_t begin, std::size_t end, std::size_t nx, std::size_t n,
+                  const double* __restrict x, const double* __restrict y,
+                  const double* __restrict c0, double* __restrict fx, double* __restrict fy) {
+  const double* c1 = c0 + n;
+  const double* c2 = c0 + 2 * n;
+  const double* c3 = c0 + 3 * n;
+#pragma omp simd
+  for (std::size_t p = begin; p < end; ++p) {
+    const double xp = x[p], yp = y[p];
+    // Directions in kDirections order: +x, -x, +y, -y, +x+y, -x+y, +x-y, -x-y.
+    const double k0 = c0[p], k1 = c0[p - 1], k2 = c1[p], k3 = c1[p - nx];
+    double sx = (k0 * (x[p + 1] - xp) + k1 * (x[p - 1] - xp)) + k2 * (x[p + nx] - xp) +
+                k3 * (x[p - nx] - xp);
+    double sy = (k0 * (y[p + 1] - yp) + k1 * (y[p - 1] - yp)) + k2 * (y[p + nx] - yp) +
+                k3 * (y[p - nx] - yp);
+    if constexpr (NDIR == 8) {
+      const double k4 = c2[p], k5 = c3[p], k6 = c3[p - nx + 1], k7 = c2[p - nx - 1];
+      sx += (k4 * (x[p + nx + 1] - xp) + k5 * (x[p + nx - 1] - xp)) +
+            (k6 * (x[p - nx + 1] - xp) + k7 * (x[p - nx - 1] - xp));
+      sy += (k4 * (y[p + nx + 1] - yp) + k5 * (y[p + nx - 1] - yp)) +
+            (k6 * (y[p - nx + 1] - yp) + k7 * (y[p - nx - 1] - yp));
+    }
+    fx[p] = sx;
+    fy[p] = sy;
+  }
+}
+
+// Pass 2 over sites [begin, end) of a body whose 8 (or 4) neighbours all lie inside the body
+// at grid offsets; edge columns wrap to sites of the neighbouring row, whose bond there is
+// absent (coef 0), so they contribute exact zeros.
+template <int NDIR>
+void gather_interior(Lattice& lat, std::size_t begin, std::size_t end, std::size_t nx) {
+  const std::size_t n = lat.size();
+  const double* x = lat.x.data();
+  const double* y = lat.y.data();
+  const double* c0 = lat.coef.data();
+  double* fx = lat.fx.data();
+  double* fy = lat.fy.data();
+  chunked_for(begin, end, [&](std::size_t b, std::size_t e) {
+    gather_chunk<NDIR>(b, e, nx, n, x, y, c0, fx, fy);
+  });
+}
+
+} // namespace
+
+std::size_t update_bonds_fast(Lattice& lat, const BondClassTable& table) {
+  const int nown = lat.nown();
+  const bool default_law = table.all_like &&
+                           lat.spec.law.plasticity == Plasticity::return_mapping &&
+                           lat.spec.law.fracture == FractureCriterion::total_strain;
+  const bool symmetric = lat.spec.law.yield == YieldMode::symmetric;
+  std::size_t broken = 0;
+  for (std::size_t bi = 0; bi < lat.bodies.size(); ++bi) {
+    const Body& b = lat.bodies[bi];
+    const std::size_t first = b.first_site, last = b.first_site + b.size();
+    const std::size_t nx = std::size_t(b.nx);
+    // Offsets of the owned slots (+x, +y, +x+y, -x+y) and the site ranges whose partner
+    // stays inside the body; outside them the slot's bond is absent and its coef stays 0.
+    const std::size_t off[4] = {1, nx, nx + 1, nx - 1};
+    const std::size_t lo[4] = {first, first, first, first + 1};
+    const std::size_t cut[4] = {1, nx, nx + 1, nx - 1};
+    for (int slot = 0; slot < nown; ++slot) {
+      if (last < cut[slot] || last - cut[slot] <= lo[slot] || (slot == 3 && nx < 2))
+        continue;
+      const std::size_t hi = last - cut[slot];
+      const int uc = table.uniform_class[bi * 4 + slot];
+      if (default_law) {
+        auto run = [&](auto sym, auto uni) {
+          return slot_pass_default<decltype(sym)::value, decltype(uni)::value>(
+              lat, table, slot, lo[slot], hi, off[slot], uc);
+        };
+        using T = std::true_type;
+        using F = std::false_type;
+        if (uc >= 0)
+          broken += symmetric ? run(T{}, T{}) : run(F{}, T{});
+        else
+          broken += symmetric ? run(T{}, F{}) : run(F{}, F{});
+      } else
+        broken += slot_pass_general(lat, slot, lo[slot], hi, off[slot]);
+    }
+  }
+  // Pass 2: interior sites by grid offsets, the first and last nx + 1 sites of each body
+  // through the neighbour table.
+  for (const Body& b : lat.bodies) {
+    const std::size_t first = b.first_site, last = b.first_site + b.size();
+    const std::size_t nx = std::size_t(b.nx);
+    const std::size_t inner_lo = first + nx + 1;
+    const std::size_t inner_hi = last > nx + 1 ? last - nx - 1 : first;
+    if (b.ny >= 3 && b.nx >= 2 && inner_lo < inner_hi) {
+      if (lat.ndir() == 8)
+        gather_interior<8>(lat, inner_lo, inner_hi, nx);
+      else
+        gather_interior<4>(lat, inner_lo, inner_hi, nx);
+      for (std::size_t p = first; p < inner_lo; ++p)
+        gather_site(lat, p);
+      for (std::size_t p = inner_hi; p < last; ++p)
+        gather_site(lat, p);
+    } else {
+      for (std::size_t p = first; p < last; ++p)
+        gather_site(lat, p);
+    }
+  }
+  return broken;
+}
+
+} // namespace msdm
