@@ -121,8 +121,24 @@ void read_solver(const TomlReader& root, PressedSandCase& c) {
   }
 }
 
+void read_fem(const TomlReader& root, FemSpec& f) {
+  TomlReader r = root.table("fem", false);
+  r.allow({"degree", "refine", "loading", "patch_profile", "constants", "load_steps",
+           "newton_tolerance", "max_newton_iterations", "max_active_set_iterations"});
+  f.degree = int(r.integer("degree", 1, 1, 2, "Q1 or Q2 elements"));
+  f.refine = int(r.integer("refine", 1, 1, 32, "elements per lattice spacing"));
+  f.loading = r.choice("loading", "grain", {"grain", "punch", "patch"});
+  f.patch_profile = r.choice("patch_profile", "uniform", {"uniform", "elliptical"});
+  f.constants = r.choice("constants", "material", {"material", "lattice"});
+  f.load_steps = int(r.integer("load_steps", 1, 1, 10000));
+  f.newton_tolerance = r.number("newton_tolerance", 1e-10, Range::open(0.0, 1e-2));
+  f.max_newton_iterations = int(r.integer("max_newton_iterations", 50, 1, 10000));
+  f.max_active_set_iterations = int(r.integer("max_active_set_iterations", 50, 1, 10000));
+}
+
 void read_pressed_sand(const TomlReader& root, const std::string& path, PressedSandCase& c) {
-  root.allow({"problem", "title", "materials", "lattice", "bond_law", "block", "grain", "solver"});
+  root.allow(
+      {"problem", "title", "materials", "lattice", "bond_law", "block", "grain", "solver", "fem"});
   c.file = path;
   c.title = root.string("title", "pressed sand");
   const std::string mat_rel = root.string("materials", "");
@@ -158,6 +174,7 @@ void read_pressed_sand(const TomlReader& root, const std::string& path, PressedS
   c.grain_guided = grain.boolean("guided", true);
 
   read_solver(root, c);
+  read_fem(root, c.fem);
 }
 
 } // namespace

@@ -156,6 +156,20 @@ TEST_F(CaseErrors, TimeStepAboveStableLimit) {
   EXPECT_NE(m.find("the stable limit"), std::string::npos) << m;
 }
 
+TEST_F(CaseErrors, FemSectionIsValidatedToo) {
+  std::string m = error_of(variant("", "[fem]\ndegree = 3"));
+  EXPECT_NE(m.find("case.toml:14: key 'fem.degree' = 3: must be an integer in [1, 2]"),
+            std::string::npos)
+      << m;
+  m = error_of(variant("", "[fem]\nloading = \"hammer\""));
+  EXPECT_NE(m.find("key 'fem.loading' = \"hammer\": must be one of \"grain\", \"punch\", "
+                   "\"patch\""),
+            std::string::npos)
+      << m;
+  m = error_of(variant("", "[fem]\nmesh = 2"));
+  EXPECT_NE(m.find("key 'fem.mesh' = (unknown key)"), std::string::npos) << m;
+}
+
 TEST_F(CaseErrors, SyntaxError) {
   const std::string m = error_of(variant("nx = 20", "nx = = 20"));
   EXPECT_NE(m.find("case.toml:7: key '(syntax)'"), std::string::npos) << m;

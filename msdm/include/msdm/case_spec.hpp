@@ -17,6 +17,20 @@ struct MaterialTable {
 };
 MaterialTable read_materials(const std::string& path);
 
+// Options of the FEM reference ([fem] section); the engine ignores them.
+struct FemSpec {
+  int degree = 1;                // Q1 or Q2
+  int refine = 1;                // elements per lattice spacing
+  std::string loading = "grain"; // "grain" (elastic grain body), "punch" (rigid flat), "patch"
+  std::string patch_profile = "uniform"; // traction patch shape: "uniform" or "elliptical"
+  std::string constants = "material";    // "material" (E, real nu: validation) or "lattice"
+                                         // (the lattice's own C11, C12, C44: verification)
+  int load_steps = 1;
+  double newton_tolerance = 1e-10; // on the residual relative to the load
+  int max_newton_iterations = 50;
+  int max_active_set_iterations = 50;
+};
+
 // Lattice, bond-law and solver sections shared by every problem.
 struct PressedSandCase {
   std::string file; // the case file as given
@@ -31,7 +45,8 @@ struct PressedSandCase {
   bool grain_guided = true;
   RelaxationOptions solver;
   InputLocation dt_location; // where solver.dt_s was given, for the stable-limit check
-  std::string toml_json;     // the case file echoed as JSON
+  FemSpec fem;
+  std::string toml_json; // the case file echoed as JSON
 };
 
 struct CaseFile {

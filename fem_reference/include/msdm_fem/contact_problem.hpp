@@ -1,0 +1,113 @@
+#pragma once
+// The FEM reference problem (issue 3, model.md section 2): a 2D elastoplastic block, fixed on
+// its left, right and bottom edges, loaded on its free top edge by one of
+//  - a traction patch (uniform or elliptical) over a given width;
+//  - a rigid punch (flat of a given half-width, or a cylinder of radius R) under force control;
+//  - an elastic grain: a second meshed body whose bottom nodes face block-top nodes at the same
+//    x, pushed by equal nodal forces on its top nodes (the grain's top may be guided
+//    horizontally, as MSDM's loading plate does).
+// Contact is frictionless and unilateral, solved by a primal-dual active set on node pairs;
+// material nonlinearity by Newton with the consistent tangent. Problem class in the style of
+// deal.II's step-42 (setup, assemble, solve, output), written for 2D.
+
+#include "msdm_fem/constitutive.hpp"
+
+#include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace msdm::fem {
+
+// An axis-aligned rectangle meshed with the given cell widths (graded meshes allowed).
+struct MeshedRect {
+  double x0 = 0, y0 = 0;
+  std::vector<double> dx, dy; // cell widths, left to right and bottom to top (m)
+  double x1() const;
+  double y1() const;
+  static MeshedRect uniform(double x0, double y0, double width, double height, unsigned nx,
+                            unsigned ny);
+};
+
+enum class Loading { patch, punch, grain };
+
+struct ProblemSetup {
+  Plane plane = Plane::stress;
+  unsigned degree = 1;
+  double thickness_m = 1.0; // loads are divided by it: the 2D problem is per unit thickness
+  MeshedRect block;
+  ElasticPlasticMaterial block_material;
+  Loading loading = Loading::patch;
+  double force_N = 0.0; // total downward force
+  double centre_x_m = 0.0;
+  // Patch: traction over |x - centre| <= half_width.
+  double half_width_m = 0.0;
+  bool elliptical = false;
+  // Punch: flat of half_width_m when radius_m == 0, else a cylinder (profile x^2 / 2R) that
+  // may touch the top within half_width_m of the centre (everywhere when 0).
+  double radius_m = 0.0;
+  // Grain.
+  MeshedRect grain;
+  ElasticPlasticMaterial grain_material;
+  double grain_gap_m = 0.0; // initial distance at which grain and block touch (MSDM: l0)
+  bool grain_guided = true;
+  // Solver.
+  unsigned load_steps = 1;
+  double newton_tolerance = 1e-10;
+  unsigned max_newton_iterations = 50;
+  unsigned max_active_set_iterations = 50;
+};
+
+struct SolveReport {
+  bool converged = false;
+  unsigned newton_iterations = 0;
+  unsigned active_set_iterations = 0;
+  unsigned linear_solves = 0;
+  double relative_residual = 0.0;
+  std::size_t n_dofs = 0, n_cells = 0;
+  std::size_t active_contacts = 0, candidate_contacts = 0;
+  double contact_force_N = 0.0; // sum of contact forces (times thickness)
+  double reaction_N = 0.0;      // vertical reaction of the fixed boundary (times thickness)
+  double max_plastic_strain = 0.0;
+  double seconds = 0.0;
+  std::string linear_solver;
+};
+
+struct ContactNode {
+  double x_m = 0.0;
+  double force_N = 0.0; // compressive positive, times thickness
+  double gap_m = 0.0;
+  bool active = false;
+};
+
+struct CellSample {
+  dealii::Point<2> centre;
+  dealii::SymmetricTensor<2, 2> stress; // average over the cell's quadrature points
+  double tr_eps = 0.0;                  // in-plane trace of the strain, cell average
+  double alpha = 0.0;                   // equivalent plastic strain, cell average
+  unsigned material = 0;                // 0 block, 1 grain
+};
+
+class ContactProblem {
+public:
+  explicit ContactProblem(const ProblemSetup& setup);
+  ~ContactProblem();
+  SolveReport run();
+
+  // After run(): in-plane volumetric strain tr(eps) projected (L2) onto the continuous FE
+  // space and evaluated at arbitrary points, and the displacement there.
+  std::vector<double> volumetric_strain_at(const std::vector<dealii::Point<2>>& points) const;
+  std::vector<dealii::Tensor<1, 2>>
+  displacement_at(const std::vector<dealii::Point<2>>& points) const;
+  const std::vector<ContactNode>& contact_nodes() const;
+  std::vector<CellSample> cell_samples() const;
+  void write_vtu(const std::string& path) const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+} // namespace msdm::fem
