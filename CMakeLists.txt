@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(msdm VERSION 0.1.0 LANGUAGES CXX)
+project(msdm VERSION 0.1.0 LANGUAGES C CXX)
 
 # msdm: Micro-Scale Dynamic Model wear toolkit. One project; every dependency is a Debian
 # package found with find_package (scripts/debian-packages.txt lists them).
@@ -42,7 +42,16 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(GSL REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
-find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+set(MSDM_VTK_COMPONENTS CommonCore CommonDataModel CommonColor IOXML IOImage RenderingCore
+    RenderingOpenGL2 RenderingAnnotation RenderingFreeType RenderingContext2D
+    RenderingContextOpenGL2 ChartsCore ViewsContext2D InteractionStyle)
+# Debian's VTK is built with MPI and refers to MPI::MPI_C.
+find_package(MPI REQUIRED COMPONENTS C CXX)
+find_package(VTK REQUIRED COMPONENTS ${MSDM_VTK_COMPONENTS})
+set(MSDM_VTK_TARGETS)
+foreach(c ${MSDM_VTK_COMPONENTS})
+  list(APPEND MSDM_VTK_TARGETS VTK::${c})
+endforeach()
 if(MSDM_WITH_FEM)
   find_package(deal.II 9.4 REQUIRED HINTS /usr/share/deal.II/cmake)
   # The imported targets are not loaded by find_package itself (deal.II's setup macro does it).
@@ -60,4 +69,5 @@ add_subdirectory(reports)
 add_subdirectory(bench)
 if(MSDM_WITH_FEM)
   add_subdirectory(fem_reference)
+  add_subdirectory(validation)
 endif()

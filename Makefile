@@ -2,7 +2,9 @@
 # Both install missing Debian packages first (scripts/install-deps.sh).
 BUILD ?= build
 JOBS  ?= 2
-OUT   ?= $(BUILD)/runs/pressed_sand
+OUT   ?= $(BUILD)/runs/validation
+# Rendering the figures needs an X display; xvfb-run provides one when there is none.
+XVFB  := $(shell command -v xvfb-run >/dev/null 2>&1 && [ -z "$$DISPLAY" ] && echo "xvfb-run -a")
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DMSDM_WERROR=ON
 
 .PHONY: deps configure build test test-all demo bench format clean
@@ -24,8 +26,10 @@ test: build
 test-all: build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
+# The main job: the default validation suite (validation/suite.toml) with its gates.
 demo: build
-	$(BUILD)/msdm/msdm run cases/pressed_sand.toml --out $(OUT)
+	$(XVFB) $(BUILD)/validation/msdm-validate suite --out $(OUT)
+	@echo "report: $(OUT)/summary.md (and summary.json, report.vtm, junit.xml, PNG figures)"
 
 bench: build
 	bench/run_engine_bench.sh $(BUILD)

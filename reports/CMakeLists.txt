@@ -3,8 +3,11 @@ add_library(msdm_reports
   src/atomic_file.cpp
   src/lattice_vtu.cpp
   src/site_csv.cpp
+  src/field_report.cpp
 )
 target_include_directories(msdm_reports PUBLIC include)
 target_link_libraries(msdm_reports
   PUBLIC msdm_core
-  PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML fmt::fmt msdm_build_flags)
+  PRIVATE ${MSDM_VTK_TARGETS} fmt::fmt msdm_build_flags)
+# VTK's object factories (OpenGL2 rendering, FreeType text) register through autoinit.
+vtk_module_autoinit(TARGETS msdm_reports MODULES ${MSDM_VTK_TARGETS})

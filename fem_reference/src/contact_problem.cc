@@ -1,6 +1,5 @@
 #include "msdm_fem/contact_problem.hpp"
 
-#include <deal.II/base/mpi_remote_point_evaluation.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/dofs/dof_tools.h>
@@ -20,7 +19,6 @@
 #include <deal.II/lac/vector.h>
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/vector_tools.h>
-#include <deal.II/numerics/vector_tools_evaluate.h>
 
 #include <algorithm>
 #include <chrono>
@@ -146,6 +144,63 @@ struct ContactProblem::Impl {
     h_min = std::numeric_limits<double>::max();
     for (auto& c : tria.active_cell_iterators())
       h_min = std::min(h_min, c->minimum_vertex_distance());
+  }
+
+  // Point location on the structured rectangles: cumulative cell edges per body and the
+  // active cell (index) at each (ix, iy), so that a point is found by two binary searches.
+  struct Lattice2 {
+    std::vector<double> xs, ys; // cell edges
+    std::vector<DoFHandler<2>::active_cell_iterator> cell; // ix fastest
+  };
+  std::vector<Lattice2> locators;
+
+  void build_locators() {
+    locators.clear();
+    for (const MeshedRect* r : {&s.block, &s.grain}) {
+      if (r == &s.grain && s.loading != Loading::grain)
+        break;
+      Lattice2 L;
+      L.xs.push_back(r->x0);
+      for (double d : r->dx)
+        L.xs.push_back(L.xs.back() + d);
+      L.ys.push_back(r->y0);
+      for (double d : r->dy)
+        L.ys.push_back(L.ys.back() + d);
+      L.cell.resize(r->dx.size() * r->dy.size());
+      locators.push_back(std::move(L));
+    }
+    for (const auto& c : dof.active_cell_iterators()) {
+      Lattice2& L = locators[c->material_id() == kGrain ? 1 : 0];
+      const Point<2> m = c->center();
+      const auto ix = unsigned(std::upper_bound(L.xs.begin(), L.xs.end(), m[0]) - L.xs.begin() - 1);
+      const auto iy = unsigned(std::upper_bound(L.ys.begin(), L.ys.end(), m[1]) - L.ys.begin() - 1);
+      L.cell[std::size_t(iy) * (L.xs.size() - 1) + ix] = c;
+    }
+  }
+
+  // The cell holding p (points on shared edges go to either neighbour: the fields sampled are
+  // continuous) and p's reference coordinates in it. Throws for points outside the mesh.
+  std::pair<DoFHandler<2>::active_cell_iterator, Point<2>> locate(const Point<2>& p) const {
+    const double tol = 1e-9 * h_min;
+    for (const Lattice2& L : locators) {
+      if (p[0] < L.xs.front() - tol || p[0] > L.xs.back() + tol || p[1] < L.ys.front() - tol ||
+          p[1] > L.ys.back() + tol)
+        continue;
+      auto find = [](const std::vector<double>& e, double v) {
+        const auto k = std::upper_bound(e.begin(), e.end(), v) - e.begin() - 1;
+        return unsigned(std::clamp<long>(long(k), 0, long(e.size()) - 2));
+      };
+      const unsigned ix = find(L.xs, p[0]), iy = find(L.ys, p[1]);
+      const auto cell = L.cell[std::size_t(iy) * (L.xs.size() - 1) + ix];
+      const Point<2> ref(std::clamp((p[0] - L.xs[ix]) / (L.xs[ix + 1] - L.xs[ix]), 0.0, 1.0),
+                         std::clamp((p[1] - L.ys[iy]) / (L.ys[iy + 1] - L.ys[iy]), 0.0, 1.0));
+      return {cell, ref};
+    }
+    throw std::invalid_argument(fmt_point("point outside the FEM mesh", p));
+  }
+
+  static std::string fmt_point(const char* what, const Point<2>& p) {
+    return std::string(what) + " (" + std::to_string(p[0]) + ", " + std::to_string(p[1]) + ")";
   }
 
   std::vector<std::pair<double, types::global_dof_index>>
@@ -474,6 +529,7 @@ SolveReport ContactProblem::run() {
   const auto t0 = std::chrono::steady_clock::now();
   m.make_grid();
   m.setup_dofs();
+  m.build_locators();
   SolveReport rep;
   rep.linear_solver = "UMFPACK (sparse direct)";
   rep.n_dofs = m.dof.n_dofs();
@@ -519,17 +575,42 @@ SolveReport ContactProblem::run() {
   return rep;
 }
 
+// Structured point location and direct shape-function evaluation: RemotePointEvaluation
+// costs milliseconds per point, too slow for the 10^5 sites of a convergence study.
 std::vector<double>
 ContactProblem::volumetric_strain_at(const std::vector<Point<2>>& points) const {
-  Utilities::MPI::RemotePointEvaluation<2> cache;
-  return VectorTools::point_values<1>(impl_->mapping, impl_->dof_scalar, impl_->tr_eps_nodal,
-                                      points, cache);
+  const Impl& m = *impl_;
+  std::vector<double> out(points.size());
+  std::vector<types::global_dof_index> ids(m.fe_scalar.n_dofs_per_cell());
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const auto [cell, ref] = m.locate(points[k]);
+    typename DoFHandler<2>::active_cell_iterator sc(&m.tria, cell->level(), cell->index(),
+                                                    &m.dof_scalar);
+    sc->get_dof_indices(ids);
+    double v = 0;
+    for (unsigned i = 0; i < ids.size(); ++i)
+      v += m.tr_eps_nodal[ids[i]] * m.fe_scalar.shape_value(i, ref);
+    out[k] = v;
+  }
+  return out;
 }
 
 std::vector<Tensor<1, 2>>
 ContactProblem::displacement_at(const std::vector<Point<2>>& points) const {
-  Utilities::MPI::RemotePointEvaluation<2> cache;
-  return VectorTools::point_values<2>(impl_->mapping, impl_->dof, impl_->u, points, cache);
+  const Impl& m = *impl_;
+  std::vector<Tensor<1, 2>> out(points.size());
+  std::vector<types::global_dof_index> ids(m.fe.n_dofs_per_cell());
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const auto [cell, ref] = m.locate(points[k]);
+    cell->get_dof_indices(ids);
+    Tensor<1, 2> v;
+    for (unsigned i = 0; i < ids.size(); ++i) {
+      const unsigned comp = m.fe.system_to_component_index(i).first;
+      v[comp] += m.u[ids[i]] * m.fe.shape_value_component(i, ref, comp);
+    }
+    out[k] = v;
+  }
+  return out;
 }
 
 const std::vector<ContactNode>& ContactProblem::contact_nodes() const {

@@ -51,6 +51,8 @@ PressedSandResult solve_pressed_sand(PressedSandProblem& prob, const PressedSand
   out.site_strain = site_volumetric_strain(lat);
   out.cell_strain = cell_volumetric_strain(lat);
 
+  for (std::size_t k = 0; k < lat.alpha_m.size(); ++k)
+    out.yielded_bonds += lat.alpha_m[k] > 0.0 ? 1 : 0;
   const Body& b = lat.bodies[PressedSandProblem::kBlock];
   out.min_tr_eps = INFINITY;
   out.max_tr_eps = -INFINITY;

@@ -120,7 +120,8 @@ int run_pressed_sand(const PressedSandCase& c, const RunOptions& opt) {
        {{"reaction_N", res.reaction_N},
         {"min_tr_eps", res.min_tr_eps},
         {"min_tr_eps_at_m", {lat.X[res.min_tr_eps_site], lat.Y[res.min_tr_eps_site]}},
-        {"max_tr_eps", res.max_tr_eps}}},
+        {"max_tr_eps", res.max_tr_eps},
+        {"yielded_bonds", res.yielded_bonds}}},
       {"timings_s", {{"build", t_build}, {"solve", t_solve}, {"output", t_out}}},
       {"files", {"sites.csv", "lattice.vtu"}},
   };
@@ -131,8 +132,10 @@ int run_pressed_sand(const PressedSandCase& c, const RunOptions& opt) {
              to_string(c.lattice.stencil));
   fmt::print("  relaxation: {} iterations, residual/load {:.2e} ({}), {:.2f} s\n", rr.iterations,
              rr.relative_residual, rr.converged ? "converged" : "NOT converged", t_solve);
-  fmt::print("  reaction {:.6g} N of {:.6g} N; tr(eps) in block from {:.4e} to {:.4e}\n",
-             res.reaction_N, c.force_N, res.min_tr_eps, res.max_tr_eps);
+  fmt::print("  reaction {:.6g} N of {:.6g} N; tr(eps) in block from {:.4e} to {:.4e}; {} bonds "
+             "yielded, {} broke\n",
+             res.reaction_N, c.force_N, res.min_tr_eps, res.max_tr_eps, res.yielded_bonds,
+             rr.broken_bonds);
   fmt::print("  wrote {}/{{summary.json, sites.csv, lattice.vtu}}\n", opt.out.string());
   if (!rr.converged) {
     fmt::print(stderr, "msdm: the relaxation did not reach the tolerance {:g} in {} iterations\n",

@@ -33,6 +33,7 @@ struct PressedSandResult {
   double min_tr_eps = 0.0; // most compressive site strain in the block
   std::size_t min_tr_eps_site = 0;
   double max_tr_eps = 0.0;
+  std::size_t yielded_bonds = 0; // bonds with plastic stretch
 };
 
 PressedSandResult solve_pressed_sand(PressedSandProblem& prob, const PressedSandCase& c,

@@ -1,0 +1,18 @@
+add_executable(msdm_validation_tests test_metrics_gates.cc)
+target_link_libraries(msdm_validation_tests PRIVATE msdm_validation GTest::gtest GTest::gtest_main
+                                                    msdm_build_flags)
+gtest_discover_tests(msdm_validation_tests PROPERTIES LABELS unit)
+
+# The default validation suite with its gates (label 'validation', part of `make test`): the
+# tool must exit 0 (no regression gate failed), write its report, and, with a display
+# (xvfb-run), non-blank PNG figures.
+find_program(XVFB_RUN xvfb-run)
+set(launcher)
+if(XVFB_RUN)
+  set(launcher ${XVFB_RUN} -a)
+endif()
+add_test(NAME validation_suite
+  COMMAND ${CMAKE_COMMAND} "-DLAUNCH=${launcher}" -DTOOL=$<TARGET_FILE:msdm-validate>
+          -DOUT=${CMAKE_BINARY_DIR}/validation_report -P ${CMAKE_CURRENT_SOURCE_DIR}/run_suite.cmake
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(validation_suite PROPERTIES LABELS validation PROCESSORS 2 TIMEOUT 1200)
