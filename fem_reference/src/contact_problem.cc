@@ -149,7 +149,7 @@ struct ContactProblem::Impl {
   // Point location on the structured rectangles: cumulative cell edges per body and the
   // active cell (index) at each (ix, iy), so that a point is found by two binary searches.
   struct Lattice2 {
-    std::vector<double> xs, ys; // cell edges
+    std::vector<double> xs, ys;                            // cell edges
     std::vector<DoFHandler<2>::active_cell_iterator> cell; // ix fastest
   };
   std::vector<Lattice2> locators;

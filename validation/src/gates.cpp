@@ -68,9 +68,9 @@ std::vector<GateResult> evaluate_gates(const std::vector<Gate>& gates,
       const double limit = lower ? g.baseline + g.tolerance : g.baseline - g.tolerance;
       const bool ok = lower ? r.value <= limit : r.value >= limit;
       r.status = ok ? GateStatus::pass : GateStatus::fail;
-      r.message = fmt::format("{} = {:.4g}, baseline {:.4g}, allowed {} {:.4g}: {}", g.metric,
-                              r.value, g.baseline, lower ? "<=" : ">=", limit,
-                              ok ? "ok" : "REGRESSION");
+      r.message =
+          fmt::format("{} = {:.4g}, baseline {:.4g}, allowed {} {:.4g}: {}", g.metric, r.value,
+                      g.baseline, lower ? "<=" : ">=", limit, ok ? "ok" : "REGRESSION");
     }
     out.push_back(r);
   }

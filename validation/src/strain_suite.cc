@@ -51,7 +51,9 @@ SuiteSpec read_suite(const std::string& path) {
     TomlReader r = top.table("convergence", true);
     r.allow({"name", "case", "constants", "refine", "fem_refine"});
     spec.has_convergence = true;
-    spec.convergence = {r.string("name"), resolve(r.string("case")), {r.choice("constants", "lattice", {"lattice", "material"})}};
+    spec.convergence = {r.string("name"),
+                        resolve(r.string("case")),
+                        {r.choice("constants", "lattice", {"lattice", "material"})}};
     spec.refine.clear();
     const toml::array* a = t["refine"].as_array();
     if (!a || a->size() < 3)
@@ -62,7 +64,8 @@ SuiteSpec read_suite(const std::string& path) {
         r.fail("refine", "(array)", "integers in [1, 16]");
       spec.refine.push_back(int(*i));
     }
-    spec.fem_refine = int(r.integer("fem_refine", 8, 2, 32, "even, so the grain edges fall on nodes"));
+    spec.fem_refine =
+        int(r.integer("fem_refine", 8, 2, 32, "even, so the grain edges fall on nodes"));
     if (spec.fem_refine % 2 != 0)
       r.fail("fem_refine", std::to_string(spec.fem_refine), "must be even");
   }
@@ -222,9 +225,9 @@ ConvergenceStudy run_convergence(const SuiteSpec& spec, Progress progress) {
   s.order_window = observed_order(s.h_m, ew);
   s.order_whole = observed_order(s.h_m, ea);
   const std::size_t n = s.refine.size();
-  s.gci_mean_tr_eps = grid_convergence_index(s.mean_tr_eps[n - 1], s.mean_tr_eps[n - 2],
-                                             s.mean_tr_eps[n - 3],
-                                             double(s.refine[n - 1]) / s.refine[n - 2]);
+  s.gci_mean_tr_eps =
+      grid_convergence_index(s.mean_tr_eps[n - 1], s.mean_tr_eps[n - 2], s.mean_tr_eps[n - 3],
+                             double(s.refine[n - 1]) / s.refine[n - 2]);
   return s;
 }
 

@@ -23,8 +23,8 @@ TEST(FieldMetrics, HandComputedValues) {
   EXPECT_DOUBLE_EQ(m.min_distance_m, 0.0);
   EXPECT_GT(m.pearson_r, 0.98);
   // A mask, and a sign that disagrees.
-  const FieldMetrics w = compare_fields({1, -1, 5}, {1, 1, 5}, {{0, 0}, {1, 0}, {9, 9}},
-                                        {true, true, false});
+  const FieldMetrics w =
+      compare_fields({1, -1, 5}, {1, 1, 5}, {{0, 0}, {1, 0}, {9, 9}}, {true, true, false});
   EXPECT_EQ(w.points, 2u);
   EXPECT_DOUBLE_EQ(w.sign_agreement, 0.5);
   EXPECT_NEAR(w.rel_l2, 2 / std::sqrt(2.0), 1e-15);
@@ -102,7 +102,8 @@ why = "test"
 }
 
 TEST_F(Gates, BadGateFilesAreRefused) {
-  write("[[gate]]\nname = \"x\"\nmetric = \"a\"\nkind = \"hope\"\nbetter = \"lower\"\nwhy = \"\"\n");
+  write(
+      "[[gate]]\nname = \"x\"\nmetric = \"a\"\nkind = \"hope\"\nbetter = \"lower\"\nwhy = \"\"\n");
   EXPECT_THROW(read_gates(file.string()), InputError);
   write("[[gate]]\nname = \"x\"\nmetric = \"a\"\nkind = \"goal\"\nbetter = \"lower\"\n"
         "threshold = 1\nbaseline = 2\nwhy = \"\"\n");

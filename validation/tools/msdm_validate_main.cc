@@ -69,8 +69,8 @@ reports::FieldBlock block_of(const std::string& name, const SiteField& f,
     diff[k] = f.tr_eps[k] - fem[k];
     win[k] = f.window[k] ? 1.0 : 0.0;
   }
-  b.arrays = {{"tr_eps_msdm", f.tr_eps}, {"tr_eps_fem", fem}, {"difference", diff},
-              {"in_window", win}};
+  b.arrays = {
+      {"tr_eps_msdm", f.tr_eps}, {"tr_eps_fem", fem}, {"difference", diff}, {"in_window", win}};
   for (const auto& [where, m] : {std::pair{"whole", &whole}, std::pair{"window", &window}}) {
     const std::string p = std::string(where) + ".";
     b.numbers.push_back({p + "rel_l2", m->rel_l2});
@@ -87,8 +87,7 @@ void render_block(const fs::path& png, const std::string& title, const reports::
   both.insert(both.end(), b.arrays[1].second.begin(), b.arrays[1].second.end());
   const double lo = percentile(both, 0.01), hi = percentile(both, 0.99);
   reports::render_maps(png, title, b, {"tr_eps_msdm", "tr_eps_fem", "difference"},
-                       {"MSDM tr(eps)", "FEM tr(eps)", "MSDM - FEM"}, lo, hi,
-                       "tr(eps)");
+                       {"MSDM tr(eps)", "FEM tr(eps)", "MSDM - FEM"}, lo, hi, "tr(eps)");
 }
 
 struct Report {
@@ -115,10 +114,10 @@ int write_report(const Report& rep, const fs::path& out, const std::string& gate
     blocks.push_back(block_of(c.name + "_" + role(c.constants), c.msdm, c.fem, c.whole, c.window));
   if (rep.has_convergence)
     for (std::size_t k = 0; k < rep.convergence.refine.size(); ++k)
-      blocks.push_back(block_of(fmt::format("convergence_{}_r{}", rep.convergence.name,
-                                            rep.convergence.refine[k]),
-                                rep.convergence.fields[k], rep.convergence.fem[k],
-                                rep.convergence.whole[k], rep.convergence.window[k]));
+      blocks.push_back(block_of(
+          fmt::format("convergence_{}_r{}", rep.convergence.name, rep.convergence.refine[k]),
+          rep.convergence.fields[k], rep.convergence.fem[k], rep.convergence.whole[k],
+          rep.convergence.window[k]));
   std::vector<std::pair<std::string, double>> numbers(metrics.begin(), metrics.end());
   std::vector<std::pair<std::string, std::string>> texts;
   for (const GateResult& g : results)
@@ -190,8 +189,9 @@ int write_report(const Report& rep, const fs::path& out, const std::string& gate
                         {"levels", levels},
                         {"order_window", s.order_window},
                         {"order_whole", s.order_whole},
-                        {"gci_mean_tr_eps", s.gci_mean_tr_eps.valid ? json(s.gci_mean_tr_eps.gci_fine)
-                                                                    : json(nullptr)}};
+                        {"gci_mean_tr_eps", s.gci_mean_tr_eps.valid
+                                                ? json(s.gci_mean_tr_eps.gci_fine)
+                                                : json(nullptr)}};
   }
   j["notes"] = rep.notes;
   j["gates"] = json::array();
@@ -212,7 +212,8 @@ int write_report(const Report& rep, const fs::path& out, const std::string& gate
         "lattice's own elastic constants (discretisation error); *validation*: FEM given the "
         "material's E and real Poisson ratio (model-form error). Window: |x| <= 1.5 w and within "
         "1.5 w of the top surface, w the grain width. Metric definitions: docs/validation.md.\n\n";
-  md += "| comparison | role | region | rel. L2 | Pearson r | sign agreement | max abs error (at, um) "
+  md += "| comparison | role | region | rel. L2 | Pearson r | sign agreement | max abs error (at, "
+        "um) "
         "| most compressive points apart (um) |\n|---|---|---|---|---|---|---|---|\n";
   for (const Comparison& c : rep.comparisons)
     for (const auto& [where, m] : {std::pair{"whole", &c.whole}, std::pair{"window", &c.window}})
@@ -233,8 +234,8 @@ int write_report(const Report& rep, const fs::path& out, const std::string& gate
     for (std::size_t k = 0; k < s.refine.size(); ++k)
       md += fmt::format("| {} | {:.3g} | {:.2f} % | {:.2f} % | {:.1f} % | {:.4e} | {:.4e} |\n",
                         s.refine[k], s.h_m[k] * 1e6, 100 * s.window[k].rel_l2,
-                        100 * s.whole[k].rel_l2, 100 * s.window[k].sign_agreement,
-                        s.min_tr_eps[k], s.mean_tr_eps[k]);
+                        100 * s.whole[k].rel_l2, 100 * s.window[k].sign_agreement, s.min_tr_eps[k],
+                        s.mean_tr_eps[k]);
     md += fmt::format("\nObserved order (least squares over the levels): window {:.2f}, whole "
                       "{:.2f}. ",
                       s.order_window, s.order_whole);
@@ -249,7 +250,8 @@ int write_report(const Report& rep, const fs::path& out, const std::string& gate
       md += "GCI not defined: the three values do not converge monotonically.\n";
   }
   if (!results.empty()) {
-    md += "\n## Gates (" + gates_file + ")\n\n| gate | kind | status | measured |\n|---|---|---|---|\n";
+    md += "\n## Gates (" + gates_file +
+          ")\n\n| gate | kind | status | measured |\n|---|---|---|---|\n";
     for (const GateResult& g : results)
       md += fmt::format("| {} | {} | {} | {} |\n", g.gate.name, g.gate.kind, to_string(g.status),
                         g.message);
@@ -296,15 +298,17 @@ int main(int argc, char** argv) {
   CLI::App app{"msdm-validate: MSDM strain fields against the deal.II reference, with gates"};
   app.require_subcommand(1);
   fs::path out;
-  std::string suite_file = "validation/suite.toml", gates_file = "validation/gates.toml",
-              case_file, constants = "both";
+  std::string suite_file = "validation/suite.toml", gates_file = "validation/gates.toml", case_file,
+              constants = "both";
   bool no_figures = false;
   auto* suite = app.add_subcommand("suite", "run the validation suite and apply the gates");
   suite->add_option("--suite", suite_file, "suite definition (TOML)");
   auto* compare = app.add_subcommand("compare", "compare MSDM and FEM on one case file");
   compare->add_option("case", case_file, "case file (TOML)")->required();
-  compare->add_option("--constants", constants, "FEM constants: lattice (verification), "
-                                                "material (validation) or both")
+  compare
+      ->add_option("--constants", constants,
+                   "FEM constants: lattice (verification), "
+                   "material (validation) or both")
       ->check(CLI::IsMember({"lattice", "material", "both"}));
   for (auto* sc : {suite, compare}) {
     sc->add_option("--out", out, "report folder (created if missing)")->required();

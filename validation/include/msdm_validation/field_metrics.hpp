@@ -15,14 +15,14 @@ struct Point2 {
 
 struct FieldMetrics {
   std::size_t points = 0;
-  double rel_l2 = 0;          // ||a - b|| / ||b||, b the reference
+  double rel_l2 = 0; // ||a - b|| / ||b||, b the reference
   double pearson_r = 0;
   double max_abs_error = 0;
   Point2 max_error_at;
-  double sign_agreement = 0;  // fraction of points with sign(a) == sign(b)
+  double sign_agreement = 0; // fraction of points with sign(a) == sign(b)
   double min_a = 0, min_b = 0;
   Point2 min_a_at, min_b_at;
-  double min_distance_m = 0;  // distance between the most compressive points
+  double min_distance_m = 0; // distance between the most compressive points
 };
 
 // 'a' is the field under test (MSDM), 'b' the reference (FEM); only points with mask true.
@@ -37,7 +37,7 @@ struct Gci {
   double order = 0;    // apparent order from the three grids
   double gci_fine = 0; // relative, of the fine-grid value
   double extrapolated = 0;
-  bool valid = false;  // false when the three values do not converge monotonically
+  bool valid = false; // false when the three values do not converge monotonically
 };
 Gci grid_convergence_index(double fine, double medium, double coarse, double ratio);
 

@@ -47,7 +47,7 @@ struct ConvergenceStudy {
   // singularity and does not converge, so it is reported but not used).
   Gci gci_mean_tr_eps;
   std::vector<double> min_tr_eps, mean_tr_eps;
-  std::vector<SiteField> fields;       // MSDM per level
+  std::vector<SiteField> fields;        // MSDM per level
   std::vector<std::vector<double>> fem; // fine FEM sampled at each level's sites
 };
 
