@@ -16,3 +16,8 @@ add_test(NAME validation_suite
           -DOUT=${CMAKE_BINARY_DIR}/validation_report -P ${CMAKE_CURRENT_SOURCE_DIR}/run_suite.cmake
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(validation_suite PROPERTIES LABELS validation PROCESSORS 2 TIMEOUT 1200)
+
+add_test(NAME msdm_validate_cli
+  COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:msdm-validate> -DSRC=${PROJECT_SOURCE_DIR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_validate.cmake)
+set_tests_properties(msdm_validate_cli PROPERTIES LABELS unit)
