@@ -6,6 +6,7 @@
 
 #include "msdm/integrator.hpp"
 #include "msdm/parallel.hpp"
+#include "support/test_materials.hpp"
 
 #include <benchmark/benchmark.h>
 #include <cmath>
@@ -15,14 +16,7 @@ namespace {
 using namespace msdm;
 
 Lattice make_lattice(int nx, int ny) {
-  Material m;
-  m.name = "HR_steel";
-  m.E_Pa = 211e9;
-  m.sigma_y_Pa = 340e6;
-  m.sigma_T_Pa = 418e6;
-  m.eps_f = 0.36;
-  m.eps_T = 0.36;
-  m.rho_kg_m3 = 7850;
+  const Material m = msdm::testing::hr_steel();
   LatticeSpec spec;
   spec.stencil = Stencil::moore;
   spec.l0_m = 1e-5;

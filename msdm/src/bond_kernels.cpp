@@ -64,6 +64,25 @@ inline void gather_site(Lattice& lat, std::size_t p) {
   lat.fy[p] = pair_sum(gy, ndir);
 }
 
+// Updates the bond in 'slot' of site p, whose partner is q, with update_bond(); stores its
+// force/length and returns 1 when it broke now. Shared by the reference kernel and the fast
+// kernel's general-law path.
+inline std::size_t update_one_bond(Lattice& lat, const BondLawOptions& law, std::size_t p, int slot,
+                                   std::size_t q) {
+  const std::size_t b = lat.bond(p, slot);
+  if (lat.bond_flags[b] != kBondLive) {
+    lat.coef[b] = 0.0;
+    return 0;
+  }
+  const double dx = lat.x[q] - lat.x[p];
+  const double dy = lat.y[q] - lat.y[p];
+  const double l = std::sqrt(dx * dx + dy * dy);
+  const double f = update_bond(lat.bond_classes[lat.bond_class[b]], law, l, lat.rest_m[b],
+                               lat.alpha_m[b], lat.bond_flags[b]);
+  lat.coef[b] = f / l;
+  return (lat.bond_flags[b] & kBondBroken) ? 1 : 0;
+}
+
 } // namespace
 
 std::size_t update_bonds_reference(Lattice& lat) {
@@ -75,19 +94,9 @@ std::size_t update_bonds_reference(Lattice& lat) {
 #pragma omp parallel for schedule(static) reduction(+ : broken)
   for (std::size_t p = 0; p < n; ++p)
     for (int slot = 0; slot < nown; ++slot) {
-      const std::size_t b = lat.bond(p, slot);
-      if (lat.bond_flags[b] != kBondLive) {
-        lat.coef[b] = 0.0;
-        continue;
-      }
-      const std::size_t q = std::size_t(lat.neighbour[p * ndir + kSlotDirection[slot]]);
-      const double dx = lat.x[q] - lat.x[p];
-      const double dy = lat.y[q] - lat.y[p];
-      const double l = std::sqrt(dx * dx + dy * dy);
-      const double f = update_bond(lat.bond_classes[lat.bond_class[b]], law, l, lat.rest_m[b],
-                                   lat.alpha_m[b], lat.bond_flags[b]);
-      lat.coef[b] = f / l;
-      broken += (lat.bond_flags[b] & kBondBroken) ? 1 : 0;
+      // An absent bond has no partner: its flags are not live, so q is not used.
+      const std::int32_t q = lat.neighbour[p * ndir + kSlotDirection[slot]];
+      broken += update_one_bond(lat, law, p, slot, q == kNoSite ? p : std::size_t(q));
     }
   parallel_for(n, [&](std::size_t p) { gather_site(lat, p); });
   return broken;
@@ -177,21 +186,8 @@ std::size_t slot_pass_general(Lattice& lat, int slot, std::size_t begin, std::si
   const BondLawOptions law = lat.spec.law;
   std::size_t broken = 0;
 #pragma omp parallel for schedule(static) reduction(+ : broken)
-  for (std::size_t p = begin; p < end; ++p) {
-    const std::size_t b = lat.bond(p, slot);
-    if (lat.bond_flags[b] != kBondLive) {
-      lat.coef[b] = 0.0;
-      continue;
-    }
-    const std::size_t q = p + off;
-    const double dx = lat.x[q] - lat.x[p];
-    const double dy = lat.y[q] - lat.y[p];
-    const double l = std::sqrt(dx * dx + dy * dy);
-    const double f = update_bond(lat.bond_classes[lat.bond_class[b]], law, l, lat.rest_m[b],
-                                 lat.alpha_m[b], lat.bond_flags[b]);
-    lat.coef[b] = f / l;
-    broken += (lat.bond_flags[b] & kBondBroken) ? 1 : 0;
-  }
+  for (std::size_t p = begin; p < end; ++p)
+    broken += update_one_bond(lat, law, p, slot, p + off);
   return broken;
 }
 

@@ -4,21 +4,16 @@
 
 #include "msdm/lattice.hpp"
 
+#include "support/test_materials.hpp"
+
 #include <gtest/gtest.h>
 
 namespace msdm {
 namespace {
 
+// eps_y = 0.002, Ep = 100e6 / 0.048.
 Material metal() {
-  Material m;
-  m.name = "metal";
-  m.E_Pa = 100e9;
-  m.sigma_y_Pa = 200e6; // eps_y = 0.002
-  m.sigma_T_Pa = 300e6;
-  m.eps_f = 0.05;
-  m.eps_T = 0.05; // Ep = 100e6 / 0.048
-  m.rho_kg_m3 = 8000;
-  return m;
+  return testing::bilinear("metal", 100e9, 200e6, 300e6, 0.05, 8000);
 }
 
 LatticeSpec unit_spec(BondLawOptions law = {}) {

@@ -3,21 +3,15 @@
 
 #include "msdm/calibration.hpp"
 
+#include "support/test_materials.hpp"
+
 #include <gtest/gtest.h>
 
 namespace msdm {
 namespace {
 
 Material al() {
-  Material m;
-  m.name = "Al6061";
-  m.E_Pa = 66e9;
-  m.sigma_y_Pa = 300e6;
-  m.sigma_T_Pa = 349e6;
-  m.eps_f = 0.15;
-  m.eps_T = 0.15;
-  m.rho_kg_m3 = 2700;
-  return m;
+  return testing::al6061();
 }
 
 LatticeSpec spec_for(Stencil s, PlaneMode p) {

@@ -4,23 +4,15 @@
 #include "msdm/input_error.hpp"
 #include "msdm/integrator.hpp"
 
+#include "support/test_materials.hpp"
+
 #include <cmath>
 #include <gtest/gtest.h>
 
 namespace msdm {
 namespace {
 
-Material steel() {
-  Material m;
-  m.name = "steel";
-  m.E_Pa = 200e9;
-  m.sigma_y_Pa = 400e6;
-  m.sigma_T_Pa = 500e6;
-  m.eps_f = 0.2;
-  m.eps_T = 0.2;
-  m.rho_kg_m3 = 7800;
-  return m;
-}
+using testing::steel;
 
 Lattice clamped_square(Stencil st, int n) {
   LatticeSpec spec;

@@ -4,6 +4,8 @@
 #include "msdm/forces.hpp"
 #include "msdm/strain.hpp"
 
+#include "support/test_materials.hpp"
+
 #include <gtest/gtest.h>
 
 namespace msdm {
@@ -12,14 +14,7 @@ namespace {
 class PatchTest : public ::testing::TestWithParam<Stencil> {};
 
 TEST_P(PatchTest, AffineDisplacementIsExact) {
-  Material m;
-  m.name = "steel";
-  m.E_Pa = 200e9;
-  m.sigma_y_Pa = 400e6;
-  m.sigma_T_Pa = 500e6;
-  m.eps_f = 0.2;
-  m.eps_T = 0.2;
-  m.rho_kg_m3 = 7800;
+  const Material m = testing::steel();
   LatticeSpec spec;
   spec.stencil = GetParam();
   spec.l0_m = 1e-5;
