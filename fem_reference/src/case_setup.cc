@@ -59,6 +59,9 @@ ProblemSetup setup_from_case(const PressedSandCase& c) {
   s.newton_tolerance = c.fem.newton_tolerance;
   s.max_newton_iterations = unsigned(c.fem.max_newton_iterations);
   s.max_active_set_iterations = unsigned(c.fem.max_active_set_iterations);
+  s.linear_solver = c.fem.linear_solver == "direct" ? LinearSolver::direct
+                    : c.fem.linear_solver == "amg"  ? LinearSolver::amg
+                                                    : LinearSolver::automatic;
   return s;
 }
 

@@ -16,6 +16,7 @@
 #include <deal.II/lac/sparse_direct.h>
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/sparsity_pattern.h>
+#include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/vector.h>
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/vector_tools.h>
@@ -395,6 +396,36 @@ struct ContactProblem::Impl {
   }
 
   // Newton for the current active set. Returns iterations, or -1 on failure.
+  bool use_amg() const {
+    return s.linear_solver == LinearSolver::amg ||
+           (s.linear_solver == LinearSolver::automatic && dof.n_dofs() > 200000);
+  }
+
+  // Direct (UMFPACK) for small systems; CG with smoothed-aggregation AMG (Trilinos ML, the
+  // rigid-body translations as near-null space) for large ones, where a direct solve grows
+  // superlinearly in time and memory. The condensed tangent is symmetric positive definite.
+  void solve_linear(Vector<double>& du) {
+    if (!use_amg()) {
+      SparseDirectUMFPACK direct;
+      direct.initialize(K);
+      direct.vmult(du, rhs);
+      return;
+    }
+    TrilinosWrappers::PreconditionAMG amg;
+    TrilinosWrappers::PreconditionAMG::AdditionalData data;
+    data.elliptic = true;
+    data.higher_order_elements = s.degree > 1;
+    data.smoother_sweeps = 2;
+    data.aggregation_threshold = 0.02;
+    DoFTools::extract_constant_modes(dof, ComponentMask(), data.constant_modes);
+    amg.initialize(K, data);
+    SolverControl control(10000, 1e-13 * rhs.l2_norm());
+    SolverCG<Vector<double>> cg(control);
+    cg.solve(K, du, rhs, amg);
+    linear_iterations += control.last_step();
+  }
+  unsigned linear_iterations = 0;
+
   void rebuild_pattern() {
     DynamicSparsityPattern dsp(dof.n_dofs());
     DoFTools::make_sparsity_pattern(dof, dsp, constraints, false);
@@ -421,9 +452,7 @@ struct ContactProblem::Impl {
       if (rel_residual < s.newton_tolerance && inhom <= 1e-12 * h_min)
         return int(it);
       Vector<double> du(dof.n_dofs());
-      SparseDirectUMFPACK direct;
-      direct.initialize(K);
-      direct.vmult(du, rhs);
+      solve_linear(du);
       ++linear_solves;
       constraints.distribute(du);
       // Backtracking on the residual (plastic steps); a constraint-restoring step is taken
@@ -531,7 +560,6 @@ SolveReport ContactProblem::run() {
   m.setup_dofs();
   m.build_locators();
   SolveReport rep;
-  rep.linear_solver = "UMFPACK (sparse direct)";
   rep.n_dofs = m.dof.n_dofs();
   rep.n_cells = m.tria.n_active_cells();
   rep.candidate_contacts = m.pairs.size();
@@ -559,6 +587,8 @@ SolveReport ContactProblem::run() {
     m.state = m.trial; // commit the load step
   }
   rep.linear_solves = m.linear_solves;
+  rep.linear_iterations = m.linear_iterations;
+  rep.linear_solver = m.use_amg() ? "CG + AMG (Trilinos ML)" : "UMFPACK (sparse direct)";
   m.contact_out.clear();
   for (const ContactPair& p : m.pairs) {
     ContactNode n{p.x, p.lambda * m.s.thickness_m, p.gap, p.active || p.is_master};

@@ -18,7 +18,7 @@
 int main(int argc, char** argv) {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   CLI::App app{"msdm-fem: deal.II elastoplastic contact reference for msdm case files"};
-  std::string case_file, loading, constants;
+  std::string case_file, loading, constants, solver;
   std::filesystem::path out;
   int degree = 0, refine = 0;
   app.add_option("case", case_file, "case file (TOML), e.g. cases/pressed_sand.toml")->required();
@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 32));
   app.add_option("--constants", constants, "override fem.constants")
       ->check(CLI::IsMember({"material", "lattice"}));
+  app.add_option("--linear-solver", solver, "override fem.linear_solver")
+      ->check(CLI::IsMember({"auto", "direct", "amg"}));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -47,6 +49,8 @@ int main(int argc, char** argv) {
       c.fem.refine = refine;
     if (!constants.empty())
       c.fem.constants = constants;
+    if (!solver.empty())
+      c.fem.linear_solver = solver;
     const msdm::fem::ProblemSetup setup = msdm::fem::setup_from_case(c);
 
     msdm::fem::ContactProblem problem(setup);
@@ -87,6 +91,7 @@ int main(int argc, char** argv) {
           {"newton_iterations", rep.newton_iterations},
           {"active_set_iterations", rep.active_set_iterations},
           {"linear_solves", rep.linear_solves},
+          {"linear_iterations", rep.linear_iterations},
           {"linear_solver", rep.linear_solver},
           {"relative_residual", rep.relative_residual},
           {"dofs", rep.n_dofs},
@@ -101,10 +106,12 @@ int main(int argc, char** argv) {
         {"files", {"fem.vtu", "sites.csv", "contact.csv"}}};
     msdm::reports::write_text_atomically(out / "summary.json", summary.dump(2) + "\n");
     fmt::print("msdm-fem: {} loading, Q{}, refine {}, {} constants: {} dofs, {} Newton / {} "
-               "active-set iterations, {:.2f} s, {}\n",
+               "active-set iterations, {}{}, {:.2f} s, {}\n",
                c.fem.loading, c.fem.degree, c.fem.refine, c.fem.constants, rep.n_dofs,
-               rep.newton_iterations, rep.active_set_iterations, rep.seconds,
-               rep.converged ? "converged" : "NOT converged");
+               rep.newton_iterations, rep.active_set_iterations, rep.linear_solver,
+               rep.linear_iterations ? fmt::format(" ({} CG iterations)", rep.linear_iterations)
+                                     : std::string(),
+               rep.seconds, rep.converged ? "converged" : "NOT converged");
     fmt::print("  contact force {:.6g} N of {:.6g} N ({} of {} contact nodes active), reaction "
                "{:.6g} N\n  wrote {}/{{summary.json, sites.csv, contact.csv, fem.vtu}}\n",
                rep.contact_force_N, c.force_N, rep.active_contacts, rep.candidate_contacts,

@@ -124,7 +124,8 @@ void read_solver(const TomlReader& root, PressedSandCase& c) {
 void read_fem(const TomlReader& root, FemSpec& f) {
   TomlReader r = root.table("fem", false);
   r.allow({"degree", "refine", "loading", "patch_profile", "constants", "load_steps",
-           "newton_tolerance", "max_newton_iterations", "max_active_set_iterations"});
+           "newton_tolerance", "max_newton_iterations", "max_active_set_iterations",
+           "linear_solver"});
   f.degree = int(r.integer("degree", 1, 1, 2, "Q1 or Q2 elements"));
   f.refine = int(r.integer("refine", 1, 1, 32, "elements per lattice spacing"));
   f.loading = r.choice("loading", "grain", {"grain", "punch", "patch"});
@@ -134,6 +135,7 @@ void read_fem(const TomlReader& root, FemSpec& f) {
   f.newton_tolerance = r.number("newton_tolerance", 1e-10, Range::open(0.0, 1e-2));
   f.max_newton_iterations = int(r.integer("max_newton_iterations", 50, 1, 10000));
   f.max_active_set_iterations = int(r.integer("max_active_set_iterations", 50, 1, 10000));
+  f.linear_solver = r.choice("linear_solver", "auto", {"auto", "direct", "amg"});
 }
 
 void read_pressed_sand(const TomlReader& root, const std::string& path, PressedSandCase& c) {

@@ -32,6 +32,7 @@ struct MeshedRect {
 };
 
 enum class Loading { patch, punch, grain };
+enum class LinearSolver { automatic, direct, amg }; // automatic: AMG above 200 000 dofs
 
 struct ProblemSetup {
   Plane plane = Plane::stress;
@@ -58,6 +59,7 @@ struct ProblemSetup {
   double newton_tolerance = 1e-10;
   unsigned max_newton_iterations = 50;
   unsigned max_active_set_iterations = 50;
+  LinearSolver linear_solver = LinearSolver::automatic;
 };
 
 struct SolveReport {
@@ -65,6 +67,7 @@ struct SolveReport {
   unsigned newton_iterations = 0;
   unsigned active_set_iterations = 0;
   unsigned linear_solves = 0;
+  unsigned linear_iterations = 0; // CG iterations, all solves (0 for the direct solver)
   double relative_residual = 0.0;
   std::size_t n_dofs = 0, n_cells = 0;
   std::size_t active_contacts = 0, candidate_contacts = 0;

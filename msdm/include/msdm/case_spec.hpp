@@ -29,6 +29,7 @@ struct FemSpec {
   double newton_tolerance = 1e-10; // on the residual relative to the load
   int max_newton_iterations = 50;
   int max_active_set_iterations = 50;
+  std::string linear_solver = "auto"; // "auto" (AMG above 200 000 dofs), "direct", "amg"
 };
 
 // Lattice, bond-law and solver sections shared by every problem.
