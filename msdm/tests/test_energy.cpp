@@ -7,6 +7,7 @@
 #include "support/test_materials.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <gtest/gtest.h>
 
 namespace msdm {
@@ -63,6 +64,8 @@ TEST(Energy, UndampedRunAtHalfStableStepConservesEnergy) {
     worst = std::max(worst, std::abs(step_energy() - e0) / e0);
     max_ke = std::max(max_ke, kinetic_energy(lat));
   }
+  std::printf("energy: largest relative deviation over 10^4 steps at 0.5 dt_c: %.3e\n", worst);
+  RecordProperty("max_relative_energy_deviation", std::to_string(worst));
   EXPECT_LT(worst, 1e-4);
   EXPECT_GT(max_ke, 0.3 * e0); // the run really oscillated
 }
