@@ -55,11 +55,6 @@ std::vector<double> split(const std::vector<double>& w, int k) {
   return out;
 }
 
-struct Geometry {
-  MeshedRect block;
-  double top() const { return block.y1(); }
-};
-
 // A block [-L, L] x [-D, 0] with cells of width h under |x| <= fine_x and depth <= fine_y.
 MeshedRect half_plane(double h, double fine_x, double fine_y, double L, double growth, int refine) {
   MeshedRect r;

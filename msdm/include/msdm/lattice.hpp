@@ -81,8 +81,8 @@ struct Lattice {
   }
 };
 
-// Builds a lattice from bodies with a per-site phase; sets masses, bonds (calibrated to the
-// phases' moduli) and contact stiffnesses. 'phase_of' gives each site's phase index.
+// Builds a lattice from bodies with a per-site phase (an index into 'phases'); sets masses,
+// bonds (calibrated to the phases' moduli) and contact stiffnesses.
 struct BodyLayout {
   Body body;
   std::vector<std::uint8_t> phase; // nx * ny entries, row-major from (0, 0)

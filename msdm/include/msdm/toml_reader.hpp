@@ -8,7 +8,6 @@
 #include "msdm/input_error.hpp"
 
 #include <initializer_list>
-#include <optional>
 #include <string>
 #include <toml++/toml.h>
 #include <vector>
