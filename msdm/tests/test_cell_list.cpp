@@ -91,6 +91,10 @@ TEST(Contact, RepulsiveOnlyAndSilentBeyondRange) {
   ff.evaluate(lat, {});
   EXPECT_NEAR(lat.fy[1], 0.75 * 0.25, 1e-15);
   EXPECT_NEAR(lat.fy[0], -0.75 * 0.25, 1e-15);
+  // Stored energy of the overlap, counted once for the pair: 1/2 k (l0 - r)^2.
+  EXPECT_NEAR(ff.contact_energy(lat), 0.5 * 0.75 * 0.25 * 0.25, 1e-15);
+  lat.y[1] = 1.5;
+  EXPECT_EQ(ff.contact_energy(lat), 0.0);
 }
 
 } // namespace

@@ -114,7 +114,7 @@ int main(int argc, char** argv) {
                  prob.lattice.size(), prob.limit.dt_critical_s);
       return 0;
     }
-    tools::RunOptions opt{out, quiet, threads};
+    tools::RunOptions opt{out, quiet};
     return tools::run_pressed_sand(cf.pressed_sand, opt);
   } catch (const InputError& e) {
     fmt::print(stderr, "msdm: error: {}\n", e.what());

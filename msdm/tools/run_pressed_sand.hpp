@@ -9,7 +9,6 @@ namespace msdm::tools {
 struct RunOptions {
   std::filesystem::path out;
   bool quiet = false;
-  int threads = 0;
 };
 
 // Solves the case and writes summary.json, sites.csv and lattice.vtu into opt.out.
