@@ -26,16 +26,21 @@ test: build
 test-all: build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
-# The main job: the default validation suite (validation/suite.toml) with its gates.
+# The main job: the default validation suites with their gates: strain fields against the FEM
+# (validation/suite.toml) and wear against the thesis's findings (validation/wear_suite.toml).
+# Both run even when the first fails; the exit code is non-zero if either has a failed gate.
 demo: build
-	$(XVFB) $(BUILD)/validation/msdm-validate suite --out $(OUT)
-	@echo "report: $(OUT)/summary.md (and summary.json, report.vtm, junit.xml, PNG figures)"
+	@$(XVFB) $(BUILD)/validation/msdm-validate suite --out $(OUT); s1=$$?; \
+	$(BUILD)/validation/msdm-validate wear --out $(OUT)/wear; s2=$$?; \
+	echo "reports: $(OUT)/summary.md (strain fields), $(OUT)/wear/summary.md (wear)"; \
+	exit $$(( s1 | s2 ))
 
 bench: build
 	bench/run_engine_bench.sh $(BUILD)
+	bench/run_g65_bench.sh $(BUILD)
 
 format:
-	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
+	clang-format -i $$(git ls-files '*.cpp' '*.hpp' '*.cc' '*.h')
 
 clean:
 	rm -rf $(BUILD)

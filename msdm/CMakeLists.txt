@@ -13,6 +13,9 @@ add_library(msdm_core
   src/toml_reader.cpp
   src/case_spec.cpp
   src/pressed_sand.cpp
+  src/g65_case.cpp
+  src/wear.cpp
+  src/abrasion.cpp
 )
 target_include_directories(msdm_core PUBLIC include)
 target_compile_definitions(msdm_core PUBLIC MSDM_VERSION="${PROJECT_VERSION}")
@@ -20,7 +23,14 @@ target_link_libraries(msdm_core
   PUBLIC tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX Eigen3::Eigen fmt::fmt
   PRIVATE msdm_build_flags)
 
-add_executable(msdm tools/msdm_main.cpp tools/run_pressed_sand.cpp tools/terminal_progress.cpp)
-target_link_libraries(msdm PRIVATE msdm_core msdm_reports CLI11::CLI11 msdm_build_flags)
+# Run drivers that write run folders (used by `msdm run` and by the validation harness).
+add_library(msdm_runner tools/run_pressed_sand.cpp tools/run_g65.cpp tools/terminal_progress.cpp)
+target_include_directories(msdm_runner PUBLIC tools)
+target_link_libraries(msdm_runner
+  PUBLIC msdm_core msdm_reports nlohmann_json::nlohmann_json
+  PRIVATE MPI::MPI_CXX msdm_build_flags)
+
+add_executable(msdm tools/msdm_main.cpp)
+target_link_libraries(msdm PRIVATE msdm_runner CLI11::CLI11 MPI::MPI_CXX msdm_build_flags)
 
 add_subdirectory(tests)

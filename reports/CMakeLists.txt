@@ -4,6 +4,7 @@ add_library(msdm_reports
   src/lattice_vtu.cpp
   src/site_csv.cpp
   src/field_report.cpp
+  src/frame_vtu.cpp
 )
 target_include_directories(msdm_reports PUBLIC include)
 target_link_libraries(msdm_reports

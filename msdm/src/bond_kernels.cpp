@@ -15,6 +15,7 @@ BondClassTable::BondClassTable(const Lattice& lat) {
     inv_ke_plus_H.push_back(p.inv_ke_plus_H);
     L.push_back(p.L_m);
     eps_f_L.push_back(p.eps_f * p.L_m);
+    thesis_hardening.push_back(p.thesis_hardening);
     all_like = all_like && !p.unlike;
   }
   // The class of each (body, slot) when all its present bonds share one.
@@ -91,7 +92,7 @@ std::size_t update_bonds_reference(Lattice& lat) {
   const int ndir = lat.ndir();
   const BondLawOptions law = lat.spec.law;
   std::size_t broken = 0;
-#pragma omp parallel for schedule(static) reduction(+ : broken)
+#pragma omp parallel for schedule(static) reduction(+ : broken) if (n >= kParallelMin)
   for (std::size_t p = 0; p < n; ++p)
     for (int slot = 0; slot < nown; ++slot) {
       // An absent bond has no partner: its flags are not live, so q is not used.
@@ -111,7 +112,8 @@ namespace {
 
 // Uniform: every bond of the range has class 'uc', so its parameters are loop constants
 // instead of gathers.
-template <bool Symmetric, bool Uniform>
+// Thesis: the thesis code's update (Plasticity::thesis) instead of the return mapping.
+template <bool Symmetric, bool Uniform, bool Thesis>
 std::size_t
 slot_chunk_default(std::size_t begin, std::size_t end, std::size_t off, const double* __restrict x,
                    const double* __restrict y, double* __restrict rest, double* __restrict alpha,
@@ -123,10 +125,11 @@ slot_chunk_default(std::size_t begin, std::size_t end, std::size_t off, const do
   const double* __restrict L_t = t.L.data();
   const double* __restrict efL_t = t.eps_f_L.data();
   const double* __restrict inv_t = t.inv_ke_plus_H.data();
+  const double* __restrict th_t = t.thesis_hardening.data();
   // Loop constants for a uniform range (loaded once: the vectorizer will not hoist them).
   const int u = Uniform ? uc : 0;
   const double ke_u = ke_t[u], H_u = H_t[u], fy0_u = fy0_t[u], L_u = L_t[u], efL_u = efL_t[u],
-               inv_u = inv_t[u];
+               inv_u = inv_t[u], th_u = th_t[u];
   std::size_t broken = 0;
 #pragma omp simd reduction(+ : broken)
   for (std::size_t p = begin; p < end; ++p) {
@@ -141,17 +144,30 @@ slot_chunk_default(std::size_t begin, std::size_t end, std::size_t off, const do
     const double L = Uniform ? L_u : L_t[c];
     const double efL = Uniform ? efL_u : efL_t[c];
     const double inv = Uniform ? inv_u : inv_t[c];
+    const double th = Uniform ? th_u : th_t[c];
     const double r0 = rest[p], a0 = alpha[p];
     const bool live = flags[p] == kBondLive;
     double f = ke * (l - r0);
     const double sign = f > 0.0 ? 1.0 : -1.0;
     const double abs_f = f * sign;
-    const double f_y = fy0 + H * a0;
-    const bool over = (Symmetric || f > 0.0) && abs_f > f_y;
-    const double dgamma = over ? (abs_f - f_y) * inv : 0.0;
-    const double r1 = r0 + sign * dgamma;
-    const double a1 = a0 + dgamma;
-    f -= sign * ke * dgamma;
+    double r1, a1;
+    if constexpr (Thesis) {
+      const double u_y = fy0 / ke + th * a0;
+      const double uu = abs_f / ke;
+      const bool over = (Symmetric || f > 0.0) && uu > u_y;
+      const double excess = over ? uu - u_y : 0.0;
+      r1 = r0 + sign * excess;
+      a1 = a0 + excess;
+      f = over ? ke * (l - r1) : f;
+    } else {
+      const double f_y = fy0 + H * a0;
+      const bool over = (Symmetric || f > 0.0) && abs_f > f_y;
+      const double dgamma = over ? (abs_f - f_y) * inv : 0.0;
+      r1 = r0 + sign * dgamma;
+      a1 = a0 + dgamma;
+      f -= sign * ke * dgamma;
+      (void)th;
+    }
     const bool breaks = (l - L) > efL;
     rest[p] = live ? r1 : r0;
     alpha[p] = live ? a1 : a0;
@@ -162,7 +178,7 @@ slot_chunk_default(std::size_t begin, std::size_t end, std::size_t off, const do
   return broken;
 }
 
-template <bool Symmetric, bool Uniform>
+template <bool Symmetric, bool Uniform, bool Thesis>
 std::size_t slot_pass_default(Lattice& lat, const BondClassTable& t, int slot, std::size_t begin,
                               std::size_t end, std::size_t off, int uc) {
   const std::size_t n = lat.size();
@@ -175,8 +191,8 @@ std::size_t slot_pass_default(Lattice& lat, const BondClassTable& t, int slot, s
   const double* x = lat.x.data();
   const double* y = lat.y.data();
   return chunked_count(begin, end, [&](std::size_t b, std::size_t e) {
-    return slot_chunk_default<Symmetric, Uniform>(b, e, off, x, y, rest, alpha, coef, flags, cls, t,
-                                                  uc);
+    return slot_chunk_default<Symmetric, Uniform, Thesis>(b, e, off, x, y, rest, alpha, coef, flags,
+                                                          cls, t, uc);
   });
 }
 
@@ -185,7 +201,8 @@ std::size_t slot_pass_general(Lattice& lat, int slot, std::size_t begin, std::si
                               std::size_t off) {
   const BondLawOptions law = lat.spec.law;
   std::size_t broken = 0;
-#pragma omp parallel for schedule(static) reduction(+ : broken)
+  const std::size_t n = end > begin ? end - begin : 0;
+#pragma omp parallel for schedule(static) reduction(+ : broken) if (n >= kParallelMin)
   for (std::size_t p = begin; p < end; ++p)
     broken += update_one_bond(lat, law, p, slot, p + off);
   return broken;
@@ -242,9 +259,9 @@ void gather_interior(Lattice& lat, std::size_t begin, std::size_t end, std::size
 
 std::size_t update_bonds_fast(Lattice& lat, const BondClassTable& table) {
   const int nown = lat.nown();
-  const bool default_law = table.all_like &&
-                           lat.spec.law.plasticity == Plasticity::return_mapping &&
-                           lat.spec.law.fracture == FractureCriterion::total_strain;
+  const bool default_law =
+      table.all_like && lat.spec.law.fracture == FractureCriterion::total_strain;
+  const bool thesis = lat.spec.law.plasticity == Plasticity::thesis;
   const bool symmetric = lat.spec.law.yield == YieldMode::symmetric;
   std::size_t broken = 0;
   for (std::size_t bi = 0; bi < lat.bodies.size(); ++bi) {
@@ -263,8 +280,10 @@ std::size_t update_bonds_fast(Lattice& lat, const BondClassTable& table) {
       const int uc = table.uniform_class[bi * 4 + slot];
       if (default_law) {
         auto run = [&](auto sym, auto uni) {
-          return slot_pass_default<decltype(sym)::value, decltype(uni)::value>(
-              lat, table, slot, lo[slot], hi, off[slot], uc);
+          return thesis ? slot_pass_default<decltype(sym)::value, decltype(uni)::value, true>(
+                              lat, table, slot, lo[slot], hi, off[slot], uc)
+                        : slot_pass_default<decltype(sym)::value, decltype(uni)::value, false>(
+                              lat, table, slot, lo[slot], hi, off[slot], uc);
         };
         using T = std::true_type;
         using F = std::false_type;

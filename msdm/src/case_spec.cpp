@@ -1,5 +1,6 @@
 #include "msdm/case_spec.hpp"
 
+#include "msdm/case_sections.hpp"
 #include "msdm/toml_reader.hpp"
 
 #include <filesystem>
@@ -62,10 +63,8 @@ std::string default_materials_path(const std::string& case_path) {
   return (fs::path(case_path).parent_path() / "materials.toml").string();
 }
 
-namespace {
-
-Material lookup(const MaterialTable& table, const TomlReader& r, const char* key) {
-  const std::string name = r.string(key);
+Material lookup_material(const MaterialTable& table, const TomlReader& r, const char* key,
+                         const std::string& name) {
   auto it = table.by_name.find(name);
   if (it == table.by_name.end()) {
     std::string list;
@@ -76,7 +75,8 @@ Material lookup(const MaterialTable& table, const TomlReader& r, const char* key
   return it->second;
 }
 
-void read_lattice(const TomlReader& root, LatticeSpec& spec, int& refine) {
+void read_lattice_section(const TomlReader& root, LatticeSpec& spec, int& refine,
+                          double default_mass_scale) {
   TomlReader r = root.table("lattice", true);
   r.allow({"stencil", "plane", "spacing_m", "thickness_m", "refine", "mass_scale"});
   spec.stencil = r.choice("stencil", "moore", {"moore", "von_neumann"}) == "moore"
@@ -90,10 +90,10 @@ void read_lattice(const TomlReader& root, LatticeSpec& spec, int& refine) {
   // The thickness stays as given (a physical property of the specimen slice); the thesis's
   // t = l0 is the default at the unrefined spacing.
   spec.t_m = r.number("thickness_m", l0, Range::closed(1e-9, 1.0));
-  spec.mass_scale = r.number("mass_scale", 1.0, Range::closed(1e-6, 1e12));
+  spec.mass_scale = r.number("mass_scale", default_mass_scale, Range::closed(1e-6, 1e12));
 }
 
-void read_bond_law(const TomlReader& root, BondLawOptions& law) {
+void read_bond_law_section(const TomlReader& root, BondLawOptions& law) {
   TomlReader r = root.table("bond_law", false);
   r.allow({"plasticity", "yield", "fracture"});
   law.plasticity =
@@ -107,6 +107,22 @@ void read_bond_law(const TomlReader& root, BondLawOptions& law) {
       r.choice("fracture", "total_strain", {"total_strain", "plastic_strain"}) == "total_strain"
           ? FractureCriterion::total_strain
           : FractureCriterion::plastic_strain;
+}
+
+std::string resolve_materials_file(const TomlReader& root, const std::string& case_path) {
+  const std::string mat_rel = root.string("materials", "");
+  const std::string file =
+      mat_rel.empty() ? default_materials_path(case_path)
+                      : (fs::path(case_path).parent_path() / mat_rel).lexically_normal().string();
+  if (!fs::exists(file))
+    root.fail("materials", "\"" + file + "\"", "materials table not found");
+  return file;
+}
+
+namespace {
+
+Material lookup(const MaterialTable& table, const TomlReader& r, const char* key) {
+  return lookup_material(table, r, key, r.string(key));
 }
 
 void read_solver(const TomlReader& root, PressedSandCase& c) {
@@ -143,16 +159,11 @@ void read_pressed_sand(const TomlReader& root, const std::string& path, PressedS
       {"problem", "title", "materials", "lattice", "bond_law", "block", "grain", "solver", "fem"});
   c.file = path;
   c.title = root.string("title", "pressed sand");
-  const std::string mat_rel = root.string("materials", "");
-  c.materials_file = mat_rel.empty()
-                         ? default_materials_path(path)
-                         : (fs::path(path).parent_path() / mat_rel).lexically_normal().string();
-  if (!fs::exists(c.materials_file))
-    root.fail("materials", "\"" + c.materials_file + "\"", "materials table not found");
+  c.materials_file = resolve_materials_file(root, path);
   const MaterialTable table = read_materials(c.materials_file);
 
-  read_lattice(root, c.lattice, c.refine);
-  read_bond_law(root, c.lattice.law);
+  read_lattice_section(root, c.lattice, c.refine, 1.0);
+  read_bond_law_section(root, c.lattice.law);
 
   TomlReader block = root.table("block", true);
   block.allow({"material", "nx", "ny"});
@@ -181,11 +192,20 @@ void read_pressed_sand(const TomlReader& root, const std::string& path, PressedS
 
 } // namespace
 
+std::string read_problem_kind(const std::string& path) {
+  const toml::table root_table = parse_toml_file(path);
+  TomlReader root(root_table, path, "", 1);
+  return root.choice("problem", "", {"pressed_sand", "g65"});
+}
+
 CaseFile read_case(const std::string& path) {
   const toml::table root_table = parse_toml_file(path);
   TomlReader root(root_table, path, "", 1);
   CaseFile out;
-  out.problem = root.choice("problem", "", {"pressed_sand"});
+  out.problem = root.choice("problem", "", {"pressed_sand", "g65"});
+  if (out.problem == "g65")
+    throw InputError(root.where("problem"), "problem", "\"g65\"",
+                     "a pressed-sand case here; g65 cases are read by read_g65_case");
   read_pressed_sand(root, path, out.pressed_sand);
   std::ostringstream js;
   js << toml::json_formatter{root_table};

@@ -8,20 +8,27 @@
 namespace msdm {
 
 void CellList::build(const Lattice& lat, double cell_m) {
-  sites_.clear();
+  std::vector<std::uint32_t> sites;
+  for (std::size_t s = 0; s < lat.size(); ++s)
+    if (lat.bodies[lat.body[s]].contact && lat.active[s])
+      sites.push_back(std::uint32_t(s));
+  build_from(lat, cell_m, std::move(sites));
+}
+
+void CellList::build_from(const Lattice& lat, double cell_m, std::vector<std::uint32_t> sites) {
+  sites_ = std::move(sites);
   double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
-  const std::size_t n = lat.size();
-  for (std::size_t s = 0; s < n; ++s) {
-    if (!lat.bodies[lat.body[s]].contact)
-      continue;
+  for (std::uint32_t s : sites_) {
     xmin = std::min(xmin, lat.x[s]);
     xmax = std::max(xmax, lat.x[s]);
     ymin = std::min(ymin, lat.y[s]);
     ymax = std::max(ymax, lat.y[s]);
-    sites_.push_back(std::uint32_t(s));
   }
-  if (sites_.empty())
+  if (sites_.empty()) {
+    nx_ = ny_ = 0;
+    start_.assign(1, 0);
     return;
+  }
   // A stray fragment far away must not blow up the grid: grow the cell edge until the grid
   // has at most a few cells per site.
   h_ = cell_m;
@@ -50,7 +57,8 @@ void CellList::build(const Lattice& lat, double cell_m) {
   sites_.swap(sorted);
 }
 
-ForceField::ForceField(const Lattice& lat, BondKernel kernel) : kernel_(kernel), classes_(lat) {
+ForceField::ForceField(const Lattice& lat, BondKernel kernel, double skin_fraction)
+    : kernel_(kernel), classes_(lat), skin_m_(skin_fraction * lat.spec.l0_m) {
   std::size_t contact_bodies = 0;
   for (const Body& b : lat.bodies)
     contact_bodies += b.contact ? 1 : 0;
@@ -61,33 +69,120 @@ ForceField::ForceField(const Lattice& lat, BondKernel kernel) : kernel_(kernel),
         contact_sites_.push_back(std::uint32_t(s));
 }
 
+bool ForceField::contact_list_stale(const Lattice& lat) const {
+  if (!list_valid_)
+    return true;
+  const double limit2 = 0.25 * skin_m_ * skin_m_;
+  const std::size_t moved =
+      chunked_count(0, contact_sites_.size(), [&](std::size_t b, std::size_t e) {
+        std::size_t c = 0;
+        for (std::size_t k = b; k < e; ++k) {
+          const std::size_t s = contact_sites_[k];
+          const double dx = lat.x[s] - built_x_[k], dy = lat.y[s] - built_y_[k];
+          c += dx * dx + dy * dy > limit2 ? 1 : 0;
+        }
+        return c;
+      });
+  return moved > 0;
+}
+
+void ForceField::rebuild_contact_list(const Lattice& lat) {
+  const double reach = lat.spec.l0_m + skin_m_;
+  const std::size_t nc = contact_sites_.size();
+  built_x_.resize(nc);
+  built_y_.resize(nc);
+  // Pairs are only searched from the sites of the bodies other than the one with the most
+  // sites (the specimen), and mirrored into its sites' lists: the cost follows the grains,
+  // not the specimen.
+  std::vector<std::size_t> body_sites(lat.bodies.size(), 0);
+  for (std::size_t k = 0; k < nc; ++k) {
+    const std::size_t p = contact_sites_[k];
+    built_x_[k] = lat.x[p];
+    built_y_[k] = lat.y[p];
+    body_sites[lat.body[p]] += lat.active[p];
+  }
+  const std::size_t host =
+      std::size_t(std::max_element(body_sites.begin(), body_sites.end()) - body_sites.begin());
+  // Only the host's sites within reach of the others' bounding box can be partners.
+  double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
+  for (std::uint32_t p : contact_sites_)
+    if (lat.active[p] && lat.body[p] != host) {
+      xmin = std::min(xmin, lat.x[p]);
+      xmax = std::max(xmax, lat.x[p]);
+      ymin = std::min(ymin, lat.y[p]);
+      ymax = std::max(ymax, lat.y[p]);
+    }
+  std::vector<std::uint32_t> binned;
+  for (std::uint32_t p : contact_sites_)
+    if (lat.active[p] &&
+        (lat.body[p] != host || (lat.x[p] > xmin - reach && lat.x[p] < xmax + reach &&
+                                 lat.y[p] > ymin - reach && lat.y[p] < ymax + reach)))
+      binned.push_back(p);
+  cells_.build_from(lat, reach, std::move(binned));
+  // Pairs as (site << 32 | partner), sorted: the lists come out per site, in site order, each
+  // sorted by partner, without a container per site.
+  pairs_.clear();
+  for (std::size_t k = 0; k < nc; ++k) {
+    const std::size_t p = contact_sites_[k];
+    if (!lat.active[p] || lat.body[p] == host)
+      continue;
+    cells_.for_each_near(lat.x[p], lat.y[p], [&](std::uint32_t q) {
+      if (lat.body[q] == lat.body[p])
+        return;
+      const double dx = lat.x[p] - lat.x[q], dy = lat.y[p] - lat.y[q];
+      if (dx * dx + dy * dy >= reach * reach)
+        return;
+      pairs_.push_back(std::uint64_t(p) << 32 | q);
+      if (lat.body[q] == host)
+        pairs_.push_back(std::uint64_t(q) << 32 | p);
+    });
+  }
+  std::sort(pairs_.begin(), pairs_.end());
+  near_sites_.clear();
+  near_start_.assign(1, 0);
+  near_q_.clear();
+  for (std::size_t i = 0; i < pairs_.size(); ++i) {
+    const std::uint32_t p = std::uint32_t(pairs_[i] >> 32);
+    if (i > 0 && std::uint32_t(pairs_[i - 1] >> 32) != p)
+      near_start_.push_back(std::uint32_t(near_q_.size()));
+    if (i == 0 || std::uint32_t(pairs_[i - 1] >> 32) != p)
+      near_sites_.push_back(p);
+    near_q_.push_back(std::uint32_t(pairs_[i] & 0xffffffffu));
+  }
+  if (!pairs_.empty())
+    near_start_.push_back(std::uint32_t(near_q_.size()));
+  list_valid_ = true;
+  ++builds_;
+}
+
 ForceStats ForceField::evaluate(Lattice& lat, const std::vector<PointLoad>& loads) {
   ForceStats stats;
   stats.newly_broken =
       kernel_ == BondKernel::fast ? update_bonds_fast(lat, classes_) : update_bonds_reference(lat);
 
   if (contact_) {
+    if (contact_list_stale(lat))
+      rebuild_contact_list(lat);
     const double range = lat.spec.l0_m;
-    cells_.build(lat, range);
-    std::vector<std::uint32_t> touching(contact_sites_.size(), 0);
-    parallel_for(contact_sites_.size(), [&](std::size_t k) {
-      const std::size_t p = contact_sites_[k];
+    touching_.assign(near_sites_.size(), 0);
+    std::vector<std::uint32_t>& touching = touching_;
+    parallel_for(near_sites_.size(), [&](std::size_t k) {
+      const std::size_t p = near_sites_[k];
       double cx = 0.0, cy = 0.0;
       std::uint32_t count = 0;
-      cells_.for_each_near(lat.x[p], lat.y[p], [&](std::uint32_t q) {
-        if (lat.body[q] == lat.body[p])
-          return;
+      for (std::uint32_t c = near_start_[k]; c < near_start_[k + 1]; ++c) {
+        const std::size_t q = near_q_[c];
         const double dx = lat.x[p] - lat.x[q];
         const double dy = lat.y[p] - lat.y[q];
         const double r2 = dx * dx + dy * dy;
         if (r2 >= range * range)
-          return;
+          continue;
         const double r = std::sqrt(r2);
         const double f = lat.contact_k(p, q) * (range - r); // repulsive only
         cx += f * dx / r;
         cy += f * dy / r;
         ++count;
-      });
+      }
       lat.fx[p] += cx;
       lat.fy[p] += cy;
       touching[k] = count;
@@ -105,10 +200,11 @@ ForceStats ForceField::evaluate(Lattice& lat, const std::vector<PointLoad>& load
   return stats;
 }
 
-double bond_energy(const Lattice& lat) {
+double bond_energy(const Lattice& lat, std::size_t first, std::size_t count) {
   const int nown = lat.nown();
   const int ndir = lat.ndir();
-  return deterministic_sum(lat.size(), [&](std::size_t p) {
+  return deterministic_sum(count, [&](std::size_t k) {
+    const std::size_t p = first + k;
     double e = 0.0;
     for (int slot = 0; slot < nown; ++slot) {
       const std::size_t b = lat.bond(p, slot);
@@ -123,6 +219,13 @@ double bond_energy(const Lattice& lat) {
   });
 }
 
+double kinetic_energy(const Lattice& lat, std::size_t first, std::size_t count) {
+  return deterministic_sum(count, [&](std::size_t k) {
+    const std::size_t p = first + k;
+    return 0.5 * lat.mass[p] * (lat.vx[p] * lat.vx[p] + lat.vy[p] * lat.vy[p]);
+  });
+}
+
 double ForceField::contact_energy(const Lattice& lat) {
   if (!contact_)
     return 0.0;
@@ -131,6 +234,8 @@ double ForceField::contact_energy(const Lattice& lat) {
   return deterministic_sum(contact_sites_.size(), [&](std::size_t k) {
     const std::size_t p = contact_sites_[k];
     double e = 0.0;
+    if (!lat.active[p])
+      return e;
     cells_.for_each_near(lat.x[p], lat.y[p], [&](std::uint32_t q) {
       if (lat.body[q] == lat.body[p])
         return;
@@ -139,12 +244,6 @@ double ForceField::contact_energy(const Lattice& lat) {
         e += 0.25 * lat.contact_k(p, q) * (range - r) * (range - r); // half of each pair
     });
     return e;
-  });
-}
-
-double kinetic_energy(const Lattice& lat) {
-  return deterministic_sum(lat.size(), [&](std::size_t p) {
-    return 0.5 * lat.mass[p] * (lat.vx[p] * lat.vx[p] + lat.vy[p] * lat.vy[p]);
   });
 }
 

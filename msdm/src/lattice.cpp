@@ -95,6 +95,7 @@ Lattice build_lattice(const LatticeSpec& spec, std::vector<Material> phases,
   lat.phase.resize(n);
   lat.body.resize(n);
   lat.fix.assign(n, 0);
+  lat.active.assign(n, 1);
   lat.mass.resize(n);
   lat.neighbour.assign(n * ndir, kNoSite);
   const double cell_volume = spec.l0_m * spec.l0_m * spec.t_m;
@@ -168,9 +169,9 @@ double bytes_per_site(const Lattice& lat) {
   auto bytes = [](const auto& v) { return double(v.capacity() * sizeof(v[0])); };
   const double total = bytes(lat.X) + bytes(lat.Y) + bytes(lat.x) + bytes(lat.y) + bytes(lat.vx) +
                        bytes(lat.vy) + bytes(lat.fx) + bytes(lat.fy) + bytes(lat.mass) +
-                       bytes(lat.phase) + bytes(lat.fix) + bytes(lat.body) + bytes(lat.neighbour) +
-                       bytes(lat.bond_class) + bytes(lat.bond_flags) + bytes(lat.rest_m) +
-                       bytes(lat.alpha_m) + bytes(lat.coef);
+                       bytes(lat.phase) + bytes(lat.fix) + bytes(lat.body) + bytes(lat.active) +
+                       bytes(lat.neighbour) + bytes(lat.bond_class) + bytes(lat.bond_flags) +
+                       bytes(lat.rest_m) + bytes(lat.alpha_m) + bytes(lat.coef);
   return total / n;
 }
 

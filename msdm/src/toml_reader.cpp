@@ -165,6 +165,26 @@ TomlReader TomlReader::table(const char* key, bool required) const {
   return TomlReader(*t, file_, dotted(key), int(n->source().begin.line));
 }
 
+std::vector<toml::table> TomlReader::array_items(const char* key) const {
+  const toml::node* n = table_.get(key);
+  if (!n)
+    fail(key, "(missing)", "required; an array");
+  const toml::array* a = n->as_array();
+  if (!a || a->empty())
+    fail(key, show(*n), "must be a non-empty array, e.g. [1, 2, 3]");
+  std::vector<toml::table> out;
+  for (const toml::node& item : *a) {
+    toml::table t;
+    item.visit([&](auto&& v) { t.insert(key, v); });
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+TomlReader TomlReader::item_reader(const toml::table& item) const {
+  return TomlReader(item, file_, prefix_, line_);
+}
+
 toml::table parse_toml_file(const std::string& path) {
   std::ifstream in(path);
   if (!in)

@@ -16,6 +16,9 @@ msdm_test(msdm_unit_tests unit 1
   test_cell_list.cpp
   test_bond_kernels.cpp
 )
+msdm_test(msdm_abrasion_tests verification 2
+  test_abrasion.cpp
+)
 msdm_test(msdm_verification_tests verification 2
   test_patch.cpp
   test_effective_constants.cpp
@@ -30,5 +33,10 @@ add_test(NAME msdm_cli_bad_input_exit_code
 add_test(NAME msdm_cli_run_pressed_sand
   COMMAND ${CMAKE_COMMAND} -DMSDM=$<TARGET_FILE:msdm> -DSRC=${PROJECT_SOURCE_DIR}
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_run -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_run.cmake)
+add_test(NAME msdm_cli_g65
+  COMMAND ${CMAKE_COMMAND} -DMSDM=$<TARGET_FILE:msdm> -DSRC=${PROJECT_SOURCE_DIR}
+          -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_g65
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_g65.cmake)
 set_tests_properties(msdm_cli_bad_input_exit_code msdm_cli_run_pressed_sand
   PROPERTIES LABELS unit)
+set_tests_properties(msdm_cli_g65 PROPERTIES LABELS unit PROCESSORS 2)

@@ -4,16 +4,21 @@
 //   msdm calibrate MATERIAL     effective elastic constants of the lattice, measured vs analytic
 // Exit codes: 0 success, 1 the run failed (e.g. no convergence), 2 bad input.
 
+#include "msdm/abrasion.hpp"
 #include "msdm/calibration.hpp"
 #include "msdm/case_spec.hpp"
 #include "msdm/input_error.hpp"
 #include "msdm/parallel.hpp"
 #include "msdm/pressed_sand.hpp"
+#include "run_g65.hpp"
 #include "run_pressed_sand.hpp"
 
 #include <CLI/CLI.hpp>
+#include <cstdlib>
 #include <filesystem>
 #include <fmt/format.h>
+#include <mpi.h>
+#include <thread>
 
 namespace {
 
@@ -60,9 +65,36 @@ int calibrate(const std::string& material, const std::string& stencil, const std
   return 0;
 }
 
+// MPI only when launched by mpirun/srun (a plain start must not need an MPI runtime).
+bool launched_by_mpi() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "MPI_LOCALNRANKS"})
+    if (std::getenv(v))
+      return true;
+  return false;
+}
+
+struct MpiSession {
+  bool on = false;
+  int rank = 0, size = 1;
+  MpiSession() {
+    if (!launched_by_mpi())
+      return;
+    int provided = 0;
+    MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+    on = true;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+  }
+  ~MpiSession() {
+    if (on)
+      MPI_Finalize();
+  }
+};
+
 } // namespace
 
 int main(int argc, char** argv) {
+  MpiSession mpi;
   CLI::App app{"msdm: Micro-Scale Dynamic Model for abrasive wear (Elalem & Li), with "
                "verification and validation tools"};
   app.require_subcommand(1);
@@ -76,11 +108,20 @@ int main(int argc, char** argv) {
 
   std::string case_file;
   std::filesystem::path out;
-  bool quiet = false;
-  auto* run = app.add_subcommand("run", "solve a case file and write a run folder");
-  run->add_option("case", case_file, "case file (TOML), e.g. cases/pressed_sand.toml")->required();
+  bool quiet = false, resume = false;
+  int jobs = int(std::max(1u, std::thread::hardware_concurrency()));
+  auto* run = app.add_subcommand(
+      "run", "solve a case file and write a run folder (a g65 case with [sweep] runs the sweep; "
+             "under mpirun its runs are split over the ranks)");
+  run->add_option("case", case_file,
+                  "case file (TOML), e.g. cases/pressed_sand.toml or cases/g65/ch3_loads.toml")
+      ->required();
   run->add_option("--out", out, "run folder to write (created if missing)")->required();
   run->add_flag("--quiet", quiet, "no progress output");
+  run->add_flag("--resume", resume,
+                "g65: continue from the last checkpoint and skip sweep runs already finished");
+  run->add_option("--jobs", jobs, "g65 sweeps: runs at once on this machine (default: cores)")
+      ->check(CLI::Range(1, 1024));
 
   auto* check = app.add_subcommand("check", "validate a case file without running it");
   check->add_option("case", case_file, "case file (TOML)")->required();
@@ -107,6 +148,19 @@ int main(int argc, char** argv) {
   try {
     if (*cal)
       return calibrate(material, stencil, plane, materials);
+    if (read_problem_kind(case_file) == "g65") {
+      const G65File gf = read_g65_case(case_file);
+      if (*check) {
+        const AbrasionSim sim(gf.runs.front().c);
+        fmt::print("{}: valid g65 case ({} preset), {} run(s), {} sites, dt {:.4g} (limit {:.4g}), "
+                   "~{} steps per pass\n",
+                   case_file, gf.base.preset, gf.runs.size(), sim.lattice().size(), sim.dt_s(),
+                   sim.stable_step().dt_critical_s, sim.steps_per_pass_estimate());
+        return 0;
+      }
+      tools::G65RunOptions opt{out, quiet, resume, jobs, mpi.rank, mpi.size};
+      return tools::run_g65(gf, opt);
+    }
     const CaseFile cf = read_case(case_file);
     if (*check) {
       const PressedSandProblem prob = build_pressed_sand(cf.pressed_sand);

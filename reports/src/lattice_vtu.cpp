@@ -1,6 +1,7 @@
 #include "msdm_reports/lattice_vtu.hpp"
 
 #include "msdm_reports/atomic_file.hpp"
+#include "write_grid.hpp"
 
 #include <cmath>
 #include <limits>
@@ -111,15 +112,7 @@ void write_lattice_vtu(const std::filesystem::path& path, const Lattice& lat,
                  vtkDataArray::SafeDownCast(force)})
     grid->GetCellData()->AddArray(a);
 
-  write_atomically(path, [&](const std::filesystem::path& tmp) {
-    auto writer = vtkSmartPointer<vtkXMLUnstructuredGridWriter>::New();
-    writer->SetFileName(tmp.c_str());
-    writer->SetInputData(grid);
-    writer->SetDataModeToAppended();
-    writer->EncodeAppendedDataOff();
-    if (writer->Write() != 1)
-      throw std::runtime_error("VTK could not write " + tmp.string());
-  });
+  write_grid(path, grid);
 }
 
 } // namespace msdm::reports

@@ -57,6 +57,9 @@ struct CaseFile {
 
 CaseFile read_case(const std::string& path);
 
+// The 'problem' key of a case file ("pressed_sand" or "g65"), validated.
+std::string read_problem_kind(const std::string& path);
+
 // The materials table used when a case does not name one.
 std::string default_materials_path(const std::string& case_path);
 

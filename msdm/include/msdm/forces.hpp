@@ -6,6 +6,12 @@
 // each owned bond and stores its force/length; pass 2 gathers, per site and in the fixed
 // mirror-paired direction order, coef * (r_q - r_p). Contact is also gathered per site (each
 // pair is evaluated from both ends, symmetrically). Any thread count gives the same bits.
+//
+// Contact uses a pair list with a skin (Verlet list): candidate pairs closer than l0 + skin
+// are found with a cell list and kept until some site has moved more than skin/2 since; only
+// pairs inside l0 act. Each site's candidates are sorted by partner index, so the forces do
+// not depend on when the list was last rebuilt (a run resumed from a checkpoint, which
+// rebuilds at once, stays bit-identical to an uninterrupted one).
 
 #include "msdm/bond_kernels.hpp"
 #include "msdm/lattice.hpp"
@@ -25,7 +31,10 @@ struct PointLoad {
 // A uniform grid of cells of edge >= contact range over the contact-capable sites.
 class CellList {
 public:
+  // Bins the active sites of contact-capable bodies.
   void build(const Lattice& lat, double cell_m);
+  // Bins the given sites.
+  void build_from(const Lattice& lat, double cell_m, std::vector<std::uint32_t> sites);
   // Calls visit(q) for every site in the 3x3 cells around (x, y).
   template <class Visit> void for_each_near(double x, double y, Visit&& visit) const;
   bool empty() const { return sites_.empty(); }
@@ -44,7 +53,8 @@ struct ForceStats {
 
 class ForceField {
 public:
-  explicit ForceField(const Lattice& lat, BondKernel kernel = BondKernel::fast);
+  explicit ForceField(const Lattice& lat, BondKernel kernel = BondKernel::fast,
+                      double skin_fraction = 0.3);
   // Updates bond states to the current positions and writes total forces (bonds + contact +
   // loads). Fixed degrees of freedom keep their force (a reaction), the integrator ignores it.
   ForceStats evaluate(Lattice& lat, const std::vector<PointLoad>& loads);
@@ -52,18 +62,40 @@ public:
   bool has_contact() const { return contact_; }
   // Energy stored in contact overlaps, 1/2 k (l0 - r)^2 per pair (J).
   double contact_energy(const Lattice& lat);
+  // Forces a rebuild of the contact pair list at the next evaluation: call it after sites
+  // were removed or activated, or moved other than by the integrator.
+  void invalidate_contacts() { list_valid_ = false; }
+  std::size_t contact_list_builds() const { return builds_; }
 
 private:
+  bool contact_list_stale(const Lattice& lat) const;
+  void rebuild_contact_list(const Lattice& lat);
+
   BondKernel kernel_;
   BondClassTable classes_;
   bool contact_ = false;
+  double skin_m_ = 0.0;
   CellList cells_;
-  std::vector<std::uint32_t> contact_sites_;
+  std::vector<std::uint32_t> contact_sites_; // sites of contact-capable bodies
+  // The pair list: sites with candidates, and their candidates (CSR, sorted by index).
+  bool list_valid_ = false;
+  std::size_t builds_ = 0;
+  std::vector<double> built_x_, built_y_; // positions of contact_sites_ at the last build
+  std::vector<std::uint32_t> near_sites_, near_start_, near_q_;
+  std::vector<std::uint64_t> pairs_;    // rebuild scratch
+  std::vector<std::uint32_t> touching_; // contacts per listed site, per evaluation
 };
 
 // Elastic energy stored in live bonds, 1/2 k_e (l - l_r)^2 each (J).
-double bond_energy(const Lattice& lat);
-double kinetic_energy(const Lattice& lat);
+// Over sites [first, first + count) (bonds by their owner), or over the whole lattice.
+double bond_energy(const Lattice& lat, std::size_t first, std::size_t count);
+double kinetic_energy(const Lattice& lat, std::size_t first, std::size_t count);
+inline double bond_energy(const Lattice& lat) {
+  return bond_energy(lat, 0, lat.size());
+}
+inline double kinetic_energy(const Lattice& lat) {
+  return kinetic_energy(lat, 0, lat.size());
+}
 
 template <class Visit> void CellList::for_each_near(double x, double y, Visit&& visit) const {
   const int ci = int(std::floor((x - x0_) / h_));

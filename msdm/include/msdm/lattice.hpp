@@ -56,6 +56,9 @@ struct Lattice {
   std::vector<double> fx, fy; // total force of the last evaluation (N)
   std::vector<double> mass;   // kg
   std::vector<std::uint8_t> phase, fix, body;
+  // 1 while a site takes part in the simulation; 0 once it is removed (a worn chip or a lost
+  // piece of sand). A removed site is fixed, has no live bonds and is ignored by contact.
+  std::vector<std::uint8_t> active;
   std::vector<std::int32_t> neighbour; // site * ndir + direction -> site or kNoSite
 
   // Owned bonds, slot-major: index slot * size() + site (see bond()), so that the force

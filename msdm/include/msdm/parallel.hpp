@@ -15,8 +15,12 @@ namespace msdm {
 int max_threads();
 void set_threads(int n);
 
+// Loops too short to pay for waking a thread team run on the calling thread (a team that spins
+// at a barrier on a busy machine costs more than the loop).
+inline constexpr std::size_t kParallelMin = 1024;
+
 template <class Body> void parallel_for(std::size_t n, Body&& body) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
   for (std::size_t i = 0; i < n; ++i)
     body(i);
 }
@@ -31,7 +35,7 @@ template <class Chunk> void chunked_for(std::size_t begin, std::size_t end, Chun
   if (end <= begin)
     return;
   const std::size_t nchunks = (end - begin + kChunk - 1) / kChunk;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nchunks > 1)
   for (std::size_t k = 0; k < nchunks; ++k) {
     const std::size_t b = begin + k * kChunk;
     chunk(b, b + kChunk < end ? b + kChunk : end);
@@ -44,7 +48,7 @@ std::size_t chunked_count(std::size_t begin, std::size_t end, Chunk&& chunk) {
     return 0;
   const std::size_t nchunks = (end - begin + kChunk - 1) / kChunk;
   std::size_t total = 0;
-#pragma omp parallel for schedule(static) reduction(+ : total)
+#pragma omp parallel for schedule(static) reduction(+ : total) if (nchunks > 1)
   for (std::size_t k = 0; k < nchunks; ++k) {
     const std::size_t b = begin + k * kChunk;
     total += chunk(b, b + kChunk < end ? b + kChunk : end);
@@ -55,7 +59,7 @@ std::size_t chunked_count(std::size_t begin, std::size_t end, Chunk&& chunk) {
 template <class Term> double deterministic_sum(std::size_t n, Term&& term) {
   const std::size_t nblocks = (n + kReductionBlock - 1) / kReductionBlock;
   std::vector<double> partial(nblocks, 0.0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nblocks > 1)
   for (std::size_t b = 0; b < nblocks; ++b) {
     const std::size_t end = (b + 1) * kReductionBlock < n ? (b + 1) * kReductionBlock : n;
     double s = 0.0;
@@ -72,7 +76,7 @@ template <class Term> double deterministic_sum(std::size_t n, Term&& term) {
 template <class Term> double deterministic_max(std::size_t n, Term&& term) {
   const std::size_t nblocks = (n + kReductionBlock - 1) / kReductionBlock;
   std::vector<double> partial(nblocks, 0.0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nblocks > 1)
   for (std::size_t b = 0; b < nblocks; ++b) {
     const std::size_t end = (b + 1) * kReductionBlock < n ? (b + 1) * kReductionBlock : n;
     double m = 0.0;

@@ -53,6 +53,11 @@ public:
   std::string string(const char* key, const std::string& fallback) const;
   std::string choice(const char* key, const std::string& fallback,
                      std::initializer_list<const char*> allowed) const;
+  // The items of a non-empty array under 'key', each as a one-key table {key = item}, so the
+  // same getters (and error messages) serve a swept value and a single one.
+  std::vector<toml::table> array_items(const char* key) const;
+  // A reader over one of those item tables, reporting errors at this section's key.
+  TomlReader item_reader(const toml::table& item) const;
   // A sub-table; an empty one when absent and not required.
   TomlReader table(const char* key, bool required) const;
 

@@ -1,0 +1,122 @@
+#pragma once
+// Rubber-wheel abrasion (model.md section 3): sand grains, square clusters of sand sites, cross
+// the specimen one after another under the wheel. Per step:
+// - the wheel drags each grain: the horizontal velocity of the grain's top surviving row is
+//   reset to the wheel speed before the step, so after it that row moves at the wheel speed
+//   plus the deviation its interaction with the specimen caused in that step;
+// - the wheel presses it: the Hertz pressure at the grain's position times its footprint and
+//   the load-sharing factor (thesis preset: the code's load profile), a grain_n-th of it on
+//   each site of that row (a broken grain carries the pressure on what is left of its top),
+//   optionally only above the thesis code's stepped depth limit;
+// - bonds, contact (pair list), symplectic Euler.
+// Every wear_interval steps: connected components; whatever part of the specimen is cut off
+// from its fixed boundary is worn and removed, sand cut off from the grain is lost.
+// A pass ends when the wheel has carried the grain across the specimen (to its fixed right
+// column); the next grain meets the damaged specimen.
+
+#include "msdm/forces.hpp"
+#include "msdm/g65_case.hpp"
+#include "msdm/integrator.hpp"
+#include "msdm/wheel.hpp"
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace msdm {
+
+struct PassResult {
+  std::size_t steps = 0;
+  std::size_t worn_sites = 0;            // specimen sites worn during this pass
+  std::size_t worn_isolated_sites = 0;   // of those, the ones the thesis code would count
+  std::size_t above_surface_sites = 0;   // removed for rising above the surface (thesis option)
+  std::size_t sand_lost_sites = 0;       // sites lost from the grain
+  double sand_damage_pct = 0.0;          // 100 x sand lost / grain sites
+  double ke_sum_J = 0.0, ie_sum_J = 0.0; // specimen kinetic and bond energy, summed over checks
+  double ke_ie_ratio() const { return ie_sum_J > 0.0 ? ke_sum_J / ie_sum_J : 0.0; }
+  std::size_t broken_bonds = 0;
+  std::size_t max_contacts = 0;
+};
+
+struct AbrasionTotals {
+  std::size_t worn_sites = 0, worn_isolated_sites = 0, above_surface_sites = 0;
+  double volume_loss_mm3 = 0.0; // worn sites x l0^2 t (sites, in the thesis units)
+  double mean_sand_damage_pct = 0.0;
+  std::size_t steps = 0;
+  double ke_ie_ratio = 0.0; // over all passes
+};
+
+struct AbrasionCallbacks {
+  std::function<void(int pass, std::size_t step, std::size_t steps_estimate)> progress;
+  std::function<void(int pass, std::size_t step, double time_s)> frame; // movie frames
+  std::function<void()> checkpoint; // every checkpoint_every steps
+  const std::atomic<bool>* stop = nullptr;
+};
+
+// The specimen (body 0, fixed sides and bottom, centred on the contact) and one body per grain,
+// parked (inactive) until its pass.
+Lattice build_g65_lattice(const G65Case& c);
+
+class AbrasionSim {
+public:
+  static constexpr std::size_t kSpecimen = 0;
+  explicit AbrasionSim(const G65Case& c); // throws InputError (e.g. dt above the limit)
+
+  // Runs the remaining passes; false if stopped through callbacks.stop (state is consistent:
+  // a checkpoint taken now resumes exactly).
+  bool run(const AbrasionCallbacks& cb);
+
+  const Lattice& lattice() const { return lat_; }
+  const G65Case& spec() const { return c_; }
+  double dt_s() const { return dt_; }
+  const StableStep& stable_step() const { return limit_; }
+  std::size_t steps_per_pass_estimate() const { return steps_estimate_; }
+  const std::vector<PassResult>& passes() const { return passes_; }
+  AbrasionTotals totals() const;
+  int current_pass() const { return pass_; }
+  std::size_t contact_builds() const { return ff_.contact_list_builds(); }
+  // Load on the grain at centre position x (m from the contact centre), before the depth
+  // limit (N); the wheel contact (physical preset).
+  double grain_load_N(double x_m) const;
+  const HertzLineContact& hertz() const { return hertz_; }
+  double wave_speed_m_s() const; // 1D bar wave speed of the specimen, with mass scaling
+  double surface_y_m() const { return surface_y_; }
+  double specimen_width_m() const;
+
+  // Checkpoints: the whole state, a fingerprint of the case and a checksum, as bytes (the
+  // tool writes them atomically). Restoring refuses bytes written for another case or damaged
+  // (InputError naming 'source').
+  std::string checkpoint_bytes() const;
+  void restore_checkpoint(const std::string& bytes, const std::string& source);
+  std::uint64_t fingerprint() const;
+
+private:
+  void start_pass();
+  void end_pass();
+  void wear_check();
+  void update_driven_row();
+  void apply_wheel();
+  std::size_t grain_body() const { return std::size_t(pass_) + 1; }
+
+  G65Case c_;
+  Lattice lat_;
+  ForceField ff_;
+  StableStep limit_;
+  double dt_ = 0.0;
+  HertzLineContact hertz_;
+  double surface_y_ = 0.0;
+  std::size_t steps_estimate_ = 0;
+  std::vector<PointLoad> loads_;
+
+  // State (all of it goes into a checkpoint).
+  int pass_ = 0;         // index of the grain now passing (== grains when done)
+  bool in_pass_ = false; // the grain of pass_ is active
+  std::size_t step_in_pass_ = 0, total_steps_ = 0;
+  std::vector<std::size_t> driven_; // the grain's top surviving row
+  std::vector<PassResult> passes_;
+  PassResult current_;
+};
+
+} // namespace msdm

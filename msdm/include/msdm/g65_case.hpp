@@ -1,0 +1,90 @@
+#pragma once
+// Rubber-wheel (ASTM G65-like) abrasion cases (model.md section 3): the specimen, the sand
+// grains, the wheel and its load, wear accounting, and an optional sweep. Two set-ups share
+// the engine:
+// - preset "physical" (default): SI units, Hertz line contact of the wheel, mass scaling;
+// - preset "thesis": the thesis code's own set-up in its normalized units (model.md section 6),
+//   with its slips left out.
+
+#include "msdm/input_error.hpp"
+#include "msdm/lattice.hpp"
+#include "msdm/material.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace msdm {
+
+enum class WearCount : std::uint8_t {
+  clusters,      // whatever is cut off from the fixed boundary (default)
+  isolated_sites // the thesis code: only sites with every bond broken
+};
+enum class DepthLimit : std::uint8_t {
+  surface, // load only while the grain's top row is above the original surface (default): the
+           // rubber cannot follow a grain into its own groove
+  none,    // the wheel presses the grain wherever it is
+  bands    // the thesis code: load only while the grain's top is above a stepped depth
+};
+
+struct G65Case {
+  std::string file, title, materials_file;
+  std::string preset = "physical"; // "physical" or "thesis"
+  LatticeSpec lattice;
+  int refine = 1;
+  Material specimen, sand;
+  int nx = 109, ny = 57; // specimen sites (after refinement)
+  int grain_n = 3;       // grain edge in sites (after refinement)
+  int grains = 6;        // grains passing one after another
+
+  // Wheel (physical preset).
+  double wheel_radius_m = 0.1143;
+  double wheel_width_m = 0.0127;
+  double rubber_E_Pa = 6.6e6;
+  double load_N = 100.0;
+  double speed_m_s = 2.39;
+  double load_sharing = 3000.0; // how many grain footprints of wheel pressure a grain carries
+  // Thesis preset: relative load L; half-width round(29 sqrt(L)) sites, peak 1.2 sqrt(L)/5.
+  double relative_load = 1.0;
+  DepthLimit depth_limit = DepthLimit::surface;
+
+  // Wear.
+  WearCount wear_count = WearCount::clusters;
+  bool remove_above_surface = false; // the thesis code deletes sites risen above the surface
+  int wear_interval_steps = 100;     // connected components every this many steps
+
+  // Time stepping.
+  double dt_s = 0.0; // 0: dt_safety x the stable limit
+  double dt_safety = 0.5;
+  double dt_factor = 1.0; // multiplies the chosen dt (dt convergence studies)
+  InputLocation dt_location;
+  std::uint64_t seed = 1;
+  std::size_t max_steps_per_pass = 10000000;
+
+  // Outputs.
+  int movie_pass = 0;        // the pass written as a .pvd time series (0: none)
+  int frames_per_pass = 40;  // frames of that series
+  long checkpoint_every = 0; // steps between checkpoints (0: none, except on interrupt)
+
+  std::string toml_json; // the case file echoed as JSON (sweep values applied)
+};
+
+// One run of a sweep: its name, the case with the swept values applied, and those values.
+struct SweepRun {
+  std::string name;
+  G65Case c;
+  std::vector<std::pair<std::string, std::string>> values; // key -> value as text
+};
+
+struct G65File {
+  G65Case base;
+  bool has_sweep = false;
+  std::vector<std::string> sweep_keys;
+  std::vector<SweepRun> runs;      // one run (the base case) when there is no sweep
+  std::string relative_to = "max"; // relative losses: "max" of the sweep or a run name
+};
+
+// Reads and validates a g65 case file (problem = "g65"), expanding its sweep.
+G65File read_g65_case(const std::string& path);
+
+} // namespace msdm

@@ -1,0 +1,439 @@
+#include "msdm/abrasion.hpp"
+
+#include "msdm/parallel.hpp"
+#include "msdm/wear.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <fmt/format.h>
+
+namespace msdm {
+
+namespace {
+
+// splitmix64: a counter-based generator, so grain k's jitter depends on (seed, k) only.
+std::uint64_t splitmix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+double unit_uniform(std::uint64_t seed, std::uint64_t stream) {
+  return double(splitmix(seed * 0x100000001b3ULL + stream) >> 11) * 0x1.0p-53;
+}
+
+std::uint64_t fnv1a(const void* data, std::size_t n, std::uint64_t h = 0xcbf29ce484222325ULL) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= p[i];
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+// Thesis code: depth (sites below the surface) above which the load acts, by bands of 1/12
+// of the specimen width from the contact centre.
+constexpr std::array<int, 6> kThesisDepthBands{8, 6, 4, 2, 1, 0};
+
+} // namespace
+
+Lattice build_g65_lattice(const G65Case& c) {
+  BodyLayout specimen;
+  specimen.body.name = "specimen";
+  specimen.body.nx = c.nx;
+  specimen.body.ny = c.ny;
+  specimen.body.i0 = -0.5 * (c.nx - 1); // contact centre at x = 0
+  specimen.phase.assign(std::size_t(c.nx) * c.ny, 0);
+  std::vector<BodyLayout> layouts{specimen};
+  for (int g = 0; g < c.grains; ++g) {
+    BodyLayout grain;
+    grain.body.name = fmt::format("grain{}", g + 1);
+    grain.body.nx = grain.body.ny = c.grain_n;
+    // Start: over the specimen's first free column, its bottom row one spacing above the
+    // surface (touching, no force yet), so the wheel never presses it beside the specimen.
+    grain.body.i0 = specimen.body.i0 + 1.0;
+    grain.body.j0 = c.ny;
+    grain.phase.assign(std::size_t(c.grain_n) * c.grain_n, 1);
+    layouts.push_back(grain);
+  }
+  if (layouts.size() > 255)
+    throw InputError({c.file, 0}, "sand.grains", std::to_string(c.grains), "at most 254 grains");
+  Lattice lat = build_lattice(c.lattice, {c.specimen, c.sand}, layouts);
+  const Body& b = lat.bodies[AbrasionSim::kSpecimen];
+  for (int j = 0; j < b.ny; ++j)
+    for (int i = 0; i < b.nx; ++i)
+      if (i == 0 || i == b.nx - 1 || j == 0)
+        lat.fix[b.site(i, j)] = kFixXY;
+  for (std::size_t s = b.size(); s < lat.size(); ++s) { // grains wait for their pass
+    lat.active[s] = 0;
+    lat.fix[s] = kFixXY;
+  }
+  return lat;
+}
+
+AbrasionSim::AbrasionSim(const G65Case& c) : c_(c), lat_(build_g65_lattice(c)), ff_(lat_) {
+  limit_ = estimate_stable_step(lat_, true);
+  if (c.dt_s > 0.0) {
+    check_time_step(c.dt_s, limit_, c.dt_location, "run.dt_s");
+    dt_ = c.dt_s * c.dt_factor;
+  } else {
+    dt_ = c.dt_safety * limit_.dt_critical_s * c.dt_factor;
+  }
+  if (c.preset == "physical")
+    hertz_ = hertz_line_contact(c.load_N, c.wheel_width_m, c.wheel_radius_m, c.rubber_E_Pa);
+  const double l0 = c.lattice.l0_m;
+  surface_y_ = (c.ny - 1) * l0;
+  // The pass ends when the wheel has carried the grain's leading column to the specimen's
+  // fixed right column.
+  const double path = (c.nx - 2.0 - c.grain_n) * l0;
+  steps_estimate_ = std::size_t(std::ceil(path / (c.speed_m_s * dt_)));
+}
+
+double AbrasionSim::specimen_width_m() const {
+  return c_.nx * c_.lattice.l0_m;
+}
+
+double AbrasionSim::wave_speed_m_s() const {
+  return std::sqrt(c_.specimen.E_Pa / (c_.specimen.rho_kg_m3 * c_.lattice.mass_scale));
+}
+
+double AbrasionSim::grain_load_N(double x_m) const {
+  const double l0 = c_.lattice.l0_m;
+  if (c_.preset == "thesis") {
+    const double a = double(std::lround(29.0 * std::sqrt(c_.relative_load)));
+    const double s = x_m / l0 / a;
+    if (s * s >= 1.0)
+      return 0.0;
+    return 1.2 * std::sqrt(c_.relative_load) / 5.0 * std::sqrt(1.0 - s * s) * (4.0 / 9.0);
+  }
+  return hertz_.pressure_Pa(x_m) * (c_.grain_n * l0) * c_.lattice.t_m * c_.load_sharing;
+}
+
+void AbrasionSim::update_driven_row() {
+  driven_.clear();
+  const Body& g = lat_.bodies[grain_body()];
+  for (int j = g.ny - 1; j >= 0 && driven_.empty(); --j)
+    for (int i = 0; i < g.nx; ++i)
+      if (lat_.active[g.site(i, j)])
+        driven_.push_back(g.site(i, j));
+}
+
+void AbrasionSim::apply_wheel() {
+  loads_.clear();
+  if (driven_.empty())
+    return;
+  double xc = 0.0, yc = 0.0;
+  for (std::size_t s : driven_) {
+    xc += lat_.x[s];
+    yc += lat_.y[s];
+  }
+  xc /= double(driven_.size());
+  yc /= double(driven_.size());
+  double F = grain_load_N(xc);
+  if (c_.depth_limit == DepthLimit::surface && yc < surface_y_)
+    F = 0.0;
+  if (c_.depth_limit == DepthLimit::bands) {
+    const double band_w = specimen_width_m() / 12.0;
+    const std::size_t band = std::size_t(std::abs(xc) / band_w);
+    const int depth = band < kThesisDepthBands.size() ? kThesisDepthBands[band] : 0;
+    if (yc < surface_y_ - depth * c_.lattice.l0_m)
+      F = 0.0;
+  }
+  // The wheel presses the grain's top surface: a grain that lost part of its top row carries
+  // the pressure on what is left of it, not the whole grain's load on fewer sites.
+  const double per_site = -F / double(c_.grain_n);
+  for (std::size_t s : driven_)
+    loads_.push_back({s, 0.0, per_site});
+}
+
+void AbrasionSim::start_pass() {
+  const Body& g = lat_.bodies[grain_body()];
+  const double l0 = c_.lattice.l0_m;
+  // Seeded jitter of where the grain enters, up to one spacing along the path, so seeds sample
+  // different grain-lattice registrations. No gap in height: a grain dropped from any height
+  // under the full load would hit the specimen at speed.
+  const double jx = l0 * unit_uniform(c_.seed, std::uint64_t(pass_));
+  for (std::size_t s = g.first_site; s < g.first_site + g.size(); ++s) {
+    lat_.active[s] = 1;
+    lat_.fix[s] = 0;
+    lat_.x[s] = lat_.X[s] + jx;
+    lat_.y[s] = lat_.Y[s];
+    lat_.vx[s] = c_.speed_m_s;
+    lat_.vy[s] = 0.0;
+  }
+  current_ = {};
+  step_in_pass_ = 0;
+  in_pass_ = true;
+  update_driven_row();
+  apply_wheel();
+  ff_.invalidate_contacts();
+  ff_.evaluate(lat_, loads_);
+}
+
+void AbrasionSim::wear_check() {
+  bool removed = false;
+  const Body& sp = lat_.bodies[kSpecimen];
+  const double l0 = c_.lattice.l0_m;
+  if (c_.remove_above_surface) {
+    std::vector<std::size_t> up;
+    for (std::size_t s = sp.first_site; s < sp.first_site + sp.size(); ++s)
+      if (lat_.active[s] && lat_.y[s] > surface_y_ + 0.5 * l0)
+        up.push_back(s);
+    current_.above_surface_sites += up.size();
+    remove_sites(lat_, up);
+    removed = removed || !up.empty();
+  }
+  const std::vector<std::size_t> iso = isolated_sites(lat_, kSpecimen);
+  const std::vector<std::size_t> worn =
+      c_.wear_count == WearCount::clusters ? detached_from_anchors(lat_, kSpecimen) : iso;
+  current_.worn_sites += worn.size();
+  current_.worn_isolated_sites += iso.size();
+  remove_sites(lat_, worn);
+  removed = removed || !worn.empty();
+
+  // Sand: keep the grain's largest piece (ties: the one with the lowest site).
+  std::size_t count = 0;
+  const std::vector<std::int32_t> label = label_components(lat_, grain_body(), count);
+  if (count > 1) {
+    std::vector<std::size_t> size(count, 0);
+    for (std::int32_t l : label)
+      if (l >= 0)
+        ++size[std::size_t(l)];
+    const std::size_t main = std::size_t(std::max_element(size.begin(), size.end()) - size.begin());
+    std::vector<std::size_t> lost;
+    const Body& g = lat_.bodies[grain_body()];
+    for (std::size_t k = 0; k < label.size(); ++k)
+      if (label[k] >= 0 && std::size_t(label[k]) != main)
+        lost.push_back(g.first_site + k);
+    current_.sand_lost_sites += lost.size();
+    remove_sites(lat_, lost);
+    removed = true;
+  }
+  if (removed) {
+    ff_.invalidate_contacts();
+    update_driven_row();
+  }
+
+  // How far from quasi-static: kinetic against elastic energy of the specimen.
+  current_.ke_sum_J += kinetic_energy(lat_, sp.first_site, sp.size());
+  current_.ie_sum_J += bond_energy(lat_, sp.first_site, sp.size());
+}
+
+void AbrasionSim::end_pass() {
+  wear_check();
+  const Body& g = lat_.bodies[grain_body()];
+  current_.steps = step_in_pass_;
+  current_.sand_damage_pct = 100.0 * double(current_.sand_lost_sites) / double(g.size());
+  std::vector<std::size_t> rest;
+  for (std::size_t s = g.first_site; s < g.first_site + g.size(); ++s)
+    if (lat_.active[s])
+      rest.push_back(s);
+  remove_sites(lat_, rest); // the grain leaves with the wheel
+  passes_.push_back(current_);
+  ++pass_;
+  in_pass_ = false;
+  driven_.clear();
+  loads_.clear();
+  ff_.invalidate_contacts();
+}
+
+bool AbrasionSim::run(const AbrasionCallbacks& cb) {
+  SymplecticEuler integrator(dt_);
+  // The wheel carries the grain across the specimen in this many steps; a grain held back by
+  // the specimen is released when the wheel has passed (it never waits for the grain).
+  const std::size_t pass_steps = std::min(steps_estimate_, c_.max_steps_per_pass);
+  const std::size_t frame_every =
+      std::max<std::size_t>(1, steps_estimate_ / std::size_t(c_.frames_per_pass));
+  while (pass_ < c_.grains) {
+    if (!in_pass_) {
+      start_pass();
+      if (cb.frame && pass_ + 1 == c_.movie_pass)
+        cb.frame(pass_ + 1, 0, 0.0);
+    }
+    while (in_pass_) {
+      if (cb.stop && cb.stop->load())
+        return false;
+      for (std::size_t s : driven_)
+        lat_.vx[s] = c_.speed_m_s;
+      apply_wheel();
+      const ForceStats st = integrator.step(lat_, ff_, loads_);
+      current_.broken_bonds += st.newly_broken;
+      current_.max_contacts = std::max(current_.max_contacts, st.contacts);
+      ++step_in_pass_;
+      ++total_steps_;
+      if (step_in_pass_ % std::size_t(c_.wear_interval_steps) == 0)
+        wear_check();
+      const int pass_no = pass_ + 1;
+      const bool movie = cb.frame && pass_no == c_.movie_pass;
+      if (driven_.empty() || step_in_pass_ >= pass_steps) {
+        end_pass();
+        if (movie)
+          cb.frame(pass_no, step_in_pass_, double(step_in_pass_) * dt_);
+      } else if (movie && step_in_pass_ % frame_every == 0) {
+        cb.frame(pass_no, step_in_pass_, double(step_in_pass_) * dt_);
+      }
+      if (cb.progress && total_steps_ % 1000 == 0)
+        cb.progress(pass_no, step_in_pass_, steps_estimate_);
+      if (cb.checkpoint && c_.checkpoint_every > 0 &&
+          total_steps_ % std::size_t(c_.checkpoint_every) == 0)
+        cb.checkpoint();
+    }
+  }
+  return true;
+}
+
+AbrasionTotals AbrasionSim::totals() const {
+  AbrasionTotals t;
+  double ke = 0.0, ie = 0.0;
+  for (const PassResult& p : passes_) {
+    t.worn_sites += p.worn_sites;
+    t.worn_isolated_sites += p.worn_isolated_sites;
+    t.above_surface_sites += p.above_surface_sites;
+    t.mean_sand_damage_pct += p.sand_damage_pct / double(passes_.size());
+    t.steps += p.steps;
+    ke += p.ke_sum_J;
+    ie += p.ie_sum_J;
+  }
+  t.ke_ie_ratio = ie > 0.0 ? ke / ie : 0.0;
+  const double l0 = c_.lattice.l0_m, tt = c_.lattice.t_m;
+  const double site_volume = c_.preset == "thesis" ? 1.0 : l0 * l0 * tt * 1e9; // mm^3
+  t.volume_loss_mm3 = double(t.worn_sites) * site_volume;
+  return t;
+}
+
+// ---- checkpoints ----
+
+namespace {
+
+class Writer {
+public:
+  template <class T> void pod(const T& v) {
+    bytes.append(reinterpret_cast<const char*>(&v), sizeof v);
+  }
+  template <class T> void vec(const std::vector<T>& v) {
+    pod(std::uint64_t(v.size()));
+    bytes.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  }
+  std::string bytes;
+};
+
+class Reader {
+public:
+  Reader(const std::string& b, std::size_t pos, std::size_t end) : b_(b), pos_(pos), end_(end) {}
+  template <class T> bool pod(T& v) {
+    if (end_ - pos_ < sizeof v)
+      return false;
+    std::memcpy(&v, b_.data() + pos_, sizeof v);
+    pos_ += sizeof v;
+    return true;
+  }
+  template <class T> bool vec(std::vector<T>& v, std::size_t expected) {
+    std::uint64_t n = 0;
+    if (!pod(n) || n != expected || (end_ - pos_) / sizeof(T) < n)
+      return false;
+    v.resize(n);
+    std::memcpy(v.data(), b_.data() + pos_, n * sizeof(T));
+    pos_ += n * sizeof(T);
+    return true;
+  }
+  bool at_end() const { return pos_ == end_; }
+
+private:
+  const std::string& b_;
+  std::size_t pos_, end_;
+};
+
+constexpr char kMagic[8] = {'M', 'S', 'D', 'M', 'C', 'K', 'P', '1'};
+
+} // namespace
+
+std::uint64_t AbrasionSim::fingerprint() const {
+  // Everything that shapes the trajectory: the case as resolved (sweep values applied).
+  const std::string text = fmt::format(
+      "{}|{}|{}|{}x{}|{}|{}|{:a}|{:a}|{:a}|{}|{}|{}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{}|{}|{}|{}|"
+      "{}|{:a}|{:a}|{}|{}",
+      c_.preset, c_.specimen.name, c_.sand.name, c_.nx, c_.ny, c_.grain_n, c_.grains,
+      c_.lattice.l0_m, c_.lattice.t_m, c_.lattice.mass_scale, int(c_.lattice.stencil),
+      int(c_.lattice.plane), int(c_.lattice.law.plasticity), c_.wheel_radius_m, c_.wheel_width_m,
+      c_.rubber_E_Pa, c_.load_N, c_.speed_m_s, c_.load_sharing, c_.relative_load,
+      int(c_.depth_limit), int(c_.wear_count), int(c_.remove_above_surface), c_.wear_interval_steps,
+      int(c_.lattice.law.yield), dt_, c_.specimen.E_Pa, c_.seed, int(c_.lattice.law.fracture));
+  return fnv1a(text.data(), text.size());
+}
+
+std::string AbrasionSim::checkpoint_bytes() const {
+  Writer w;
+  w.bytes.append(kMagic, sizeof kMagic);
+  w.pod(fingerprint());
+  const std::size_t payload_begin = w.bytes.size();
+  w.vec(lat_.x), w.vec(lat_.y), w.vec(lat_.vx), w.vec(lat_.vy), w.vec(lat_.fx), w.vec(lat_.fy);
+  w.vec(lat_.fix), w.vec(lat_.active), w.vec(lat_.bond_flags), w.vec(lat_.rest_m);
+  w.vec(lat_.alpha_m), w.vec(lat_.coef);
+  w.pod(std::int32_t(pass_)), w.pod(std::uint8_t(in_pass_));
+  w.pod(std::uint64_t(step_in_pass_)), w.pod(std::uint64_t(total_steps_));
+  std::vector<std::uint64_t> driven(driven_.begin(), driven_.end());
+  w.vec(driven);
+  std::vector<PassResult> all = passes_;
+  all.push_back(current_);
+  w.vec(all);
+  const std::uint64_t sum = fnv1a(w.bytes.data() + payload_begin, w.bytes.size() - payload_begin);
+  w.pod(sum);
+  return w.bytes;
+}
+
+void AbrasionSim::restore_checkpoint(const std::string& bytes, const std::string& source) {
+  auto refuse = [&](const std::string& why) {
+    throw InputError({source, 0}, "--resume", "\"" + source + "\"", why);
+  };
+  const std::size_t head = sizeof kMagic + sizeof(std::uint64_t);
+  if (bytes.size() < head + sizeof(std::uint64_t) || std::memcmp(bytes.data(), kMagic, 8) != 0)
+    refuse("not an msdm checkpoint (bad header); delete it to start the run afresh");
+  std::uint64_t fp = 0, sum = 0;
+  std::memcpy(&fp, bytes.data() + 8, 8);
+  std::memcpy(&sum, bytes.data() + bytes.size() - 8, 8);
+  if (fp != fingerprint())
+    refuse(fmt::format("written for a different case or time step (fingerprint {:016x}, this "
+                       "case {:016x}); delete it or resume with the case that wrote it",
+                       fp, fingerprint()));
+  if (fnv1a(bytes.data() + head, bytes.size() - head - 8) != sum)
+    refuse("checksum mismatch: the checkpoint is damaged (truncated or altered)");
+  Reader r(bytes, head, bytes.size() - 8);
+  const std::size_t n = lat_.size(), nb = lat_.rest_m.size();
+  Lattice L = lat_;
+  std::int32_t pass = 0;
+  std::uint8_t in_pass = 0;
+  std::uint64_t sip = 0, tot = 0;
+  std::vector<std::uint64_t> driven;
+  std::vector<PassResult> all;
+  std::uint64_t npass = 0;
+  bool ok = r.vec(L.x, n) && r.vec(L.y, n) && r.vec(L.vx, n) && r.vec(L.vy, n) && r.vec(L.fx, n) &&
+            r.vec(L.fy, n) && r.vec(L.fix, n) && r.vec(L.active, n) && r.vec(L.bond_flags, nb) &&
+            r.vec(L.rest_m, nb) && r.vec(L.alpha_m, nb) && r.vec(L.coef, nb) && r.pod(pass) &&
+            r.pod(in_pass) && r.pod(sip) && r.pod(tot);
+  if (ok) {
+    Reader peek = r;
+    std::uint64_t nd = 0;
+    ok = peek.pod(nd) && nd <= n && r.vec(driven, nd);
+  }
+  if (ok) {
+    Reader peek = r;
+    ok = peek.pod(npass) && pass >= 0 && pass <= c_.grains && npass == std::uint64_t(pass) + 1 &&
+         r.vec(all, npass) && r.at_end();
+  }
+  if (!ok)
+    refuse("its contents do not match this lattice (sizes or counters); delete it");
+  lat_ = std::move(L);
+  pass_ = pass;
+  in_pass_ = in_pass != 0;
+  step_in_pass_ = sip;
+  total_steps_ = tot;
+  driven_.assign(driven.begin(), driven.end());
+  current_ = all.back();
+  all.pop_back();
+  passes_ = std::move(all);
+  ff_.invalidate_contacts();
+}
+
+} // namespace msdm

@@ -1,0 +1,327 @@
+#include "msdm/g65_case.hpp"
+
+#include "msdm/case_sections.hpp"
+#include "msdm/toml_reader.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <functional>
+#include <map>
+#include <sstream>
+
+namespace msdm {
+
+namespace {
+
+// The thesis code's normalized units (model.md section 6): l0 = t = 1, moduli and stresses in
+// units of 100 GPa, metal site mass 0.07547 x density in g/cm^3.
+constexpr double kThesisStressUnit_Pa = 100e9;
+constexpr double kThesisMassPerDensity = 0.07547; // site mass per g/cm^3
+
+Material thesis_units(const Material& m) {
+  Material t = m;
+  t.E_Pa = m.E_Pa / kThesisStressUnit_Pa;
+  t.sigma_y_Pa = m.sigma_y_Pa / kThesisStressUnit_Pa;
+  t.sigma_T_Pa = m.sigma_T_Pa / kThesisStressUnit_Pa;
+  t.eps_T = m.eps_f; // the code's plastic slope (sigma_T - sigma_y)/(eps_f - eps_y)
+  t.rho_kg_m3 = kThesisMassPerDensity * m.rho_kg_m3 / 1000.0;
+  return t;
+}
+
+Material thesis_sand() {
+  Material s;
+  s.name = "thesis_sand";
+  s.E_Pa = 0.7;    // 70 GPa
+  s.eps_f = 0.033; // fracture at bond length 1.033
+  s.sigma_y_Pa = s.E_Pa * s.eps_f;
+  s.sigma_T_Pa = s.sigma_y_Pa;
+  s.eps_T = s.eps_f;
+  s.brittle = true;
+  s.rho_kg_m3 = 0.3; // site mass 0.3
+  s.poisson = 0.17;
+  s.source = "thesis code (appendix): sand site mass 0.3, modulus 0.7, fracture at 1.033";
+  return s;
+}
+
+// Keys that may be swept, each read by the same function for a single value and for every
+// item of a sweep array, so the two are validated identically.
+using KeyReader = std::function<void(const TomlReader&, G65Case&, std::string& material)>;
+
+struct SweepKey {
+  const char* name;
+  bool physical, thesis; // the presets that accept it
+  KeyReader read;
+};
+
+const std::vector<SweepKey>& sweep_keys() {
+  static const std::vector<SweepKey> keys = {
+      {"material", true, true,
+       [](const TomlReader& r, G65Case&, std::string& m) { m = r.string("material"); }},
+      {"load_N", true, false,
+       [](const TomlReader& r, G65Case& c, std::string&) {
+         c.load_N = r.number("load_N", c.load_N, Range::positive("normal load of the wheel"));
+       }},
+      {"relative_load", false, true,
+       [](const TomlReader& r, G65Case& c, std::string&) {
+         c.relative_load = r.number("relative_load", c.relative_load,
+                                    Range::open_closed(0.0, 3.5, "the thesis code's range"));
+       }},
+      {"speed_m_s", true, false,
+       [](const TomlReader& r, G65Case& c, std::string&) {
+         c.speed_m_s = r.number("speed_m_s", c.speed_m_s,
+                                Range::closed(0.01, 100.0, "sliding speed of the wheel rim"));
+       }},
+      {"seed", true, true,
+       [](const TomlReader& r, G65Case& c, std::string&) {
+         c.seed = std::uint64_t(r.integer("seed", long(c.seed), 0, 1L << 62));
+       }},
+      {"dt_factor", true, true,
+       [](const TomlReader& r, G65Case& c, std::string&) {
+         c.dt_factor = r.number("dt_factor", c.dt_factor,
+                                Range::open_closed(0.0, 1.0, "multiplies the chosen time step"));
+       }},
+      {"refine", true, false,
+       [](const TomlReader& r, G65Case& c, std::string&) {
+         c.refine = int(r.integer("refine", c.refine, 1, 8, "lattice spacing divided by it"));
+       }},
+  };
+  return keys;
+}
+
+const SweepKey* find_key(const std::string& name) {
+  for (const SweepKey& k : sweep_keys())
+    if (name == k.name)
+      return &k;
+  return nullptr;
+}
+
+void read_physical(const TomlReader& root, G65Case& c, std::string& material) {
+  root.allow({"problem", "title", "preset", "materials", "lattice", "bond_law", "specimen", "sand",
+              "wheel", "wear", "run", "output", "sweep"});
+  // Mass scaling default: the one global time-compression factor (docs/g65.md).
+  read_lattice_section(root, c.lattice, c.refine, 4000.0);
+  read_bond_law_section(root, c.lattice.law);
+
+  TomlReader sp = root.table("specimen", true);
+  sp.allow({"material", "nx", "ny"});
+  sweep_keys()[0].read(sp, c, material);
+  c.nx = int(sp.integer("nx", 109, 8, 100000));
+  c.ny = int(sp.integer("ny", 57, 4, 100000));
+
+  TomlReader sa = root.table("sand", false);
+  sa.allow({"material", "grain_sites", "grains"});
+  c.grain_n = int(sa.integer("grain_sites", 3, 1, 100, "edge of a square grain in sites"));
+  c.grains = int(sa.integer("grains", 6, 1, 100000, "grains passing one after another"));
+  c.sand.name = sa.string("material", "silica_sand");
+
+  TomlReader w = root.table("wheel", false);
+  w.allow(
+      {"radius_m", "width_m", "rubber_E_Pa", "load_N", "speed_m_s", "load_sharing", "depth_limit"});
+  c.wheel_radius_m = w.number("radius_m", c.wheel_radius_m, Range::closed(1e-3, 10.0));
+  c.wheel_width_m = w.number("width_m", c.wheel_width_m, Range::closed(1e-4, 1.0));
+  c.rubber_E_Pa = w.number("rubber_E_Pa", c.rubber_E_Pa, Range::closed(1e5, 1e9));
+  find_key("load_N")->read(w, c, material);
+  find_key("speed_m_s")->read(w, c, material);
+  c.load_sharing = w.number("load_sharing", c.load_sharing,
+                            Range::closed(1e-3, 1e9, "grain footprints of pressure per grain"));
+  const std::string depth = w.choice("depth_limit", "surface", {"surface", "none", "bands"});
+  c.depth_limit = depth == "surface" ? DepthLimit::surface
+                  : depth == "none"  ? DepthLimit::none
+                                     : DepthLimit::bands;
+}
+
+void read_thesis(const TomlReader& root, G65Case& c, std::string& material) {
+  // Everything not listed is fixed by the preset (model.md section 6).
+  root.allow({"problem", "title", "preset", "materials", "specimen", "wheel", "wear", "run",
+              "output", "sweep"});
+  c.lattice.stencil = Stencil::von_neumann;
+  c.lattice.plane = PlaneMode::stress;
+  c.lattice.l0_m = 1.0;
+  c.lattice.t_m = 1.0;
+  c.lattice.mass_scale = 1.0;
+  c.lattice.law = {Plasticity::thesis, YieldMode::tension_only, FractureCriterion::total_strain};
+  c.sand = thesis_sand();
+  c.grain_n = 3;
+  c.grains = 6;
+  c.speed_m_s = 8.0; // lattice units per time unit: 0.02 l0 per step
+  c.dt_s = 1.0 / 400.0;
+  c.depth_limit = DepthLimit::bands;
+  c.wear_count = WearCount::isolated_sites;
+  c.remove_above_surface = true;
+
+  TomlReader sp = root.table("specimen", true);
+  sp.allow({"material", "nx", "ny"});
+  sweep_keys()[0].read(sp, c, material);
+  c.nx = int(sp.integer("nx", 109, 8, 100000));
+  c.ny = int(sp.integer("ny", 57, 4, 100000));
+  TomlReader w = root.table("wheel", false);
+  w.allow({"relative_load"});
+  find_key("relative_load")->read(w, c, material);
+}
+
+void read_common(const TomlReader& root, G65Case& c) {
+  TomlReader wr = root.table("wear", false);
+  wr.allow({"count", "remove_above_surface", "interval_steps"});
+  if (wr.has("count"))
+    c.wear_count = wr.choice("count", "clusters", {"clusters", "isolated_sites"}) == "clusters"
+                       ? WearCount::clusters
+                       : WearCount::isolated_sites;
+  c.remove_above_surface = wr.boolean("remove_above_surface", c.remove_above_surface);
+  c.wear_interval_steps = int(wr.integer("interval_steps", c.wear_interval_steps, 1, 1000000,
+                                         "steps between connected-component wear counts"));
+
+  TomlReader run = root.table("run", false);
+  run.allow({"dt_s", "dt_safety", "dt_factor", "seed", "max_steps_per_pass"});
+  if (run.has("dt_s")) {
+    c.dt_s = run.number("dt_s", Range::positive());
+    c.dt_location = run.where("dt_s");
+  }
+  c.dt_safety = run.number("dt_safety", c.dt_safety, Range::open_closed(0.0, 1.0));
+  std::string unused;
+  find_key("dt_factor")->read(run, c, unused);
+  find_key("seed")->read(run, c, unused);
+  c.max_steps_per_pass =
+      std::size_t(run.integer("max_steps_per_pass", long(c.max_steps_per_pass), 1, 1L << 40));
+
+  TomlReader out = root.table("output", false);
+  out.allow({"movie_pass", "frames_per_pass", "checkpoint_every_steps"});
+  c.movie_pass = int(out.integer("movie_pass", 0, 0, c.grains, "the pass to animate, 0: none"));
+  c.frames_per_pass = int(out.integer("frames_per_pass", 40, 2, 100000));
+  c.checkpoint_every = out.integer("checkpoint_every_steps", 0, 0, 1L << 40, "0: none");
+}
+
+// Geometry and materials once every value is known: refinement, materials by name (in the
+// thesis units for the thesis preset), and the checks that need several keys at once.
+void finalize(G65Case& c, const MaterialTable& table, const TomlReader& where,
+              const std::string& material) {
+  if (c.preset == "thesis") {
+    c.specimen = thesis_units(lookup_material(table, where, "material", material));
+    const int half = int(std::lround(29.0 * std::sqrt(c.relative_load)));
+    if (half > (c.nx - 1) / 2)
+      throw InputError(where.where("material"), "wheel.relative_load",
+                       fmt::format("{:g}", c.relative_load),
+                       fmt::format("the contact half-width round(29 sqrt(L)) = {} sites exceeds "
+                                   "half the specimen ({} sites); the thesis code refuses too",
+                                   half, (c.nx - 1) / 2));
+  } else {
+    c.specimen = lookup_material(table, where, "material", material);
+    const std::string sand_name = c.sand.name;
+    c.sand = lookup_material(table, where, "material", sand_name);
+    c.lattice.l0_m /= c.refine;
+    c.nx *= c.refine;
+    c.ny *= c.refine;
+    c.grain_n *= c.refine;
+  }
+  if (c.grain_n + 2 > c.nx)
+    throw InputError(where.where("material"), "sand.grain_sites", std::to_string(c.grain_n),
+                     "the grain must be narrower than the specimen");
+}
+
+std::string value_text(const toml::table& item) {
+  std::ostringstream os;
+  item.cbegin()->second.visit([&](auto&& v) {
+    if constexpr (toml::is_string<decltype(v)>)
+      os << v.get();
+    else if constexpr (toml::is_floating_point<decltype(v)>)
+      os << fmt::format("{:g}", v.get());
+    else
+      os << v;
+  });
+  return os.str();
+}
+
+} // namespace
+
+G65File read_g65_case(const std::string& path) {
+  const toml::table root_table = parse_toml_file(path);
+  TomlReader root(root_table, path, "", 1);
+  root.choice("problem", "", {"g65"});
+  G65File f;
+  G65Case& c = f.base;
+  c.file = path;
+  c.preset = root.choice("preset", "physical", {"physical", "thesis"});
+  c.title = root.string("title", "rubber-wheel abrasion");
+  c.materials_file = resolve_materials_file(root, path);
+  const MaterialTable table = read_materials(c.materials_file);
+
+  std::string material;
+  if (c.preset == "thesis")
+    read_thesis(root, c, material);
+  else
+    read_physical(root, c, material);
+  read_common(root, c);
+  if (c.dt_s > 0.0 && c.dt_location.file.empty())
+    c.dt_location = {path, 0};
+
+  std::ostringstream js;
+  js << toml::json_formatter{root_table};
+  c.toml_json = js.str();
+
+  // The sweep: the Cartesian product of its arrays, keys in alphabetical order (the last varies
+  // fastest).
+  TomlReader sw = root.table("sweep", false);
+  struct Axis {
+    const SweepKey* key;
+    std::vector<toml::table> items;
+  };
+  std::vector<Axis> axes;
+  std::vector<const char*> allowed{"relative_to"};
+  for (const SweepKey& k : sweep_keys())
+    allowed.push_back(k.name);
+  static const toml::table no_sweep;
+  const toml::table* sweep_table = root_table["sweep"].as_table();
+  for (const auto& [k, node] : sweep_table ? *sweep_table : no_sweep) {
+    const std::string name(k.str());
+    if (name == "relative_to")
+      continue;
+    const SweepKey* key = find_key(name);
+    std::string list;
+    for (const char* a : allowed)
+      list += (list.empty() ? "" : ", ") + std::string(a);
+    if (!key)
+      sw.fail(name.c_str(), "(unknown key)", "not a sweepable key; allowed: " + list);
+    if ((c.preset == "thesis" && !key->thesis) || (c.preset == "physical" && !key->physical))
+      sw.fail(name.c_str(), "(given)", "not used by preset = \"" + c.preset + "\"");
+    axes.push_back({key, sw.array_items(key->name)});
+  }
+  f.relative_to = sw.string("relative_to", "max");
+  f.has_sweep = !axes.empty();
+  for (const Axis& a : axes)
+    f.sweep_keys.push_back(a.key->name);
+
+  std::size_t total = 1;
+  for (const Axis& a : axes)
+    total *= a.items.size();
+  for (std::size_t r = 0; r < total; ++r) {
+    SweepRun run;
+    run.c = c;
+    std::string mat = material;
+    std::size_t rest = r;
+    std::vector<std::size_t> idx(axes.size());
+    for (std::size_t a = axes.size(); a-- > 0;) { // the last key varies fastest
+      idx[a] = rest % axes[a].items.size();
+      rest /= axes[a].items.size();
+    }
+    for (std::size_t a = 0; a < axes.size(); ++a) {
+      const toml::table& item = axes[a].items[idx[a]];
+      axes[a].key->read(sw.item_reader(item), run.c, mat);
+      run.values.emplace_back(axes[a].key->name, value_text(item));
+    }
+    finalize(run.c, table, root.table("specimen", true), mat);
+    for (const auto& [k, v] : run.values)
+      run.name += (run.name.empty() ? "" : "_") + k + "-" + v;
+    if (run.name.empty())
+      run.name = "run";
+    f.runs.push_back(std::move(run));
+  }
+  if (f.relative_to != "max") {
+    bool found = false;
+    for (const SweepRun& r : f.runs)
+      found = found || r.name == f.relative_to;
+    if (!found)
+      sw.fail("relative_to", "\"" + f.relative_to + "\"", "\"max\" or the name of a run");
+  }
+  return f;
+}
+
+} // namespace msdm

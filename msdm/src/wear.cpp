@@ -1,0 +1,91 @@
+#include "msdm/wear.hpp"
+
+namespace msdm {
+
+namespace {
+bool live_link(const Lattice& lat, std::size_t p, int d, std::size_t& q) {
+  const std::int32_t n = lat.neighbour[p * lat.ndir() + d];
+  if (n == kNoSite || !lat.active[std::size_t(n)])
+    return false;
+  q = std::size_t(n);
+  return lat.bond_flags[lat.bond_index(p, d)] == kBondLive;
+}
+} // namespace
+
+std::vector<std::int32_t> label_components(const Lattice& lat, std::size_t b, std::size_t& count) {
+  const Body& body = lat.bodies[b];
+  const std::size_t first = body.first_site, n = body.size();
+  std::vector<std::int32_t> label(n, -1);
+  std::vector<std::size_t> stack;
+  count = 0;
+  const int ndir = lat.ndir();
+  for (std::size_t k = 0; k < n; ++k) {
+    if (label[k] >= 0 || !lat.active[first + k])
+      continue;
+    const std::int32_t id = std::int32_t(count++);
+    label[k] = id;
+    stack.assign(1, first + k);
+    while (!stack.empty()) {
+      const std::size_t p = stack.back();
+      stack.pop_back();
+      for (int d = 0; d < ndir; ++d) {
+        std::size_t q;
+        if (live_link(lat, p, d, q) && label[q - first] < 0) {
+          label[q - first] = id;
+          stack.push_back(q);
+        }
+      }
+    }
+  }
+  return label;
+}
+
+std::vector<std::size_t> detached_from_anchors(const Lattice& lat, std::size_t b) {
+  std::size_t count = 0;
+  const std::vector<std::int32_t> label = label_components(lat, b, count);
+  const Body& body = lat.bodies[b];
+  std::vector<std::uint8_t> anchored(count, 0);
+  for (std::size_t k = 0; k < label.size(); ++k)
+    if (label[k] >= 0 && lat.fix[body.first_site + k])
+      anchored[std::size_t(label[k])] = 1;
+  std::vector<std::size_t> out;
+  for (std::size_t k = 0; k < label.size(); ++k)
+    if (label[k] >= 0 && !anchored[std::size_t(label[k])])
+      out.push_back(body.first_site + k);
+  return out;
+}
+
+std::vector<std::size_t> isolated_sites(const Lattice& lat, std::size_t b) {
+  const Body& body = lat.bodies[b];
+  std::vector<std::size_t> out;
+  for (std::size_t p = body.first_site; p < body.first_site + body.size(); ++p) {
+    if (!lat.active[p] || lat.fix[p])
+      continue;
+    bool any = false;
+    for (int d = 0; d < lat.ndir() && !any; ++d) {
+      std::size_t q;
+      any = live_link(lat, p, d, q);
+    }
+    if (!any)
+      out.push_back(p);
+  }
+  return out;
+}
+
+void remove_sites(Lattice& lat, const std::vector<std::size_t>& sites) {
+  const int ndir = lat.ndir();
+  for (std::size_t p : sites) {
+    for (int d = 0; d < ndir; ++d)
+      if (lat.neighbour[p * ndir + d] != kNoSite) {
+        const std::size_t bi = lat.bond_index(p, d);
+        if (lat.bond_flags[bi] & kBondPresent)
+          lat.bond_flags[bi] |= kBondBroken;
+        lat.coef[bi] = 0.0;
+      }
+    lat.active[p] = 0;
+    lat.fix[p] = kFixXY;
+    lat.vx[p] = lat.vy[p] = 0.0;
+  }
+}
+
+} // namespace msdm

@@ -1,0 +1,88 @@
+# The rubber-wheel runner end to end: a single run with its movie, a sweep that is interrupted
+# (SIGINT) and resumed, the same sweep split over MPI ranks, and bad input (exit 2, nothing
+# written). Finished runs must agree to the bit: passes.csv holds no timings.
+# Invoked by ctest with -DMSDM=<tool> -DSRC=<source dir> -DOUT=<scratch dir> [-DMPIEXEC=...].
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
+set(head "problem = \"g65\"\nmaterials = \"${SRC}/cases/materials.toml\"\n[lattice]\nstencil = \"moore\"\nplane = \"strain\"\nspacing_m = 100e-6\n[specimen]\nmaterial = \"Al6061\"\nnx = 30\nny = 12\n[wheel]\nload_N = 130.0\n")
+
+# Every run of sweep folder 'b' must match the uninterrupted serial sweep bit for bit.
+function(expect_same_runs b what)
+  foreach(s 1 2 3)
+    execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files
+                            ${OUT}/straight/runs/seed-${s}/passes.csv
+                            ${OUT}/${b}/runs/seed-${s}/passes.csv RESULT_VARIABLE diff)
+    if(NOT diff EQUAL 0)
+      message(FATAL_ERROR "seed ${s}: ${what} differs from the uninterrupted serial sweep")
+    endif()
+  endforeach()
+endfunction()
+
+function(run_ok)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${ARGN}: exit code ${rc}\n${out}${err}")
+  endif()
+endfunction()
+
+# 1. One run with a .pvd movie of its first pass.
+file(WRITE ${OUT}/single.toml "${head}[sand]\ngrains = 2\n[output]\nmovie_pass = 1\nframes_per_pass = 5\n")
+run_ok(${MSDM} run ${OUT}/single.toml --out ${OUT}/single --quiet)
+foreach(f summary.json passes.csv final.vtu pass1.pvd)
+  if(NOT EXISTS ${OUT}/single/${f})
+    message(FATAL_ERROR "single run: ${f} missing")
+  endif()
+endforeach()
+file(GLOB frames ${OUT}/single/movie/*.vtu)
+list(LENGTH frames nframes)
+if(nframes LESS 5)
+  message(FATAL_ERROR "single run: ${nframes} movie frames, expected at least 5")
+endif()
+
+# 2. A sweep straight through, and the same sweep interrupted and resumed.
+file(WRITE ${OUT}/sweep.toml "${head}[sand]\ngrains = 4\n[sweep]\nseed = [1, 2, 3]\n")
+run_ok(${MSDM} run ${OUT}/sweep.toml --out ${OUT}/straight --jobs 1 --quiet)
+execute_process(COMMAND timeout --preserve-status -s INT 1 ${MSDM} run ${OUT}/sweep.toml --out ${OUT}/resumed
+                        --jobs 1 --quiet RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 130)
+  message(FATAL_ERROR "interrupted sweep: exit code ${rc}, expected 130\n${out}${err}")
+endif()
+file(GLOB partial ${OUT}/resumed/runs/*/checkpoint.bin)
+if(NOT partial)
+  message(FATAL_ERROR "interrupted sweep left no checkpoint\n${out}${err}")
+endif()
+run_ok(${MSDM} run ${OUT}/sweep.toml --out ${OUT}/resumed --jobs 1 --quiet --resume)
+expect_same_runs(resumed "the resumed sweep")
+
+# 3. The same sweep under MPI, two ranks (when an MPI launcher is present).
+if(MPIEXEC)
+  set(ENV{OMPI_ALLOW_RUN_AS_ROOT} 1)
+  set(ENV{OMPI_ALLOW_RUN_AS_ROOT_CONFIRM} 1)
+  run_ok(${MPIEXEC} --oversubscribe -np 2 ${MSDM} run ${OUT}/sweep.toml --out ${OUT}/mpi
+         --jobs 1 --quiet)
+  expect_same_runs(mpi "the 2-rank MPI sweep")
+  file(READ ${OUT}/mpi/sweep.csv table)
+  string(REGEX MATCHALL ",done\n" done "${table}")
+  list(LENGTH done ndone)
+  if(NOT ndone EQUAL 3)
+    message(FATAL_ERROR "MPI sweep table lists ${ndone} finished runs, expected 3\n${table}")
+  endif()
+endif()
+
+# 4. Bad input: exit 2, a message naming key and value, no folder.
+file(WRITE ${OUT}/bad.toml "${head}[sand]\ngrains = 2\ngrain_colour = 1\n")
+execute_process(COMMAND ${MSDM} run ${OUT}/bad.toml --out ${OUT}/bad RESULT_VARIABLE rc
+                ERROR_VARIABLE err OUTPUT_QUIET)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "sand.grain_colour" OR EXISTS ${OUT}/bad)
+  message(FATAL_ERROR "unknown key: exit code ${rc}\n${err}")
+endif()
+file(MAKE_DIRECTORY ${OUT}/corrupt)
+file(WRITE ${OUT}/corrupt/checkpoint.bin "MSDMCKP1 but nothing after")
+execute_process(COMMAND ${MSDM} run ${OUT}/single.toml --out ${OUT}/corrupt --resume
+                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "checkpoint.bin")
+  message(FATAL_ERROR "corrupt checkpoint: exit code ${rc}, expected 2\n${err}")
+endif()
+if(EXISTS ${OUT}/corrupt/summary.json)
+  message(FATAL_ERROR "corrupt checkpoint: a summary was written")
+endif()

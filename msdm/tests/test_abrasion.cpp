@@ -1,0 +1,259 @@
+// Rubber-wheel abrasion: the Hertz loader against its closed form, wear by connected
+// components on hand-made damage, checkpoints (resume bit-identical, damaged or foreign files
+// refused), determinism for any thread count, and the g65 case reader's errors.
+
+#include "msdm/abrasion.hpp"
+#include "msdm/g65_case.hpp"
+#include "msdm/parallel.hpp"
+#include "msdm/wear.hpp"
+#include "msdm/wheel.hpp"
+
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+
+namespace msdm {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A small physical case: 24 x 12 specimen, two 3 x 3 grains, a high load so that it wears.
+std::string small_case(const std::string& extra = "", const std::string& wheel = "") {
+  return std::string("problem = \"g65\"\nmaterials = \"") + MSDM_SOURCE_DIR +
+         "/cases/materials.toml\"\n"
+         "[lattice]\nstencil = \"moore\"\nplane = \"strain\"\nspacing_m = 100e-6\n"
+         "[specimen]\nmaterial = \"Al6061\"\nnx = 24\nny = 12\n"
+         "[sand]\ngrains = 2\n"
+         "[wheel]\nload_N = 130.0\nspeed_m_s = 2.39\n" +
+         wheel + extra;
+}
+
+fs::path write_case(const std::string& name, const std::string& text) {
+  const fs::path p = fs::temp_directory_path() / ("msdm_abrasion_" + name + ".toml");
+  std::ofstream(p) << text;
+  return p;
+}
+
+G65Case load(const std::string& name, const std::string& text) {
+  return read_g65_case(write_case(name, text).string()).runs.front().c;
+}
+
+TEST(Hertz, HalfWidthPeakAndTotalForce) {
+  const double N = 130.0, w = 0.0127, R = 0.1143, E = 6.6e6;
+  const HertzLineContact h = hertz_line_contact(N, w, R, E);
+  const double pi = std::acos(-1.0), F = N / w;
+  EXPECT_NEAR(h.half_width_m, std::sqrt(4 * R * F / (pi * E)), 1e-15);
+  EXPECT_NEAR(h.p_max_Pa, 2 * F / (pi * h.half_width_m), 1e-9);
+  // The thesis's largest load gives 2a = 3.0 cm with this rubber modulus (model.md section 3).
+  EXPECT_NEAR(2 * h.half_width_m, 0.030, 0.0005);
+  // The elliptical pressure carries the line load: integral of P over [-a, a] = F.
+  const int n = 200000;
+  double sum = 0;
+  for (int k = 0; k < n; ++k) {
+    const double x = -h.half_width_m + (k + 0.5) * 2 * h.half_width_m / n;
+    sum += h.pressure_Pa(x) * 2 * h.half_width_m / n;
+  }
+  EXPECT_NEAR(sum / F, 1.0, 1e-6);
+  EXPECT_EQ(h.pressure_Pa(1.01 * h.half_width_m), 0.0);
+}
+
+TEST(Wear, ConnectedComponentsAndIsolatedSites) {
+  const G65Case c = load("components", small_case());
+  Lattice lat = build_g65_lattice(c);
+  const Body& b = lat.bodies[AbrasionSim::kSpecimen];
+  EXPECT_TRUE(detached_from_anchors(lat, 0).empty());
+  // Cut a 2 x 2 block at the surface loose: break every bond from it to the rest.
+  auto in_block = [&](std::size_t s) {
+    const int i = int((s - b.first_site) % b.nx), j = int((s - b.first_site) / b.nx);
+    return i >= 10 && i <= 11 && j >= b.ny - 2;
+  };
+  const int ndir = lat.ndir();
+  for (int j = 0; j < b.ny; ++j)
+    for (int i = 0; i < b.nx; ++i) {
+      const std::size_t p = b.site(i, j);
+      for (int d = 0; d < ndir; ++d) {
+        const std::int32_t q = lat.neighbour[p * ndir + d];
+        if (q != kNoSite && in_block(p) != in_block(std::size_t(q)))
+          lat.bond_flags[lat.bond_index(p, d)] |= kBondBroken;
+      }
+    }
+  const std::vector<std::size_t> worn = detached_from_anchors(lat, 0);
+  EXPECT_EQ(worn.size(), 4u);
+  EXPECT_TRUE(isolated_sites(lat, 0).empty()); // the thesis count misses a cluster
+  // Break the block's inner bonds too: now four isolated sites.
+  for (std::size_t p : worn)
+    for (int d = 0; d < ndir; ++d)
+      if (lat.neighbour[p * ndir + d] != kNoSite)
+        lat.bond_flags[lat.bond_index(p, d)] |= kBondBroken;
+  EXPECT_EQ(isolated_sites(lat, 0).size(), 4u);
+  remove_sites(lat, worn);
+  EXPECT_TRUE(detached_from_anchors(lat, 0).empty());
+  for (std::size_t p : worn)
+    EXPECT_FALSE(lat.active[p]);
+}
+
+struct Snapshot {
+  std::vector<double> x, y, vx, vy, rest;
+  std::size_t worn = 0;
+  double damage = 0;
+};
+Snapshot snapshot(const AbrasionSim& sim) {
+  const Lattice& l = sim.lattice();
+  return {
+      l.x, l.y, l.vx, l.vy, l.rest_m, sim.totals().worn_sites, sim.totals().mean_sand_damage_pct};
+}
+void expect_same(const Snapshot& a, const Snapshot& b) {
+  EXPECT_TRUE(a.x == b.x && a.y == b.y && a.vx == b.vx && a.vy == b.vy && a.rest == b.rest)
+      << "states differ";
+  EXPECT_EQ(a.worn, b.worn);
+  EXPECT_EQ(a.damage, b.damage);
+}
+
+TEST(Abrasion, WearsAndReportsDiagnostics) {
+  AbrasionSim sim(load("wears", small_case()));
+  ASSERT_TRUE(sim.run({}));
+  ASSERT_EQ(sim.passes().size(), 2u);
+  const AbrasionTotals t = sim.totals();
+  EXPECT_GT(t.worn_sites, 0u) << "130 N on Al 6061 must wear";
+  EXPECT_GT(t.steps, 0u);
+  EXPECT_EQ(t.steps, 2 * sim.steps_per_pass_estimate());
+  EXPECT_GT(t.ke_ie_ratio, 0.0);
+  EXPECT_NEAR(t.volume_loss_mm3, double(t.worn_sites) * 1e-3, 1e-12); // (100 um)^3 per site
+}
+
+TEST(Abrasion, ResumeFromCheckpointIsBitIdentical) {
+  const G65Case c = load("resume", small_case());
+  AbrasionSim straight(c);
+  ASSERT_TRUE(straight.run({}));
+
+  // Stop mid-way through the second pass, checkpoint, restore into a fresh simulation.
+  G65Case cc = c;
+  cc.checkpoint_every = long(straight.steps_per_pass_estimate() + 333);
+  AbrasionSim first(cc);
+  std::atomic<bool> stop{false};
+  std::string bytes;
+  AbrasionCallbacks cb;
+  cb.stop = &stop;
+  cb.checkpoint = [&] {
+    bytes = first.checkpoint_bytes();
+    stop = true;
+  };
+  ASSERT_FALSE(first.run(cb));
+  ASSERT_FALSE(bytes.empty());
+  AbrasionSim resumed(cc);
+  resumed.restore_checkpoint(bytes, "test.ckpt");
+  EXPECT_EQ(resumed.current_pass(), 1);
+  ASSERT_TRUE(resumed.run({}));
+  expect_same(snapshot(straight), snapshot(resumed));
+}
+
+TEST(Abrasion, DamagedOrForeignCheckpointRefused) {
+  const G65Case c = load("refuse", small_case());
+  AbrasionSim sim(c);
+  const std::string good = sim.checkpoint_bytes();
+  std::string bad = good;
+  bad[bad.size() / 2] ^= 0x5a;
+  AbrasionSim other(c);
+  try {
+    other.restore_checkpoint(bad, "run/checkpoint.bin");
+    FAIL() << "a damaged checkpoint was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("checksum"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("run/checkpoint.bin"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(other.restore_checkpoint(good.substr(0, good.size() - 100), "x"), InputError);
+  EXPECT_THROW(other.restore_checkpoint("not a checkpoint at all", "x"), InputError);
+  const G65Case c2 = load("refuse2", small_case("", "load_sharing = 2000.0\n"));
+  AbrasionSim foreign(c2);
+  try {
+    foreign.restore_checkpoint(good, "x");
+    FAIL() << "a checkpoint of another case was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("different case"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Abrasion, SameResultForAnyThreadCount) {
+  const G65Case c = load("threads", small_case());
+  const int before = max_threads();
+  set_threads(1);
+  AbrasionSim one(c);
+  one.run({});
+  set_threads(2);
+  AbrasionSim two(c);
+  two.run({});
+  set_threads(before);
+  expect_same(snapshot(one), snapshot(two));
+}
+
+TEST(Abrasion, SeedChangesTheEntryButIsReproducible) {
+  AbrasionSim a(load("seed_a", small_case("[run]\nseed = 7\n")));
+  AbrasionSim b(load("seed_b", small_case("[run]\nseed = 7\n")));
+  AbrasionSim c(load("seed_c", small_case("[run]\nseed = 8\n")));
+  a.run({});
+  b.run({});
+  c.run({});
+  expect_same(snapshot(a), snapshot(b));
+  EXPECT_NE(snapshot(a).x, snapshot(c).x);
+}
+
+TEST(G65Case, SweepExpandsInKeyOrder) {
+  const G65File f = read_g65_case(
+      write_case("sweep", small_case("[sweep]\nload_N = [50.0, 100.0]\nseed = [1, 2, 3]\n"))
+          .string());
+  ASSERT_EQ(f.runs.size(), 6u);
+  EXPECT_EQ(f.runs[0].name, "load_N-50_seed-1");
+  EXPECT_EQ(f.runs[5].name, "load_N-100_seed-3");
+  EXPECT_EQ(f.runs[4].c.load_N, 100.0);
+  EXPECT_EQ(f.runs[4].c.seed, 2u);
+}
+
+void expect_error(const std::string& name, const std::string& text, const std::string& key,
+                  const std::string& phrase) {
+  try {
+    read_g65_case(write_case(name, text).string());
+    FAIL() << name << ": accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(key), std::string::npos) << m;
+    EXPECT_NE(m.find(phrase), std::string::npos) << m;
+    EXPECT_NE(m.find(".toml"), std::string::npos) << m; // names the file
+  }
+}
+
+TEST(G65Case, BadInputNamesKeyValueAndRange) {
+  expect_error("unknown", small_case("", "rim_colour = 3\n"), "wheel.rim_colour", "unknown key");
+  expect_error("negative", small_case("", "rubber_E_Pa = -5.0\n"), "wheel.rubber_E_Pa",
+               "must be in [100000, 1e+09]");
+  expect_error("sweep_key", small_case("[sweep]\ncolour = [1]\n"), "sweep.colour",
+               "not a sweepable key");
+  expect_error("sweep_value", small_case("[sweep]\nload_N = [50.0, -1.0]\n"), "sweep.load_N",
+               "must be > 0");
+  expect_error("sweep_empty", small_case("[sweep]\nload_N = []\n"), "sweep.load_N",
+               "non-empty array");
+  expect_error("material", small_case("[sweep]\nmaterial = [\"Al6061\", \"Adamantium\"]\n"),
+               "material", "known: Al6061");
+  const std::string thesis = std::string("problem = \"g65\"\npreset = \"thesis\"\nmaterials = \"") +
+                             MSDM_SOURCE_DIR +
+                             "/cases/materials.toml\"\n[specimen]\nmaterial = "
+                             "\"D2\"\n";
+  expect_error("thesis_lattice", thesis + "[lattice]\nspacing_m = 1e-4\n", "lattice",
+               "unknown key");
+  expect_error("thesis_load", thesis + "[wheel]\nrelative_load = 3.6\n", "wheel.relative_load",
+               "must be in (0, 3.5]");
+  expect_error("thesis_wide", thesis + "nx = 60\n[wheel]\nrelative_load = 2.0\n",
+               "wheel.relative_load", "exceeds half the specimen");
+  // The time step is checked against the lattice's stable limit when the run is built.
+  try {
+    AbrasionSim sim(load("big_dt", small_case("[run]\ndt_s = 1.0\n")));
+    FAIL() << "dt above the stable limit accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("run.dt_s"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("stable limit"), std::string::npos) << e.what();
+  }
+}
+
+} // namespace
+} // namespace msdm

@@ -1,0 +1,367 @@
+#include "run_g65.hpp"
+
+#include "msdm/abrasion.hpp"
+#include "msdm/parallel.hpp"
+#include "msdm_reports/atomic_file.hpp"
+#include "msdm_reports/frame_vtu.hpp"
+#include "msdm_reports/lattice_vtu.hpp"
+#include "summary_json.hpp"
+#include "terminal_progress.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <csignal>
+#include <fmt/format.h>
+#include <fstream>
+#include <mpi.h>
+#include <mutex>
+#include <omp.h>
+#include <sstream>
+#include <thread>
+
+namespace msdm::tools {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_signal(int) {
+  g_stop.store(true);
+}
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+json calibration_json(const G65Case& c) {
+  // The one global calibration set (docs/g65.md), printed in every run and report.
+  if (c.preset == "thesis")
+    return {{"preset", "thesis"},
+            {"units", "normalized: l0 = t = 1, stresses / 100 GPa, site mass 0.07547 rho[g/cm3]"},
+            {"grain_load", "1.2 sqrt(L)/5 x sqrt(1 - X^2/a^2) x 4/9, a = round(29 sqrt(L))"},
+            {"speed_l0_per_time", c.speed_m_s},
+            {"dt", c.dt_s},
+            {"sand", material_json(c.sand)}};
+  return {{"preset", "physical"},
+          {"load_sharing", c.load_sharing},
+          {"mass_scale", c.lattice.mass_scale},
+          {"wheel_radius_m", c.wheel_radius_m},
+          {"wheel_width_m", c.wheel_width_m},
+          {"rubber_E_Pa", c.rubber_E_Pa},
+          {"dt_safety", c.dt_safety},
+          {"depth_limit", c.depth_limit == DepthLimit::surface ? "surface" : "other"},
+          {"sand", material_json(c.sand)}};
+}
+
+std::string passes_csv(const std::vector<PassResult>& passes) {
+  std::string s = "pass,steps,worn_sites,worn_isolated_sites,above_surface_sites,sand_lost_sites,"
+                  "sand_damage_pct,ke_ie_ratio,broken_bonds,max_contacts\n";
+  for (std::size_t k = 0; k < passes.size(); ++k) {
+    const PassResult& p = passes[k];
+    s += fmt::format("{},{},{},{},{},{},{:.6g},{:.6g},{},{}\n", k + 1, p.steps, p.worn_sites,
+                     p.worn_isolated_sites, p.above_surface_sites, p.sand_lost_sites,
+                     p.sand_damage_pct, p.ke_ie_ratio(), p.broken_bonds, p.max_contacts);
+  }
+  return s;
+}
+
+struct RunOutcome {
+  bool finished = false;
+  double seconds = 0.0;
+  std::size_t worn_sites = 0;
+};
+
+// One run into 'dir'. Completion is marked by summary.json, written last.
+RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool quiet,
+                   bool show_progress) {
+  const auto t0 = Clock::now();
+  AbrasionSim sim(run.c);
+  fs::create_directories(dir);
+  const fs::path ckpt = dir / "checkpoint.bin";
+  if (resume && fs::exists(ckpt))
+    sim.restore_checkpoint(read_file(ckpt), ckpt.string());
+  else if (fs::exists(ckpt))
+    fs::remove(ckpt); // a fresh run: an old checkpoint must not be picked up later
+
+  TerminalProgress progress(quiet || !show_progress);
+  std::vector<std::pair<double, std::string>> frames;
+  AbrasionCallbacks cb;
+  cb.stop = &g_stop;
+  cb.progress = [&](int pass, std::size_t step, std::size_t est) {
+    progress.update(
+        fmt::format("{}: pass {}/{}  step {:>8} of ~{}", run.name, pass, run.c.grains, step, est));
+  };
+  if (run.c.movie_pass > 0) {
+    fs::create_directories(dir / "movie");
+    cb.frame = [&](int pass, std::size_t step, double t) {
+      const std::string name = fmt::format("movie/pass{}_{:08d}.vtu", pass, step);
+      reports::write_frame_vtu(dir / name, sim.lattice());
+      frames.emplace_back(t, name);
+    };
+  }
+  auto save = [&] { reports::write_text_atomically(ckpt, sim.checkpoint_bytes()); };
+  cb.checkpoint = save;
+  const bool done = sim.run(cb);
+  progress.done();
+  RunOutcome out;
+  out.seconds = seconds_since(t0);
+  if (!done) {
+    save();
+    return out;
+  }
+
+  const AbrasionTotals t = sim.totals();
+  const Lattice& lat = sim.lattice();
+  if (!frames.empty())
+    reports::write_pvd(dir / fmt::format("pass{}.pvd", run.c.movie_pass), frames);
+  SiteStrain no_strain;
+  no_strain.tr_eps.assign(lat.size(), 0.0);
+  no_strain.det_F_minus_1.assign(lat.size(), 0.0);
+  reports::write_lattice_vtu(dir / "final.vtu", lat, no_strain, cell_volumetric_strain(lat));
+  reports::write_text_atomically(dir / "passes.csv", passes_csv(sim.passes()));
+
+  const G65Case& c = run.c;
+  json passes = json::array();
+  for (const PassResult& p : sim.passes())
+    passes.push_back({{"steps", p.steps},
+                      {"worn_sites", p.worn_sites},
+                      {"worn_isolated_sites", p.worn_isolated_sites},
+                      {"above_surface_sites", p.above_surface_sites},
+                      {"sand_damage_pct", p.sand_damage_pct},
+                      {"ke_ie_ratio", p.ke_ie_ratio()},
+                      {"broken_bonds", p.broken_bonds}});
+  json values = json::object();
+  for (const auto& [k, v] : run.values)
+    values[k] = v;
+  const double v_over_c = c.speed_m_s / sim.wave_speed_m_s();
+  json summary = {
+      {"tool", "msdm run"},
+      {"version", MSDM_VERSION},
+      {"problem", "g65"},
+      {"preset", c.preset},
+      {"case_file", c.file},
+      {"materials_file", c.materials_file},
+      {"run", run.name},
+      {"swept", values},
+      {"inputs", json::parse(c.toml_json)},
+      {"calibration", calibration_json(c)},
+      {"threads", max_threads()},
+      {"specimen", material_json(c.specimen)},
+      {"lattice",
+       {{"stencil", std::string(to_string(c.lattice.stencil))},
+        {"plane", std::string(to_string(c.lattice.plane))},
+        {"spacing_m", c.lattice.l0_m},
+        {"thickness_m", c.lattice.t_m},
+        {"mass_scale", c.lattice.mass_scale},
+        {"specimen_sites", {c.nx, c.ny}},
+        {"grain_sites", c.grain_n},
+        {"grains", c.grains}}},
+      {"wheel",
+       {{"load_N", c.load_N},
+        {"relative_load", c.relative_load},
+        {"speed_m_s", c.speed_m_s},
+        {"hertz_half_width_m", sim.hertz().half_width_m},
+        {"hertz_p_max_Pa", sim.hertz().p_max_Pa},
+        {"peak_grain_load_N", sim.grain_load_N(0.0)},
+        {"depth_limit", c.depth_limit == DepthLimit::bands  ? "bands"
+                        : c.depth_limit == DepthLimit::none ? "none"
+                                                            : "surface"}}},
+      {"time",
+       {{"dt_s", sim.dt_s()},
+        {"dt_critical_s", sim.stable_step().dt_critical_s},
+        {"dt_factor", c.dt_factor},
+        {"steps_per_pass_estimate", sim.steps_per_pass_estimate()},
+        {"steps", t.steps}}},
+      {"diagnostics",
+       {{"ke_ie_ratio", t.ke_ie_ratio},
+        {"wave_speed_m_s", sim.wave_speed_m_s()},
+        {"speed_over_wave_speed", v_over_c}}},
+      {"wear",
+       {{"count", c.wear_count == WearCount::clusters ? "clusters" : "isolated_sites"},
+        {"worn_sites", t.worn_sites},
+        {"worn_isolated_sites", t.worn_isolated_sites},
+        {"above_surface_sites", t.above_surface_sites},
+        {"volume_loss_mm3", t.volume_loss_mm3},
+        {"volume_unit", c.preset == "thesis" ? "sites (l0^2 t = 1)" : "mm^3"},
+        {"mean_sand_damage_pct", t.mean_sand_damage_pct}}},
+      {"passes", passes},
+      {"seed", c.seed},
+      {"timings_s", {{"total", out.seconds}}},
+      {"files", {"summary.json", "passes.csv", "final.vtu"}},
+  };
+  reports::write_text_atomically(dir / "summary.json", summary.dump(2) + "\n");
+  std::error_code ec;
+  fs::remove(ckpt, ec);
+  out.finished = true;
+  out.worn_sites = t.worn_sites;
+  return out;
+}
+
+// One row per run, built from the runs' summaries (so resumed and MPI-split sweeps agree).
+void write_sweep_table(const G65File& f, const fs::path& out) {
+  std::vector<json> rows;
+  double reference = 0.0;
+  for (const SweepRun& r : f.runs) {
+    const fs::path p = out / "runs" / r.name / "summary.json";
+    rows.push_back(fs::exists(p) ? json::parse(read_file(p)) : json());
+    if (rows.back().is_null())
+      continue;
+    const double w = rows.back()["wear"]["volume_loss_mm3"].get<double>();
+    if (f.relative_to == "max")
+      reference = std::max(reference, w);
+    else if (r.name == f.relative_to)
+      reference = w;
+  }
+  std::string csv = "run";
+  for (const std::string& k : f.sweep_keys)
+    csv += "," + k;
+  csv += ",material,hardness_HRC,load_N,relative_load,speed_m_s,seed,dt_factor,dt_s,spacing_m,"
+         "worn_sites,worn_isolated_sites,above_surface_sites,volume_loss,relative_loss,"
+         "mean_sand_damage_pct,steps,ke_ie_ratio,speed_over_wave_speed,seconds,status\n";
+  for (std::size_t i = 0; i < f.runs.size(); ++i) {
+    const SweepRun& r = f.runs[i];
+    const G65Case& c = r.c;
+    csv += r.name;
+    for (const auto& [k, v] : r.values)
+      csv += "," + v;
+    csv += fmt::format(",{},{:g},{:g},{:g},{:g},{},{:g}", c.specimen.name, c.specimen.hardness_HRC,
+                       c.load_N, c.relative_load, c.speed_m_s, c.seed, c.dt_factor);
+    const json& s = rows[i];
+    if (s.is_null()) {
+      csv += ",,,,,,,,,,,,,not run\n";
+      continue;
+    }
+    const double w = s["wear"]["volume_loss_mm3"].get<double>();
+    csv += fmt::format(
+        ",{:.9g},{:.9g},{},{},{},{:.9g},{:.9g},{:.6g},{},{:.6g},{:.6g},{:.3f},done\n",
+        s["time"]["dt_s"].get<double>(), s["lattice"]["spacing_m"].get<double>(),
+        s["wear"]["worn_sites"].get<std::size_t>(),
+        s["wear"]["worn_isolated_sites"].get<std::size_t>(),
+        s["wear"]["above_surface_sites"].get<std::size_t>(), w,
+        reference > 0.0 ? w / reference : 0.0, s["wear"]["mean_sand_damage_pct"].get<double>(),
+        s["time"]["steps"].get<std::size_t>(), s["diagnostics"]["ke_ie_ratio"].get<double>(),
+        s["diagnostics"]["speed_over_wave_speed"].get<double>(),
+        s["timings_s"]["total"].get<double>());
+  }
+  reports::write_text_atomically(out / "sweep.csv", csv);
+}
+
+} // namespace
+
+int run_g65(const G65File& f, const G65RunOptions& opt) {
+  // Everything that can reject the input happens before any folder is touched.
+  for (const SweepRun& r : f.runs)
+    AbrasionSim probe(r.c);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+
+  if (!f.has_sweep) {
+    const SweepRun& r = f.runs.front();
+    if (opt.resume && fs::exists(opt.out / "summary.json")) {
+      fmt::print("{}: already complete (summary.json present); nothing to resume\n",
+                 opt.out.string());
+      return 0;
+    }
+    const RunOutcome o = run_one(r, opt.out, opt.resume, opt.quiet, true);
+    if (!o.finished) {
+      fmt::print(stderr, "msdm: interrupted; checkpoint written to {}; continue with --resume\n",
+                 (opt.out / "checkpoint.bin").string());
+      return 130;
+    }
+    const json s = json::parse(read_file(opt.out / "summary.json"));
+    fmt::print("g65 ({} preset): {} on {}, {} grains: worn {} sites ({:.6g} {}), thesis count {}, "
+               "sand damage {:.1f} %\n",
+               r.c.preset, r.c.sand.name, r.c.specimen.name, r.c.grains, o.worn_sites,
+               s["wear"]["volume_loss_mm3"].get<double>(),
+               s["wear"]["volume_unit"].get<std::string>(),
+               s["wear"]["worn_isolated_sites"].get<std::size_t>(),
+               s["wear"]["mean_sand_damage_pct"].get<double>());
+    fmt::print("  dt {:.4g} (limit {:.4g}), {} steps, KE/IE {:.3g}, v/c {:.3g}, {:.1f} s\n",
+               s["time"]["dt_s"].get<double>(), s["time"]["dt_critical_s"].get<double>(),
+               s["time"]["steps"].get<std::size_t>(), s["diagnostics"]["ke_ie_ratio"].get<double>(),
+               s["diagnostics"]["speed_over_wave_speed"].get<double>(), o.seconds);
+    fmt::print("  wrote {}/{{summary.json, passes.csv, final.vtu{}}}\n", opt.out.string(),
+               r.c.movie_pass > 0 ? fmt::format(", pass{}.pvd", r.c.movie_pass) : "");
+    return 0;
+  }
+
+  // A sweep: runs split over MPI ranks (index modulo size), then over worker threads, each
+  // run on one thread (results do not depend on the split).
+  std::vector<std::size_t> mine;
+  for (std::size_t i = 0; i < f.runs.size(); ++i)
+    if (int(i % std::size_t(opt.ranks)) == opt.rank) {
+      const fs::path done = opt.out / "runs" / f.runs[i].name / "summary.json";
+      if (opt.resume && fs::exists(done))
+        continue;
+      mine.push_back(i);
+    }
+  const std::size_t skipped = [&] {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < f.runs.size(); ++i)
+      n += (int(i % std::size_t(opt.ranks)) == opt.rank) ? 1 : 0;
+    return n - mine.size();
+  }();
+  fs::create_directories(opt.out / "runs");
+  const int jobs = std::max(1, std::min<int>(opt.jobs, int(mine.size())));
+  if (opt.rank == 0)
+    fmt::print("sweep {}: {} runs ({} on this rank of {}, {} already done), {} worker(s)\n",
+               f.base.file, f.runs.size(), mine.size() + skipped, opt.ranks, skipped, jobs);
+  std::atomic<std::size_t> next{0};
+  std::atomic<std::size_t> finished{0};
+  std::mutex print_mutex;
+  std::exception_ptr error;
+  auto worker = [&] {
+    if (jobs > 1)
+      omp_set_num_threads(1);
+    while (!g_stop.load()) {
+      const std::size_t k = next.fetch_add(1);
+      if (k >= mine.size())
+        break;
+      const SweepRun& r = f.runs[mine[k]];
+      try {
+        const RunOutcome o =
+            run_one(r, opt.out / "runs" / r.name, opt.resume, opt.quiet, jobs == 1);
+        std::lock_guard<std::mutex> lock(print_mutex);
+        if (o.finished)
+          fmt::print("  [{}/{}] {}: worn {} sites, {:.1f} s\n", ++finished, mine.size(), r.name,
+                     o.worn_sites, o.seconds);
+        std::fflush(stdout);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(print_mutex);
+        if (!error)
+          error = std::current_exception();
+        g_stop.store(true);
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 0; j < jobs; ++j)
+    pool.emplace_back(worker);
+  for (std::thread& t : pool)
+    t.join();
+  if (error)
+    std::rethrow_exception(error);
+  int interrupted = g_stop.load() ? 1 : 0;
+  if (opt.ranks > 1) {
+    int any = 0;
+    MPI_Allreduce(&interrupted, &any, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+    interrupted = any;
+  }
+  if (opt.rank == 0) {
+    write_sweep_table(f, opt.out);
+    fmt::print("  wrote {}/sweep.csv and runs/<name>/\n", opt.out.string());
+  }
+  if (interrupted) {
+    if (opt.rank == 0)
+      fmt::print(stderr, "msdm: interrupted; finished runs are kept, unfinished ones have a "
+                         "checkpoint; continue with --resume\n");
+    return 130;
+  }
+  return 0;
+}
+
+} // namespace msdm::tools

@@ -1,0 +1,22 @@
+#pragma once
+// Frames of a simulation for ParaView: the active sites at their current positions with the
+// bonds between them (broken ones flagged), and a .pvd collection that plays them in time.
+
+#include "msdm/lattice.hpp"
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace msdm::reports {
+
+// Point data: body, phase, velocity, speed_m_s; cell data (bond lines): bond_broken,
+// bond_plastic_strain. Removed (worn) sites are left out.
+void write_frame_vtu(const std::filesystem::path& path, const Lattice& lat);
+
+// A ParaView collection: (time in s, file name relative to the .pvd) per frame.
+void write_pvd(const std::filesystem::path& path,
+               const std::vector<std::pair<double, std::string>>& frames);
+
+} // namespace msdm::reports

@@ -1,0 +1,96 @@
+#include "msdm_reports/frame_vtu.hpp"
+
+#include "msdm_reports/atomic_file.hpp"
+#include "write_grid.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <stdexcept>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkIntArray.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
+namespace msdm::reports {
+
+void write_frame_vtu(const std::filesystem::path& path, const Lattice& lat) {
+  std::vector<vtkIdType> id(lat.size(), -1);
+  vtkIdType n = 0;
+  for (std::size_t s = 0; s < lat.size(); ++s)
+    if (lat.active[s])
+      id[s] = n++;
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  auto make = [](auto arr, const char* name, int comps, vtkIdType count) {
+    arr->SetName(name);
+    arr->SetNumberOfComponents(comps);
+    arr->SetNumberOfTuples(count);
+    return arr;
+  };
+  auto body = make(vtkSmartPointer<vtkIntArray>::New(), "body", 1, n);
+  auto phase = make(vtkSmartPointer<vtkIntArray>::New(), "phase", 1, n);
+  auto vel = make(vtkSmartPointer<vtkDoubleArray>::New(), "velocity_m_s", 3, n);
+  auto speed = make(vtkSmartPointer<vtkDoubleArray>::New(), "speed_m_s", 1, n);
+  for (std::size_t s = 0; s < lat.size(); ++s) {
+    if (id[s] < 0)
+      continue;
+    points->SetPoint(id[s], lat.x[s], lat.y[s], 0.0);
+    body->SetValue(id[s], lat.body[s]);
+    phase->SetValue(id[s], lat.phase[s]);
+    vel->SetTuple3(id[s], lat.vx[s], lat.vy[s], 0.0);
+    speed->SetValue(id[s], std::hypot(lat.vx[s], lat.vy[s]));
+  }
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  grid->SetPoints(points);
+  grid->GetPointData()->AddArray(body);
+  grid->GetPointData()->AddArray(phase);
+  grid->GetPointData()->AddArray(vel);
+  grid->GetPointData()->AddArray(speed);
+  grid->GetPointData()->SetActiveScalars("body");
+
+  std::vector<int> broken;
+  std::vector<double> plastic;
+  const int nown = lat.nown(), ndir = lat.ndir();
+  for (std::size_t p = 0; p < lat.size(); ++p)
+    for (int slot = 0; slot < nown; ++slot) {
+      const std::size_t b = lat.bond(p, slot);
+      if (!(lat.bond_flags[b] & kBondPresent) || id[p] < 0)
+        continue;
+      const std::size_t q = std::size_t(lat.neighbour[p * ndir + kSlotDirection[slot]]);
+      if (id[q] < 0)
+        continue;
+      const vtkIdType ids[2] = {id[p], id[q]};
+      grid->InsertNextCell(VTK_LINE, 2, ids);
+      broken.push_back((lat.bond_flags[b] & kBondBroken) ? 1 : 0);
+      plastic.push_back(lat.alpha_m[b] / lat.bond_classes[lat.bond_class[b]].L_m);
+    }
+  const vtkIdType nb = vtkIdType(broken.size());
+  auto br = make(vtkSmartPointer<vtkIntArray>::New(), "bond_broken", 1, nb);
+  auto pl = make(vtkSmartPointer<vtkDoubleArray>::New(), "bond_plastic_strain", 1, nb);
+  for (vtkIdType k = 0; k < nb; ++k) {
+    br->SetValue(k, broken[std::size_t(k)]);
+    pl->SetValue(k, plastic[std::size_t(k)]);
+  }
+  grid->GetCellData()->AddArray(br);
+  grid->GetCellData()->AddArray(pl);
+
+  write_grid(path, grid);
+}
+
+void write_pvd(const std::filesystem::path& path,
+               const std::vector<std::pair<double, std::string>>& frames) {
+  std::string xml = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n"
+                    "  <Collection>\n";
+  for (const auto& [t, file] : frames)
+    xml += fmt::format("    <DataSet timestep=\"{:.9g}\" part=\"0\" file=\"{}\"/>\n", t, file);
+  xml += "  </Collection>\n</VTKFile>\n";
+  write_text_atomically(path, xml);
+}
+
+} // namespace msdm::reports
