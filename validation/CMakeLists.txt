@@ -1,10 +1,12 @@
 # The harness: field metrics and gates (plain C++, GSL), the suite driver (the one translation
 # unit that sees deal.II, through fem_reference), and the msdm-validate tool.
-add_library(msdm_validation src/field_metrics.cpp src/gates.cpp src/strain_suite.cc)
+add_library(msdm_validation src/field_metrics.cpp src/gates.cpp src/rank_stats.cpp
+  src/wear_suite.cpp src/strain_suite.cc)
 target_include_directories(msdm_validation PUBLIC include)
-target_link_libraries(msdm_validation PUBLIC msdm_core msdm_fem GSL::gsl PRIVATE msdm_build_flags)
+target_link_libraries(msdm_validation PUBLIC msdm_core msdm_fem msdm_runner GSL::gsl
+  PRIVATE msdm_build_flags)
 
-add_executable(msdm-validate tools/msdm_validate_main.cc)
+add_executable(msdm-validate tools/msdm_validate_main.cc tools/wear_report.cc)
 target_link_libraries(msdm-validate PRIVATE msdm_validation msdm_reports CLI11::CLI11
                                             msdm_build_flags)
 

@@ -1,4 +1,4 @@
-add_executable(msdm_validation_tests test_metrics_gates.cc)
+add_executable(msdm_validation_tests test_metrics_gates.cc test_wear_checks.cc)
 target_link_libraries(msdm_validation_tests PRIVATE msdm_validation GTest::gtest GTest::gtest_main
                                                     msdm_build_flags)
 gtest_discover_tests(msdm_validation_tests PROPERTIES LABELS unit)
@@ -21,3 +21,12 @@ add_test(NAME msdm_validate_cli
   COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:msdm-validate> -DSRC=${PROJECT_SOURCE_DIR}
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_validate.cmake)
 set_tests_properties(msdm_validate_cli PROPERTIES LABELS unit)
+
+# The reduced wear suite (validation/wear_suite_ci.toml) with its gates: exit 0 (no regression),
+# a report with every claim, JUnit for CI.
+add_test(NAME validation_wear_suite
+  COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:msdm-validate>
+          -DOUT=${CMAKE_BINARY_DIR}/validation_wear_report
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_wear_suite.cmake
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(validation_wear_suite PROPERTIES LABELS validation PROCESSORS 2 TIMEOUT 900)

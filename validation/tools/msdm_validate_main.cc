@@ -1,14 +1,20 @@
 // msdm-validate: MSDM against the FEM reference, with gates CI can trust.
 //   msdm-validate suite   [--suite validation/suite.toml] [--gates validation/gates.toml] --out DIR
-//   msdm-validate compare CASE [--constants lattice|material|both] [--gates FILE] --out DIR
+//   msdm-validate wear    [--suite validation/wear_suite.toml] [--gates validation/wear_gates.toml]
+//   --out DIR msdm-validate compare CASE [--constants lattice|material|both] [--gates FILE] --out
+//   DIR
 // Exit codes: 0 all gates pass (goals may be unmet), 1 a regression gate failed or a metric
 // named by a gate is missing, 2 bad input (nothing written).
 
+#include "gate_junit.hpp"
+#include "msdm/g65_case.hpp"
 #include "msdm/input_error.hpp"
 #include "msdm_reports/atomic_file.hpp"
 #include "msdm_reports/field_report.hpp"
 #include "msdm_validation/gates.hpp"
 #include "msdm_validation/strain_suite.hpp"
+#include "msdm_validation/wear_suite.hpp"
+#include "wear_report.hpp"
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -17,6 +23,7 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <thread>
 #include <unistd.h>
 
 namespace {
@@ -263,21 +270,7 @@ int write_report(const Report& rep, const fs::path& out, const std::string& gate
   }
   reports::write_text_atomically(out / "summary.md", md);
 
-  // junit.xml
-  std::vector<reports::JUnitCase> cases;
-  int failed = 0;
-  for (const GateResult& g : results) {
-    reports::JUnitCase jc{"msdm.validation." + g.gate.kind, g.gate.name,
-                          reports::JUnitCase::Status::pass, g.message};
-    if (g.status == GateStatus::fail || g.status == GateStatus::missing) {
-      jc.status = reports::JUnitCase::Status::failure;
-      ++failed;
-    } else if (g.status == GateStatus::goal_not_met) {
-      jc.status = reports::JUnitCase::Status::skipped;
-    }
-    cases.push_back(jc);
-  }
-  reports::write_junit(out / "junit.xml", "msdm-validate", cases);
+  const int failed = write_gate_junit(results, out / "junit.xml", "msdm-validate");
 
   fmt::print("msdm-validate: report in {} (summary.md, summary.json, report.vtm, junit.xml{})\n",
              out.string(), pictures.empty() ? "" : ", PNG figures");
@@ -310,6 +303,18 @@ int main(int argc, char** argv) {
                    "FEM constants: lattice (verification), "
                    "material (validation) or both")
       ->check(CLI::IsMember({"lattice", "material", "both"}));
+  std::string wear_file = "validation/wear_suite.toml", wear_gates = "validation/wear_gates.toml";
+  int jobs = int(std::max(1u, std::thread::hardware_concurrency()));
+  bool resume = false;
+  auto* wear = app.add_subcommand(
+      "wear", "run the rubber-wheel sweeps and check the thesis's wear findings (rankings, "
+              "trends, robustness, Archard)");
+  wear->add_option("--suite", wear_file, "wear suite definition (TOML)");
+  wear->add_option("--out", out, "report folder (created if missing)")->required();
+  wear->add_option("--gates", wear_gates, "gates file (TOML); empty for none");
+  wear->add_option("--jobs", jobs, "runs at once (default: cores)")->check(CLI::Range(1, 1024));
+  wear->add_flag("--resume", resume, "reuse finished runs in the report folder");
+  wear->add_flag("--quiet", g_quiet, "no progress messages");
   for (auto* sc : {suite, compare}) {
     sc->add_option("--out", out, "report folder (created if missing)")->required();
     sc->add_option("--gates", gates_file, "gates file (TOML); empty for none");
@@ -323,6 +328,19 @@ int main(int argc, char** argv) {
   }
   const auto t0 = std::chrono::steady_clock::now();
   try {
+    if (*wear) {
+      if (!wear_gates.empty())
+        read_gates(wear_gates);
+      const WearSuiteSpec spec = read_wear_suite(wear_file);
+      for (const WearSweepSpec& sw : spec.sweeps)
+        read_g65_case(sw.case_file);
+      fs::create_directories(out);
+      WearSuiteOptions wo{out.string(), jobs, resume, g_quiet};
+      const WearSuiteResult res = run_wear_suite(spec, wo);
+      const double secs =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      return write_wear_report(spec, res, out, wear_gates, secs);
+    }
     // Everything that reads input is validated before any solver runs.
     if (!gates_file.empty())
       read_gates(gates_file);

@@ -1,0 +1,70 @@
+#pragma once
+// The wear suite (validation/wear_suite.toml): runs rubber-wheel sweeps and checks the thesis's
+// findings (cases/experiments/findings.csv) on them: rankings (exact order, Spearman, Kendall
+// tau-b, at each load and pooled), linearity (R^2, intercept), rises/falls, interior maxima,
+// sand damage against hardness; each claim re-checked with more seeds and a halved dt
+// (robustness), and against an Archard baseline (wear ~ load x distance / hardness).
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace msdm::validation {
+
+struct WearSweepSpec {
+  std::string name, case_file;
+};
+
+struct WearClaimSpec {
+  std::string id;    // findings.csv row
+  std::string sweep; // WearSweepSpec::name
+  std::string check; // ranking | linear | rises | falls | flat | interior_max | sand_hardness |
+                     // converges (along dt_factor)
+  std::string across = "load_N";      // the swept column
+  std::vector<std::string> materials; // in the claimed order for 'ranking' (most wear first)
+  double tolerance = 0.0;             // 'flat': largest relative change; 'interior_max': margin
+  bool robustness = false;            // re-check with the suite's seeds and halved dt
+};
+
+struct WearSuiteSpec {
+  std::string file;
+  std::vector<WearSweepSpec> sweeps;
+  std::vector<WearClaimSpec> claims;
+  std::vector<long> robustness_seeds;
+  double robustness_dt_factor = 0.5;
+};
+
+WearSuiteSpec read_wear_suite(const std::string& path); // throws msdm::InputError
+
+struct WearSuiteOptions {
+  std::string out;
+  int jobs = 1;
+  bool resume = false;
+  bool quiet = false;
+};
+
+// One row of a sweep.csv: column -> text.
+using SweepRow = std::map<std::string, std::string>;
+std::vector<SweepRow> read_sweep_csv(const std::string& path);
+
+struct ClaimOutcome {
+  std::string id, check, sweep, variant; // variant: "base", "seed 2", "dt/2", ...
+  bool holds = false;
+  std::string detail; // numbers behind the verdict, one line
+  std::map<std::string, double> metrics;
+};
+
+// Evaluates one claim on the rows of its sweep ('wear_column': volume_loss, or sand damage).
+ClaimOutcome check_claim(const WearClaimSpec& claim, const std::vector<SweepRow>& rows,
+                         const std::string& wear_column);
+
+struct WearSuiteResult {
+  std::vector<ClaimOutcome> outcomes;         // base, then robustness variants
+  std::vector<ClaimOutcome> archard;          // the same claims, Archard's predictions
+  std::map<std::string, double> metrics;      // wear.<claim>.<metric> for the gates
+  std::vector<std::string> calibration_lines; // the global calibration, for the report
+};
+
+WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions& opt);
+
+} // namespace msdm::validation

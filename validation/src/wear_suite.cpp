@@ -1,0 +1,397 @@
+#include "msdm_validation/wear_suite.hpp"
+
+#include "msdm/g65_case.hpp"
+#include "msdm/input_error.hpp"
+#include "msdm/toml_reader.hpp"
+#include "msdm_validation/rank_stats.hpp"
+#include "run_g65.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace msdm::validation {
+
+namespace fs = std::filesystem;
+
+WearSuiteSpec read_wear_suite(const std::string& path) {
+  const toml::table root_table = parse_toml_file(path);
+  TomlReader root(root_table, path, "", 1);
+  root.allow({"sweep", "claim", "robustness"});
+  WearSuiteSpec s;
+  s.file = path;
+  const fs::path dir = fs::path(path).parent_path();
+  auto tables = [&](const char* key) {
+    std::vector<const toml::table*> out;
+    if (const toml::array* a = root_table[key].as_array())
+      for (const toml::node& n : *a)
+        if (const toml::table* t = n.as_table())
+          out.push_back(t);
+    if (root_table.contains(key) && out.empty())
+      root.fail(key, "(given)", fmt::format("must be an array of tables ([[{}]])", key));
+    return out;
+  };
+  std::set<std::string> sweep_names;
+  for (const toml::table* t : tables("sweep")) {
+    TomlReader r(*t, path, "sweep", int(t->source().begin.line));
+    r.allow({"name", "case"});
+    WearSweepSpec w;
+    w.name = r.string("name");
+    w.case_file = (dir / r.string("case")).lexically_normal().string();
+    if (!fs::exists(w.case_file))
+      r.fail("case", "\"" + w.case_file + "\"", "case file not found");
+    if (!sweep_names.insert(w.name).second)
+      r.fail("name", "\"" + w.name + "\"", "each sweep needs its own name");
+    s.sweeps.push_back(w);
+  }
+  for (const toml::table* t : tables("claim")) {
+    TomlReader r(*t, path, "claim", int(t->source().begin.line));
+    r.allow({"id", "sweep", "check", "across", "materials", "tolerance", "robustness"});
+    WearClaimSpec c;
+    c.id = r.string("id");
+    c.sweep = r.string("sweep");
+    if (!sweep_names.count(c.sweep))
+      r.fail("sweep", "\"" + c.sweep + "\"", "not the name of a [[sweep]] above");
+    c.check = r.choice("check", "",
+                       {"ranking", "linear", "rises", "falls", "flat", "interior_max",
+                        "sand_hardness", "converges"});
+    c.across = r.choice("across", "load_N", {"load_N", "speed_m_s", "relative_load", "dt_factor"});
+    for (const toml::table& item : r.array_items("materials"))
+      c.materials.push_back(r.item_reader(item).string("materials"));
+    c.tolerance = r.number("tolerance", c.check == "flat" ? 0.1 : 0.0, Range::closed(0.0, 10.0));
+    c.robustness = r.boolean("robustness", false);
+    s.claims.push_back(c);
+  }
+  TomlReader rb = root.table("robustness", false);
+  rb.allow({"seeds", "dt_factor"});
+  if (rb.has("seeds"))
+    for (const toml::table& item : rb.array_items("seeds"))
+      s.robustness_seeds.push_back(rb.item_reader(item).integer("seeds", 0, 1L << 62));
+  s.robustness_dt_factor = rb.number("dt_factor", 0.5, Range::open(0.0, 1.0));
+  return s;
+}
+
+std::vector<SweepRow> read_sweep_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in)
+    throw std::runtime_error("cannot read " + path);
+  auto split = [](const std::string& line) {
+    std::vector<std::string> out;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ','))
+      out.push_back(cell);
+    if (!line.empty() && line.back() == ',')
+      out.emplace_back();
+    return out;
+  };
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> head = split(line);
+  std::vector<SweepRow> rows;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> cells = split(line);
+    SweepRow r;
+    for (std::size_t i = 0; i < head.size() && i < cells.size(); ++i)
+      r[head[i]] = cells[i];
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+namespace {
+
+double num(const SweepRow& r, const std::string& key) {
+  auto it = r.find(key);
+  if (it == r.end() || it->second.empty())
+    throw std::runtime_error("sweep.csv has no value for " + key);
+  return std::stod(it->second);
+}
+
+struct Series {
+  std::vector<double> x, y;
+};
+
+// Per material: wear against the swept quantity, sorted by it.
+std::map<std::string, Series> by_material(const WearClaimSpec& c, const std::vector<SweepRow>& rows,
+                                          const std::string& column) {
+  std::map<std::string, std::vector<std::pair<double, double>>> pts;
+  for (const SweepRow& r : rows) {
+    const std::string m = r.at("material");
+    if (std::find(c.materials.begin(), c.materials.end(), m) == c.materials.end())
+      continue;
+    if (r.at("status") != "done")
+      throw std::runtime_error("run " + r.at("run") + " did not finish");
+    pts[m].emplace_back(num(r, c.across), num(r, column));
+  }
+  std::map<std::string, Series> out;
+  for (const std::string& m : c.materials) {
+    auto it = pts.find(m);
+    if (it == pts.end() || it->second.empty())
+      throw std::runtime_error(
+          fmt::format("claim {}: no runs of {} in sweep {}", c.id, m, c.sweep));
+    std::sort(it->second.begin(), it->second.end());
+    for (const auto& [x, y] : it->second) {
+      out[m].x.push_back(x);
+      out[m].y.push_back(y);
+    }
+  }
+  return out;
+}
+
+std::string join(const std::vector<double>& v) {
+  std::string s;
+  for (double d : v)
+    s += fmt::format("{}{:.4g}", s.empty() ? "" : " ", d);
+  return s;
+}
+
+} // namespace
+
+ClaimOutcome check_claim(const WearClaimSpec& c, const std::vector<SweepRow>& rows,
+                         const std::string& wear_column) {
+  ClaimOutcome o;
+  o.id = c.id;
+  o.check = c.check;
+  o.sweep = c.sweep;
+  const std::string column = c.check == "sand_hardness" ? "mean_sand_damage_pct" : wear_column;
+  const std::map<std::string, Series> s = by_material(c, rows, column);
+  const std::size_t nm = c.materials.size();
+
+  if (c.check == "ranking") {
+    const std::vector<double>& xs = s.at(c.materials[0]).x;
+    std::vector<double> claimed(nm);
+    for (std::size_t k = 0; k < nm; ++k)
+      claimed[k] = double(nm - k); // most wear first
+    std::size_t exact = 0;
+    double rho_min = 1.0;
+    std::vector<double> pooled(nm, 0.0);
+    std::string detail;
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      std::vector<double> w(nm);
+      for (std::size_t k = 0; k < nm; ++k) {
+        w[k] = s.at(c.materials[k]).y.at(i);
+        pooled[k] += w[k] / double(xs.size());
+      }
+      bool ok = true;
+      for (std::size_t k = 1; k < nm; ++k)
+        ok = ok && w[k - 1] > w[k];
+      exact += ok ? 1 : 0;
+      rho_min = std::min(rho_min, spearman_rho(claimed, w));
+    }
+    o.metrics["exact_order_fraction"] = double(exact) / double(xs.size());
+    o.metrics["spearman_min"] = rho_min;
+    o.metrics["spearman_pooled"] = spearman_rho(claimed, pooled);
+    o.metrics["kendall_pooled"] = kendall_tau_b(claimed, pooled);
+    o.holds = exact == xs.size();
+    std::vector<std::size_t> order(nm);
+    for (std::size_t k = 0; k < nm; ++k)
+      order[k] = k;
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return pooled[a] > pooled[b]; });
+    for (std::size_t k : order)
+      detail += fmt::format("{}{}", detail.empty() ? "" : " > ", c.materials[k]);
+    o.detail = fmt::format("pooled order {}; exact at {}/{} values; rho pooled {:.3f}, tau-b "
+                           "{:.3f}, rho min {:.3f}",
+                           detail, exact, xs.size(), o.metrics["spearman_pooled"],
+                           o.metrics["kendall_pooled"], rho_min);
+    return o;
+  }
+
+  if (c.check == "sand_hardness") {
+    // Sand damage ranks with the target's hardness (pooled over the sweep) and rises along it.
+    std::vector<double> hrc, mean;
+    bool rising = true;
+    for (const std::string& m : c.materials) {
+      double h = 0;
+      for (const SweepRow& r : rows)
+        if (r.at("material") == m)
+          h = num(r, "hardness_HRC");
+      hrc.push_back(h);
+      const Series& se = s.at(m);
+      double sum = 0;
+      for (double v : se.y)
+        sum += v;
+      mean.push_back(sum / double(se.y.size()));
+      rising = rising && fit_line(se.x, se.y).slope > 0;
+    }
+    o.metrics["spearman_hardness"] = spearman_rho(hrc, mean);
+    o.metrics["rises_for_all"] = rising ? 1.0 : 0.0;
+    o.holds = o.metrics["spearman_hardness"] > 0.999 && rising;
+    o.detail = fmt::format("mean sand damage % by material [{}] vs HRC [{}]: rho {:.3f}; rises "
+                           "along {} for every material: {}",
+                           join(mean), join(hrc), o.metrics["spearman_hardness"], c.across,
+                           rising ? "yes" : "no");
+    return o;
+  }
+
+  bool all = true;
+  double worst = c.check == "flat" || c.check == "converges" ? 0.0 : INFINITY;
+  std::string detail;
+  for (const std::string& m : c.materials) {
+    const Series& se = s.at(m);
+    const LineFit f = fit_line(se.x, se.y);
+    double mean = 0;
+    for (double v : se.y)
+      mean += v / double(se.y.size());
+    bool ok = false;
+    std::string d;
+    if (c.check == "linear") {
+      ok = f.r2 >= 0.9;
+      worst = std::min(worst, f.r2);
+      const double rel_intercept = mean > 0 ? f.intercept / mean : 0.0;
+      o.metrics["intercept_rel." + m] = rel_intercept;
+      d = fmt::format("{}: R^2 {:.3f}, intercept/mean {:+.2f}", m, f.r2, rel_intercept);
+    } else if (c.check == "rises" || c.check == "falls") {
+      const int sign = c.check == "rises" ? 1 : -1;
+      const double mono = monotone_fraction(se.y, sign);
+      ok = f.slope * sign > 0 && (se.y.back() - se.y.front()) * sign > 0;
+      worst = std::min(worst, mono);
+      d = fmt::format("{}: [{}] slope {:+.3g}, monotone {:.2f}", m, join(se.y), f.slope, mono);
+    } else if (c.check == "flat") {
+      const double change =
+          mean > 0 ? std::abs(f.slope) * (se.x.back() - se.x.front()) / mean : 0.0;
+      ok = change <= c.tolerance;
+      worst = std::max(worst, change);
+      d = fmt::format("{}: change over the range {:.1f} % of the mean", m, 100 * change);
+    } else if (c.check == "converges") {
+      // Wear against dt (thesis figure 6-3): the change between the two smallest steps, relative
+      // to the value at the smallest, within the tolerance.
+      const double w0 = se.y.front(), w1 = se.y.size() > 1 ? se.y[1] : se.y.front();
+      const double change = w0 > 0 ? std::abs(w1 - w0) / w0 : (w1 > 0 ? INFINITY : 0.0);
+      ok = change <= c.tolerance;
+      worst = std::max(worst, change);
+      d = fmt::format("{}: wear at dt factors [{}] = [{}]; last halving changes it {:.1f} %", m,
+                      join(se.x), join(se.y), 100 * change);
+    } else if (c.check == "interior_max") {
+      const int k = interior_maximum(se.y, c.tolerance);
+      ok = k >= 0;
+      worst = std::min(worst, ok ? 1.0 : 0.0);
+      d = fmt::format("{}: [{}] maximum {}", m, join(se.y),
+                      ok ? fmt::format("inside, at {:g}", se.x[std::size_t(k)]) : "at an end");
+    }
+    all = all && ok;
+    detail += fmt::format("{}{}", detail.empty() ? "" : "; ", d);
+  }
+  o.holds = all;
+  o.metrics[c.check == "linear"                           ? "r2_min"
+            : c.check == "flat" || c.check == "converges" ? "max_relative_change"
+            : c.check == "interior_max"                   ? "interior_max"
+                                                          : "monotone_min"] = worst;
+  o.detail = detail;
+  return o;
+}
+
+namespace {
+
+// Archard: wear ~ load x sliding distance / hardness (Table 5-1 HRC as the hardness index; the
+// distance is the same for every run of a sweep, so speed does not enter).
+bool archard_rows(const std::vector<SweepRow>& rows, std::vector<SweepRow>& out) {
+  out = rows;
+  for (SweepRow& r : out) {
+    const double h = num(r, "hardness_HRC");
+    if (h <= 0)
+      return false;
+    r["volume_loss"] = fmt::format("{:.17g}", num(r, "load_N") / h);
+  }
+  return true;
+}
+
+G65File with_variant(G65File f, long seed, double dt_factor) {
+  for (SweepRun& r : f.runs) {
+    if (seed > 0)
+      r.c.seed = std::uint64_t(seed);
+    r.c.dt_factor *= dt_factor;
+  }
+  return f;
+}
+
+} // namespace
+
+WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions& opt) {
+  WearSuiteResult res;
+  struct Variant {
+    std::string label, folder;
+    long seed;
+    double dt;
+  };
+  std::map<std::string, std::vector<SweepRow>> data; // folder -> rows
+  std::set<std::string> robust_sweeps;
+  for (const WearClaimSpec& c : spec.claims)
+    if (c.robustness)
+      robust_sweeps.insert(c.sweep);
+
+  std::map<std::string, std::vector<Variant>> variants;
+  bool calibration_done = false;
+  for (const WearSweepSpec& sw : spec.sweeps) {
+    const G65File f = read_g65_case(sw.case_file);
+    if (!calibration_done) {
+      const G65Case& c = f.base;
+      res.calibration_lines.push_back(fmt::format(
+          "physical preset: load_sharing {:g}, mass_scale {:g}, wheel R {:g} m, width {:g} m, "
+          "rubber E {:g} Pa, dt_safety {:g}, sand {}",
+          c.load_sharing, c.lattice.mass_scale, c.wheel_radius_m, c.wheel_width_m, c.rubber_E_Pa,
+          c.dt_safety, c.sand.name));
+      calibration_done = f.base.preset == "physical";
+    }
+    std::vector<Variant> vs{{"base", sw.name, 0, 1.0}};
+    if (robust_sweeps.count(sw.name)) {
+      for (long s : spec.robustness_seeds)
+        vs.push_back({fmt::format("seed {}", s), fmt::format("{}_seed{}", sw.name, s), s, 1.0});
+      vs.push_back({fmt::format("dt x {:g}", spec.robustness_dt_factor), sw.name + "_dt", 0,
+                    spec.robustness_dt_factor});
+    }
+    for (const Variant& v : vs) {
+      tools::G65RunOptions ro;
+      ro.out = fs::path(opt.out) / "sweeps" / v.folder;
+      ro.quiet = opt.quiet;
+      ro.resume = opt.resume;
+      ro.jobs = opt.jobs;
+      const int rc = tools::run_g65(with_variant(f, v.seed, v.dt), ro);
+      if (rc != 0)
+        throw std::runtime_error(
+            fmt::format("sweep {} ({}) stopped with exit code {}", sw.name, v.label, rc));
+      data[v.folder] = read_sweep_csv((ro.out / "sweep.csv").string());
+    }
+    variants[sw.name] = vs;
+  }
+
+  for (const WearClaimSpec& c : spec.claims) {
+    const std::vector<Variant>& vs = variants.at(c.sweep);
+    const std::string key = "wear." + c.sweep + "." + c.id;
+    bool robust = true;
+    for (const Variant& v : vs) {
+      if (v.label != "base" && !c.robustness)
+        continue;
+      ClaimOutcome o = check_claim(c, data.at(v.folder), "volume_loss");
+      o.variant = v.label;
+      if (v.label == "base") {
+        res.metrics[key + ".holds"] = o.holds ? 1.0 : 0.0;
+        for (const auto& [k, val] : o.metrics)
+          res.metrics[key + "." + k] = val;
+      } else {
+        robust = robust && (o.holds ? 1.0 : 0.0) == res.metrics[key + ".holds"];
+      }
+      res.outcomes.push_back(o);
+    }
+    if (c.robustness)
+      res.metrics[key + ".robust"] = robust ? 1.0 : 0.0;
+    // Archard on the same runs, where the table gives every material a hardness.
+    std::vector<SweepRow> arch;
+    if (c.check != "sand_hardness" && c.check != "converges" &&
+        archard_rows(data.at(c.sweep), arch)) {
+      ClaimOutcome a = check_claim(c, arch, "volume_loss");
+      a.variant = "Archard";
+      res.metrics["archard." + c.sweep + "." + c.id + ".holds"] = a.holds ? 1.0 : 0.0;
+      res.archard.push_back(a);
+    }
+  }
+  return res;
+}
+
+} // namespace msdm::validation

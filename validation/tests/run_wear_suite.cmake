@@ -1,0 +1,21 @@
+# Runs the reduced wear suite with its gates; fails on a non-zero exit or a missing report.
+file(REMOVE_RECURSE ${OUT})
+execute_process(COMMAND ${TOOL} wear --suite validation/wear_suite_ci.toml
+                        --gates validation/wear_gates_ci.toml --out ${OUT} --jobs 2 --quiet
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message("${out}")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "msdm-validate wear: exit code ${rc}\n${out}${err}")
+endif()
+foreach(f summary.md summary.json claims.csv junit.xml)
+  if(NOT EXISTS ${OUT}/${f})
+    message(FATAL_ERROR "wear report: ${f} missing")
+  endif()
+endforeach()
+file(READ ${OUT}/summary.md md)
+foreach(claim ch5_rank ch5_d2_max ch5_sand_hardness ch3_rank load_sharing)
+  string(FIND "${md}" "${claim}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "wear report does not mention ${claim}")
+  endif()
+endforeach()

@@ -1,0 +1,87 @@
+// Rank statistics against hand-computed values, and the wear claims on synthetic sweep tables
+// (a claim must hold where the data say so and fail where they do not).
+
+#include "msdm_validation/rank_stats.hpp"
+#include "msdm_validation/wear_suite.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+namespace msdm::validation {
+namespace {
+
+TEST(RankStats, SpearmanAndKendall) {
+  EXPECT_NEAR(spearman_rho({1, 2, 3, 4}, {10, 20, 30, 40}), 1.0, 1e-12);
+  EXPECT_NEAR(spearman_rho({1, 2, 3, 4}, {40, 30, 20, 10}), -1.0, 1e-12);
+  // One adjacent swap among 4: rho = 1 - 6*2/(4*15) = 0.8; tau = (5 - 1)/6.
+  EXPECT_NEAR(spearman_rho({1, 2, 3, 4}, {1, 3, 2, 4}), 0.8, 1e-12);
+  EXPECT_NEAR(kendall_tau_b({1, 2, 3, 4}, {1, 3, 2, 4}), 4.0 / 6.0, 1e-12);
+  // Ties: tau-b = (C - D)/sqrt((n0 - t_a)(n0 - t_b)) = (5 - 0)/sqrt(6 * 5).
+  EXPECT_NEAR(kendall_tau_b({1, 2, 3, 4}, {1, 1, 2, 3}), 5.0 / std::sqrt(30.0), 1e-12);
+}
+
+TEST(RankStats, LineFitInteriorMaximumMonotone) {
+  const LineFit f = fit_line({1, 2, 3, 4}, {3, 5, 7, 9});
+  EXPECT_NEAR(f.slope, 2.0, 1e-12);
+  EXPECT_NEAR(f.intercept, 1.0, 1e-12);
+  EXPECT_NEAR(f.r2, 1.0, 1e-12);
+  EXPECT_EQ(interior_maximum({1, 3, 2}, 0.05), 1);
+  EXPECT_EQ(interior_maximum({1, 2, 3}, 0.05), -1);
+  EXPECT_EQ(interior_maximum({2.9, 3.0, 2.95}, 0.05), -1); // within the margin
+  EXPECT_NEAR(monotone_fraction({1, 2, 1.5, 3}, +1), 2.0 / 3.0, 1e-12);
+}
+
+std::vector<SweepRow> table(const std::vector<std::string>& materials,
+                            const std::vector<double>& loads,
+                            double (*wear)(std::size_t material, double load)) {
+  std::vector<SweepRow> rows;
+  for (std::size_t m = 0; m < materials.size(); ++m)
+    for (double L : loads)
+      rows.push_back({{"run", fmt::format("{}_{}", materials[m], L)},
+                      {"material", materials[m]},
+                      {"load_N", fmt::format("{}", L)},
+                      {"hardness_HRC", fmt::format("{}", 20.0 * double(m + 1))},
+                      {"volume_loss", fmt::format("{:.17g}", wear(m, L))},
+                      {"mean_sand_damage_pct", fmt::format("{:.17g}", double(m + 1) * L / 10)},
+                      {"status", "done"}});
+  return rows;
+}
+
+TEST(WearChecks, RankingLinearAndMaximum) {
+  const std::vector<std::string> mats{"A", "B", "C"};
+  const auto rows = table(mats, {25, 50, 75, 100}, [](std::size_t m, double L) {
+    return (3.0 - double(m)) * L; // A > B > C, linear
+  });
+  WearClaimSpec rank{"r", "s", "ranking", "load_N", mats};
+  EXPECT_TRUE(check_claim(rank, rows, "volume_loss").holds);
+  WearClaimSpec reversed{"r", "s", "ranking", "load_N", {"C", "B", "A"}};
+  const ClaimOutcome o = check_claim(reversed, rows, "volume_loss");
+  EXPECT_FALSE(o.holds);
+  EXPECT_NEAR(o.metrics.at("spearman_pooled"), -1.0, 1e-12);
+  WearClaimSpec lin{"l", "s", "linear", "load_N", mats};
+  EXPECT_TRUE(check_claim(lin, rows, "volume_loss").holds);
+  WearClaimSpec rises{"u", "s", "rises", "load_N", mats};
+  EXPECT_TRUE(check_claim(rises, rows, "volume_loss").holds);
+  WearClaimSpec max{"m", "s", "interior_max", "load_N", {"A"}, 0.05};
+  EXPECT_FALSE(check_claim(max, rows, "volume_loss").holds);
+  const auto peaked = table(mats, {25, 50, 75, 100}, [](std::size_t, double L) {
+    return 100.0 - (L - 60) * (L - 60) / 100; // maximum near 60
+  });
+  EXPECT_TRUE(check_claim(max, peaked, "volume_loss").holds);
+  WearClaimSpec flat{"f", "s", "flat", "load_N", {"A"}, 0.1};
+  EXPECT_FALSE(check_claim(flat, rows, "volume_loss").holds);
+  // Sand damage grows with the hardness index and with load in this table.
+  WearClaimSpec sand{"h", "s", "sand_hardness", "load_N", mats};
+  EXPECT_TRUE(check_claim(sand, rows, "volume_loss").holds);
+}
+
+TEST(WearChecks, UnfinishedRunIsAnError) {
+  auto rows = table({"A", "B"}, {1, 2}, [](std::size_t, double L) { return L; });
+  rows[1]["status"] = "not run";
+  WearClaimSpec rank{"r", "s", "ranking", "load_N", {"A", "B"}};
+  EXPECT_THROW(check_claim(rank, rows, "volume_loss"), std::runtime_error);
+}
+
+} // namespace
+} // namespace msdm::validation

@@ -1,0 +1,115 @@
+#include "wear_report.hpp"
+
+#include "gate_junit.hpp"
+#include "msdm_reports/atomic_file.hpp"
+#include "msdm_validation/gates.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+namespace msdm::validation {
+
+namespace {
+std::string verdict(bool holds) {
+  return holds ? "holds" : "does not hold";
+}
+std::string csv_cell(std::string s) {
+  for (char& ch : s)
+    if (ch == ',' || ch == '\n')
+      ch = ';';
+  return s;
+}
+} // namespace
+
+int write_wear_report(const WearSuiteSpec& spec, const WearSuiteResult& res,
+                      const std::filesystem::path& out, const std::string& gates_file,
+                      double seconds) {
+  std::vector<GateResult> gates;
+  if (!gates_file.empty())
+    gates = evaluate_gates(read_gates(gates_file), res.metrics);
+
+  std::string md = "# MSDM wear against the thesis's findings\n\n";
+  md += "Claims: cases/experiments/findings.csv. Checks: docs/g65.md. Each claim is evaluated on "
+        "the volume loss of its sweep (sand damage for sand_hardness); robustness re-runs the "
+        "sweep with other seeds and a smaller dt; Archard is wear ~ load / hardness (HRC of "
+        "Table 5-1).\n\nCalibration (one global set, docs/g65.md):\n\n";
+  for (const std::string& l : res.calibration_lines)
+    md += "- " + l + "\n";
+  md += "\n| claim | check | sweep | variant | MSDM | numbers |\n|---|---|---|---|---|---|\n";
+  std::string csv = "claim,check,sweep,variant,holds,detail\n";
+  nlohmann::json js = {{"tool", "msdm-validate wear"},
+                       {"suite", spec.file},
+                       {"calibration", res.calibration_lines},
+                       {"seconds", seconds}};
+  nlohmann::json claims = nlohmann::json::array();
+  auto row = [&](const ClaimOutcome& o) {
+    md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", o.id, o.check, o.sweep, o.variant,
+                      verdict(o.holds), o.detail);
+    csv += fmt::format("{},{},{},{},{},{}\n", o.id, o.check, o.sweep, o.variant, o.holds ? 1 : 0,
+                       csv_cell(o.detail));
+    claims.push_back({{"claim", o.id},
+                      {"check", o.check},
+                      {"sweep", o.sweep},
+                      {"variant", o.variant},
+                      {"holds", o.holds},
+                      {"detail", o.detail},
+                      {"metrics", o.metrics}});
+  };
+  for (const ClaimOutcome& o : res.outcomes)
+    row(o);
+  md += "\n## Archard baseline on the same runs\n\n| claim | check | sweep | Archard | numbers "
+        "|\n|---|---|---|---|---|\n";
+  for (const ClaimOutcome& o : res.archard) {
+    md += fmt::format("| {} | {} | {} | {} | {} |\n", o.id, o.check, o.sweep, verdict(o.holds),
+                      o.detail);
+    csv += fmt::format("{},{},{},Archard,{},{}\n", o.id, o.check, o.sweep, o.holds ? 1 : 0,
+                       csv_cell(o.detail));
+  }
+  md += "\n## MSDM against Archard\n\n";
+  for (const ClaimOutcome& a : res.archard) {
+    const double m = res.metrics.at("wear." + a.sweep + "." + a.id + ".holds");
+    md += fmt::format("- {} ({}): MSDM {}, Archard {} -> {}\n", a.id, a.sweep, verdict(m > 0.5),
+                      verdict(a.holds),
+                      (m > 0.5) == a.holds ? "same verdict"
+                      : m > 0.5            ? "MSDM better"
+                                           : "Archard better");
+  }
+  js["claims"] = claims;
+  js["metrics"] = res.metrics;
+  nlohmann::json gj = nlohmann::json::array();
+  if (!gates.empty()) {
+    md += "\n## Gates (" + gates_file +
+          ")\n\n| gate | kind | status | measured |\n|---|---|---|---|\n";
+    for (const GateResult& g : gates) {
+      md += fmt::format("| {} | {} | {} | {} |\n", g.gate.name, g.gate.kind, to_string(g.status),
+                        g.message);
+      gj.push_back({{"name", g.gate.name},
+                    {"kind", g.gate.kind},
+                    {"status", to_string(g.status)},
+                    {"value", g.value},
+                    {"message", g.message},
+                    {"why", g.gate.why}});
+    }
+  }
+  js["gates"] = gj;
+  reports::write_text_atomically(out / "claims.csv", csv);
+  reports::write_text_atomically(out / "summary.json", js.dump(2) + "\n");
+  reports::write_text_atomically(out / "summary.md", md);
+  const int failed = write_gate_junit(gates, out / "junit.xml", "msdm-validate-wear");
+
+  fmt::print("msdm-validate wear: report in {} (summary.md, claims.csv, summary.json, junit.xml)\n",
+             out.string());
+  for (const ClaimOutcome& o : res.outcomes)
+    fmt::print("  {:<18} {:<10} {:<14} {}\n", o.id, o.variant, verdict(o.holds), o.detail);
+  int unmet = 0;
+  for (const GateResult& g : gates) {
+    unmet += g.status == GateStatus::goal_not_met;
+    if (g.status != GateStatus::pass)
+      fmt::print("  [{}] {}: {}\n", to_string(g.status), g.gate.name, g.message);
+  }
+  fmt::print("{} gates passed, {} failed, {} goals not met ({:.0f} s)\n",
+             int(gates.size()) - failed - unmet, failed, unmet, seconds);
+  return failed ? 1 : 0;
+}
+
+} // namespace msdm::validation
