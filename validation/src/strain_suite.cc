@@ -1,10 +1,12 @@
 #include "msdm_validation/strain_suite.hpp"
 
+#include "msdm/abrasion.hpp"
 #include "msdm/input_error.hpp"
 #include "msdm/pressed_sand.hpp"
 #include "msdm/toml_reader.hpp"
 #include "msdm_fem/case_setup.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -22,7 +24,7 @@ std::string role(const std::string& constants) {
 SuiteSpec read_suite(const std::string& path) {
   const toml::table root = parse_toml_file(path);
   TomlReader top(root, path, "", 1);
-  top.allow({"comparison", "convergence"});
+  top.allow({"comparison", "convergence", "dynamic"});
   SuiteSpec spec;
   const fs::path dir = fs::path(path).parent_path();
   auto resolve = [&](const std::string& p) { return (dir / p).lexically_normal().string(); };
@@ -45,6 +47,13 @@ SuiteSpec read_suite(const std::string& path) {
       TomlReader r(t, path, fmt::format("comparison[{}]", k), int((*arr)[k].source().begin.line));
       r.allow({"name", "case", "constants"});
       spec.comparisons.push_back({r.string("name"), resolve(r.string("case")), constants_of(r, t)});
+    }
+  if (const toml::array* arr = root["dynamic"].as_array())
+    for (std::size_t k = 0; k < arr->size(); ++k) {
+      const toml::table& t = *(*arr)[k].as_table();
+      TomlReader r(t, path, fmt::format("dynamic[{}]", k), int((*arr)[k].source().begin.line));
+      r.allow({"name", "case", "constants"});
+      spec.dynamic.push_back({r.string("name"), resolve(r.string("case")), constants_of(r, t)});
     }
   if (root.contains("convergence")) {
     const toml::table& t = *root["convergence"].as_table();
@@ -167,6 +176,89 @@ Comparison run_comparison(const std::string& name, const std::string& case_file,
   c.fem_seconds = seconds_since(t0);
   c.fem_dofs = rep.n_dofs;
   const std::vector<bool> all(c.fem.size(), true);
+  c.whole = compare_fields(c.msdm.tr_eps, c.fem, c.msdm.at, all);
+  c.window = compare_fields(c.msdm.tr_eps, c.fem, c.msdm.at, c.msdm.window);
+  return c;
+}
+
+Comparison run_dynamic_snapshot(const std::string& name, const std::string& g65_case_file,
+                                const std::string& constants, Progress progress) {
+  Comparison c;
+  c.name = name;
+  c.constants = constants;
+  c.case_file = g65_case_file;
+  G65Case g = read_g65_case(g65_case_file).runs.front().c;
+  if (g.preset != "physical")
+    throw InputError({g65_case_file, 0}, "preset", "\"" + g.preset + "\"",
+                     "a rubber-wheel snapshot needs the physical preset");
+  if ((g.nx - g.grain_n) % 2 != 0)
+    throw InputError({g65_case_file, 0}, "specimen.nx", std::to_string(g.nx),
+                     "must have the parity of sand.grain_sites so a grain can sit centred");
+  g.grains = 1;
+  g.movie_pass = 0;
+  g.checkpoint_every = 1; // the callback below watches every step
+  AbrasionSim sim(g);
+
+  // The static counterpart: the same specimen and grain, the wheel's load at the centre.
+  PressedSandCase pc;
+  pc.file = g65_case_file;
+  pc.lattice = g.lattice;
+  pc.block_material = g.specimen;
+  pc.grain_material = g.sand;
+  pc.nx = g.nx;
+  pc.ny = g.ny;
+  pc.grain_n = g.grain_n;
+  pc.force_N = sim.grain_load_N(0.0);
+  pc.grain_guided = true;
+  pc.fem.constants = constants;
+  const fem::ProblemSetup setup = fem::setup_from_case(pc);
+
+  if (progress)
+    progress(fmt::format("{} ({}): msdm pass to the contact centre", name, role(constants)));
+  const auto t0 = Clock::now();
+  std::atomic<bool> stop{false};
+  AbrasionCallbacks cb;
+  cb.stop = &stop;
+  const Body& grain = sim.lattice().bodies[1];
+  cb.checkpoint = [&] {
+    double xc = 0;
+    std::size_t n = 0;
+    for (std::size_t s = grain.first_site; s < grain.first_site + grain.size(); ++s)
+      if (sim.lattice().active[s]) {
+        xc += sim.lattice().x[s];
+        ++n;
+      }
+    if (n > 0 && xc / double(n) >= 0.0)
+      stop = true;
+  };
+  if (sim.run(cb))
+    throw std::runtime_error("the grain of " + g65_case_file + " never reached the centre");
+  const Lattice& lat = sim.lattice();
+  const SiteStrain strain = site_volumetric_strain(lat);
+  const Body& b = lat.bodies[AbrasionSim::kSpecimen];
+  SiteField f;
+  f.nx = b.nx;
+  f.ny = b.ny;
+  for (std::size_t s = b.first_site; s < b.first_site + b.size(); ++s) {
+    f.at.push_back({lat.X[s], lat.Y[s]});
+    f.tr_eps.push_back(strain.tr_eps[s]);
+  }
+  f.window = contact_window(f.at, g.grain_n * g.lattice.l0_m, sim.surface_y_m());
+  c.msdm = f;
+  c.msdm_seconds = seconds_since(t0);
+
+  if (progress)
+    progress(fmt::format("{} ({}): fem", name, role(constants)));
+  const auto t1 = Clock::now();
+  fem::ContactProblem prob(setup);
+  const fem::SolveReport rep = prob.run();
+  if (!rep.converged)
+    throw std::runtime_error("the FEM reference did not converge on " + g65_case_file);
+  c.fem = prob.volumetric_strain_at(to_points(c.msdm.at));
+  c.fem_seconds = seconds_since(t1);
+  c.fem_dofs = rep.n_dofs;
+  const std::vector<bool> all(c.fem.size(), true);
+  // Worn sites (none at an elastic load) and sites without a strain are skipped.
   c.whole = compare_fields(c.msdm.tr_eps, c.fem, c.msdm.at, all);
   c.window = compare_fields(c.msdm.tr_eps, c.fem, c.msdm.at, c.msdm.window);
   return c;

@@ -57,6 +57,7 @@ struct SuiteSpec {
     std::vector<std::string> constants;
   };
   std::vector<Item> comparisons;
+  std::vector<Item> dynamic; // rubber-wheel snapshots: g65 case files
   bool has_convergence = false;
   Item convergence;
   std::vector<int> refine{1, 2, 4};
@@ -69,6 +70,13 @@ using Progress = void (*)(const std::string& what);
 Comparison run_comparison(const std::string& name, const std::string& case_file,
                           const std::string& constants, Progress progress);
 ConvergenceStudy run_convergence(const SuiteSpec& spec, Progress progress);
+
+// Dynamic against static (issue 5): the specimen's volumetric strain at the moment the first
+// grain of a rubber-wheel pass (g65 case, physical preset, a load low enough to stay elastic)
+// crosses the contact centre, against the FEM of the same grain pressed statically there with
+// the wheel's load at the centre. Shows what mass scaling, speed and the drive do to the field.
+Comparison run_dynamic_snapshot(const std::string& name, const std::string& g65_case_file,
+                                const std::string& constants, Progress progress);
 
 // The contact window: |x| <= 1.5 w and within 1.5 w of the top, w the grain's width.
 std::vector<bool> contact_window(const std::vector<Point2>& at, double grain_width_m, double top_m);
