@@ -153,6 +153,25 @@ fem::ProblemSetup continuum_setup(const PressedSandCase& base, int fem_refine) {
 
 } // namespace
 
+namespace {
+// Solves the FEM of 'setup', samples it at c.msdm's sites and fills c's metrics.
+void solve_and_compare(Comparison& c, const fem::ProblemSetup& setup, Progress progress) {
+  if (progress)
+    progress(fmt::format("{} ({}): fem", c.name, role(c.constants)));
+  const auto t0 = Clock::now();
+  fem::ContactProblem prob(setup);
+  const fem::SolveReport rep = prob.run();
+  if (!rep.converged)
+    throw std::runtime_error("the FEM reference did not converge on " + c.case_file);
+  c.fem = prob.volumetric_strain_at(to_points(c.msdm.at));
+  c.fem_seconds = seconds_since(t0);
+  c.fem_dofs = rep.n_dofs;
+  const std::vector<bool> all(c.fem.size(), true);
+  c.whole = compare_fields(c.msdm.tr_eps, c.fem, c.msdm.at, all);
+  c.window = compare_fields(c.msdm.tr_eps, c.fem, c.msdm.at, c.msdm.window);
+}
+} // namespace
+
 Comparison run_comparison(const std::string& name, const std::string& case_file,
                           const std::string& constants, Progress progress) {
   Comparison c;
@@ -165,19 +184,7 @@ Comparison run_comparison(const std::string& name, const std::string& case_file,
   if (progress)
     progress(fmt::format("{} ({}): msdm", name, role(constants)));
   c.msdm = run_msdm(pc, c.msdm_iterations, c.msdm_seconds);
-  if (progress)
-    progress(fmt::format("{} ({}): fem", name, role(constants)));
-  const auto t0 = Clock::now();
-  fem::ContactProblem prob(setup);
-  const fem::SolveReport rep = prob.run();
-  if (!rep.converged)
-    throw std::runtime_error("the FEM reference did not converge on " + case_file);
-  c.fem = prob.volumetric_strain_at(to_points(c.msdm.at));
-  c.fem_seconds = seconds_since(t0);
-  c.fem_dofs = rep.n_dofs;
-  const std::vector<bool> all(c.fem.size(), true);
-  c.whole = compare_fields(c.msdm.tr_eps, c.fem, c.msdm.at, all);
-  c.window = compare_fields(c.msdm.tr_eps, c.fem, c.msdm.at, c.msdm.window);
+  solve_and_compare(c, setup, progress);
   return c;
 }
 
@@ -247,20 +254,7 @@ Comparison run_dynamic_snapshot(const std::string& name, const std::string& g65_
   c.msdm = f;
   c.msdm_seconds = seconds_since(t0);
 
-  if (progress)
-    progress(fmt::format("{} ({}): fem", name, role(constants)));
-  const auto t1 = Clock::now();
-  fem::ContactProblem prob(setup);
-  const fem::SolveReport rep = prob.run();
-  if (!rep.converged)
-    throw std::runtime_error("the FEM reference did not converge on " + g65_case_file);
-  c.fem = prob.volumetric_strain_at(to_points(c.msdm.at));
-  c.fem_seconds = seconds_since(t1);
-  c.fem_dofs = rep.n_dofs;
-  const std::vector<bool> all(c.fem.size(), true);
-  // Worn sites (none at an elastic load) and sites without a strain are skipped.
-  c.whole = compare_fields(c.msdm.tr_eps, c.fem, c.msdm.at, all);
-  c.window = compare_fields(c.msdm.tr_eps, c.fem, c.msdm.at, c.msdm.window);
+  solve_and_compare(c, setup, progress);
   return c;
 }
 
