@@ -41,20 +41,20 @@ SuiteSpec read_suite(const std::string& path) {
     }
     return out;
   };
-  if (const toml::array* arr = root["comparison"].as_array())
+  // [[comparison]] and [[dynamic]] items: name, case, constants.
+  auto items = [&](const char* key, std::vector<SuiteSpec::Item>& out) {
+    const toml::array* arr = root[key].as_array();
+    if (!arr)
+      return;
     for (std::size_t k = 0; k < arr->size(); ++k) {
       const toml::table& t = *(*arr)[k].as_table();
-      TomlReader r(t, path, fmt::format("comparison[{}]", k), int((*arr)[k].source().begin.line));
+      TomlReader r(t, path, fmt::format("{}[{}]", key, k), int((*arr)[k].source().begin.line));
       r.allow({"name", "case", "constants"});
-      spec.comparisons.push_back({r.string("name"), resolve(r.string("case")), constants_of(r, t)});
+      out.push_back({r.string("name"), resolve(r.string("case")), constants_of(r, t)});
     }
-  if (const toml::array* arr = root["dynamic"].as_array())
-    for (std::size_t k = 0; k < arr->size(); ++k) {
-      const toml::table& t = *(*arr)[k].as_table();
-      TomlReader r(t, path, fmt::format("dynamic[{}]", k), int((*arr)[k].source().begin.line));
-      r.allow({"name", "case", "constants"});
-      spec.dynamic.push_back({r.string("name"), resolve(r.string("case")), constants_of(r, t)});
-    }
+  };
+  items("comparison", spec.comparisons);
+  items("dynamic", spec.dynamic);
   if (root.contains("convergence")) {
     const toml::table& t = *root["convergence"].as_table();
     TomlReader r = top.table("convergence", true);

@@ -365,9 +365,9 @@ int main(int argc, char** argv) {
         for (const std::string& c : item.constants)
           rep.comparisons.push_back(run_dynamic_snapshot(item.name, item.case_file, c, progress));
         rep.notes.push_back(fmt::format(
-              "{}: MSDM during a rubber-wheel pass ({}), the grain at the contact centre, "
-              "against the FEM of the same grain pressed statically with the wheel's load there",
-              item.name, item.case_file));
+            "{}: MSDM during a rubber-wheel pass ({}), the grain at the contact centre, "
+            "against the FEM of the same grain pressed statically with the wheel's load there",
+            item.name, item.case_file));
       }
       if (spec.has_convergence) {
         rep.convergence = run_convergence(spec, progress);
