@@ -16,6 +16,7 @@ add_library(msdm_core
   src/g65_case.cpp
   src/wear.cpp
   src/abrasion.cpp
+  src/microstructure.cpp
 )
 target_include_directories(msdm_core PUBLIC include)
 target_compile_definitions(msdm_core PUBLIC MSDM_VERSION="${PROJECT_VERSION}")

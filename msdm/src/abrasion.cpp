@@ -1,5 +1,6 @@
 #include "msdm/abrasion.hpp"
 
+#include "msdm/microstructure.hpp"
 #include "msdm/parallel.hpp"
 #include "msdm/wear.hpp"
 
@@ -46,6 +47,14 @@ Lattice build_g65_lattice(const G65Case& c) {
   specimen.body.ny = c.ny;
   specimen.body.i0 = -0.5 * (c.nx - 1); // contact centre at x = 0
   specimen.phase.assign(std::size_t(c.nx) * c.ny, 0);
+  std::vector<Material> phases{c.specimen, c.sand}; // phase 0 matrix, 1 sand, 2 particles
+  if (c.reinforcement_fraction > 0.0) {
+    const ParticleLayout layout = place_particles(c.nx, c.ny, c.reinforcement_sites,
+                                                  c.reinforcement_fraction, microstructure_seed(c));
+    for (std::size_t k = 0; k < layout.is_particle.size(); ++k)
+      specimen.phase[k] = layout.is_particle[k] ? 2 : 0;
+    phases.push_back(c.reinforcement);
+  }
   std::vector<BodyLayout> layouts{specimen};
   for (int g = 0; g < c.grains; ++g) {
     BodyLayout grain;
@@ -60,7 +69,7 @@ Lattice build_g65_lattice(const G65Case& c) {
   }
   if (layouts.size() > 255)
     throw InputError({c.file, 0}, "sand.grains", std::to_string(c.grains), "at most 254 grains");
-  Lattice lat = build_lattice(c.lattice, {c.specimen, c.sand}, layouts);
+  Lattice lat = build_lattice(c.lattice, phases, layouts);
   const Body& b = lat.bodies[AbrasionSim::kSpecimen];
   for (int j = 0; j < b.ny; ++j)
     for (int i = 0; i < b.nx; ++i)
@@ -93,6 +102,14 @@ AbrasionSim::AbrasionSim(const G65Case& c) : c_(c), lat_(build_g65_lattice(c)), 
 
 double AbrasionSim::specimen_width_m() const {
   return c_.nx * c_.lattice.l0_m;
+}
+
+double AbrasionSim::achieved_reinforcement_fraction() const {
+  const Body& sp = lat_.bodies[kSpecimen];
+  std::size_t n = 0;
+  for (std::size_t p = sp.first_site; p < sp.first_site + sp.size(); ++p)
+    n += lat_.phase[p] == 2 ? 1 : 0;
+  return double(n) / double(sp.size());
 }
 
 double AbrasionSim::wave_speed_m_s() const {
@@ -297,6 +314,20 @@ AbrasionTotals AbrasionSim::totals() const {
     ie += p.ie_sum_J;
   }
   t.ke_ie_ratio = ie > 0.0 ? ke / ie : 0.0;
+  // Bonds of the specimen that failed (not those cut when a worn piece was removed), by kind.
+  const Body& sp = lat_.bodies[kSpecimen];
+  const int nown = lat_.nown(), ndir = lat_.ndir();
+  for (std::size_t p = sp.first_site; p < sp.first_site + sp.size(); ++p)
+    for (int slot = 0; slot < nown; ++slot) {
+      const std::uint8_t f = lat_.bond_flags[lat_.bond(p, slot)];
+      if (!(f & kBondPresent) || !(f & kBondBroken) || (f & kBondRemoved))
+        continue;
+      const std::size_t q = std::size_t(lat_.neighbour[p * ndir + kSlotDirection[slot]]);
+      const bool pp = lat_.phase[p] == 2, qp = lat_.phase[q] == 2;
+      (pp && qp   ? t.failed_particle_bonds
+       : pp || qp ? t.failed_interface_bonds
+                  : t.failed_matrix_bonds) += 1;
+    }
   const double l0 = c_.lattice.l0_m, tt = c_.lattice.t_m;
   const double site_volume = c_.preset == "thesis" ? 1.0 : l0 * l0 * tt * 1e9; // mm^3
   t.volume_loss_mm3 = double(t.worn_sites) * site_volume;

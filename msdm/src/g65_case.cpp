@@ -1,6 +1,7 @@
 #include "msdm/g65_case.hpp"
 
 #include "msdm/case_sections.hpp"
+#include "msdm/microstructure.hpp"
 #include "msdm/toml_reader.hpp"
 
 #include <cmath>
@@ -80,6 +81,17 @@ const std::vector<SweepKey>& sweep_keys() {
          c.dt_factor = r.number("dt_factor", c.dt_factor,
                                 Range::open_closed(0.0, 1.0, "multiplies the chosen time step"));
        }},
+      {"reinforcement_fraction", true, false,
+       [](const TomlReader& r, G65Case& c, std::string&) {
+         c.reinforcement_fraction =
+             r.number("reinforcement_fraction", c.reinforcement_fraction,
+                      Range::closed(0.0, 0.6, "area fraction of the particles"));
+       }},
+      {"reinforcement_sites", true, false,
+       [](const TomlReader& r, G65Case& c, std::string&) {
+         c.reinforcement_sites = int(r.integer("reinforcement_sites", c.reinforcement_sites, 1, 100,
+                                               "particle edge in sites"));
+       }},
       {"refine", true, false,
        [](const TomlReader& r, G65Case& c, std::string&) {
          c.refine = int(r.integer("refine", c.refine, 1, 8, "lattice spacing divided by it"));
@@ -103,10 +115,18 @@ void read_physical(const TomlReader& root, G65Case& c, std::string& material) {
   read_bond_law_section(root, c.lattice.law);
 
   TomlReader sp = root.table("specimen", true);
-  sp.allow({"material", "nx", "ny"});
+  sp.allow({"material", "nx", "ny", "reinforcement", "reinforcement_fraction",
+            "reinforcement_sites", "microstructure_seed"});
   sweep_keys()[0].read(sp, c, material);
   c.nx = int(sp.integer("nx", 109, 8, 100000));
   c.ny = int(sp.integer("ny", 57, 4, 100000));
+  c.reinforcement.name = sp.string("reinforcement", "");
+  find_key("reinforcement_fraction")->read(sp, c, material);
+  find_key("reinforcement_sites")->read(sp, c, material);
+  c.microstructure_seed = sp.integer("microstructure_seed", -1, -1, 1L << 62, "-1: the run seed");
+  if (c.reinforcement_fraction > 0.0 && c.reinforcement.name.empty())
+    sp.fail("reinforcement_fraction", fmt::format("{:g}", c.reinforcement_fraction),
+            "needs specimen.reinforcement (the particles' material)");
 
   TomlReader sa = root.table("sand", false);
   sa.allow({"material", "grain_sites", "grains"});
@@ -211,6 +231,17 @@ void finalize(G65Case& c, const MaterialTable& table, const TomlReader& where,
     c.nx *= c.refine;
     c.ny *= c.refine;
     c.grain_n *= c.refine;
+    c.reinforcement_sites *= c.refine;
+    if (c.reinforcement_fraction > 0.0) {
+      c.reinforcement = lookup_material(table, where, "reinforcement", c.reinforcement.name);
+      try {
+        place_particles(c.nx, c.ny, c.reinforcement_sites, c.reinforcement_fraction,
+                        microstructure_seed(c));
+      } catch (const std::invalid_argument& e) {
+        throw InputError(where.where("reinforcement_fraction"), "specimen.reinforcement_fraction",
+                         fmt::format("{:g}", c.reinforcement_fraction), e.what());
+      }
+    }
   }
   if (c.grain_n + 2 > c.nx)
     throw InputError(where.where("material"), "sand.grain_sites", std::to_string(c.grain_n),
@@ -231,6 +262,10 @@ std::string value_text(const toml::table& item) {
 }
 
 } // namespace
+
+std::uint64_t microstructure_seed(const G65Case& c) {
+  return c.microstructure_seed >= 0 ? std::uint64_t(c.microstructure_seed) : c.seed;
+}
 
 G65File read_g65_case(const std::string& path) {
   const toml::table root_table = parse_toml_file(path);

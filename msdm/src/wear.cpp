@@ -78,8 +78,8 @@ void remove_sites(Lattice& lat, const std::vector<std::size_t>& sites) {
     for (int d = 0; d < ndir; ++d)
       if (lat.neighbour[p * ndir + d] != kNoSite) {
         const std::size_t bi = lat.bond_index(p, d);
-        if (lat.bond_flags[bi] & kBondPresent)
-          lat.bond_flags[bi] |= kBondBroken;
+        if (lat.bond_flags[bi] == kBondLive)
+          lat.bond_flags[bi] |= kBondBroken | kBondRemoved;
         lat.coef[bi] = 0.0;
       }
     lat.active[p] = 0;

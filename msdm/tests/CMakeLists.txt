@@ -18,6 +18,7 @@ msdm_test(msdm_unit_tests unit 1
 )
 msdm_test(msdm_abrasion_tests verification 2
   test_abrasion.cpp
+  test_microstructure.cpp
 )
 msdm_test(msdm_verification_tests verification 2
   test_patch.cpp

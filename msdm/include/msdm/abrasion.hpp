@@ -46,6 +46,9 @@ struct AbrasionTotals {
   double mean_sand_damage_pct = 0.0;
   std::size_t steps = 0;
   double ke_ie_ratio = 0.0; // over all passes
+  // Specimen bonds that failed, by kind (composites: inside the matrix, inside particles, at
+  // the matrix-particle interface); bonds cut when a worn piece is removed do not count.
+  std::size_t failed_matrix_bonds = 0, failed_particle_bonds = 0, failed_interface_bonds = 0;
 };
 
 struct AbrasionCallbacks {
@@ -84,6 +87,8 @@ public:
   double wave_speed_m_s() const; // 1D bar wave speed of the specimen, with mass scaling
   double surface_y_m() const { return surface_y_; }
   double specimen_width_m() const;
+  // Particle sites / specimen sites (0 without reinforcement).
+  double achieved_reinforcement_fraction() const;
 
   // Checkpoints: the whole state, a fingerprint of the case and a checksum, as bytes (the
   // tool writes them atomically). Restoring refuses bytes written for another case or damaged

@@ -60,6 +60,7 @@ struct BondParams {
 inline constexpr std::uint8_t kBondPresent = 1;
 inline constexpr std::uint8_t kBondBroken = 2;
 inline constexpr std::uint8_t kBondLive = kBondPresent; // present and not broken
+inline constexpr std::uint8_t kBondRemoved = 4;         // cut because a worn piece was taken out
 
 // Advances one bond to the current length l (m) and returns its tensile force (N, positive in
 // tension). Updates the rest length, the accumulated plastic stretch and the broken flag.

@@ -36,6 +36,12 @@ struct G65Case {
   int nx = 109, ny = 57; // specimen sites (after refinement)
   int grain_n = 3;       // grain edge in sites (after refinement)
   int grains = 6;        // grains passing one after another
+  // Composite specimen (model.md section 4): square particles of 'reinforcement' placed at
+  // random in the matrix ('specimen'), fraction of the area, edge in sites (after refinement).
+  Material reinforcement;
+  double reinforcement_fraction = 0.0;
+  int reinforcement_sites = 2;
+  long microstructure_seed = -1; // -1: the run's seed
 
   // Wheel (physical preset).
   double wheel_radius_m = 0.1143;
@@ -83,6 +89,9 @@ struct G65File {
   std::vector<SweepRun> runs;      // one run (the base case) when there is no sweep
   std::string relative_to = "max"; // relative losses: "max" of the sweep or a run name
 };
+
+// The seed of the specimen's microstructure.
+std::uint64_t microstructure_seed(const G65Case& c);
 
 // Reads and validates a g65 case file (problem = "g65"), expanding its sweep.
 G65File read_g65_case(const std::string& path);
