@@ -302,19 +302,15 @@ int run_g65(const G65File& f, const G65RunOptions& opt) {
   // A sweep: runs split over MPI ranks (index modulo size), then over worker threads, each
   // run on one thread (results do not depend on the split).
   std::vector<std::size_t> mine;
+  std::size_t skipped = 0; // this rank's runs already finished (--resume)
   for (std::size_t i = 0; i < f.runs.size(); ++i)
     if (int(i % std::size_t(opt.ranks)) == opt.rank) {
       const fs::path done = opt.out / "runs" / f.runs[i].name / "summary.json";
       if (opt.resume && fs::exists(done))
-        continue;
-      mine.push_back(i);
+        ++skipped;
+      else
+        mine.push_back(i);
     }
-  const std::size_t skipped = [&] {
-    std::size_t n = 0;
-    for (std::size_t i = 0; i < f.runs.size(); ++i)
-      n += (int(i % std::size_t(opt.ranks)) == opt.rank) ? 1 : 0;
-    return n - mine.size();
-  }();
   fs::create_directories(opt.out / "runs");
   const int jobs = std::max(1, std::min<int>(opt.jobs, int(mine.size())));
   if (opt.rank == 0)
