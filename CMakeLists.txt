@@ -26,9 +26,12 @@ if(MSDM_WERROR)
   list(APPEND MSDM_WARNINGS -Werror)
 endif()
 add_library(msdm_build_flags INTERFACE)
-# -fno-math-errno: sqrt need not set errno, which lets loops with sqrt vectorize; the
-# results are the same correctly rounded values.
-target_compile_options(msdm_build_flags INTERFACE ${MSDM_WARNINGS} -ffp-contract=off -fno-math-errno)
+# -fno-math-errno: sqrt need not set errno, which lets loops with sqrt vectorize;
+# -fno-trapping-math: no code here traps on floating-point exceptions, so GCC may compute both
+# sides of a select (a division, a comparison) and if-convert, then vectorize, the bond loops.
+# Neither changes a result: the same correctly rounded operations in the same order.
+target_compile_options(msdm_build_flags INTERFACE ${MSDM_WARNINGS} -ffp-contract=off -fno-math-errno
+                                                  -fno-trapping-math)
 if(MSDM_NATIVE)
   target_compile_options(msdm_build_flags INTERFACE -march=native)
 endif()

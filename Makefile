@@ -7,7 +7,7 @@ OUT   ?= $(BUILD)/runs/validation
 XVFB  := $(shell command -v xvfb-run >/dev/null 2>&1 && [ -z "$$DISPLAY" ] && echo "xvfb-run -a")
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DMSDM_WERROR=ON
 
-.PHONY: deps configure build test test-all demo bench format clean
+.PHONY: deps configure build test test-all demo figures bench format clean
 
 deps:
 	@scripts/install-deps.sh
@@ -35,9 +35,15 @@ demo: build
 	echo "reports: $(OUT)/summary.md (strain fields), $(OUT)/wear/summary.md (wear)"; \
 	exit $$(( s1 | s2 ))
 
+# The thesis's figures (validation/figures.toml): PNG + CSV each and figures.md in
+# $(OUT)/figures; GALLERY=docs also rewrites docs/gallery.md.
+figures: build
+	@$(XVFB) $(BUILD)/validation/msdm-validate figures --out $(OUT)/figures $(if $(GALLERY),--gallery $(GALLERY))
+
 bench: build
 	bench/run_engine_bench.sh $(BUILD)
 	bench/run_g65_bench.sh $(BUILD)
+	bench/run_figures_bench.sh $(BUILD)
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp' '*.cc' '*.h')

@@ -5,6 +5,7 @@ add_library(msdm_reports
   src/site_csv.cpp
   src/field_report.cpp
   src/frame_vtu.cpp
+  src/charts.cpp
 )
 target_include_directories(msdm_reports PUBLIC include)
 target_link_libraries(msdm_reports
@@ -12,3 +13,5 @@ target_link_libraries(msdm_reports
   PRIVATE ${MSDM_VTK_TARGETS} fmt::fmt msdm_build_flags)
 # VTK's object factories (OpenGL2 rendering, FreeType text) register through autoinit.
 vtk_module_autoinit(TARGETS msdm_reports MODULES ${MSDM_VTK_TARGETS})
+
+add_subdirectory(tests)

@@ -43,7 +43,7 @@ def main():
         if name.endswith(".holds"):
             print(f'\n[[gate]]\nname = "goal_{gid}"\nmetric = "{name}"\nkind = "goal"')
             print(f'better = "higher"\nthreshold = 1.0')
-            print(f'why = "the thesis finding {name.split(".")[2]} holds on sweep {name.split(".")[1]}"')
+            print(f'why = "the finding {name.split(".")[2]} (cases/experiments/findings.csv) holds on sweep {name.split(".")[1]}"')
         print(f'\n[[gate]]\nname = "regression_{gid}"\nmetric = "{name}"\nkind = "regression"')
         print(f'better = "{better}"\nbaseline = {value:.6g}\ntolerance = 0.001')
         print(f'why = "recorded {today}; may not get worse"')

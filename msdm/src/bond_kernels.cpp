@@ -14,9 +14,19 @@ BondClassTable::BondClassTable(const Lattice& lat) {
     f_y0.push_back(p.f_y0_N);
     inv_ke_plus_H.push_back(p.inv_ke_plus_H);
     L.push_back(p.L_m);
-    eps_f_L.push_back(p.eps_f * p.L_m);
     thesis_hardening.push_back(p.thesis_hardening);
-    all_like = all_like && !p.unlike;
+    // Fracture thresholds that never fire (kNever) where a test does not apply, so one test
+    // serves both kinds without a select: like bonds compare (l - L) with eps_f L; unlike
+    // bonds the split of the stretch between their halves and the force (bond_law.hpp), with
+    // the products formed exactly as update_bond() forms them.
+    const double half = 0.5 * p.L_m;
+    eps_f_L.push_back(p.unlike ? kNever : p.eps_f * p.L_m);
+    k_c.push_back(p.unlike ? p.k_c_N_m : 1.0);
+    eps_cf_half.push_back(p.unlike ? p.eps_cf * half : kNever);
+    eps_f_half.push_back(p.unlike ? p.eps_f * half : kNever);
+    f_interface.push_back(p.unlike ? p.f_interface_N : kNever);
+    unlike.push_back(p.unlike ? 1 : 0);
+    any_unlike = any_unlike || p.unlike;
   }
   // The class of each (body, slot) when all its present bonds share one.
   const std::size_t n = lat.size();
@@ -113,7 +123,7 @@ namespace {
 // Uniform: every bond of the range has class 'uc', so its parameters are loop constants
 // instead of gathers.
 // Thesis: the thesis code's update (Plasticity::thesis) instead of the return mapping.
-template <bool Symmetric, bool Uniform, bool Thesis>
+template <bool Symmetric, bool Uniform, bool Thesis, bool Unlike>
 std::size_t
 slot_chunk_default(std::size_t begin, std::size_t end, std::size_t off, const double* __restrict x,
                    const double* __restrict y, double* __restrict rest, double* __restrict alpha,
@@ -126,10 +136,15 @@ slot_chunk_default(std::size_t begin, std::size_t end, std::size_t off, const do
   const double* __restrict efL_t = t.eps_f_L.data();
   const double* __restrict inv_t = t.inv_ke_plus_H.data();
   const double* __restrict th_t = t.thesis_hardening.data();
+  const double* __restrict kc_t = t.k_c.data();
+  const double* __restrict ecf_t = t.eps_cf_half.data();
+  const double* __restrict efh_t = t.eps_f_half.data();
+  const double* __restrict fi_t = t.f_interface.data();
   // Loop constants for a uniform range (loaded once: the vectorizer will not hoist them).
   const int u = Uniform ? uc : 0;
   const double ke_u = ke_t[u], H_u = H_t[u], fy0_u = fy0_t[u], L_u = L_t[u], efL_u = efL_t[u],
-               inv_u = inv_t[u], th_u = th_t[u];
+               inv_u = inv_t[u], th_u = th_t[u], kc_u = kc_t[u], ecf_u = ecf_t[u], efh_u = efh_t[u],
+               fi_u = fi_t[u];
   std::size_t broken = 0;
 #pragma omp simd reduction(+ : broken)
   for (std::size_t p = begin; p < end; ++p) {
@@ -154,31 +169,45 @@ slot_chunk_default(std::size_t begin, std::size_t end, std::size_t off, const do
     if constexpr (Thesis) {
       const double u_y = fy0 / ke + th * a0;
       const double uu = abs_f / ke;
-      const bool over = (Symmetric || f > 0.0) && uu > u_y;
+      const bool over = (Symmetric | (f > 0.0)) & (uu > u_y);
       const double excess = over ? uu - u_y : 0.0;
       r1 = r0 + sign * excess;
       a1 = a0 + excess;
       f = over ? ke * (l - r1) : f;
     } else {
       const double f_y = fy0 + H * a0;
-      const bool over = (Symmetric || f > 0.0) && abs_f > f_y;
+      const bool over = (Symmetric | (f > 0.0)) & (abs_f > f_y);
       const double dgamma = over ? (abs_f - f_y) * inv : 0.0;
       r1 = r0 + sign * dgamma;
       a1 = a0 + dgamma;
       f -= sign * ke * dgamma;
       (void)th;
     }
-    const bool breaks = (l - L) > efL;
+    bool breaks = (l - L) > efL;
+    if constexpr (Unlike) {
+      // Unlike bond: the split of the stretch between the elastic half c and the half m
+      // follows from the force (bond_law.hpp); either half or the interface may fail.
+      const double kc = Uniform ? kc_u : kc_t[c];
+      const double ecf = Uniform ? ecf_u : ecf_t[c];
+      const double efh = Uniform ? efh_u : efh_t[c];
+      const double fi = Uniform ? fi_u : fi_t[c];
+      const double dl_c = f / kc;
+      const double dl_m = (l - L) - dl_c;
+      breaks = breaks | (dl_c >= ecf) | (dl_m >= efh) | (f >= fi);
+    }
     rest[p] = live ? r1 : r0;
     alpha[p] = live ? a1 : a0;
-    flags[p] = (live && breaks) ? std::uint8_t(flags[p] | kBondBroken) : flags[p];
-    coef[p] = (live && !breaks) ? f / l : 0.0;
-    broken += (live && breaks) ? 1 : 0;
+    flags[p] = (live & breaks) ? std::uint8_t(flags[p] | kBondBroken) : flags[p];
+    // Divide unconditionally: a division under a condition may trap, so GCC would not
+    // if-convert (and vectorize) the loop.
+    const double f_over_l = f / l;
+    coef[p] = (live & !breaks) ? f_over_l : 0.0;
+    broken += (live & breaks) ? 1 : 0;
   }
   return broken;
 }
 
-template <bool Symmetric, bool Uniform, bool Thesis>
+template <bool Symmetric, bool Uniform, bool Thesis, bool Unlike>
 std::size_t slot_pass_default(Lattice& lat, const BondClassTable& t, int slot, std::size_t begin,
                               std::size_t end, std::size_t off, int uc) {
   const std::size_t n = lat.size();
@@ -191,8 +220,8 @@ std::size_t slot_pass_default(Lattice& lat, const BondClassTable& t, int slot, s
   const double* x = lat.x.data();
   const double* y = lat.y.data();
   return chunked_count(begin, end, [&](std::size_t b, std::size_t e) {
-    return slot_chunk_default<Symmetric, Uniform, Thesis>(b, e, off, x, y, rest, alpha, coef, flags,
-                                                          cls, t, uc);
+    return slot_chunk_default<Symmetric, Uniform, Thesis, Unlike>(b, e, off, x, y, rest, alpha,
+                                                                  coef, flags, cls, t, uc);
   });
 }
 
@@ -259,8 +288,7 @@ void gather_interior(Lattice& lat, std::size_t begin, std::size_t end, std::size
 
 std::size_t update_bonds_fast(Lattice& lat, const BondClassTable& table) {
   const int nown = lat.nown();
-  const bool default_law =
-      table.all_like && lat.spec.law.fracture == FractureCriterion::total_strain;
+  const bool default_law = lat.spec.law.fracture == FractureCriterion::total_strain;
   const bool thesis = lat.spec.law.plasticity == Plasticity::thesis;
   const bool symmetric = lat.spec.law.yield == YieldMode::symmetric;
   std::size_t broken = 0;
@@ -279,11 +307,19 @@ std::size_t update_bonds_fast(Lattice& lat, const BondClassTable& table) {
       const std::size_t hi = last - cut[slot];
       const int uc = table.uniform_class[bi * 4 + slot];
       if (default_law) {
+        // A slot range of one like class needs no unlike test; otherwise the table says.
+        const bool unlike = uc >= 0 ? table.unlike[std::size_t(uc)] != 0 : table.any_unlike;
         auto run = [&](auto sym, auto uni) {
-          return thesis ? slot_pass_default<decltype(sym)::value, decltype(uni)::value, true>(
-                              lat, table, slot, lo[slot], hi, off[slot], uc)
-                        : slot_pass_default<decltype(sym)::value, decltype(uni)::value, false>(
-                              lat, table, slot, lo[slot], hi, off[slot], uc);
+          constexpr bool S = decltype(sym)::value, U = decltype(uni)::value;
+          if (unlike)
+            return thesis ? slot_pass_default<S, U, true, true>(lat, table, slot, lo[slot], hi,
+                                                                off[slot], uc)
+                          : slot_pass_default<S, U, false, true>(lat, table, slot, lo[slot], hi,
+                                                                 off[slot], uc);
+          return thesis ? slot_pass_default<S, U, true, false>(lat, table, slot, lo[slot], hi,
+                                                               off[slot], uc)
+                        : slot_pass_default<S, U, false, false>(lat, table, slot, lo[slot], hi,
+                                                                off[slot], uc);
         };
         using T = std::true_type;
         using F = std::false_type;

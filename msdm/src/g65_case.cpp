@@ -92,6 +92,16 @@ const std::vector<SweepKey>& sweep_keys() {
          c.reinforcement_sites = int(r.integer("reinforcement_sites", c.reinforcement_sites, 1, 100,
                                                "particle edge in sites"));
        }},
+      {"interface_strength_Pa", true, false,
+       [](const TomlReader& r, G65Case& c, std::string&) {
+         const double none = -1.0;
+         const double v = r.number("interface_strength_Pa", none,
+                                   Range::closed(-1.0, 1e12, "-1: no interface criterion"));
+         if (v != none && v <= 0.0)
+           r.fail("interface_strength_Pa", fmt::format("{:g}", v),
+                  "an interface strength is > 0 Pa (or -1: none)");
+         c.lattice.interface_strength_Pa = v == none ? kNever : v;
+       }},
       {"refine", true, false,
        [](const TomlReader& r, G65Case& c, std::string&) {
          c.refine = int(r.integer("refine", c.refine, 1, 8, "lattice spacing divided by it"));
@@ -116,13 +126,15 @@ void read_physical(const TomlReader& root, G65Case& c, std::string& material) {
 
   TomlReader sp = root.table("specimen", true);
   sp.allow({"material", "nx", "ny", "reinforcement", "reinforcement_fraction",
-            "reinforcement_sites", "microstructure_seed"});
+            "reinforcement_sites", "microstructure_seed", "interface_strength_Pa"});
   sweep_keys()[0].read(sp, c, material);
   c.nx = int(sp.integer("nx", 109, 8, 100000));
   c.ny = int(sp.integer("ny", 57, 4, 100000));
   c.reinforcement.name = sp.string("reinforcement", "");
   find_key("reinforcement_fraction")->read(sp, c, material);
   find_key("reinforcement_sites")->read(sp, c, material);
+  if (sp.has("interface_strength_Pa"))
+    find_key("interface_strength_Pa")->read(sp, c, material);
   c.microstructure_seed = sp.integer("microstructure_seed", -1, -1, 1L << 62, "-1: the run seed");
   if (c.reinforcement_fraction > 0.0 && c.reinforcement.name.empty())
     sp.fail("reinforcement_fraction", fmt::format("{:g}", c.reinforcement_fraction),

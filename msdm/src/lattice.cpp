@@ -59,6 +59,8 @@ BondParams make_bond_params(const LatticeSpec& spec, const Material& a, const Ma
   p.k_e_N_m = p.k_c_N_m * k_m / (p.k_c_N_m + k_m);
   p.eps_cf = mc.eps_f;
   p.eps_f = mm.eps_f;
+  if (spec.interface_strength_Pa != kNever)
+    p.f_interface_N = c * t * p.L_m * spec.interface_strength_Pa;
   if (!mm.brittle) {
     const double k_mp = 2.0 * c * mm.Ep_Pa() * t;
     p.f_y0_N = k_m * mm.eps_y() * 0.5 * p.L_m;

@@ -197,4 +197,16 @@ toml::table parse_toml_file(const std::string& path) {
   }
 }
 
+std::vector<const toml::table*> array_of_tables(const toml::table& root, const TomlReader& reader,
+                                                const char* key) {
+  std::vector<const toml::table*> out;
+  if (const toml::array* a = root[key].as_array())
+    for (const toml::node& n : *a)
+      if (const toml::table* t = n.as_table())
+        out.push_back(t);
+  if (root.contains(key) && out.empty())
+    reader.fail(key, "(given)", fmt::format("must be an array of tables ([[{}]])", key));
+  return out;
+}
+
 } // namespace msdm

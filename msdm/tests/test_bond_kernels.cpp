@@ -22,10 +22,27 @@ Material metal(const char* name, double E, double sy) {
   return m;
 }
 
+enum class Phases { one, two_metals, metal_and_ceramic };
+
+// A brittle, stiff particle phase: with a metal, unlike bonds whose halves and interface
+// (interface_strength_Pa) can each fail first.
+Material ceramic() {
+  Material m;
+  m.name = "ceramic";
+  m.E_Pa = 430e9;
+  m.eps_f = 0.004;
+  m.sigma_y_Pa = m.E_Pa * m.eps_f;
+  m.sigma_T_Pa = m.sigma_y_Pa;
+  m.eps_T = m.eps_f;
+  m.brittle = true;
+  m.rho_kg_m3 = 3200;
+  return m;
+}
+
 struct KernelCase {
   Stencil stencil;
   BondLawOptions law;
-  bool two_phases;
+  Phases phases;
 };
 
 class BondKernels : public ::testing::TestWithParam<KernelCase> {};
@@ -37,18 +54,21 @@ TEST_P(BondKernels, FastMatchesReferenceBitForBit) {
   spec.l0_m = 1e-5;
   spec.t_m = 1e-5;
   spec.law = kc.law;
+  if (kc.phases == Phases::metal_and_ceramic)
+    spec.interface_strength_Pa = 150e6;
   BodyLayout a, b, c;
   a.body = {"a", 23, 11, 0, 0.0, 0.0, true};
   a.phase.resize(23 * 11);
   std::mt19937 rng(3);
   for (auto& ph : a.phase)
-    ph = kc.two_phases ? std::uint8_t(rng() % 2) : 0;
+    ph = kc.phases != Phases::one ? std::uint8_t(rng() % 2) : 0;
   b.body = {"b", 5, 4, 0, 30.0, 0.0, true};
   b.phase.assign(20, 0);
   c.body = {"c", 1, 3, 0, 40.0, 0.0, true}; // a degenerate body: one column
   c.phase.assign(3, 0);
-  Lattice lat =
-      build_lattice(spec, {metal("m1", 200e9, 400e6), metal("m2", 70e9, 200e6)}, {a, b, c});
+  const Material second =
+      kc.phases == Phases::metal_and_ceramic ? ceramic() : metal("m2", 70e9, 200e6);
+  Lattice lat = build_lattice(spec, {metal("m1", 200e9, 400e6), second}, {a, b, c});
   // Large random motion: bonds load, yield, unload and break over several evaluations.
   std::uniform_real_distribution<double> u(-0.012 * spec.l0_m, 0.012 * spec.l0_m);
   Lattice ref = lat;
@@ -90,20 +110,27 @@ BondLawOptions law(Plasticity p, YieldMode y, FractureCriterion f) {
 
 INSTANTIATE_TEST_SUITE_P(
     AllOptions, BondKernels,
-    ::testing::Values(KernelCase{Stencil::moore, {}, false}, KernelCase{Stencil::moore, {}, true},
-                      KernelCase{Stencil::von_neumann, {}, false},
+    ::testing::Values(KernelCase{Stencil::moore, {}, Phases::one},
+                      KernelCase{Stencil::moore, {}, Phases::two_metals},
+                      KernelCase{Stencil::moore, {}, Phases::metal_and_ceramic},
+                      KernelCase{Stencil::von_neumann, {}, Phases::one},
+                      KernelCase{Stencil::von_neumann, {}, Phases::metal_and_ceramic},
                       KernelCase{Stencil::moore,
                                  law(Plasticity::return_mapping, YieldMode::symmetric,
                                      FractureCriterion::total_strain),
-                                 false},
+                                 Phases::metal_and_ceramic},
                       KernelCase{Stencil::moore,
                                  law(Plasticity::thesis, YieldMode::tension_only,
                                      FractureCriterion::total_strain),
-                                 false},
+                                 Phases::one},
+                      KernelCase{Stencil::moore,
+                                 law(Plasticity::thesis, YieldMode::tension_only,
+                                     FractureCriterion::total_strain),
+                                 Phases::metal_and_ceramic},
                       KernelCase{Stencil::von_neumann,
                                  law(Plasticity::return_mapping, YieldMode::tension_only,
                                      FractureCriterion::plastic_strain),
-                                 true}));
+                                 Phases::two_metals}));
 
 } // namespace
 } // namespace msdm

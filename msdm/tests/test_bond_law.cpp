@@ -2,6 +2,7 @@
 // curve written out by hand; and the unlike-site (series half-bond) law against the thesis's
 // closed-form split (model.md section 1).
 
+#include "msdm/calibration.hpp"
 #include "msdm/lattice.hpp"
 
 #include "support/test_materials.hpp"
@@ -207,6 +208,28 @@ TEST(UnlikeBondLaw, BreaksOnWhicheverHalfFailsFirstOrOnInterfaceStrength) {
   EXPECT_FALSE(i.broken());
   i.at(1.0 + 1.1 * 50e6 / p.k_e_N_m);
   EXPECT_TRUE(i.broken());
+}
+
+TEST(UnlikeBondLaw, InterfaceStrengthOfTheCaseBecomesAForceOfCTLSigmaI) {
+  UnlikePair u;
+  LatticeSpec spec = unit_spec();
+  spec.stencil = Stencil::moore; // has diagonal bonds
+  EXPECT_EQ(make_bond_params(spec, u.c, u.m, false, false).f_interface_N, kNever);
+  spec.interface_strength_Pa = 120e6;
+  const StencilCalibration cal = calibration(spec.stencil, spec.plane);
+  const BondParams near = make_bond_params(spec, u.c, u.m, false, false);
+  EXPECT_NEAR(near.f_interface_N, cal.nearest * spec.t_m * spec.l0_m * 120e6, 1e-6);
+  const BondParams diag = make_bond_params(spec, u.c, u.m, false, true);
+  EXPECT_NEAR(diag.f_interface_N, cal.diagonal * spec.t_m * std::sqrt(2.0) * spec.l0_m * 120e6,
+              1e-6);
+  // Like bonds never get an interface criterion.
+  EXPECT_EQ(make_bond_params(spec, u.m, u.m, true, false).f_interface_N, kNever);
+  // Breaks between 0.99 and 1.01 of that force (elastic branch: f = k_e dl).
+  BondDriver b(near, {});
+  b.at(1.0 + 0.99 * near.f_interface_N / near.k_e_N_m);
+  EXPECT_FALSE(b.broken());
+  b.at(1.0 + 1.01 * near.f_interface_N / near.k_e_N_m);
+  EXPECT_TRUE(b.broken());
 }
 
 } // namespace

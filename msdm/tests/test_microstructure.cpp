@@ -87,7 +87,24 @@ TEST(Microstructure, BadReinforcementInput) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("specimen.reinforcement_fraction"), std::string::npos)
         << e.what();
+  } // The interface strength: > 0 Pa or -1 (none); it reaches the unlike bonds' parameters.
+  try {
+    read("zero_sigma_i", composite_case("reinforcement = \"SiC\"\nreinforcement_fraction = 0.2\n"
+                                        "interface_strength_Pa = 0.0\n"));
+    FAIL() << "a zero interface strength was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("specimen.interface_strength_Pa"), std::string::npos)
+        << e.what();
   }
+  const G65Case c = read("sigma_i", composite_case("reinforcement = \"SiC\"\n"
+                                                   "reinforcement_fraction = 0.2\n"
+                                                   "interface_strength_Pa = 80e6\n"));
+  EXPECT_EQ(c.lattice.interface_strength_Pa, 80e6);
+  AbrasionSim sim(c);
+  bool unlike_with_strength = false;
+  for (const BondParams& p : sim.lattice().bond_classes)
+    unlike_with_strength = unlike_with_strength || (p.unlike && p.f_interface_N < kNever);
+  EXPECT_TRUE(unlike_with_strength);
 }
 
 } // namespace

@@ -197,6 +197,9 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
         {"fraction_asked", c.reinforcement_fraction},
         {"fraction_achieved", sim.achieved_reinforcement_fraction()},
         {"particle_sites", c.reinforcement_sites},
+        // JSON has no infinity: -1 stands for "no interface criterion".
+        {"interface_strength_Pa",
+         c.lattice.interface_strength_Pa == kNever ? -1.0 : c.lattice.interface_strength_Pa},
         {"seed", microstructure_seed(c)}}},
       {"passes", passes},
       {"seed", c.seed},
@@ -231,7 +234,9 @@ void write_sweep_table(const G65File& f, const fs::path& out) {
     csv += "," + k;
   csv += ",material,hardness_HRC,load_N,relative_load,speed_m_s,seed,dt_factor,dt_s,spacing_m,"
          "worn_sites,worn_isolated_sites,above_surface_sites,volume_loss,relative_loss,"
-         "mean_sand_damage_pct,steps,ke_ie_ratio,speed_over_wave_speed,seconds,status\n";
+         "mean_sand_damage_pct,steps,ke_ie_ratio,speed_over_wave_speed,seconds,reinforcement,"
+         "fraction_asked,fraction_achieved,particle_sites,interface_strength_Pa,failed_matrix,"
+         "failed_particle,failed_interface,status\n";
   for (std::size_t i = 0; i < f.runs.size(); ++i) {
     const SweepRun& r = f.runs[i];
     const G65Case& c = r.c;
@@ -242,12 +247,12 @@ void write_sweep_table(const G65File& f, const fs::path& out) {
                        c.load_N, c.relative_load, c.speed_m_s, c.seed, c.dt_factor);
     const json& s = rows[i];
     if (s.is_null()) {
-      csv += ",,,,,,,,,,,,,not run\n";
+      csv += ",,,,,,,,,,,,,,,,,,,,,not run\n";
       continue;
     }
     const double w = s["wear"]["volume_loss_mm3"].get<double>();
     csv += fmt::format(
-        ",{:.9g},{:.9g},{},{},{},{:.9g},{:.9g},{:.6g},{},{:.6g},{:.6g},{:.3f},done\n",
+        ",{:.9g},{:.9g},{},{},{},{:.9g},{:.9g},{:.6g},{},{:.6g},{:.6g},{:.3f}",
         s["time"]["dt_s"].get<double>(), s["lattice"]["spacing_m"].get<double>(),
         s["wear"]["worn_sites"].get<std::size_t>(),
         s["wear"]["worn_isolated_sites"].get<std::size_t>(),
@@ -256,6 +261,13 @@ void write_sweep_table(const G65File& f, const fs::path& out) {
         s["time"]["steps"].get<std::size_t>(), s["diagnostics"]["ke_ie_ratio"].get<double>(),
         s["diagnostics"]["speed_over_wave_speed"].get<double>(),
         s["timings_s"]["total"].get<double>());
+    const json& ms = s["microstructure"];
+    const json& fb = s["wear"]["failed_bonds"];
+    csv += fmt::format(",{},{:g},{:.6g},{},{:g},{},{},{},done\n",
+                       ms["reinforcement"].get<std::string>(), ms["fraction_asked"].get<double>(),
+                       ms["fraction_achieved"].get<double>(), ms["particle_sites"].get<int>(),
+                       ms["interface_strength_Pa"].get<double>(), fb["matrix"].get<std::size_t>(),
+                       fb["particle"].get<std::size_t>(), fb["interface"].get<std::size_t>());
   }
   reports::write_text_atomically(out / "sweep.csv", csv);
 }

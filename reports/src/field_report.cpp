@@ -1,6 +1,8 @@
 #include "msdm_reports/field_report.hpp"
 
 #include "msdm_reports/atomic_file.hpp"
+#include "msdm_reports/charts.hpp"
+#include "write_png.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -70,22 +72,6 @@ Ptr<vtkStructuredGrid> to_grid(const FieldBlock& b) {
     grid->GetFieldData()->AddArray(a);
   }
   return grid;
-}
-
-void write_png(vtkRenderWindow* win, const fs::path& png) {
-  win->Render();
-  auto grab = Ptr<vtkWindowToImageFilter>::New();
-  grab->SetInput(win);
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  write_atomically(png, [&](const fs::path& tmp) {
-    auto w = Ptr<vtkPNGWriter>::New();
-    w->SetFileName(tmp.c_str());
-    w->SetInputConnection(grab->GetOutputPort());
-    w->Write();
-    if (!fs::exists(tmp) || fs::file_size(tmp) == 0)
-      throw std::runtime_error("VTK wrote no PNG to " + tmp.string());
-  });
 }
 
 } // namespace
@@ -199,58 +185,10 @@ void render_maps(const fs::path& png, const std::string& title, const FieldBlock
 
 void render_loglog(const fs::path& png, const std::string& title, const std::string& x_label,
                    const std::string& y_label, const std::vector<Series>& series) {
-  auto view = Ptr<vtkContextView>::New();
-  view->GetRenderer()->SetBackground(1, 1, 1);
-  view->GetRenderWindow()->SetOffScreenRendering(1);
-  view->GetRenderWindow()->SetSize(700, 500);
-  auto chart = Ptr<vtkChartXY>::New();
-  view->GetScene()->AddItem(chart);
-  chart->SetTitle(title);
-  chart->SetShowLegend(true);
-  chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(x_label);
-  chart->GetAxis(vtkAxis::LEFT)->SetTitle(y_label);
-  chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(true);
-  chart->GetAxis(vtkAxis::LEFT)->SetLogScale(true);
-  // Fixed ranges with a margin: the automatic range of a log axis can clip the end points.
-  double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
+  std::vector<ChartSeries> chart;
   for (const Series& s : series)
-    for (std::size_t i = 0; i < s.x.size(); ++i) {
-      xlo = std::min(xlo, s.x[i]);
-      xhi = std::max(xhi, s.x[i]);
-      ylo = std::min(ylo, s.y[i]);
-      yhi = std::max(yhi, s.y[i]);
-    }
-  chart->GetAxis(vtkAxis::BOTTOM)->SetBehavior(vtkAxis::FIXED);
-  chart->GetAxis(vtkAxis::BOTTOM)->SetRange(xlo / 1.3, xhi * 1.3);
-  chart->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
-  chart->GetAxis(vtkAxis::LEFT)->SetRange(ylo / 1.5, yhi * 1.5);
-  chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::LEFT);
-  chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
-  const unsigned char colours[4][3] = {{31, 119, 180}, {214, 39, 40}, {44, 160, 44}, {0, 0, 0}};
-  for (std::size_t k = 0; k < series.size(); ++k) {
-    auto table = Ptr<vtkTable>::New();
-    auto xa = Ptr<vtkDoubleArray>::New();
-    xa->SetName(x_label.c_str());
-    auto ya = Ptr<vtkDoubleArray>::New();
-    ya->SetName(series[k].name.c_str());
-    table->AddColumn(xa);
-    table->AddColumn(ya);
-    table->SetNumberOfRows(vtkIdType(series[k].x.size()));
-    for (std::size_t i = 0; i < series[k].x.size(); ++i) {
-      table->SetValue(vtkIdType(i), 0, series[k].x[i]);
-      table->SetValue(vtkIdType(i), 1, series[k].y[i]);
-    }
-    vtkPlot* line = chart->AddPlot(vtkChart::LINE);
-    line->SetInputData(table, 0, 1);
-    const auto* c = colours[k % 4];
-    line->SetColor(c[0], c[1], c[2], 255);
-    line->SetWidth(2.0);
-    vtkPlot* pts = chart->AddPlot(vtkChart::POINTS);
-    pts->SetInputData(table, 0, 1);
-    pts->SetColor(c[0], c[1], c[2], 255);
-    pts->SetLabel(series[k].name + " (points)");
-  }
-  write_png(view->GetRenderWindow(), png);
+    chart.push_back({s.name, s.x, s.y, {}});
+  render_line_chart(png, title, x_label, y_label, chart, true, true);
 }
 
 namespace {

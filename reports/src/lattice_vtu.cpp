@@ -9,10 +9,12 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkIntArray.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkSmartPointer.h>
+#include <vtkStringArray.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridWriter.h>
@@ -42,6 +44,7 @@ void write_lattice_vtu(const std::filesystem::path& path, const Lattice& lat,
   auto phase = named<vtkIntArray>("phase", 1, n);
   auto body = named<vtkIntArray>("body", 1, n);
   auto fixed = named<vtkIntArray>("fixed", 1, n);
+  auto active = named<vtkIntArray>("active", 1, n);
   for (vtkIdType s = 0; s < n; ++s) {
     points->SetPoint(s, lat.X[s], lat.Y[s], 0.0);
     disp->SetTuple3(s, lat.x[s] - lat.X[s], lat.y[s] - lat.Y[s], 0.0);
@@ -50,12 +53,20 @@ void write_lattice_vtu(const std::filesystem::path& path, const Lattice& lat,
     phase->SetValue(s, lat.phase[s]);
     body->SetValue(s, lat.body[s]);
     fixed->SetValue(s, lat.fix[s]);
+    active->SetValue(s, lat.active[s]);
   }
   grid->SetPoints(points);
   for (auto a : {vtkDataArray::SafeDownCast(disp), vtkDataArray::SafeDownCast(tr),
                  vtkDataArray::SafeDownCast(det), vtkDataArray::SafeDownCast(phase),
-                 vtkDataArray::SafeDownCast(body), vtkDataArray::SafeDownCast(fixed)})
+                 vtkDataArray::SafeDownCast(body), vtkDataArray::SafeDownCast(fixed),
+                 vtkDataArray::SafeDownCast(active)})
     grid->GetPointData()->AddArray(a);
+  // Phase index -> material name, so that 'phase' and 'bond_kind' read as materials.
+  auto names = vtkSmartPointer<vtkStringArray>::New();
+  names->SetName("phase_names");
+  for (const Material& m : lat.phases)
+    names->InsertNextValue(m.name);
+  grid->GetFieldData()->AddArray(names);
   grid->GetPointData()->SetActiveScalars("tr_eps");
   grid->GetPointData()->SetActiveVectors("displacement");
 
@@ -89,12 +100,16 @@ void write_lattice_vtu(const std::filesystem::path& path, const Lattice& lat,
   auto broken = named<vtkIntArray>("bond_broken", 1, nq + nb);
   auto plastic = named<vtkDoubleArray>("bond_plastic_strain", 1, nq + nb);
   auto force = named<vtkDoubleArray>("bond_force_N", 1, nq + nb);
+  auto failed = named<vtkIntArray>("bond_failed", 1, nq + nb);
+  auto bkind = named<vtkIntArray>("bond_kind", 1, nq + nb);
   for (vtkIdType c = 0; c < nq; ++c) {
     kind->SetValue(c, 0);
     cell_eps->SetValue(c, cells.area_change[c]);
     broken->SetValue(c, -1);
     plastic->SetValue(c, nan);
     force->SetValue(c, nan);
+    failed->SetValue(c, -1);
+    bkind->SetValue(c, -2);
   }
   for (vtkIdType k = 0; k < nb; ++k) {
     const std::size_t b = bond_ids[k];
@@ -106,10 +121,15 @@ void write_lattice_vtu(const std::filesystem::path& path, const Lattice& lat,
     broken->SetValue(nq + k, (lat.bond_flags[b] & kBondBroken) ? 1 : 0);
     plastic->SetValue(nq + k, lat.alpha_m[b] / bp.L_m);
     force->SetValue(nq + k, lat.coef[b] * l);
+    // Failed by the bond law, not cut when a worn piece was taken out.
+    const std::uint8_t f = lat.bond_flags[b];
+    failed->SetValue(nq + k, (f & kBondBroken) && !(f & kBondRemoved) ? 1 : 0);
+    bkind->SetValue(nq + k, lat.phase[p] == lat.phase[q] ? int(lat.phase[p]) : -1);
   }
   for (auto a : {vtkDataArray::SafeDownCast(kind), vtkDataArray::SafeDownCast(cell_eps),
                  vtkDataArray::SafeDownCast(broken), vtkDataArray::SafeDownCast(plastic),
-                 vtkDataArray::SafeDownCast(force)})
+                 vtkDataArray::SafeDownCast(force), vtkDataArray::SafeDownCast(failed),
+                 vtkDataArray::SafeDownCast(bkind)})
     grid->GetCellData()->AddArray(a);
 
   write_grid(path, grid);

@@ -60,10 +60,11 @@ std::vector<GateResult> evaluate_gates(const std::vector<Gate>& gates,
     r.value = it->second;
     const bool lower = g.better == "lower";
     if (g.kind == "goal") {
-      const bool met = lower ? r.value < g.threshold : r.value > g.threshold;
+      // Inclusive: a goal "holds >= 1" on a 0/1 metric must be reachable.
+      const bool met = lower ? r.value <= g.threshold : r.value >= g.threshold;
       r.status = met ? GateStatus::pass : GateStatus::goal_not_met;
       r.message = fmt::format("{} = {:.4g}, goal {} {:.4g}: {}", g.metric, r.value,
-                              lower ? "<" : ">", g.threshold, met ? "met" : "goal not met");
+                              lower ? "<=" : ">=", g.threshold, met ? "met" : "goal not met");
     } else {
       const double limit = lower ? g.baseline + g.tolerance : g.baseline - g.tolerance;
       const bool ok = lower ? r.value <= limit : r.value >= limit;

@@ -26,16 +26,7 @@ WearSuiteSpec read_wear_suite(const std::string& path) {
   WearSuiteSpec s;
   s.file = path;
   const fs::path dir = fs::path(path).parent_path();
-  auto tables = [&](const char* key) {
-    std::vector<const toml::table*> out;
-    if (const toml::array* a = root_table[key].as_array())
-      for (const toml::node& n : *a)
-        if (const toml::table* t = n.as_table())
-          out.push_back(t);
-    if (root_table.contains(key) && out.empty())
-      root.fail(key, "(given)", fmt::format("must be an array of tables ([[{}]])", key));
-    return out;
-  };
+  auto tables = [&](const char* key) { return array_of_tables(root_table, root, key); };
   std::set<std::string> sweep_names;
   for (const toml::table* t : tables("sweep")) {
     TomlReader r(*t, path, "sweep", int(t->source().begin.line));
@@ -51,7 +42,8 @@ WearSuiteSpec read_wear_suite(const std::string& path) {
   }
   for (const toml::table* t : tables("claim")) {
     TomlReader r(*t, path, "claim", int(t->source().begin.line));
-    r.allow({"id", "sweep", "check", "across", "materials", "tolerance", "robustness"});
+    r.allow({"id", "sweep", "check", "across", "series", "materials", "tolerance", "robustness",
+             "monotone"});
     WearClaimSpec c;
     c.id = r.string("id");
     c.sweep = r.string("sweep");
@@ -60,11 +52,17 @@ WearSuiteSpec read_wear_suite(const std::string& path) {
     c.check = r.choice("check", "",
                        {"ranking", "linear", "rises", "falls", "flat", "interior_max",
                         "sand_hardness", "converges"});
-    c.across = r.choice("across", "load_N", {"load_N", "speed_m_s", "relative_load", "dt_factor"});
+    c.across = r.choice("across", "load_N",
+                        {"load_N", "speed_m_s", "relative_load", "dt_factor", "fraction_asked",
+                         "particle_sites", "interface_strength_Pa"});
+    c.series = r.choice("series", "material", {"material", "fraction_asked", "particle_sites"});
     for (const toml::table& item : r.array_items("materials"))
       c.materials.push_back(r.item_reader(item).string("materials"));
     c.tolerance = r.number("tolerance", c.check == "flat" ? 0.1 : 0.0, Range::closed(0.0, 10.0));
     c.robustness = r.boolean("robustness", false);
+    c.monotone = r.boolean("monotone", false);
+    if (c.monotone && c.check != "rises" && c.check != "falls")
+      r.fail("monotone", "true", "only for check = \"rises\" or \"falls\"");
     s.claims.push_back(c);
   }
   TomlReader rb = root.table("robustness", false);
@@ -113,35 +111,53 @@ double num(const SweepRow& r, const std::string& key) {
   return std::stod(it->second);
 }
 
-struct Series {
-  std::vector<double> x, y;
-};
+} // namespace
 
-// Per material: wear against the swept quantity, sorted by it.
-std::map<std::string, Series> by_material(const WearClaimSpec& c, const std::vector<SweepRow>& rows,
-                                          const std::string& column) {
-  std::map<std::string, std::vector<std::pair<double, double>>> pts;
+std::map<std::string, MeanSeries>
+mean_series(const WearClaimSpec& c, const std::vector<SweepRow>& rows, const std::string& column) {
+  std::map<std::string, std::map<double, std::vector<double>>> pts;
   for (const SweepRow& r : rows) {
-    const std::string m = r.at("material");
+    const std::string m = r.at(c.series);
     if (std::find(c.materials.begin(), c.materials.end(), m) == c.materials.end())
       continue;
     if (r.at("status") != "done")
       throw std::runtime_error("run " + r.at("run") + " did not finish");
-    pts[m].emplace_back(num(r, c.across), num(r, column));
+    pts[m][num(r, c.across)].push_back(num(r, column));
   }
-  std::map<std::string, Series> out;
+  std::map<std::string, MeanSeries> out;
   for (const std::string& m : c.materials) {
     auto it = pts.find(m);
     if (it == pts.end() || it->second.empty())
       throw std::runtime_error(
-          fmt::format("claim {}: no runs of {} in sweep {}", c.id, m, c.sweep));
-    std::sort(it->second.begin(), it->second.end());
-    for (const auto& [x, y] : it->second) {
-      out[m].x.push_back(x);
-      out[m].y.push_back(y);
+          fmt::format("claim {}: no runs with {} = {} in sweep {}", c.id, c.series, m, c.sweep));
+    for (const auto& [x, ys] : it->second) {
+      double mean = 0.0, ss = 0.0;
+      for (double v : ys)
+        mean += v / double(ys.size());
+      for (double v : ys)
+        ss += (v - mean) * (v - mean);
+      MeanSeries& se = out[m];
+      se.x.push_back(x);
+      se.y.push_back(mean);
+      se.sd.push_back(ys.size() > 1 ? std::sqrt(ss / double(ys.size() - 1)) : 0.0);
+      se.n.push_back(int(ys.size()));
     }
   }
   return out;
+}
+
+namespace {
+
+using Series = MeanSeries;
+
+// "[m1 m2 ...]" or, with repeats, "[m1+-sd1 ...] (mean+-sd of n)".
+std::string join_spread(const Series& se) {
+  std::string s;
+  const bool repeats = !se.n.empty() && se.n.front() > 1;
+  for (std::size_t i = 0; i < se.y.size(); ++i)
+    s += repeats ? fmt::format("{}{:.4g}+-{:.2g}", s.empty() ? "" : " ", se.y[i], se.sd[i])
+                 : fmt::format("{}{:.4g}", s.empty() ? "" : " ", se.y[i]);
+  return repeats ? fmt::format("[{}] (mean+-sd of {})", s, se.n.front()) : "[" + s + "]";
 }
 
 std::string join(const std::vector<double>& v) {
@@ -160,7 +176,7 @@ ClaimOutcome check_claim(const WearClaimSpec& c, const std::vector<SweepRow>& ro
   o.check = c.check;
   o.sweep = c.sweep;
   const std::string column = c.check == "sand_hardness" ? "mean_sand_damage_pct" : wear_column;
-  const std::map<std::string, Series> s = by_material(c, rows, column);
+  const std::map<std::string, Series> s = mean_series(c, rows, column);
   const std::size_t nm = c.materials.size();
 
   if (c.check == "ranking") {
@@ -242,7 +258,8 @@ ClaimOutcome check_claim(const WearClaimSpec& c, const std::vector<SweepRow>& ro
     bool ok = false;
     std::string d;
     if (c.check == "linear") {
-      ok = f.r2 >= 0.9;
+      // A line through two points always fits: linearity needs three values at least.
+      ok = f.r2 >= 0.9 && se.x.size() >= 3;
       worst = std::min(worst, f.r2);
       const double rel_intercept = mean > 0 ? f.intercept / mean : 0.0;
       o.metrics["intercept_rel." + m] = rel_intercept;
@@ -250,9 +267,10 @@ ClaimOutcome check_claim(const WearClaimSpec& c, const std::vector<SweepRow>& ro
     } else if (c.check == "rises" || c.check == "falls") {
       const int sign = c.check == "rises" ? 1 : -1;
       const double mono = monotone_fraction(se.y, sign);
-      ok = f.slope * sign > 0 && (se.y.back() - se.y.front()) * sign > 0;
+      ok = f.slope * sign > 0 && (se.y.back() - se.y.front()) * sign > 0 &&
+           (!c.monotone || mono >= 1.0);
       worst = std::min(worst, mono);
-      d = fmt::format("{}: [{}] slope {:+.3g}, monotone {:.2f}", m, join(se.y), f.slope, mono);
+      d = fmt::format("{}: {} slope {:+.3g}, monotone {:.2f}", m, join_spread(se), f.slope, mono);
     } else if (c.check == "flat") {
       const double change =
           mean > 0 ? std::abs(f.slope) * (se.x.back() - se.x.front()) / mean : 0.0;
@@ -302,16 +320,18 @@ bool archard_rows(const std::vector<SweepRow>& rows, std::vector<SweepRow>& out)
   return true;
 }
 
-G65File with_variant(G65File f, long seed, double dt_factor) {
+} // namespace
+
+G65File sweep_variant(G65File f, long seed, double dt_factor) {
+  const bool seeds_swept =
+      std::find(f.sweep_keys.begin(), f.sweep_keys.end(), "seed") != f.sweep_keys.end();
   for (SweepRun& r : f.runs) {
     if (seed > 0)
-      r.c.seed = std::uint64_t(seed);
+      r.c.seed = seeds_swept ? r.c.seed + 1000 * std::uint64_t(seed) : std::uint64_t(seed);
     r.c.dt_factor *= dt_factor;
   }
   return f;
 }
-
-} // namespace
 
 WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions& opt) {
   WearSuiteResult res;
@@ -352,7 +372,7 @@ WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions
       ro.quiet = opt.quiet;
       ro.resume = opt.resume;
       ro.jobs = opt.jobs;
-      const int rc = tools::run_g65(with_variant(f, v.seed, v.dt), ro);
+      const int rc = tools::run_g65(sweep_variant(f, v.seed, v.dt), ro);
       if (rc != 0)
         throw std::runtime_error(
             fmt::format("sweep {} ({}) stopped with exit code {}", sw.name, v.label, rc));

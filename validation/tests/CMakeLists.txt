@@ -30,3 +30,11 @@ add_test(NAME validation_wear_suite
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_wear_suite.cmake
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(validation_wear_suite PROPERTIES LABELS validation PROCESSORS 2 TIMEOUT 900)
+
+# The reduced figure set (validation/figures_ci.toml) under xvfb-run: every PNG exists and is
+# not blank, every figure has its CSV and its line in figures.md.
+add_test(NAME validation_figures
+  COMMAND ${CMAKE_COMMAND} "-DLAUNCH=${launcher}" -DTOOL=$<TARGET_FILE:msdm-validate>
+          -DOUT=${CMAKE_BINARY_DIR}/validation_figures -P ${CMAKE_CURRENT_SOURCE_DIR}/run_figures.cmake
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(validation_figures PROPERTIES LABELS validation PROCESSORS 2 TIMEOUT 900)

@@ -27,3 +27,23 @@ execute_process(COMMAND ${TOOL} compare ${SRC}/cases/pressed_sand.toml --gates $
 if(NOT rc EQUAL 2 OR EXISTS ${OUT}/bad OR NOT err MATCHES "gate\\[0\\].metric")
   message(FATAL_ERROR "bad gates file: exit ${rc}\n${err}")
 endif()
+
+# figures: an unknown figure id and an unknown key in a figure file are refused (exit 2, the id
+# or key named, nothing written).
+execute_process(COMMAND ${TOOL} figures 9-9 --suite ${SRC}/validation/figures_ci.toml
+                --out ${OUT}/fig_bad_id --quiet RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR EXISTS ${OUT}/fig_bad_id OR NOT err MATCHES "9-9")
+  message(FATAL_ERROR "unknown figure id: exit ${rc}\n${err}")
+endif()
+file(READ ${SRC}/validation/figures_ci.toml figs)
+string(REPLACE "claims = \"wear_suite_ci.toml\"" "claims = \"${SRC}/validation/wear_suite_ci.toml\""
+       figs "${figs}")
+string(REPLACE "../cases/" "${SRC}/cases/" figs "${figs}")
+string(REPLACE "kind = \"microstructure\"" "kind = \"microstructure\"\ncolour = \"red\"" figs
+       "${figs}")
+file(WRITE ${OUT}/figs_bad.toml "${figs}")
+execute_process(COMMAND ${TOOL} figures --suite ${OUT}/figs_bad.toml --out ${OUT}/fig_bad_key
+                --quiet RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR EXISTS ${OUT}/fig_bad_key OR NOT err MATCHES "colour")
+  message(FATAL_ERROR "unknown key in a figure file: exit ${rc}\n${err}")
+endif()

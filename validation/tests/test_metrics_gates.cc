@@ -99,6 +99,10 @@ why = "test"
   EXPECT_EQ(r[1].status, GateStatus::goal_not_met);
   EXPECT_NE(r[1].message.find("0.85"), std::string::npos);
   EXPECT_EQ(r[2].status, GateStatus::pass);
+  // A goal is met on its threshold: "holds >= 1" on a 0/1 metric is reachable.
+  r = evaluate_gates(gates, {{"a", 0.1}, {"b", 0.9}, {"c", 0.9}});
+  EXPECT_EQ(r[1].status, GateStatus::pass);
+  EXPECT_EQ(r[2].status, GateStatus::pass);
 }
 
 TEST_F(Gates, BadGateFilesAreRefused) {

@@ -83,5 +83,56 @@ TEST(WearChecks, UnfinishedRunIsAnError) {
   EXPECT_THROW(check_claim(rank, rows, "volume_loss"), std::runtime_error);
 }
 
+// Repeated runs (seeds) at one value are averaged; a series may be told apart by a column
+// other than the material; 'monotone' asks every step of the means to go the claimed way.
+TEST(WearChecks, MeansOverSeedsSeriesColumnAndMonotone) {
+  std::vector<SweepRow> rows;
+  // Two series by fraction: "0" (plain) wears 10 L, "0.2" wears 6 L; seeds scatter +-1.
+  // Fraction 0.2 at load 2 has means 12 +- 1, between its neighbours 6 and 18.
+  for (const char* fr : {"0", "0.2"})
+    for (double L : {1.0, 2.0, 3.0})
+      for (int seed = 0; seed < 3; ++seed) {
+        const double base = (std::string(fr) == "0" ? 10.0 : 6.0) * L;
+        rows.push_back({{"run", fmt::format("{}_{}_{}", fr, L, seed)},
+                        {"material", "Al_matrix"},
+                        {"fraction_asked", fr},
+                        {"load_N", fmt::format("{}", L)},
+                        {"hardness_HRC", "0"},
+                        {"volume_loss", fmt::format("{:.17g}", base + double(seed - 1))},
+                        {"status", "done"}});
+      }
+  WearClaimSpec below{"b", "s", "ranking", "load_N", {"0", "0.2"}};
+  below.series = "fraction_asked";
+  ClaimOutcome o = check_claim(below, rows, "volume_loss");
+  EXPECT_TRUE(o.holds) << o.detail;
+  WearClaimSpec linear{"l", "s", "linear", "load_N", {"0.2"}};
+  linear.series = "fraction_asked";
+  o = check_claim(linear, rows, "volume_loss");
+  EXPECT_TRUE(o.holds) << o.detail;
+  EXPECT_NEAR(o.metrics.at("r2_min"), 1.0, 1e-12); // the means lie on 6 L exactly
+  // Two loads only: a line always fits, so linearity is not shown.
+  std::vector<SweepRow> two;
+  for (const SweepRow& r : rows)
+    if (r.at("load_N") != "3")
+      two.push_back(r);
+  EXPECT_FALSE(check_claim(linear, two, "volume_loss").holds);
+  // The spread is shown: sd of {5, 6, 7} is 1.
+  WearClaimSpec rises{"r", "s", "rises", "load_N", {"0.2"}};
+  rises.series = "fraction_asked";
+  rises.monotone = true;
+  o = check_claim(rises, rows, "volume_loss");
+  EXPECT_TRUE(o.holds) << o.detail;
+  EXPECT_NE(o.detail.find("6+-1"), std::string::npos) << o.detail;
+  EXPECT_NE(o.detail.find("mean+-sd of 3"), std::string::npos) << o.detail;
+  // One mean out of step: the trend still rises, a monotone claim does not hold.
+  for (SweepRow& r : rows)
+    if (r["fraction_asked"] == "0.2" && r["load_N"] == "2")
+      r["volume_loss"] = fmt::format("{:.17g}", std::stod(r["volume_loss"]) + 8.0); // 20 > 18
+  o = check_claim(rises, rows, "volume_loss");
+  EXPECT_FALSE(o.holds) << o.detail;
+  rises.monotone = false;
+  EXPECT_TRUE(check_claim(rises, rows, "volume_loss").holds);
+}
+
 } // namespace
 } // namespace msdm::validation

@@ -6,6 +6,7 @@
 // Exit codes: 0 all gates pass (goals may be unmet), 1 a regression gate failed or a metric
 // named by a gate is missing, 2 bad input (nothing written).
 
+#include "figures_report.hpp"
 #include "gate_junit.hpp"
 #include "msdm/g65_case.hpp"
 #include "msdm/input_error.hpp"
@@ -315,6 +316,19 @@ int main(int argc, char** argv) {
   wear->add_option("--jobs", jobs, "runs at once (default: cores)")->check(CLI::Range(1, 1024));
   wear->add_flag("--resume", resume, "reuse finished runs in the report folder");
   wear->add_flag("--quiet", g_quiet, "no progress messages");
+  std::string figures_file = "validation/figures.toml";
+  fs::path gallery;
+  std::vector<std::string> figure_ids;
+  auto* figures = app.add_subcommand(
+      "figures", "reproduce the thesis's figures: PNG + CSV each, figures.md with the verdicts");
+  figures->add_option("ids", figure_ids, "figure ids to make (default: all), e.g. 3-5 5-2");
+  figures->add_option("--suite", figures_file, "figure definitions (TOML)");
+  figures->add_option("--out", out, "output folder (created if missing)")->required();
+  figures->add_option("--gallery", gallery,
+                      "also write gallery.md and gallery/*.png into this folder (e.g. docs)");
+  figures->add_option("--jobs", jobs, "runs at once (default: cores)")->check(CLI::Range(1, 1024));
+  figures->add_flag("--resume", resume, "reuse finished runs in the output folder");
+  figures->add_flag("--quiet", g_quiet, "no progress messages");
   for (auto* sc : {suite, compare}) {
     sc->add_option("--out", out, "report folder (created if missing)")->required();
     sc->add_option("--gates", gates_file, "gates file (TOML); empty for none");
@@ -328,6 +342,17 @@ int main(int argc, char** argv) {
   }
   const auto t0 = std::chrono::steady_clock::now();
   try {
+    if (*figures) {
+      const FigureSuiteSpec spec = read_figure_suite(figures_file);
+      FigureOptions fo;
+      fo.out = out;
+      fo.gallery = gallery;
+      fo.only = figure_ids;
+      fo.jobs = jobs;
+      fo.resume = resume;
+      fo.quiet = g_quiet;
+      return run_figures(spec, fo);
+    }
     if (*wear) {
       if (!wear_gates.empty())
         read_gates(wear_gates);

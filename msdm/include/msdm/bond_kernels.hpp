@@ -3,8 +3,8 @@
 // forces into Lattice::fx, fy (overwriting them). Two implementations of the same arithmetic:
 // - reference: per site through the neighbour table and update_bond(); simple and general;
 // - fast: per body and slot over contiguous sites with grid offsets, and for the default bond
-//   law (return mapping or the thesis update, total-strain fracture, like bonds) a branch-free
-//   (select) form that the compiler vectorizes.
+//   law (return mapping or the thesis update, total-strain fracture, like and unlike bonds) a
+//   branch-free (select) form that the compiler vectorizes.
 // Both perform the same floating-point operations in the same order, so they agree to the
 // bit (tested); the fast one is the default.
 
@@ -20,8 +20,11 @@ enum class BondKernel { fast, reference };
 // Bond-class parameters as arrays, indexed by class, for the vectorized kernel.
 struct BondClassTable {
   std::vector<double> k_e, H, f_y0, L, eps_f_L, inv_ke_plus_H, thesis_hardening;
+  // Unlike classes' fracture test (placeholders for like classes).
+  std::vector<std::uint8_t> unlike;
+  std::vector<double> k_c, eps_cf_half, eps_f_half, f_interface;
   std::vector<int> uniform_class; // per (body, slot): the single class of its bonds, or -1
-  bool all_like = true;           // no unlike classes: the like fracture rule applies to every bond
+  bool any_unlike = false;
   explicit BondClassTable(const Lattice& lat);
 };
 

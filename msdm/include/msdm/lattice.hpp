@@ -42,6 +42,10 @@ struct LatticeSpec {
   double t_m = 0.0;
   double mass_scale = 1.0; // factor on every site mass (time compression, model.md section 1)
   BondLawOptions law;
+  // Interface cohesive strength sigma_i of unlike (matrix-particle) bonds: such a bond also
+  // breaks once its force reaches c t L sigma_i, the force it carries when its own axial stress
+  // is sigma_i (c: the direction's calibration constant). kNever: no interface criterion.
+  double interface_strength_Pa = kNever;
 };
 
 struct Lattice {

@@ -75,4 +75,9 @@ private:
 // Parses a TOML file; syntax errors become InputError with the parser's line.
 toml::table parse_toml_file(const std::string& path);
 
+// The tables of an array of tables ([[key]]) of 'root' (read through 'reader'); none when the
+// key is absent; an InputError when it is there but not an array of tables.
+std::vector<const toml::table*> array_of_tables(const toml::table& root, const TomlReader& reader,
+                                                const char* key);
+
 } // namespace msdm

@@ -5,6 +5,8 @@
 // sand damage against hardness; each claim re-checked with more seeds and a halved dt
 // (robustness), and against an Archard baseline (wear ~ load x distance / hardness).
 
+#include "msdm/g65_case.hpp"
+
 #include <map>
 #include <string>
 #include <vector>
@@ -21,9 +23,12 @@ struct WearClaimSpec {
   std::string check; // ranking | linear | rises | falls | flat | interior_max | sand_hardness |
                      // converges (along dt_factor)
   std::string across = "load_N";      // the swept column
-  std::vector<std::string> materials; // in the claimed order for 'ranking' (most wear first)
+  std::vector<std::string> materials; // the series' values (material names by default), in the
+                                      // claimed order for 'ranking' (most wear first)
   double tolerance = 0.0;             // 'flat': largest relative change; 'interior_max': margin
   bool robustness = false;            // re-check with the suite's seeds and halved dt
+  bool monotone = false;              // 'rises'/'falls': every step of the means, not the trend
+  std::string series = "material";    // the column that tells the series (curves) apart
 };
 
 struct WearSuiteSpec {
@@ -53,6 +58,20 @@ struct ClaimOutcome {
   std::string detail; // numbers behind the verdict, one line
   std::map<std::string, double> metrics;
 };
+
+// One curve of a sweep: at each value of c.across the mean over its runs (runs that differ only
+// in seed), their sample standard deviation and count; one curve per value of c.series listed
+// in c.materials. Throws std::runtime_error when a run did not finish or a curve has no runs.
+struct MeanSeries {
+  std::vector<double> x, y, sd;
+  std::vector<int> n;
+};
+std::map<std::string, MeanSeries>
+mean_series(const WearClaimSpec& c, const std::vector<SweepRow>& rows, const std::string& column);
+
+// A variant of a sweep: every run's seed replaced by 'seed' (> 0; for a sweep over seeds,
+// shifted by 1000 seed so the runs keep distinct seeds) and dt multiplied by dt_factor.
+G65File sweep_variant(G65File f, long seed, double dt_factor);
 
 // Evaluates one claim on the rows of its sweep ('wear_column': volume_loss, or sand damage).
 ClaimOutcome check_claim(const WearClaimSpec& claim, const std::vector<SweepRow>& rows,
