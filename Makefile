@@ -7,7 +7,7 @@ OUT   ?= $(BUILD)/runs/validation
 XVFB  := $(shell command -v xvfb-run >/dev/null 2>&1 && [ -z "$$DISPLAY" ] && echo "xvfb-run -a")
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DMSDM_WERROR=ON
 
-.PHONY: deps configure build test test-all demo figures bench format clean
+.PHONY: deps configure build test test-all demo figures robustness bench format clean
 
 deps:
 	@scripts/install-deps.sh
@@ -39,6 +39,12 @@ demo: build
 # $(OUT)/figures; GALLERY=docs also rewrites docs/gallery.md.
 figures: build
 	@$(XVFB) $(BUILD)/validation/msdm-validate figures --out $(OUT)/figures $(if $(GALLERY),--gallery $(GALLERY))
+
+# Opt-in: every chapter 2/3/5 claim re-checked at the thesis's resolution with seeds 2 and 3 and
+# dt/2 (validation/wear_suite_robust.toml, about 35 minutes on 2 cores), with its gates.
+robustness: build
+	$(BUILD)/validation/msdm-validate wear --suite validation/wear_suite_robust.toml \
+	  --gates validation/wear_gates_robust.toml --out $(OUT)/robustness
 
 bench: build
 	bench/run_engine_bench.sh $(BUILD)
