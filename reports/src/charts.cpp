@@ -19,11 +19,9 @@
 #include <vtkImageData.h>
 #include <vtkLookupTable.h>
 #include <vtkPNGReader.h>
-#include <vtkPNGWriter.h>
 #include <vtkPlot.h>
 #include <vtkPointData.h>
 #include <vtkProperty.h>
-#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkTable.h>
@@ -31,7 +29,6 @@
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
-#include <vtkWindowToImageFilter.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
 namespace msdm::reports {

@@ -24,7 +24,6 @@
 #include <vtkInformation.h>
 #include <vtkLookupTable.h>
 #include <vtkMultiBlockDataSet.h>
-#include <vtkPNGWriter.h>
 #include <vtkPen.h>
 #include <vtkPlot.h>
 #include <vtkPointData.h>
@@ -39,7 +38,6 @@
 #include <vtkTable.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
-#include <vtkWindowToImageFilter.h>
 #include <vtkXMLMultiBlockDataWriter.h>
 
 namespace msdm::reports {

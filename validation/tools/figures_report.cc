@@ -198,10 +198,9 @@ void curves(const FigureSpec& f, const std::vector<SweepRow>& rows,
 
 void strain_maps(const FigureSpec& f, bool draw, FigureResult& res, const fs::path& out,
                  const FigureOptions& opt) {
-  static const FigureOptions* g_opt = nullptr;
-  g_opt = &opt;
-  const Comparison c = run_comparison("fig" + f.id, f.case_file, "material",
-                                      [](const std::string& w) { say(*g_opt, "  " + w); });
+  const Progress show = [](const std::string& w) { fmt::print("  {}\n", w); };
+  const Comparison c =
+      run_comparison("fig" + f.id, f.case_file, "material", opt.quiet ? nullptr : show);
   reports::FieldBlock b;
   b.name = "fig" + f.id;
   b.nx = c.msdm.nx;
