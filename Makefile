@@ -50,6 +50,7 @@ bench: build
 	bench/run_engine_bench.sh $(BUILD)
 	bench/run_g65_bench.sh $(BUILD)
 	bench/run_figures_bench.sh $(BUILD)
+	bench/run_fem_bench.sh $(BUILD)
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp' '*.cc' '*.h')

@@ -62,7 +62,29 @@ ProblemSetup setup_from_case(const PressedSandCase& c) {
   s.linear_solver = c.fem.linear_solver == "direct" ? LinearSolver::direct
                     : c.fem.linear_solver == "amg"  ? LinearSolver::amg
                                                     : LinearSolver::automatic;
+  s.adaptive_cycles = unsigned(c.fem.adaptive_cycles);
+  s.adaptive_fraction = c.fem.adaptive_fraction;
   return s;
+}
+
+PressedSandCase static_counterpart(const G65Case& g, double force_N) {
+  if (g.preset != "physical")
+    throw InputError({g.file, 0}, "preset", "\"" + g.preset + "\"",
+                     "a rubber-wheel snapshot needs the physical preset");
+  if ((g.nx - g.grain_n) % 2 != 0)
+    throw InputError({g.file, 0}, "specimen.nx", std::to_string(g.nx),
+                     "must have the parity of sand.grain_sites so a grain can sit centred");
+  PressedSandCase pc;
+  pc.file = g.file;
+  pc.lattice = g.lattice;
+  pc.block_material = g.specimen;
+  pc.grain_material = g.sand;
+  pc.nx = g.nx;
+  pc.ny = g.ny;
+  pc.grain_n = g.grain_n;
+  pc.force_N = force_N;
+  pc.grain_guided = true;
+  return pc;
 }
 
 std::vector<dealii::Point<2>> block_site_positions(const PressedSandCase& c) {

@@ -1,6 +1,8 @@
 #include "msdm_fem/contact_problem.hpp"
 
+#include <deal.II/base/index_set.h>
 #include <deal.II/base/quadrature_lib.h>
+#include <deal.II/distributed/shared_tria.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
@@ -8,18 +10,19 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q.h>
 #include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_refinement.h>
 #include <deal.II/grid/tria.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
-#include <deal.II/lac/precondition.h>
 #include <deal.II/lac/solver_cg.h>
-#include <deal.II/lac/sparse_direct.h>
-#include <deal.II/lac/sparse_matrix.h>
-#include <deal.II/lac/sparsity_pattern.h>
+#include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_solver.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/lac/vector.h>
 #include <deal.II/numerics/data_out.h>
-#include <deal.II/numerics/vector_tools.h>
+#include <deal.II/numerics/error_estimator.h>
 
 #include <algorithm>
 #include <chrono>
@@ -34,6 +37,7 @@
 namespace msdm::fem {
 
 using namespace dealii;
+using PVector = TrilinosWrappers::MPI::Vector;
 
 double MeshedRect::x1() const {
   return x0 + std::accumulate(dx.begin(), dx.end(), 0.0);
@@ -56,9 +60,42 @@ namespace {
 constexpr types::boundary_id kFixed = 1, kBlockTop = 2, kGrainBottom = 3, kGrainTop = 4;
 constexpr types::material_id kBlock = 0, kGrain = 1;
 
-void mesh_rect(Triangulation<2>& tria, const MeshedRect& r) {
-  GridGenerator::subdivided_hyper_rectangle(tria, {r.dx, r.dy}, Point<2>(r.x0, r.y0),
-                                            Point<2>(r.x1(), r.y1()));
+// Appends a structured rectangle's vertices and cells (x fastest, deal.II's vertex order) with
+// the given material. Both bodies go into one create_triangulation call: merging two
+// triangulations searches for shared vertices, which costs seconds at a million cells, and the
+// grain never shares a vertex with the block (it starts a gap above it).
+void append_rect(const MeshedRect& r, types::material_id material, std::vector<Point<2>>& vertices,
+                 std::vector<CellData<2>>& cells) {
+  std::vector<double> xs{r.x0}, ys{r.y0};
+  for (const double d : r.dx)
+    xs.push_back(xs.back() + d);
+  for (const double d : r.dy)
+    ys.push_back(ys.back() + d);
+  const auto first = static_cast<unsigned>(vertices.size());
+  const auto nx = static_cast<unsigned>(xs.size());
+  for (const double y : ys)
+    for (const double x : xs)
+      vertices.emplace_back(x, y);
+  for (unsigned j = 0; j + 1 < ys.size(); ++j)
+    for (unsigned i = 0; i + 1 < nx; ++i) {
+      CellData<2> c;
+      const unsigned v0 = first + j * nx + i;
+      c.vertices = {v0, v0 + 1, v0 + nx, v0 + nx + 1};
+      c.material_id = material;
+      cells.push_back(c);
+    }
+}
+
+using CellIt = DoFHandler<2>::cell_iterator;
+using ActiveIt = DoFHandler<2>::active_cell_iterator;
+
+// Distance from p to an axis-aligned cell (0 inside); vertex 0 is the lower left corner and
+// vertex 3 the upper right one.
+double box_distance(const CellIt& c, const Point<2>& p) {
+  const Point<2> lo = c->vertex(0), hi = c->vertex(3);
+  const double dx = std::max({0.0, lo[0] - p[0], p[0] - hi[0]});
+  const double dy = std::max({0.0, lo[1] - p[1], p[1] - hi[1]});
+  return std::hypot(dx, dy);
 }
 } // namespace
 
@@ -74,7 +111,9 @@ struct ContactPair {
 
 struct ContactProblem::Impl {
   ProblemSetup s;
-  Triangulation<2> tria;
+  MPI_Comm comm;
+  unsigned rank = 0;
+  parallel::shared::Triangulation<2> tria;
   FESystem<2> fe;
   FE_Q<2> fe_scalar;
   DoFHandler<2> dof, dof_scalar;
@@ -83,45 +122,54 @@ struct ContactProblem::Impl {
   QGauss<1> face_quad;
   const FEValuesExtractors::Vector disp{0};
 
-  AffineConstraints<double> constraints;
-  SparsityPattern pattern;
-  SparseMatrix<double> K;
-  Vector<double> u, rhs, f_int, f_ext_nodal;
+  PhaseSeconds phases;
+  // Adds the wall time of its scope to one phase.
+  struct PhaseTimer {
+    double& total;
+    std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+    ~PhaseTimer() {
+      total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+  };
+
+  IndexSet owned, all, owned_s, all_s;
+  AffineConstraints<double> hanging, constraints, hanging_s;
+  TrilinosWrappers::SparseMatrix K;
+  PVector u_owned, rhs, f_int_owned;
+  PVector u, f_int; // every dof on every rank (ghosted copies)
+  PVector tr_eps_nodal;
+  std::vector<Point<2>> support; // support point of every dof
   std::vector<PointState> state, trial;
   std::vector<SymmetricTensor<2, 2>> stress_q;
-  std::vector<types::global_dof_index> grain_top_y, fixed_y;
+  std::vector<types::global_dof_index> grain_top_x, grain_top_y, fixed, fixed_y;
   std::vector<ContactPair> pairs;
   std::vector<ContactNode> contact_out;
-  Vector<double> tr_eps_nodal;
   double h_min = 0.0;
-  unsigned linear_solves = 0;
+  unsigned linear_solves = 0, linear_iterations = 0;
 
   explicit Impl(const ProblemSetup& setup)
-      : s(setup), fe(FE_Q<2>(setup.degree), 2), fe_scalar(setup.degree), quad(setup.degree + 1),
+      : s(setup), comm(setup.comm), rank(Utilities::MPI::this_mpi_process(setup.comm)),
+        tria(setup.comm, Triangulation<2>::none, false,
+             parallel::shared::Triangulation<2>::partition_metis),
+        fe(FE_Q<2>(setup.degree), 2), fe_scalar(setup.degree), quad(setup.degree + 1),
         face_quad(setup.degree + 1) {}
 
-  const ElasticPlasticMaterial& material(const DoFHandler<2>::active_cell_iterator& c) const {
+  const ElasticPlasticMaterial& material(const ActiveIt& c) const {
     return c->material_id() == kGrain ? s.grain_material : s.block_material;
   }
 
   void make_grid() {
     const double tol = 1e-9 * std::min(*std::min_element(s.block.dx.begin(), s.block.dx.end()),
                                        *std::min_element(s.block.dy.begin(), s.block.dy.end()));
-    Triangulation<2> block;
-    mesh_rect(block, s.block);
-    for (auto& c : block.active_cell_iterators())
-      c->set_material_id(kBlock);
+    std::vector<Point<2>> vertices;
+    std::vector<CellData<2>> cells;
+    append_rect(s.block, kBlock, vertices, cells);
     if (s.loading == Loading::grain) {
       if (s.grain_gap_m <= tol)
         throw std::invalid_argument("the grain mesh must start above the block (grain_gap_m > 0)");
-      Triangulation<2> grain;
-      mesh_rect(grain, s.grain);
-      for (auto& c : grain.active_cell_iterators())
-        c->set_material_id(kGrain);
-      GridGenerator::merge_triangulations(block, grain, tria);
-    } else {
-      tria.copy_triangulation(block);
+      append_rect(s.grain, kGrain, vertices, cells);
     }
+    tria.create_triangulation(vertices, cells, SubCellData());
     for (auto& c : tria.active_cell_iterators())
       for (const unsigned f : c->face_indices()) {
         if (!c->face(f)->at_boundary())
@@ -142,16 +190,13 @@ struct ContactProblem::Impl {
             c->face(f)->set_boundary_id(0);
         }
       }
-    h_min = std::numeric_limits<double>::max();
-    for (auto& c : tria.active_cell_iterators())
-      h_min = std::min(h_min, c->minimum_vertex_distance());
   }
 
-  // Point location on the structured rectangles: cumulative cell edges per body and the
-  // active cell (index) at each (ix, iy), so that a point is found by two binary searches.
+  // Point location: the coarse cells of each structured rectangle by two binary searches, then
+  // down the refinement tree to the active cell holding the point.
   struct Lattice2 {
-    std::vector<double> xs, ys;                            // cell edges
-    std::vector<DoFHandler<2>::active_cell_iterator> cell; // ix fastest
+    std::vector<double> xs, ys; // coarse cell edges
+    std::vector<CellIt> cell;   // coarse cells, ix fastest
   };
   std::vector<Lattice2> locators;
 
@@ -170,7 +215,7 @@ struct ContactProblem::Impl {
       L.cell.resize(r->dx.size() * r->dy.size());
       locators.push_back(std::move(L));
     }
-    for (const auto& c : dof.active_cell_iterators()) {
+    for (const auto& c : dof.cell_iterators_on_level(0)) {
       Lattice2& L = locators[c->material_id() == kGrain ? 1 : 0];
       const Point<2> m = c->center();
       const auto ix = unsigned(std::upper_bound(L.xs.begin(), L.xs.end(), m[0]) - L.xs.begin() - 1);
@@ -179,9 +224,9 @@ struct ContactProblem::Impl {
     }
   }
 
-  // The cell holding p (points on shared edges go to either neighbour: the fields sampled are
-  // continuous) and p's reference coordinates in it. Throws for points outside the mesh.
-  std::pair<DoFHandler<2>::active_cell_iterator, Point<2>> locate(const Point<2>& p) const {
+  // The active cell holding p (points on shared edges go to either neighbour: the fields
+  // sampled are continuous) and p's reference coordinates in it. Throws outside the mesh.
+  std::pair<ActiveIt, Point<2>> locate(const Point<2>& p) const {
     const double tol = 1e-9 * h_min;
     for (const Lattice2& L : locators) {
       if (p[0] < L.xs.front() - tol || p[0] > L.xs.back() + tol || p[1] < L.ys.front() - tol ||
@@ -192,10 +237,23 @@ struct ContactProblem::Impl {
         return unsigned(std::clamp<long>(long(k), 0, long(e.size()) - 2));
       };
       const unsigned ix = find(L.xs, p[0]), iy = find(L.ys, p[1]);
-      const auto cell = L.cell[std::size_t(iy) * (L.xs.size() - 1) + ix];
-      const Point<2> ref(std::clamp((p[0] - L.xs[ix]) / (L.xs[ix + 1] - L.xs[ix]), 0.0, 1.0),
-                         std::clamp((p[1] - L.ys[iy]) / (L.ys[iy + 1] - L.ys[iy]), 0.0, 1.0));
-      return {cell, ref};
+      CellIt cell = L.cell[std::size_t(iy) * (L.xs.size() - 1) + ix];
+      while (cell->has_children()) {
+        unsigned best = 0;
+        double best_d = std::numeric_limits<double>::max();
+        for (unsigned k = 0; k < cell->n_children(); ++k) {
+          const double d = box_distance(cell->child(k), p);
+          if (d < best_d) {
+            best_d = d;
+            best = k;
+          }
+        }
+        cell = cell->child(best);
+      }
+      const Point<2> lo = cell->vertex(0), hi = cell->vertex(3);
+      const Point<2> ref(std::clamp((p[0] - lo[0]) / (hi[0] - lo[0]), 0.0, 1.0),
+                         std::clamp((p[1] - lo[1]) / (hi[1] - lo[1]), 0.0, 1.0));
+      return {ActiveIt(cell), ref};
     }
     throw std::invalid_argument(fmt_point("point outside the FEM mesh", p));
   }
@@ -204,40 +262,98 @@ struct ContactProblem::Impl {
     return std::string(what) + " (" + std::to_string(p[0]) + ", " + std::to_string(p[1]) + ")";
   }
 
-  std::vector<std::pair<double, types::global_dof_index>>
-  boundary_y_dofs(types::boundary_id id, const std::vector<Point<2>>& support) const {
-    const IndexSet set = DoFTools::extract_boundary_dofs(
-        dof, fe.component_mask(FEValuesExtractors::Scalar(1)), {id});
+  // Support points of every dof, on every rank (the cells are axis-aligned rectangles).
+  void map_support_points() {
+    support.assign(dof.n_dofs(), Point<2>());
+    const auto& unit = fe.get_unit_support_points();
+    std::vector<types::global_dof_index> ids(fe.n_dofs_per_cell());
+    for (const auto& c : dof.active_cell_iterators()) {
+      c->get_dof_indices(ids);
+      const Point<2> lo = c->vertex(0), hi = c->vertex(3);
+      for (unsigned i = 0; i < ids.size(); ++i)
+        support[ids[i]] =
+            Point<2>(lo[0] + unit[i][0] * (hi[0] - lo[0]), lo[1] + unit[i][1] * (hi[1] - lo[1]));
+    }
+  }
+
+  // The dofs of one displacement component on the faces with boundary id 'id', sorted by x,
+  // taken from every cell (not only this rank's): every rank gets the same list.
+  std::vector<std::pair<double, types::global_dof_index>> boundary_dofs(types::boundary_id id,
+                                                                        unsigned component) const {
     std::vector<std::pair<double, types::global_dof_index>> out;
-    for (const auto d : set)
-      out.emplace_back(support[d][0], d);
+    std::vector<types::global_dof_index> ids(fe.n_dofs_per_cell());
+    const double tol = 1e-9 * h_min;
+    for (const auto& c : dof.active_cell_iterators())
+      for (const unsigned f : c->face_indices()) {
+        if (!c->face(f)->at_boundary() || c->face(f)->boundary_id() != id)
+          continue;
+        c->get_dof_indices(ids);
+        const Point<2> a = c->face(f)->vertex(0), b = c->face(f)->vertex(1);
+        for (unsigned i = 0; i < ids.size(); ++i) {
+          if (fe.system_to_component_index(i).first != component)
+            continue;
+          const Point<2>& p = support[ids[i]];
+          const bool on = std::abs(a[0] - b[0]) < tol ? std::abs(p[0] - a[0]) < tol
+                                                      : std::abs(p[1] - a[1]) < tol;
+          if (on)
+            out.emplace_back(p[0], ids[i]);
+        }
+      }
     std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
     return out;
   }
 
   void setup_dofs() {
+    const PhaseTimer timer{phases.setup};
+    h_min = std::numeric_limits<double>::max();
+    for (auto& c : tria.active_cell_iterators())
+      h_min = std::min(h_min, c->minimum_vertex_distance());
     dof.reinit(tria);
     dof.distribute_dofs(fe);
     dof_scalar.reinit(tria);
     dof_scalar.distribute_dofs(fe_scalar);
-    std::vector<Point<2>> support(dof.n_dofs());
-    DoFTools::map_dofs_to_support_points(mapping, dof, support);
+    owned = dof.locally_owned_dofs();
+    all = complete_index_set(dof.n_dofs());
+    owned_s = dof_scalar.locally_owned_dofs();
+    all_s = complete_index_set(dof_scalar.n_dofs());
+    hanging.clear();
+    hanging.reinit(all);
+    DoFTools::make_hanging_node_constraints(dof, hanging);
+    hanging.close();
+    hanging_s.clear();
+    hanging_s.reinit(all_s);
+    DoFTools::make_hanging_node_constraints(dof_scalar, hanging_s);
+    hanging_s.close();
+    map_support_points();
 
-    const auto top = boundary_y_dofs(kBlockTop, support);
+    // A hanging node follows its parents: it is no contact candidate of its own.
+    auto free_of_hanging = [&](std::vector<std::pair<double, types::global_dof_index>> v) {
+      v.erase(std::remove_if(v.begin(), v.end(),
+                             [&](const auto& e) { return hanging.is_constrained(e.second); }),
+              v.end());
+      return v;
+    };
+    const auto top = free_of_hanging(boundary_dofs(kBlockTop, 1));
     pairs.clear();
+    grain_top_x.clear();
+    grain_top_y.clear();
     const double tol = 1e-6 * h_min;
     if (s.loading == Loading::grain) {
       std::map<long long, types::global_dof_index> by_x;
       for (const auto& [x, d] : top)
         by_x[std::llround(x / tol)] = d;
-      for (const auto& [x, d] : boundary_y_dofs(kGrainBottom, support)) {
+      for (const auto& [x, d] : free_of_hanging(boundary_dofs(kGrainBottom, 1))) {
         auto it = by_x.find(std::llround(x / tol));
         if (it == by_x.end())
           throw std::invalid_argument("grain bottom node has no block node at the same x");
         pairs.push_back({d, it->second, x, 0.0});
       }
-      for (const auto& [x, d] : boundary_y_dofs(kGrainTop, support))
-        grain_top_y.push_back(d);
+      for (const auto& [x, d] : boundary_dofs(kGrainTop, 1))
+        if (!hanging.is_constrained(d))
+          grain_top_y.push_back(d);
+      for (const auto& [x, d] : boundary_dofs(kGrainTop, 0))
+        grain_top_x.push_back(d);
     } else if (s.loading == Loading::punch) {
       auto profile = [&](double x) {
         const double dx = x - s.centre_x_m;
@@ -261,54 +377,68 @@ struct ContactProblem::Impl {
         pairs.push_back(p);
       }
     }
-    const IndexSet fixed = DoFTools::extract_boundary_dofs(
-        dof, fe.component_mask(FEValuesExtractors::Scalar(1)), {kFixed});
-    fixed_y.assign(fixed.begin(), fixed.end());
+    fixed.clear();
+    fixed_y.clear();
+    for (unsigned comp = 0; comp < 2; ++comp)
+      for (const auto& [x, d] : boundary_dofs(kFixed, comp)) {
+        fixed.push_back(d);
+        if (comp == 1)
+          fixed_y.push_back(d);
+      }
 
     // Every candidate pair starts active; the pattern is made by newton() for each active set.
     for (auto& p : pairs)
       p.active = true;
-    u.reinit(dof.n_dofs());
-    rhs.reinit(dof.n_dofs());
-    f_int.reinit(dof.n_dofs());
-    f_ext_nodal.reinit(dof.n_dofs());
+    u_owned.reinit(owned, comm);
+    rhs.reinit(owned, comm);
+    f_int_owned.reinit(owned, comm);
+    u.reinit(owned, all, comm);
+    f_int.reinit(owned, all, comm);
     state.assign(tria.n_active_cells() * quad.size(), PointState{});
     trial = state;
     stress_q.assign(state.size(), SymmetricTensor<2, 2>());
   }
 
-  // Constraints on the Newton increment: zero on fixed boundaries (and the guided grain top in
-  // x); for active pairs du_slave = du_master + (u_master + offset - u_slave), which restores
-  // the contact condition exactly after the step.
+  // Constraints on the Newton increment: hanging nodes; zero on fixed boundaries (and the
+  // guided grain top in x); for active pairs du_slave = du_master + (u_master + offset -
+  // u_slave), which restores the contact condition exactly after the step. Every rank builds
+  // all of them from the same replicated data.
   void make_constraints() {
     constraints.clear();
-    VectorTools::interpolate_boundary_values(mapping, dof, kFixed, Functions::ZeroFunction<2>(2),
-                                             constraints);
+    constraints.reinit(all);
+    constraints.merge(hanging);
+    auto fix = [&](types::global_dof_index d) {
+      if (!constraints.is_constrained(d)) {
+        constraints.add_line(d);
+      }
+    };
+    for (const auto d : fixed)
+      fix(d);
     if (s.loading == Loading::grain && s.grain_guided)
-      VectorTools::interpolate_boundary_values(mapping, dof, kGrainTop,
-                                               Functions::ZeroFunction<2>(2), constraints,
-                                               fe.component_mask(FEValuesExtractors::Scalar(0)));
+      for (const auto d : grain_top_x)
+        fix(d);
     for (const ContactPair& p : pairs) {
       if (!p.active || p.is_master || constraints.is_constrained(p.slave))
         continue;
       constraints.add_line(p.slave);
       constraints.add_entry(p.slave, p.master, 1.0);
-      const double uu = u.size() ? u[p.master] + p.offset - u[p.slave] : 0.0;
-      constraints.set_inhomogeneity(p.slave, uu);
+      constraints.set_inhomogeneity(p.slave, u[p.master] + p.offset - u[p.slave]);
     }
     constraints.close();
   }
 
-  void assemble_external(double load_factor) {
-    f_ext_nodal = 0;
+  // Nodal external forces (grain top, punch reference node), added once (by the first rank).
+  void add_external(double load_factor, PVector& v) const {
+    if (rank != 0)
+      return;
     const double F = load_factor * s.force_N / s.thickness_m; // per unit thickness
     if (s.loading == Loading::grain) {
       for (const auto d : grain_top_y)
-        f_ext_nodal[d] = -F / double(grain_top_y.size());
+        v(d) += -F / double(grain_top_y.size());
     } else if (s.loading == Loading::punch) {
       for (const ContactPair& p : pairs)
         if (p.is_master)
-          f_ext_nodal[p.master] = -F;
+          v(p.master) += -F;
     }
   }
 
@@ -321,13 +451,15 @@ struct ContactProblem::Impl {
                         : F / (2 * a);
   }
 
-  // Assembles the condensed tangent (when with_matrix) and residual f_ext - f_int, the raw
-  // internal force f_int and the trial states. Returns the norm of the free residual.
+  // Assembles, over this rank's cells, the condensed tangent (when with_matrix) and residual
+  // f_ext - f_int, the raw internal force f_int and the trial states. Returns the norm of the
+  // free residual.
   double assemble(double load_factor, bool with_matrix) {
+    const PhaseTimer timer{phases.assembly};
     if (with_matrix)
       K = 0;
     rhs = 0;
-    f_int = 0;
+    f_int_owned = 0;
     FEValues<2> fv(mapping, fe, quad,
                    update_values | update_gradients | update_JxW_values | update_quadrature_points);
     FEFaceValues<2> ffv(mapping, fe, face_quad,
@@ -339,6 +471,8 @@ struct ContactProblem::Impl {
     std::vector<SymmetricTensor<2, 2>> eps(nq);
     std::vector<SymmetricTensor<2, 2>> B(dpc);
     for (const auto& cell : dof.active_cell_iterators()) {
+      if (!cell->is_locally_owned())
+        continue;
       fv.reinit(cell);
       cell_K = 0;
       cell_r = 0;
@@ -376,17 +510,21 @@ struct ContactProblem::Impl {
             }
           }
       cell->get_dof_indices(ids);
-      for (unsigned i = 0; i < dpc; ++i)
-        f_int[ids[i]] += cell_f(i);
+      f_int_owned.add(ids, cell_f);
       if (with_matrix)
         constraints.distribute_local_to_global(cell_K, cell_r, ids, K, rhs, true);
       else
         constraints.distribute_local_to_global(cell_r, ids, rhs);
     }
-    Vector<double> ext = f_ext_nodal;
-    constraints.condense(ext);
-    rhs += ext;
-    Vector<double> free = rhs;
+    // Nodal forces act on unconstrained dofs (grain top in y, the punch's reference node), so
+    // they need no condensation.
+    add_external(load_factor, rhs);
+    if (with_matrix)
+      K.compress(VectorOperation::add);
+    rhs.compress(VectorOperation::add);
+    f_int_owned.compress(VectorOperation::add);
+    f_int = f_int_owned;
+    PVector free = rhs;
     constraints.set_zero(free);
     return free.l2_norm();
   }
@@ -395,20 +533,23 @@ struct ContactProblem::Impl {
     return std::max(1e-300, load_factor * s.force_N / s.thickness_m);
   }
 
-  // Newton for the current active set. Returns iterations, or -1 on failure.
   bool use_amg() const {
     return s.linear_solver == LinearSolver::amg ||
            (s.linear_solver == LinearSolver::automatic && dof.n_dofs() > 200000);
   }
 
-  // Direct (UMFPACK) for small systems; CG with smoothed-aggregation AMG (Trilinos ML, the
-  // rigid-body translations as near-null space) for large ones, where a direct solve grows
-  // superlinearly in time and memory. The condensed tangent is symmetric positive definite.
-  void solve_linear(Vector<double>& du) {
+  // Direct (MUMPS through Amesos, parallel) for small systems; CG with smoothed-aggregation AMG
+  // (Trilinos ML, the rigid-body translations as near-null space) for large ones, where a direct
+  // solve grows superlinearly in time and memory. The condensed tangent is symmetric positive
+  // definite.
+  void solve_linear(PVector& du) {
+    const PhaseTimer timer{phases.linear_solve};
     if (!use_amg()) {
-      SparseDirectUMFPACK direct;
+      SolverControl control(1, 0);
+      TrilinosWrappers::SolverDirect direct(
+          control, TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Mumps"));
       direct.initialize(K);
-      direct.vmult(du, rhs);
+      direct.solve(du, rhs);
       return;
     }
     TrilinosWrappers::PreconditionAMG amg;
@@ -420,19 +561,19 @@ struct ContactProblem::Impl {
     DoFTools::extract_constant_modes(dof, ComponentMask(), data.constant_modes);
     amg.initialize(K, data);
     SolverControl control(10000, 1e-13 * rhs.l2_norm());
-    SolverCG<Vector<double>> cg(control);
+    SolverCG<PVector> cg(control);
     cg.solve(K, du, rhs, amg);
     linear_iterations += control.last_step();
   }
-  unsigned linear_iterations = 0;
 
   void rebuild_pattern() {
-    DynamicSparsityPattern dsp(dof.n_dofs());
+    DynamicSparsityPattern dsp(all);
     DoFTools::make_sparsity_pattern(dof, dsp, constraints, false);
-    pattern.copy_from(dsp);
-    K.reinit(pattern);
+    SparsityTools::distribute_sparsity_pattern(dsp, owned, comm, all);
+    K.reinit(owned, owned, dsp, comm);
   }
 
+  // Newton for the current active set. Returns iterations, or -1 on failure.
   int newton(double load_factor, double& rel_residual) {
     for (unsigned it = 0; it < s.max_newton_iterations; ++it) {
       make_constraints();
@@ -446,20 +587,21 @@ struct ContactProblem::Impl {
         if (p.active && !p.is_master)
           inhom = std::max(inhom, std::abs(u[p.master] + p.offset - u[p.slave]));
       rel_residual = res / load_scale(load_factor);
-      if (std::getenv("MSDM_FEM_DEBUG"))
+      if (std::getenv("MSDM_FEM_DEBUG") && rank == 0)
         std::fprintf(stderr, "newton %u: rel residual %.3e, tie violation %.3e\n", it, rel_residual,
                      inhom);
       if (rel_residual < s.newton_tolerance && inhom <= 1e-12 * h_min)
         return int(it);
-      Vector<double> du(dof.n_dofs());
+      PVector du(owned, comm);
       solve_linear(du);
       ++linear_solves;
       constraints.distribute(du);
       // Backtracking on the residual (plastic steps); a constraint-restoring step is taken
       // whole, since the residual with violated ties is not comparable.
-      const Vector<double> u0 = u;
+      const PVector u0 = u_owned;
       double step = 1.0;
-      u.add(step, du);
+      u_owned.add(step, du);
+      u = u_owned;
       if (inhom <= 1e-12 * h_min) {
         for (int ls = 0; ls < 6; ++ls) {
           make_constraints();
@@ -467,27 +609,44 @@ struct ContactProblem::Impl {
           if (trial_res <= res || ls == 5)
             break;
           step *= 0.5;
-          u = u0;
-          u.add(step, du);
+          u_owned = u0;
+          u_owned.add(step, du);
+          u = u_owned;
         }
       }
     }
     return -1;
   }
 
-  // Contact forces and gaps from the raw internal forces; returns whether the set changed.
+  // The internal force of every dof with each hanging node's share handed to its parents, as
+  // the condensed equations see it (a raw force at a hanging node belongs to its parents,
+  // which may be contact or fixed nodes).
+  std::vector<double> condensed_internal_force() const {
+    std::vector<double> f(f_int.size());
+    for (types::global_dof_index i = 0; i < f.size(); ++i)
+      f[i] = f_int[i];
+    for (const auto& line : hanging.get_lines()) {
+      for (const auto& [j, c] : line.entries)
+        f[j] += c * f[line.index];
+      f[line.index] = 0.0;
+    }
+    return f;
+  }
+
+  // Contact forces and gaps from the internal forces; returns whether the set changed.
   bool update_active_set() {
     bool changed = false;
+    const std::vector<double> f = condensed_internal_force();
     // lambda is a nodal force per unit thickness (N/m) and E * gap has the same unit: a node's
     // stiffness is of order E (per unit thickness), whatever the mesh size.
     const double c =
         s.block_material.lattice_constants ? s.block_material.C11_Pa : s.block_material.E_Pa;
     for (ContactPair& p : pairs) {
       if (s.loading == Loading::grain) {
-        p.lambda = p.active ? f_int[p.slave] : 0.0;
+        p.lambda = p.active ? f[p.slave] : 0.0;
         p.gap = p.active ? 0.0 : u[p.slave] - u[p.master];
       } else {
-        p.lambda = (p.active || p.is_master) ? -f_int[p.slave] : 0.0;
+        p.lambda = (p.active || p.is_master) ? -f[p.slave] : 0.0;
         p.gap = (p.active || p.is_master) ? 0.0 : u[p.master] + p.offset - u[p.slave];
       }
       if (p.is_master)
@@ -496,7 +655,7 @@ struct ContactProblem::Impl {
       changed = changed || now != p.active;
       p.active = now;
     }
-    if (std::getenv("MSDM_FEM_DEBUG")) {
+    if (std::getenv("MSDM_FEM_DEBUG") && rank == 0) {
       std::size_t n = 0;
       for (const ContactPair& p : pairs)
         n += p.active || p.is_master;
@@ -506,13 +665,15 @@ struct ContactProblem::Impl {
     return changed;
   }
 
+  // L2 projection of the in-plane trace of the strain onto the continuous scalar space.
   void project_volumetric_strain() {
-    SparsityPattern sp;
-    DynamicSparsityPattern dsp(dof_scalar.n_dofs());
-    DoFTools::make_sparsity_pattern(dof_scalar, dsp);
-    sp.copy_from(dsp);
-    SparseMatrix<double> M(sp);
-    Vector<double> b(dof_scalar.n_dofs());
+    const PhaseTimer timer{phases.projection};
+    DynamicSparsityPattern dsp(all_s);
+    DoFTools::make_sparsity_pattern(dof_scalar, dsp, hanging_s, false);
+    SparsityTools::distribute_sparsity_pattern(dsp, owned_s, comm, all_s);
+    TrilinosWrappers::SparseMatrix M;
+    M.reinit(owned_s, owned_s, dsp, comm);
+    PVector b(owned_s, comm), x(owned_s, comm);
     FEValues<2> fv(mapping, fe, quad, update_gradients | update_JxW_values);
     FEValues<2> fs(mapping, fe_scalar, quad, update_values | update_JxW_values);
     const unsigned dpc = fe_scalar.n_dofs_per_cell(), nq = quad.size();
@@ -522,31 +683,132 @@ struct ContactProblem::Impl {
     std::vector<SymmetricTensor<2, 2>> eps(nq);
     auto cell_s = dof_scalar.begin_active();
     for (const auto& cell : dof.active_cell_iterators()) {
-      fv.reinit(cell);
-      fs.reinit(cell_s);
-      fv[disp].get_function_symmetric_gradients(u, eps);
-      cm = 0;
-      cb = 0;
-      for (unsigned q = 0; q < nq; ++q)
-        for (unsigned i = 0; i < dpc; ++i) {
-          cb(i) += fs.shape_value(i, q) * trace(eps[q]) * fs.JxW(q);
-          for (unsigned j = 0; j < dpc; ++j)
-            cm(i, j) += fs.shape_value(i, q) * fs.shape_value(j, q) * fs.JxW(q);
-        }
-      cell_s->get_dof_indices(ids);
-      for (unsigned i = 0; i < dpc; ++i) {
-        b(ids[i]) += cb(i);
-        for (unsigned j = 0; j < dpc; ++j)
-          M.add(ids[i], ids[j], cm(i, j));
+      if (cell->is_locally_owned()) {
+        fv.reinit(cell);
+        fs.reinit(cell_s);
+        fv[disp].get_function_symmetric_gradients(u, eps);
+        cm = 0;
+        cb = 0;
+        for (unsigned q = 0; q < nq; ++q)
+          for (unsigned i = 0; i < dpc; ++i) {
+            cb(i) += fs.shape_value(i, q) * trace(eps[q]) * fs.JxW(q);
+            for (unsigned j = 0; j < dpc; ++j)
+              cm(i, j) += fs.shape_value(i, q) * fs.shape_value(j, q) * fs.JxW(q);
+          }
+        cell_s->get_dof_indices(ids);
+        hanging_s.distribute_local_to_global(cm, cb, ids, M, b);
       }
       ++cell_s;
     }
-    tr_eps_nodal.reinit(dof_scalar.n_dofs());
+    M.compress(VectorOperation::add);
+    b.compress(VectorOperation::add);
     SolverControl control(10000, 1e-14 * b.l2_norm() + 1e-300);
-    SolverCG<Vector<double>> cg(control);
-    PreconditionSSOR<SparseMatrix<double>> ssor;
-    ssor.initialize(M, 1.2);
-    cg.solve(M, tr_eps_nodal, b, ssor);
+    SolverCG<PVector> cg(control);
+    TrilinosWrappers::PreconditionJacobi jacobi;
+    jacobi.initialize(M);
+    cg.solve(M, x, b, jacobi);
+    hanging_s.distribute(x);
+    tr_eps_nodal.reinit(owned_s, all_s, comm);
+    tr_eps_nodal = x;
+  }
+
+  // Kelly's indicator on every cell (each rank computes its own, all get all), then the top
+  // fraction refined, with the cells across the grain-block interface kept matching.
+  void refine_mesh() {
+    Vector<float> mine(tria.n_active_cells()), err(tria.n_active_cells());
+    KellyErrorEstimator<2>::estimate(mapping, dof, face_quad, {}, u, mine);
+    Utilities::MPI::sum(mine, comm, err);
+    GridRefinement::refine_and_coarsen_fixed_number(tria, err, s.adaptive_fraction, 0.0);
+    while (true) {
+      tria.prepare_coarsening_and_refinement();
+      if (!match_interface_flags())
+        break;
+    }
+    tria.execute_coarsening_and_refinement();
+  }
+
+  // Makes the refine flags of the block's top cells and the grain's bottom cells agree where
+  // they face each other (same x extent); returns whether a flag was added.
+  bool match_interface_flags() {
+    if (s.loading != Loading::grain)
+      return false;
+    const double tol = 1e-6 * h_min;
+    std::map<long long, std::vector<Triangulation<2>::active_cell_iterator>> facing;
+    for (const auto& c : tria.active_cell_iterators())
+      for (const unsigned f : c->face_indices())
+        if (c->face(f)->at_boundary() &&
+            (c->face(f)->boundary_id() == kBlockTop || c->face(f)->boundary_id() == kGrainBottom))
+          facing[std::llround(c->face(f)->center()[0] / tol)].push_back(c);
+    bool added = false;
+    for (auto& [x, cells] : facing) {
+      if (cells.size() < 2)
+        continue;
+      const bool any = std::any_of(cells.begin(), cells.end(),
+                                   [](const auto& c) { return c->refine_flag_set(); });
+      for (auto& c : cells)
+        if (any && !c->refine_flag_set()) {
+          c->set_refine_flag();
+          added = true;
+        }
+    }
+    return added;
+  }
+
+  SolveReport solve_on_mesh() {
+    SolveReport rep;
+    setup_dofs();
+    build_locators();
+    rep.n_dofs = dof.n_dofs();
+    rep.n_cells = tria.n_active_cells();
+    rep.candidate_contacts = pairs.size();
+    rep.converged = true;
+    for (unsigned step = 1; step <= s.load_steps && rep.converged; ++step) {
+      const double lf = double(step) / s.load_steps;
+      bool settled = false;
+      for (unsigned as = 0; as < s.max_active_set_iterations; ++as) {
+        double rel = 0.0;
+        const int its = newton(lf, rel);
+        rep.relative_residual = rel;
+        ++rep.active_set_iterations;
+        if (its < 0) {
+          rep.converged = false;
+          break;
+        }
+        rep.newton_iterations += unsigned(its);
+        if (!update_active_set()) {
+          settled = true;
+          break;
+        }
+      }
+      rep.converged = rep.converged && settled;
+      state = trial; // commit the load step
+    }
+    contact_out.clear();
+    for (const ContactPair& p : pairs) {
+      ContactNode n{p.x, p.lambda * s.thickness_m, p.gap, p.active || p.is_master};
+      rep.active_contacts += n.active ? 1 : 0;
+      rep.contact_force_N += n.force_N;
+      contact_out.push_back(n);
+    }
+    for (std::size_t k = 0; k < contact_out.size(); ++k) { // pairs are sorted by x
+      const double left = k > 0 ? contact_out[k].x_m - contact_out[k - 1].x_m : 0.0;
+      const double right =
+          k + 1 < contact_out.size() ? contact_out[k + 1].x_m - contact_out[k].x_m : 0.0;
+      const double share = 0.5 * (left + right);
+      if (share > 0)
+        contact_out[k].pressure_Pa = contact_out[k].force_N / (share * s.thickness_m);
+    }
+    const std::vector<double> f = condensed_internal_force();
+    for (const auto d : fixed_y)
+      rep.reaction_N += f[d] * s.thickness_m;
+    double alpha = 0.0;
+    for (const auto& cell : dof.active_cell_iterators())
+      if (cell->is_locally_owned())
+        for (unsigned q = 0; q < quad.size(); ++q)
+          alpha = std::max(alpha, state[cell->active_cell_index() * quad.size() + q].alpha);
+    rep.max_plastic_strain = Utilities::MPI::max(alpha, comm);
+    project_volumetric_strain();
+    return rep;
   }
 };
 
@@ -556,51 +818,34 @@ ContactProblem::~ContactProblem() = default;
 SolveReport ContactProblem::run() {
   Impl& m = *impl_;
   const auto t0 = std::chrono::steady_clock::now();
-  m.make_grid();
-  m.setup_dofs();
-  m.build_locators();
-  SolveReport rep;
-  rep.n_dofs = m.dof.n_dofs();
-  rep.n_cells = m.tria.n_active_cells();
-  rep.candidate_contacts = m.pairs.size();
-  rep.converged = true;
-  for (unsigned step = 1; step <= m.s.load_steps && rep.converged; ++step) {
-    const double lf = double(step) / m.s.load_steps;
-    m.assemble_external(lf);
-    bool settled = false;
-    for (unsigned as = 0; as < m.s.max_active_set_iterations; ++as) {
-      double rel = 0.0;
-      const int its = m.newton(lf, rel);
-      rep.relative_residual = rel;
-      ++rep.active_set_iterations;
-      if (its < 0) {
-        rep.converged = false;
-        break;
-      }
-      rep.newton_iterations += unsigned(its);
-      if (!m.update_active_set()) {
-        settled = true;
-        break;
-      }
-    }
-    rep.converged = rep.converged && settled;
-    m.state = m.trial; // commit the load step
+  {
+    const Impl::PhaseTimer timer{m.phases.setup};
+    m.make_grid();
   }
+  SolveReport rep;
+  std::vector<CycleReport> cycles;
+  for (unsigned cycle = 0; cycle <= m.s.adaptive_cycles; ++cycle) {
+    const auto tc = std::chrono::steady_clock::now();
+    if (cycle > 0) {
+      const Impl::PhaseTimer timer{m.phases.setup};
+      m.refine_mesh();
+    }
+    const unsigned lin0 = m.linear_iterations;
+    rep = m.solve_on_mesh();
+    cycles.push_back(
+        {rep.n_dofs, rep.n_cells, rep.newton_iterations, m.linear_iterations - lin0,
+         rep.contact_force_N,
+         std::chrono::duration<double>(std::chrono::steady_clock::now() - tc).count()});
+    if (!rep.converged)
+      break;
+  }
+  rep.cycles = cycles;
   rep.linear_solves = m.linear_solves;
   rep.linear_iterations = m.linear_iterations;
-  rep.linear_solver = m.use_amg() ? "CG + AMG (Trilinos ML)" : "UMFPACK (sparse direct)";
-  m.contact_out.clear();
-  for (const ContactPair& p : m.pairs) {
-    ContactNode n{p.x, p.lambda * m.s.thickness_m, p.gap, p.active || p.is_master};
-    rep.active_contacts += n.active ? 1 : 0;
-    rep.contact_force_N += n.force_N;
-    m.contact_out.push_back(n);
-  }
-  for (const auto d : m.fixed_y)
-    rep.reaction_N += m.f_int[d] * m.s.thickness_m;
-  for (const PointState& ps : m.state)
-    rep.max_plastic_strain = std::max(rep.max_plastic_strain, ps.alpha);
-  m.project_volumetric_strain();
+  rep.linear_solver =
+      m.use_amg() ? "CG + AMG (Trilinos ML)" : "MUMPS (sparse direct, through Amesos)";
+  rep.mpi_ranks = Utilities::MPI::n_mpi_processes(m.comm);
+  rep.phases = m.phases;
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return rep;
 }
@@ -652,19 +897,45 @@ std::vector<CellSample> ContactProblem::cell_samples() const {
   FEValues<2> fv(m.mapping, m.fe, m.quad, update_gradients);
   const unsigned nq = m.quad.size();
   std::vector<SymmetricTensor<2, 2>> eps(nq);
-  std::vector<CellSample> out;
+  // Eight numbers a cell (stress xx, yy, xy, strain xx, yy, xy, tr eps, alpha): this rank's
+  // cells, then summed.
+  constexpr unsigned kn = 8;
+  const std::size_t nc = m.tria.n_active_cells();
+  std::vector<double> mine(kn * nc, 0.0), sums(kn * nc, 0.0);
   for (const auto& cell : m.dof.active_cell_iterators()) {
+    if (!cell->is_locally_owned())
+      continue;
     fv.reinit(cell);
     fv[m.disp].get_function_symmetric_gradients(m.u, eps);
+    double* v = &mine[kn * cell->active_cell_index()];
+    for (unsigned q = 0; q < nq; ++q) {
+      const std::size_t k = cell->active_cell_index() * nq + q;
+      v[0] += m.stress_q[k][0][0] / nq;
+      v[1] += m.stress_q[k][1][1] / nq;
+      v[2] += m.stress_q[k][0][1] / nq;
+      v[3] += eps[q][0][0] / nq;
+      v[4] += eps[q][1][1] / nq;
+      v[5] += eps[q][0][1] / nq;
+      v[6] += trace(eps[q]) / nq;
+      v[7] += m.state[k].alpha / nq;
+    }
+  }
+  Utilities::MPI::sum(mine, m.comm, sums);
+  std::vector<CellSample> out;
+  out.reserve(nc);
+  for (const auto& cell : m.dof.active_cell_iterators()) {
+    const double* v = &sums[kn * cell->active_cell_index()];
     CellSample c;
     c.centre = cell->center();
     c.material = cell->material_id();
-    for (unsigned q = 0; q < nq; ++q) {
-      const std::size_t k = cell->active_cell_index() * nq + q;
-      c.stress += m.stress_q[k] / double(nq);
-      c.tr_eps += trace(eps[q]) / nq;
-      c.alpha += m.state[k].alpha / nq;
-    }
+    c.stress[0][0] = v[0];
+    c.stress[1][1] = v[1];
+    c.stress[0][1] = v[2];
+    c.strain[0][0] = v[3];
+    c.strain[1][1] = v[4];
+    c.strain[0][1] = v[5];
+    c.tr_eps = v[6];
+    c.alpha = v[7];
     out.push_back(c);
   }
   return out;
@@ -672,20 +943,31 @@ std::vector<CellSample> ContactProblem::cell_samples() const {
 
 void ContactProblem::write_vtu(const std::string& path) const {
   const Impl& m = *impl_;
+  const std::vector<CellSample> cs = cell_samples(); // collective
   DataOut<2> out;
+  // Every cell, not only this rank's: the fields are on every rank, so one file has them all.
+  out.set_cell_selection(
+      [](const Triangulation<2>& t) { return Triangulation<2>::cell_iterator(t.begin_active()); },
+      [](const Triangulation<2>&, const Triangulation<2>::cell_iterator& c) {
+        Triangulation<2>::active_cell_iterator next(c);
+        ++next;
+        return Triangulation<2>::cell_iterator(next);
+      });
   out.attach_dof_handler(m.dof);
   std::vector<DataComponentInterpretation::DataComponentInterpretation> vec(
       2, DataComponentInterpretation::component_is_part_of_vector);
   out.add_data_vector(m.u, std::vector<std::string>(2, "displacement"), DataOut<2>::type_dof_data,
                       vec);
   out.add_data_vector(m.dof_scalar, m.tr_eps_nodal, "tr_eps");
-  const std::vector<CellSample> cs = cell_samples();
   const unsigned nc = unsigned(cs.size());
-  Vector<float> sxx(nc), syy(nc), sxy(nc), tr(nc), al(nc), mat(nc);
+  Vector<float> sxx(nc), syy(nc), sxy(nc), exx(nc), eyy(nc), exy(nc), tr(nc), al(nc), mat(nc);
   for (unsigned i = 0; i < nc; ++i) {
     sxx[i] = float(cs[i].stress[0][0]);
     syy[i] = float(cs[i].stress[1][1]);
     sxy[i] = float(cs[i].stress[0][1]);
+    exx[i] = float(cs[i].strain[0][0]);
+    eyy[i] = float(cs[i].strain[1][1]);
+    exy[i] = float(cs[i].strain[0][1]);
     tr[i] = float(cs[i].tr_eps);
     al[i] = float(cs[i].alpha);
     mat[i] = float(cs[i].material);
@@ -693,10 +975,17 @@ void ContactProblem::write_vtu(const std::string& path) const {
   out.add_data_vector(sxx, "stress_xx_Pa");
   out.add_data_vector(syy, "stress_yy_Pa");
   out.add_data_vector(sxy, "stress_xy_Pa");
+  out.add_data_vector(exx, "strain_xx");
+  out.add_data_vector(eyy, "strain_yy");
+  out.add_data_vector(exy, "strain_xy");
   out.add_data_vector(tr, "tr_eps_cell");
   out.add_data_vector(al, "equivalent_plastic_strain");
   out.add_data_vector(mat, "material");
+  // Collective up to here (DataOut sets up its vectors with the other ranks); the patches are
+  // then the same on every rank and the first writes them.
   out.build_patches(m.mapping, m.s.degree);
+  if (m.rank != 0)
+    return;
   std::ofstream f(path);
   out.write_vtu(f);
   if (!f)

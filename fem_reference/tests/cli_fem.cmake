@@ -25,3 +25,66 @@ execute_process(COMMAND ${TOOL} ${SRC}/cases/pressed_sand_von_neumann.toml --out
 if(NOT rc EQUAL 2 OR NOT err MATCHES "no shear stiffness" OR EXISTS ${OUT}/bad)
   message(FATAL_ERROR "bad input: exit ${rc}\n${err}")
 endif()
+
+# Rubber-wheel snapshots from a g65 case: one folder per position and the table.
+execute_process(COMMAND ${TOOL} ${SRC}/cases/g65/snapshot_D2_low_load.toml --out ${OUT}/snap
+                --positions 0,0.5 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "snapshots: exit code ${rc}\n${out}${err}")
+endif()
+foreach(f snapshots.csv summary.json x+0.000a/sites.csv x+0.500a/fem.vtu x+0.500a/summary.json)
+  if(NOT EXISTS ${OUT}/snap/${f})
+    message(FATAL_ERROR "snapshots: missing ${f}")
+  endif()
+endforeach()
+file(STRINGS ${OUT}/snap/snapshots.csv rows)
+list(LENGTH rows n)
+if(NOT n EQUAL 3)
+  message(FATAL_ERROR "snapshots.csv: ${n} lines, expected a header and 2 positions")
+endif()
+file(READ ${OUT}/snap/x+0.500a/summary.json s)
+string(JSON load GET "${s}" results force_N)
+string(JSON force GET "${s}" results contact_force_N)
+# CMake has no float arithmetic: the two printed values must agree in their first 8 characters.
+if(NOT load STREQUAL force)
+  string(SUBSTRING "${load}" 0 8 l8)
+  string(SUBSTRING "${force}" 0 8 f8)
+  if(NOT l8 STREQUAL f8)
+    message(FATAL_ERROR "snapshot at 0.5a: contact force ${force} for a grain load ${load}")
+  endif()
+endif()
+
+# Bad positions and bad [fem] values: exit 2, the message names them, nothing written.
+execute_process(COMMAND ${TOOL} ${SRC}/cases/g65/snapshot_D2_low_load.toml --out ${OUT}/badpos
+                --positions 0,1.2 RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "1.2" OR NOT err MATCHES "\\(-1, 1\\)" OR EXISTS ${OUT}/badpos)
+  message(FATAL_ERROR "bad positions: exit ${rc}\n${err}")
+endif()
+file(READ ${SRC}/cases/pressed_sand.toml base)
+file(WRITE ${OUT}/bad_adaptive.toml "${base}\n[fem]\nadaptive_cycles = 11\n")
+configure_file(${SRC}/cases/materials.toml ${OUT}/materials.toml COPYONLY)
+execute_process(COMMAND ${TOOL} ${OUT}/bad_adaptive.toml --out ${OUT}/badad RESULT_VARIABLE rc
+                OUTPUT_QUIET ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "fem.adaptive_cycles" OR NOT err MATCHES "11"
+   OR EXISTS ${OUT}/badad)
+  message(FATAL_ERROR "bad adaptive_cycles: exit ${rc}\n${err}")
+endif()
+
+# The same case under two MPI ranks: one set of files, the same balance.
+if(MPIEXEC)
+  set(ENV{OMPI_ALLOW_RUN_AS_ROOT} 1)
+  set(ENV{OMPI_ALLOW_RUN_AS_ROOT_CONFIRM} 1)
+  execute_process(COMMAND ${MPIEXEC} --oversubscribe -np 2 ${TOOL} ${SRC}/cases/pressed_sand.toml
+                  --out ${OUT}/mpi RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0 OR NOT out MATCHES "on 2 ranks")
+    message(FATAL_ERROR "2 ranks: exit code ${rc}\n${out}${err}")
+  endif()
+  file(READ ${OUT}/mpi/summary.json s)
+  string(JSON ranks GET "${s}" solver mpi_ranks)
+  string(JSON force GET "${s}" results contact_force_N)
+  file(STRINGS ${OUT}/mpi/sites.csv rows)
+  list(LENGTH rows n)
+  if(NOT ranks EQUAL 2 OR force LESS 0.0199999 OR force GREATER 0.0200001 OR NOT n EQUAL 5001)
+    message(FATAL_ERROR "2 ranks: mpi_ranks ${ranks}, contact force ${force}, ${n} site lines")
+  endif()
+endif()

@@ -99,9 +99,10 @@ struct StripErrors {
   double stress, tr_eps;
 };
 
-StripErrors strip_load_errors(int refine) {
+StripErrors strip_load_errors(int refine, unsigned degree = 1) {
   const double a = 1e-3;
   ProblemSetup s;
+  s.degree = degree;
   s.plane = Plane::strain;
   s.block = half_plane(a / 4, 2 * a, 2 * a, 1000 * a, 1.3, refine);
   s.block_material = ElasticPlasticMaterial::elastic(kE, kNu);
@@ -162,6 +163,28 @@ TEST(StripLoad, MatchesIntegratedFlamantAndConvergesUnderRefinement) {
   EXPECT_GT(order_t, 0.9);
 }
 
+// Q2 on the same meshes: second order, as long as the discretization error is above the
+// reference's own floor. The block is finite (fixed edges at 1000 a instead of a half-plane),
+// which costs about 7e-4 of the stress in the window: Q2 reaches that floor at refinement 2
+// (measured: 2.9e-3, 7.2e-4, 7.4e-4 at refinements 1, 2, 4), so the order is taken from the
+// first two.
+TEST(StripLoad, QuadraticElementsConvergeAtSecondOrder) {
+  const StripErrors q1 = strip_load_errors(2, 1);
+  std::vector<StripErrors> e;
+  for (int r : {1, 2})
+    e.push_back(strip_load_errors(r, 2));
+  const double order_s = std::log2(e[0].stress / e[1].stress);
+  const double order_t = std::log2(e[0].tr_eps / e[1].tr_eps);
+  std::printf("strip load, Q2: stress error %.5f, %.5f at refinements 1, 2 (Q1 at 2: %.5f); "
+              "observed order: stress %.2f, tr(eps) %.2f\n",
+              e[0].stress, e[1].stress, q1.stress, order_s, order_t);
+  RecordProperty("observed_order_stress_q2", std::to_string(order_s));
+  RecordProperty("observed_order_tr_eps_q2", std::to_string(order_t));
+  EXPECT_GT(order_s, 1.7);
+  EXPECT_GT(order_t, 1.2);                 // tr eps by L2 projection, sampled at points
+  EXPECT_LT(e[1].stress, 0.5 * q1.stress); // Q2 beats Q1 on the same mesh
+}
+
 ProblemSetup punch_setup(double a, double radius, double h) {
   ProblemSetup s;
   s.plane = Plane::strain;
@@ -193,6 +216,15 @@ TEST(RigidFlatPunch, BalancesForceAndFollowsTheSingularPressure) {
   }
   std::printf("flat punch: worst nodal force error for |x| <= 0.7a: %.4f\n", worst);
   EXPECT_LT(worst, 0.03);
+  // The lumped pressure (force over the node's share of the line) against p(x) itself.
+  double worst_p = 0;
+  for (const ContactNode& n : prob.contact_nodes())
+    if (std::abs(n.x_m) <= 0.7 * a) {
+      const double exact = s.force_N / (M_PI * std::sqrt(a * a - n.x_m * n.x_m));
+      worst_p = std::max(worst_p, std::abs(n.pressure_Pa - exact) / exact);
+    }
+  std::printf("flat punch: worst lumped pressure error for |x| <= 0.7a: %.4f\n", worst_p);
+  EXPECT_LT(worst_p, 0.03);
 }
 
 TEST(RigidCylinder, ContactHalfWidthMatchesHertz) {
@@ -273,6 +305,55 @@ TEST(CaseSetup, NodesSitOnTheLatticeSites) {
   EXPECT_EQ(s.block.dx.size(), 99u);
   EXPECT_EQ(s.grain.dx.size(), 9u);
   EXPECT_NEAR(s.grain.y0 - s.block.y1(), cf.pressed_sand.lattice.l0_m, 1e-15);
+}
+
+} // namespace
+} // namespace msdm::fem
+
+namespace msdm::fem {
+namespace {
+
+// Contact half-width from the active set: midway between the last node in contact and the
+// first one out, on the x >= 0 side.
+double active_half_width(const std::vector<ContactNode>& nodes) {
+  double last_in = 0, first_out = INFINITY;
+  for (const ContactNode& n : nodes)
+    if (n.x_m >= 0) {
+      if (n.active)
+        last_in = std::max(last_in, n.x_m);
+      else if (n.x_m > last_in)
+        first_out = std::min(first_out, n.x_m);
+    }
+  return 0.5 * (last_in + first_out);
+}
+
+// Kelly's indicator refines where the contact ends; each cycle halves the spacing there, and
+// with it the error of the half-width found from the active set (at most half a spacing).
+TEST(Adaptive, RefinementNearTheContactEdgeLocatesTheHertzHalfWidth) {
+  const double R = 10e-3, F = 1e5;
+  const double E_star = kE / (1 - kNu * kNu);
+  const double a = std::sqrt(4 * F * R / (M_PI * E_star));
+  auto solve = [&](unsigned cycles) {
+    ProblemSetup s = punch_setup(a, R, a / 8);
+    s.force_N = F;
+    s.adaptive_cycles = cycles;
+    ContactProblem prob(s);
+    const SolveReport rep = prob.run();
+    EXPECT_TRUE(rep.converged);
+    EXPECT_NEAR(rep.contact_force_N, F, 1e-8 * F);
+    return std::make_pair(active_half_width(prob.contact_nodes()) / a - 1, rep.n_dofs);
+  };
+  const auto [coarse, coarse_dofs] = solve(0);
+  const auto [adapted, adapted_dofs] = solve(3);
+  // The uniform mesh with the adapted mesh's finest spacing (a / 64), counted, not solved.
+  const MeshedRect fine = punch_setup(a, R, a / 64).block;
+  const std::size_t uniform_dofs = 2 * (fine.dx.size() + 1) * (fine.dy.size() + 1);
+  std::printf("Hertz half-width error: %+.3f %% on the a/8 mesh (%zu dofs), %+.3f %% after 3 "
+              "adaptive cycles (%zu dofs; uniform a/64: %zu dofs)\n",
+              100 * coarse, coarse_dofs, 100 * adapted, adapted_dofs, uniform_dofs);
+  EXPECT_LT(std::abs(adapted), 0.01);
+  EXPECT_LT(std::abs(adapted), 0.25 * std::abs(coarse));
+  EXPECT_LT(adapted_dofs, uniform_dofs / 2);
 }
 
 } // namespace

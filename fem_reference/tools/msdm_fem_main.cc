@@ -1,9 +1,14 @@
 // msdm-fem: the deal.II elastoplastic contact reference, driven by the same case files as msdm.
 //   msdm-fem CASE --out DIR [--loading grain|punch|patch] [--degree 1|2] [--refine R]
-//                 [--constants material|lattice]
-// Options given on the command line override the case file's [fem] section.
-// Exit codes: 0 success, 1 the solve failed, 2 bad input (nothing written).
+//                 [--constants material|lattice] [--linear-solver auto|direct|amg]
+//                 [--adaptive-cycles N] [--positions F1,F2,...]
+// A pressed-sand case is solved once. A rubber-wheel (g65) case is solved as quasi-static
+// snapshots: its grain pressed with the wheel's load at each position of the contact, one
+// sub-folder a position. Runs the same under mpirun (every rank takes part in each solve; the
+// first writes). Options given on the command line override the case file's [fem] section.
+// Exit codes: 0 success, 1 a solve failed, 2 bad input (nothing written).
 
+#include "msdm/abrasion.hpp"
 #include "msdm/input_error.hpp"
 #include "msdm_fem/case_setup.hpp"
 #include "msdm_reports/atomic_file.hpp"
@@ -14,80 +19,42 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
-int main(int argc, char** argv) {
-  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  CLI::App app{"msdm-fem: deal.II elastoplastic contact reference for msdm case files"};
-  std::string case_file, loading, constants, solver;
-  std::filesystem::path out;
-  int degree = 0, refine = 0;
-  app.add_option("case", case_file, "case file (TOML), e.g. cases/pressed_sand.toml")->required();
-  app.add_option("--out", out, "run folder to write (created if missing)")->required();
-  app.add_option("--loading", loading, "override fem.loading")
-      ->check(CLI::IsMember({"grain", "punch", "patch"}));
-  app.add_option("--degree", degree, "override fem.degree (1: Q1, 2: Q2)")->check(CLI::Range(1, 2));
-  app.add_option("--refine", refine, "override fem.refine (elements per lattice spacing)")
-      ->check(CLI::Range(1, 32));
-  app.add_option("--constants", constants, "override fem.constants")
-      ->check(CLI::IsMember({"material", "lattice"}));
-  app.add_option("--linear-solver", solver, "override fem.linear_solver")
-      ->check(CLI::IsMember({"auto", "direct", "amg"}));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+namespace {
 
-  try {
-    msdm::CaseFile cf = msdm::read_case(case_file);
-    msdm::PressedSandCase& c = cf.pressed_sand;
+namespace fs = std::filesystem;
+using msdm::fem::SolveReport;
+
+struct Overrides {
+  std::string loading, constants, solver;
+  int degree = 0, refine = 0, adaptive_cycles = -1;
+  void apply(msdm::FemSpec& f) const {
     if (!loading.empty())
-      c.fem.loading = loading;
+      f.loading = loading;
     if (degree)
-      c.fem.degree = degree;
+      f.degree = degree;
     if (refine)
-      c.fem.refine = refine;
+      f.refine = refine;
     if (!constants.empty())
-      c.fem.constants = constants;
+      f.constants = constants;
     if (!solver.empty())
-      c.fem.linear_solver = solver;
-    const msdm::fem::ProblemSetup setup = msdm::fem::setup_from_case(c);
+      f.linear_solver = solver;
+    if (adaptive_cycles >= 0)
+      f.adaptive_cycles = adaptive_cycles;
+  }
+};
 
-    msdm::fem::ContactProblem problem(setup);
-    const msdm::fem::SolveReport rep = problem.run();
-    const auto sites = msdm::fem::block_site_positions(c);
-    const std::vector<double> tr = problem.volumetric_strain_at(sites);
-    const auto disp = problem.displacement_at(sites);
-
-    std::filesystem::create_directories(out);
-    problem.write_vtu((out / "fem.vtu").string());
-    msdm::reports::write_atomically(out / "sites.csv", [&](const std::filesystem::path& tmp) {
-      std::ofstream f(tmp);
-      f << "i,j,X_m,Y_m,ux_m,uy_m,tr_eps\n";
-      for (std::size_t k = 0; k < sites.size(); ++k)
-        f << fmt::format("{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", k % c.nx, k / c.nx,
-                         sites[k][0], sites[k][1], disp[k][0], disp[k][1], tr[k]);
-    });
-    msdm::reports::write_atomically(out / "contact.csv", [&](const std::filesystem::path& tmp) {
-      std::ofstream f(tmp);
-      f << "x_m,force_N,gap_m,active\n";
-      for (const auto& n : problem.contact_nodes())
-        f << fmt::format("{:.17g},{:.17g},{:.17g},{}\n", n.x_m, n.force_N, n.gap_m,
-                         n.active ? 1 : 0);
-    });
-    nlohmann::json summary = {
-        {"tool", "msdm-fem"},
-        {"version", MSDM_VERSION},
-        {"case_file", c.file},
-        {"inputs", nlohmann::json::parse(c.toml_json)},
-        {"fem",
-         {{"loading", c.fem.loading},
-          {"degree", c.fem.degree},
-          {"refine", c.fem.refine},
-          {"constants", c.fem.constants},
-          {"plane", setup.plane == msdm::fem::Plane::stress ? "stress" : "strain"}}},
-        {"solver",
-         {{"converged", rep.converged},
+nlohmann::json solver_json(const SolveReport& rep) {
+  nlohmann::json cycles = nlohmann::json::array();
+  for (const auto& c : rep.cycles)
+    cycles.push_back({{"dofs", c.n_dofs},
+                      {"cells", c.n_cells},
+                      {"newton_iterations", c.newton_iterations},
+                      {"linear_iterations", c.linear_iterations},
+                      {"contact_force_N", c.contact_force_N},
+                      {"seconds", c.seconds}});
+  return {{"converged", rep.converged},
           {"newton_iterations", rep.newton_iterations},
           {"active_set_iterations", rep.active_set_iterations},
           {"linear_solves", rep.linear_solves},
@@ -95,30 +62,233 @@ int main(int argc, char** argv) {
           {"linear_solver", rep.linear_solver},
           {"relative_residual", rep.relative_residual},
           {"dofs", rep.n_dofs},
-          {"cells", rep.n_cells}}},
-        {"results",
-         {{"contact_force_N", rep.contact_force_N},
-          {"reaction_N", rep.reaction_N},
-          {"active_contacts", rep.active_contacts},
-          {"candidate_contacts", rep.candidate_contacts},
-          {"max_equivalent_plastic_strain", rep.max_plastic_strain}}},
-        {"timings_s", {{"total", rep.seconds}}},
-        {"files", {"fem.vtu", "sites.csv", "contact.csv"}}};
-    msdm::reports::write_text_atomically(out / "summary.json", summary.dump(2) + "\n");
-    fmt::print("msdm-fem: {} loading, Q{}, refine {}, {} constants: {} dofs, {} Newton / {} "
-               "active-set iterations, {}{}, {:.2f} s, {}\n",
-               c.fem.loading, c.fem.degree, c.fem.refine, c.fem.constants, rep.n_dofs,
-               rep.newton_iterations, rep.active_set_iterations, rep.linear_solver,
-               rep.linear_iterations ? fmt::format(" ({} CG iterations)", rep.linear_iterations)
-                                     : std::string(),
-               rep.seconds, rep.converged ? "converged" : "NOT converged");
-    fmt::print("  contact force {:.6g} N of {:.6g} N ({} of {} contact nodes active), reaction "
-               "{:.6g} N\n  wrote {}/{{summary.json, sites.csv, contact.csv, fem.vtu}}\n",
-               rep.contact_force_N, c.force_N, rep.active_contacts, rep.candidate_contacts,
-               rep.reaction_N, out.string());
-    return rep.converged ? 0 : 1;
+          {"cells", rep.n_cells},
+          {"mpi_ranks", rep.mpi_ranks},
+          {"cycles", cycles}};
+}
+
+struct SolvedCase {
+  SolveReport rep;
+  double min_tr_eps = 0.0, max_tr_eps = 0.0; // at the block's sites
+};
+
+// Solves c's FEM problem on every rank; the first rank writes DIR/{fem.vtu, sites.csv,
+// contact.csv, summary.json}. 'extra' is merged into summary.json.
+SolvedCase solve_and_write(const msdm::PressedSandCase& c, MPI_Comm comm, const fs::path& dir,
+                           const nlohmann::json& extra) {
+  msdm::fem::ProblemSetup setup = msdm::fem::setup_from_case(c);
+  setup.comm = comm;
+  msdm::fem::ContactProblem problem(setup);
+  SolvedCase out;
+  out.rep = problem.run();
+  const SolveReport& rep = out.rep;
+  const auto sites = msdm::fem::block_site_positions(c);
+  const std::vector<double> tr = problem.volumetric_strain_at(sites);
+  const auto disp = problem.displacement_at(sites);
+  out.min_tr_eps = *std::min_element(tr.begin(), tr.end());
+  out.max_tr_eps = *std::max_element(tr.begin(), tr.end());
+  const bool writer = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
+  if (writer)
+    fs::create_directories(dir);
+  problem.write_vtu((dir / "fem.vtu").string()); // collective; the first rank writes
+  if (!writer)
+    return out;
+  msdm::reports::write_atomically(dir / "sites.csv", [&](const fs::path& tmp) {
+    std::ofstream f(tmp);
+    f << "i,j,X_m,Y_m,ux_m,uy_m,tr_eps\n";
+    for (std::size_t k = 0; k < sites.size(); ++k)
+      f << fmt::format("{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", k % c.nx, k / c.nx,
+                       sites[k][0], sites[k][1], disp[k][0], disp[k][1], tr[k]);
+  });
+  msdm::reports::write_atomically(dir / "contact.csv", [&](const fs::path& tmp) {
+    std::ofstream f(tmp);
+    f << "x_m,force_N,pressure_Pa,gap_m,active\n";
+    for (const auto& n : problem.contact_nodes())
+      f << fmt::format("{:.17g},{:.17g},{:.17g},{:.17g},{}\n", n.x_m, n.force_N, n.pressure_Pa,
+                       n.gap_m, n.active ? 1 : 0);
+  });
+  nlohmann::json summary = {
+      {"tool", "msdm-fem"},
+      {"version", MSDM_VERSION},
+      {"case_file", c.file},
+      {"fem",
+       {{"loading", c.fem.loading},
+        {"degree", c.fem.degree},
+        {"refine", c.fem.refine},
+        {"constants", c.fem.constants},
+        {"adaptive_cycles", c.fem.adaptive_cycles},
+        {"adaptive_fraction", c.fem.adaptive_fraction},
+        {"plane", setup.plane == msdm::fem::Plane::stress ? "stress" : "strain"}}},
+      {"solver", solver_json(rep)},
+      {"results",
+       {{"force_N", c.force_N},
+        {"contact_force_N", rep.contact_force_N},
+        {"reaction_N", rep.reaction_N},
+        {"active_contacts", rep.active_contacts},
+        {"candidate_contacts", rep.candidate_contacts},
+        {"max_equivalent_plastic_strain", rep.max_plastic_strain},
+        {"min_tr_eps_at_sites", out.min_tr_eps},
+        {"max_tr_eps_at_sites", out.max_tr_eps}}},
+      {"timings_s",
+       {{"total", rep.seconds},
+        {"setup", rep.phases.setup},
+        {"assembly", rep.phases.assembly},
+        {"linear_solve", rep.phases.linear_solve},
+        {"projection", rep.phases.projection}}},
+      {"files", {"fem.vtu", "sites.csv", "contact.csv"}}};
+  summary.update(extra);
+  msdm::reports::write_text_atomically(dir / "summary.json", summary.dump(2) + "\n");
+  return out;
+}
+
+std::string solver_line(const msdm::PressedSandCase& c, const SolveReport& rep) {
+  return fmt::format(
+      "{} loading, Q{}, refine {}{}, {} constants: {} dofs on {} rank{}, {} Newton / {} "
+      "active-set iterations, {}{}, {:.2f} s, {}",
+      c.fem.loading, c.fem.degree, c.fem.refine,
+      c.fem.adaptive_cycles ? fmt::format(" + {} adaptive cycles", c.fem.adaptive_cycles) : "",
+      c.fem.constants, rep.n_dofs, rep.mpi_ranks, rep.mpi_ranks == 1 ? "" : "s",
+      rep.newton_iterations, rep.active_set_iterations, rep.linear_solver,
+      rep.linear_iterations ? fmt::format(" ({} CG iterations)", rep.linear_iterations) : "",
+      rep.seconds, rep.converged ? "converged" : "NOT converged");
+}
+
+std::vector<double> parse_positions(const std::string& text) {
+  std::vector<double> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size() || !(std::abs(v) < 1.0))
+      throw msdm::InputError({"--positions", 0}, "--positions", "\"" + item + "\"",
+                             "fractions x/a of the contact half-width a, each in (-1, 1)");
+    out.push_back(v);
+  }
+  if (out.empty())
+    throw msdm::InputError({"--positions", 0}, "--positions", "\"\"", "at least one position");
+  return out;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const MPI_Comm comm = MPI_COMM_WORLD;
+  const bool writer = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
+  CLI::App app{"msdm-fem: deal.II elastoplastic contact reference for msdm case files.\n"
+               "A pressed-sand case is solved once; a rubber-wheel (g65) case as quasi-static\n"
+               "snapshots of its grain under the wheel's load at --positions in the contact.\n"
+               "Runs under mpirun -np N as well (the first rank writes)."};
+  std::string case_file, positions_text = "0,0.25,0.5,0.75,0.9";
+  fs::path out;
+  Overrides o;
+  app.add_option("case", case_file, "case file (TOML), e.g. cases/pressed_sand.toml")->required();
+  app.add_option("--out", out, "run folder to write (created if missing)")->required();
+  app.add_option("--loading", o.loading, "override fem.loading")
+      ->check(CLI::IsMember({"grain", "punch", "patch"}));
+  app.add_option("--degree", o.degree, "override fem.degree (1: Q1, 2: Q2)")
+      ->check(CLI::Range(1, 2));
+  app.add_option("--refine", o.refine, "override fem.refine (elements per lattice spacing)")
+      ->check(CLI::Range(1, 32));
+  app.add_option("--constants", o.constants, "override fem.constants")
+      ->check(CLI::IsMember({"material", "lattice"}));
+  app.add_option("--linear-solver", o.solver, "override fem.linear_solver")
+      ->check(CLI::IsMember({"auto", "direct", "amg"}));
+  app.add_option("--adaptive-cycles", o.adaptive_cycles,
+                 "override fem.adaptive_cycles (Kelly refinement cycles after the first solve)")
+      ->check(CLI::Range(0, 10));
+  app.add_option("--positions", positions_text,
+                 "g65 cases: grain positions in the wheel contact as fractions x/a of its "
+                 "half-width, comma-separated")
+      ->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+
+  try {
+    if (msdm::read_problem_kind(case_file) == "g65") {
+      const std::vector<double> positions = parse_positions(positions_text);
+      msdm::G65Case g = msdm::read_g65_case(case_file).runs.front().c;
+      msdm::PressedSandCase base = msdm::fem::static_counterpart(g, 0.0);
+      o.apply(base.fem);
+      msdm::fem::setup_from_case(base); // refuses impossible combinations before any output
+      g.grains = 1;
+      const msdm::AbrasionSim sim(g);
+      const double a = sim.hertz().half_width_m;
+      if (writer)
+        fmt::print("msdm-fem: {} snapshots of {} (contact half-width a = {:.4g} mm)\n",
+                   positions.size(), case_file, 1e3 * a);
+      nlohmann::json list = nlohmann::json::array();
+      std::string table = "x_over_a,x_m,force_N,contact_force_N,min_tr_eps,max_tr_eps,"
+                          "max_equivalent_plastic_strain,newton_iterations,dofs,converged\n";
+      bool all_converged = true;
+      for (const double s : positions) {
+        msdm::PressedSandCase c = base;
+        c.force_N = sim.grain_load_N(s * a);
+        const std::string name = fmt::format("x{:+.3f}a", s);
+        const SolvedCase r =
+            solve_and_write(c, comm, out / name,
+                            {{"snapshot",
+                              {{"g65_case", case_file},
+                               {"x_over_a", s},
+                               {"x_m", s * a},
+                               {"contact_half_width_m", a},
+                               {"wheel_pressure_Pa", sim.hertz().pressure_Pa(s * a)}}}});
+        all_converged = all_converged && r.rep.converged;
+        list.push_back({{"folder", name},
+                        {"x_over_a", s},
+                        {"x_m", s * a},
+                        {"force_N", c.force_N},
+                        {"contact_force_N", r.rep.contact_force_N},
+                        {"min_tr_eps_at_sites", r.min_tr_eps},
+                        {"max_tr_eps_at_sites", r.max_tr_eps},
+                        {"converged", r.rep.converged}});
+        table += fmt::format("{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{},{},{}\n", s,
+                             s * a, c.force_N, r.rep.contact_force_N, r.min_tr_eps, r.max_tr_eps,
+                             r.rep.max_plastic_strain, r.rep.newton_iterations, r.rep.n_dofs,
+                             r.rep.converged ? 1 : 0);
+        if (writer)
+          fmt::print("  x = {:+.3f} a: grain load {:.4g} N, {}; min tr(eps) {:.4g}\n", s, c.force_N,
+                     solver_line(c, r.rep), r.min_tr_eps);
+      }
+      if (writer) {
+        msdm::reports::write_text_atomically(out / "snapshots.csv", table);
+        const nlohmann::json summary = {
+            {"tool", "msdm-fem"},        {"version", MSDM_VERSION},
+            {"case_file", case_file},    {"inputs", nlohmann::json::parse(g.toml_json)},
+            {"contact_half_width_m", a}, {"peak_pressure_Pa", sim.hertz().p_max_Pa},
+            {"snapshots", list}};
+        msdm::reports::write_text_atomically(out / "summary.json", summary.dump(2) + "\n");
+        fmt::print("  wrote {}/{{summary.json, snapshots.csv, x.../}}\n", out.string());
+      }
+      return all_converged ? 0 : 1;
+    }
+
+    msdm::CaseFile cf = msdm::read_case(case_file);
+    msdm::PressedSandCase& c = cf.pressed_sand;
+    o.apply(c.fem);
+    msdm::fem::setup_from_case(c); // refuses impossible combinations before any output
+    const SolvedCase r =
+        solve_and_write(c, comm, out, {{"inputs", nlohmann::json::parse(c.toml_json)}});
+    if (writer) {
+      fmt::print("msdm-fem: {}\n", solver_line(c, r.rep));
+      fmt::print("  contact force {:.6g} N of {:.6g} N ({} of {} contact nodes active), reaction "
+                 "{:.6g} N\n  wrote {}/{{summary.json, sites.csv, contact.csv, fem.vtu}}\n",
+                 r.rep.contact_force_N, c.force_N, r.rep.active_contacts, r.rep.candidate_contacts,
+                 r.rep.reaction_N, out.string());
+    }
+    return r.rep.converged ? 0 : 1;
   } catch (const msdm::InputError& e) {
-    fmt::print(stderr, "msdm-fem: error: {}\n", e.what());
+    if (writer)
+      fmt::print(stderr, "msdm-fem: error: {}\n", e.what());
     return 2;
   } catch (const std::exception& e) {
     fmt::print(stderr, "msdm-fem: failed: {}\n", e.what());

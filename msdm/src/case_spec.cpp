@@ -141,7 +141,7 @@ void read_fem(const TomlReader& root, FemSpec& f) {
   TomlReader r = root.table("fem", false);
   r.allow({"degree", "refine", "loading", "patch_profile", "constants", "load_steps",
            "newton_tolerance", "max_newton_iterations", "max_active_set_iterations",
-           "linear_solver"});
+           "linear_solver", "adaptive_cycles", "adaptive_fraction"});
   f.degree = int(r.integer("degree", 1, 1, 2, "Q1 or Q2 elements"));
   f.refine = int(r.integer("refine", 1, 1, 32, "elements per lattice spacing"));
   f.loading = r.choice("loading", "grain", {"grain", "punch", "patch"});
@@ -152,6 +152,8 @@ void read_fem(const TomlReader& root, FemSpec& f) {
   f.max_newton_iterations = int(r.integer("max_newton_iterations", 50, 1, 10000));
   f.max_active_set_iterations = int(r.integer("max_active_set_iterations", 50, 1, 10000));
   f.linear_solver = r.choice("linear_solver", "auto", {"auto", "direct", "amg"});
+  f.adaptive_cycles = int(r.integer("adaptive_cycles", 0, 0, 10, "refinement cycles"));
+  f.adaptive_fraction = r.number("adaptive_fraction", 0.2, Range::open_closed(0.0, 1.0));
 }
 
 void read_pressed_sand(const TomlReader& root, const std::string& path, PressedSandCase& c) {

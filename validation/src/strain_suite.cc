@@ -195,28 +195,15 @@ Comparison run_dynamic_snapshot(const std::string& name, const std::string& g65_
   c.constants = constants;
   c.case_file = g65_case_file;
   G65Case g = read_g65_case(g65_case_file).runs.front().c;
-  if (g.preset != "physical")
-    throw InputError({g65_case_file, 0}, "preset", "\"" + g.preset + "\"",
-                     "a rubber-wheel snapshot needs the physical preset");
-  if ((g.nx - g.grain_n) % 2 != 0)
-    throw InputError({g65_case_file, 0}, "specimen.nx", std::to_string(g.nx),
-                     "must have the parity of sand.grain_sites so a grain can sit centred");
+  // Refuses the thesis preset and a specimen a grain cannot sit centred on.
+  PressedSandCase pc = fem::static_counterpart(g, 0.0);
   g.grains = 1;
   g.movie_pass = 0;
   g.checkpoint_every = 1; // the callback below watches every step
   AbrasionSim sim(g);
 
   // The static counterpart: the same specimen and grain, the wheel's load at the centre.
-  PressedSandCase pc;
-  pc.file = g65_case_file;
-  pc.lattice = g.lattice;
-  pc.block_material = g.specimen;
-  pc.grain_material = g.sand;
-  pc.nx = g.nx;
-  pc.ny = g.ny;
-  pc.grain_n = g.grain_n;
   pc.force_N = sim.grain_load_N(0.0);
-  pc.grain_guided = true;
   pc.fem.constants = constants;
   const fem::ProblemSetup setup = fem::setup_from_case(pc);
 

@@ -9,9 +9,17 @@
 // Contact is frictionless and unilateral, solved by a primal-dual active set on node pairs;
 // material nonlinearity by Newton with the consistent tangent. Problem class in the style of
 // deal.II's step-42 (setup, assemble, solve, output), written for 2D.
+//
+// Parallel: the mesh is replicated on every rank (a parallel::shared triangulation: 2D meshes
+// of a few million cells fit easily) and partitioned by METIS; matrices and vectors are
+// Trilinos MPI objects with each rank assembling its own cells. The solution, the internal
+// forces and the projected strain are then made available on every rank, so contact pairs
+// whose nodes live on different ranks, point evaluation and output need no further
+// communication, and every rank holds the same active set.
 
 #include "msdm_fem/constitutive.hpp"
 
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
 
@@ -60,6 +68,31 @@ struct ProblemSetup {
   unsigned max_newton_iterations = 50;
   unsigned max_active_set_iterations = 50;
   LinearSolver linear_solver = LinearSolver::automatic;
+  // Adaptive refinement: after each solve, the given fraction of cells with the largest Kelly
+  // indicator (jumps of the displacement gradient, largest at the contact) is refined, the
+  // cells facing them across the grain-block interface with them so the interface nodes still
+  // match, and the problem is solved again from the unloaded state.
+  unsigned adaptive_cycles = 0;
+  double adaptive_fraction = 0.2;
+  // Ranks that share this problem (MPI_COMM_SELF: this process alone).
+  MPI_Comm comm = MPI_COMM_SELF;
+};
+
+// One solve of an adaptive sequence (the last one is the result).
+struct CycleReport {
+  std::size_t n_dofs = 0, n_cells = 0;
+  unsigned newton_iterations = 0, linear_iterations = 0;
+  double contact_force_N = 0.0;
+  double seconds = 0.0;
+};
+
+// Wall time of this rank by phase, all cycles (the total also holds locating the MSDM sites
+// and the contact bookkeeping).
+struct PhaseSeconds {
+  double setup = 0.0;        // mesh refinement, dofs, constraints, sparsity, matrix allocation
+  double assembly = 0.0;     // tangent and residual (stress updates included)
+  double linear_solve = 0.0; // MUMPS or CG + AMG, preconditioner set-up included
+  double projection = 0.0;   // L2 projection of tr(eps)
 };
 
 struct SolveReport {
@@ -75,7 +108,10 @@ struct SolveReport {
   double reaction_N = 0.0;      // vertical reaction of the fixed boundary (times thickness)
   double max_plastic_strain = 0.0;
   double seconds = 0.0;
+  PhaseSeconds phases;
   std::string linear_solver;
+  unsigned mpi_ranks = 1;
+  std::vector<CycleReport> cycles; // one per solve (1 + adaptive_cycles)
 };
 
 struct ContactNode {
@@ -83,11 +119,15 @@ struct ContactNode {
   double force_N = 0.0; // compressive positive, times thickness
   double gap_m = 0.0;
   bool active = false;
+  // Contact pressure, lumped: the force over the node's share of the contact line (half the
+  // distance to each neighbouring candidate) and the thickness.
+  double pressure_Pa = 0.0;
 };
 
 struct CellSample {
   dealii::Point<2> centre;
   dealii::SymmetricTensor<2, 2> stress; // average over the cell's quadrature points
+  dealii::SymmetricTensor<2, 2> strain; // in-plane small strain, cell average
   double tr_eps = 0.0;                  // in-plane trace of the strain, cell average
   double alpha = 0.0;                   // equivalent plastic strain, cell average
   unsigned material = 0;                // 0 block, 1 grain
@@ -100,12 +140,15 @@ public:
   SolveReport run();
 
   // After run(): in-plane volumetric strain tr(eps) projected (L2) onto the continuous FE
-  // space and evaluated at arbitrary points, and the displacement there.
+  // space and evaluated at arbitrary points, and the displacement there. Every rank holds the
+  // whole field, so any rank evaluates any point (no communication).
   std::vector<double> volumetric_strain_at(const std::vector<dealii::Point<2>>& points) const;
   std::vector<dealii::Tensor<1, 2>>
   displacement_at(const std::vector<dealii::Point<2>>& points) const;
   const std::vector<ContactNode>& contact_nodes() const;
+  // Collective (every rank must call): each rank computes its own cells, all get all.
   std::vector<CellSample> cell_samples() const;
+  // Collective; the first rank writes the whole mesh into one file.
   void write_vtu(const std::string& path) const;
 
 private:

@@ -30,6 +30,8 @@ struct FemSpec {
   int max_newton_iterations = 50;
   int max_active_set_iterations = 50;
   std::string linear_solver = "auto"; // "auto" (AMG above 200 000 dofs), "direct", "amg"
+  int adaptive_cycles = 0;            // Kelly refinement cycles after the first solve
+  double adaptive_fraction = 0.2;     // fraction of cells refined per cycle
 };
 
 // Lattice, bond-law and solver sections shared by every problem.
