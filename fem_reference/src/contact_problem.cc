@@ -226,6 +226,9 @@ struct ContactProblem::Impl {
 
   // The active cell holding p (points on shared edges go to either neighbour: the fields
   // sampled are continuous) and p's reference coordinates in it. Throws outside the mesh.
+  // Adds an owned cell's averages of the cell fields to v (defined with cell_samples()).
+  void cell_averages(FEValues<2>& fv, const ActiveIt& cell, double* v) const;
+
   std::pair<ActiveIt, Point<2>> locate(const Point<2>& p) const {
     const double tol = 1e-9 * h_min;
     for (const Lattice2& L : locators) {
@@ -892,52 +895,79 @@ const std::vector<ContactNode>& ContactProblem::contact_nodes() const {
   return impl_->contact_out;
 }
 
+namespace {
+// Eight numbers a cell: stress xx, yy, xy, strain xx, yy, xy, tr eps, alpha (cell averages).
+constexpr unsigned kCellValues = 8;
+
+CellSample unpack_cell(const double* v, const Point<2>& centre, unsigned material) {
+  CellSample c;
+  c.centre = centre;
+  c.material = material;
+  c.stress[0][0] = v[0];
+  c.stress[1][1] = v[1];
+  c.stress[0][1] = v[2];
+  c.strain[0][0] = v[3];
+  c.strain[1][1] = v[4];
+  c.strain[0][1] = v[5];
+  c.tr_eps = v[6];
+  c.alpha = v[7];
+  return c;
+}
+} // namespace
+
+// Adds an owned cell's averages to v[0..kCellValues).
+void ContactProblem::Impl::cell_averages(FEValues<2>& fv, const ActiveIt& cell, double* v) const {
+  const unsigned nq = quad.size();
+  std::vector<SymmetricTensor<2, 2>> eps(nq);
+  fv.reinit(cell);
+  fv[disp].get_function_symmetric_gradients(u, eps);
+  for (unsigned q = 0; q < nq; ++q) {
+    const std::size_t k = cell->active_cell_index() * nq + q;
+    v[0] += stress_q[k][0][0] / nq;
+    v[1] += stress_q[k][1][1] / nq;
+    v[2] += stress_q[k][0][1] / nq;
+    v[3] += eps[q][0][0] / nq;
+    v[4] += eps[q][1][1] / nq;
+    v[5] += eps[q][0][1] / nq;
+    v[6] += trace(eps[q]) / nq;
+    v[7] += state[k].alpha / nq;
+  }
+}
+
 std::vector<CellSample> ContactProblem::cell_samples() const {
   const Impl& m = *impl_;
   FEValues<2> fv(m.mapping, m.fe, m.quad, update_gradients);
-  const unsigned nq = m.quad.size();
-  std::vector<SymmetricTensor<2, 2>> eps(nq);
-  // Eight numbers a cell (stress xx, yy, xy, strain xx, yy, xy, tr eps, alpha): this rank's
-  // cells, then summed.
-  constexpr unsigned kn = 8;
+  // This rank's cells, then summed.
   const std::size_t nc = m.tria.n_active_cells();
-  std::vector<double> mine(kn * nc, 0.0), sums(kn * nc, 0.0);
-  for (const auto& cell : m.dof.active_cell_iterators()) {
-    if (!cell->is_locally_owned())
-      continue;
-    fv.reinit(cell);
-    fv[m.disp].get_function_symmetric_gradients(m.u, eps);
-    double* v = &mine[kn * cell->active_cell_index()];
-    for (unsigned q = 0; q < nq; ++q) {
-      const std::size_t k = cell->active_cell_index() * nq + q;
-      v[0] += m.stress_q[k][0][0] / nq;
-      v[1] += m.stress_q[k][1][1] / nq;
-      v[2] += m.stress_q[k][0][1] / nq;
-      v[3] += eps[q][0][0] / nq;
-      v[4] += eps[q][1][1] / nq;
-      v[5] += eps[q][0][1] / nq;
-      v[6] += trace(eps[q]) / nq;
-      v[7] += m.state[k].alpha / nq;
-    }
-  }
+  std::vector<double> mine(kCellValues * nc, 0.0), sums(kCellValues * nc, 0.0);
+  for (const auto& cell : m.dof.active_cell_iterators())
+    if (cell->is_locally_owned())
+      m.cell_averages(fv, cell, &mine[kCellValues * cell->active_cell_index()]);
   Utilities::MPI::sum(mine, m.comm, sums);
   std::vector<CellSample> out;
   out.reserve(nc);
-  for (const auto& cell : m.dof.active_cell_iterators()) {
-    const double* v = &sums[kn * cell->active_cell_index()];
-    CellSample c;
-    c.centre = cell->center();
-    c.material = cell->material_id();
-    c.stress[0][0] = v[0];
-    c.stress[1][1] = v[1];
-    c.stress[0][1] = v[2];
-    c.strain[0][0] = v[3];
-    c.strain[1][1] = v[4];
-    c.strain[0][1] = v[5];
-    c.tr_eps = v[6];
-    c.alpha = v[7];
-    out.push_back(c);
+  for (const auto& cell : m.dof.active_cell_iterators())
+    out.push_back(unpack_cell(&sums[kCellValues * cell->active_cell_index()], cell->center(),
+                              cell->material_id()));
+  return out;
+}
+
+std::vector<CellSample> ContactProblem::samples_at(const std::vector<Point<2>>& points) const {
+  const Impl& m = *impl_;
+  FEValues<2> fv(m.mapping, m.fe, m.quad, update_gradients);
+  std::vector<double> mine(kCellValues * points.size(), 0.0), sums(mine.size(), 0.0);
+  std::vector<ActiveIt> cells;
+  cells.reserve(points.size());
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    cells.push_back(m.locate(points[k]).first);
+    if (cells.back()->is_locally_owned())
+      m.cell_averages(fv, cells.back(), &mine[kCellValues * k]);
   }
+  Utilities::MPI::sum(mine, m.comm, sums);
+  std::vector<CellSample> out;
+  out.reserve(points.size());
+  for (std::size_t k = 0; k < points.size(); ++k)
+    out.push_back(unpack_cell(&sums[kCellValues * k], cells[k]->center(), cells[k]->material_id()));
   return out;
 }
 

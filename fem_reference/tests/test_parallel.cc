@@ -22,6 +22,7 @@ struct Fields {
   std::vector<dealii::Tensor<1, 2>> u;
   std::vector<ContactNode> contact;
   std::vector<CellSample> cells;
+  std::vector<CellSample> at_points; // samples_at(at): stress and plastic state at the points
 };
 
 Fields solve(ProblemSetup s, MPI_Comm comm, const std::vector<dealii::Point<2>>& at) {
@@ -33,6 +34,7 @@ Fields solve(ProblemSetup s, MPI_Comm comm, const std::vector<dealii::Point<2>>&
   f.u = p.displacement_at(at);
   f.contact = p.contact_nodes();
   f.cells = p.cell_samples();
+  f.at_points = p.samples_at(at);
   return f;
 }
 
@@ -71,11 +73,24 @@ void expect_same_fields(const Fields& a, const Fields& b, double tol) {
     ds.push_back((a.cells[k].stress - b.cells[k].stress).norm());
   }
   EXPECT_LT(max_abs(ds), tol * max_abs(sa));
+  // Point sampling: each point's stress comes from the rank owning its cell.
+  ASSERT_EQ(a.at_points.size(), b.at_points.size());
+  std::vector<double> pa, dp, aa, da;
+  for (std::size_t k = 0; k < a.at_points.size(); ++k) {
+    EXPECT_EQ(a.at_points[k].centre, b.at_points[k].centre);
+    pa.push_back(a.at_points[k].stress.norm());
+    dp.push_back((a.at_points[k].stress - b.at_points[k].stress).norm());
+    aa.push_back(a.at_points[k].alpha);
+    da.push_back(a.at_points[k].alpha - b.at_points[k].alpha);
+  }
+  EXPECT_GT(max_abs(pa), 0.0);
+  EXPECT_LT(max_abs(dp), tol * max_abs(pa));
+  EXPECT_LE(max_abs(da), tol * max_abs(aa));
   if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
     std::printf("ranks vs serial, largest relative differences: tr eps %.2e, u %.2e, contact "
-                "force %.2e, cell stress %.2e\n",
+                "force %.2e, cell stress %.2e, stress at the points %.2e\n",
                 max_abs(d) / max_abs(a.tr_eps), max_abs(dux) / max_abs(ux),
-                max_abs(df) / max_abs(fa), max_abs(ds) / max_abs(sa));
+                max_abs(df) / max_abs(fa), max_abs(ds) / max_abs(sa), max_abs(dp) / max_abs(pa));
 }
 
 // A plastic aluminium-like block pressed by an elastic grain to about 3x its yield stress.
@@ -133,6 +148,34 @@ TEST(Parallel, PlasticGrainWithAmgMatchesTheSerialSolve) {
   EXPECT_NEAR(all.rep.max_plastic_strain, one.rep.max_plastic_strain,
               1e-7 * one.rep.max_plastic_strain);
   expect_same_fields(all, one, 1e-7); // CG to 1e-13 of the residual, Newton to 1e-10
+}
+
+// samples_at at the cell centres gives back cell_samples() (stress and plastic state
+// exactly), on every rank.
+TEST(Parallel, SamplesAtCellCentresAreTheCellSamples) {
+  ProblemSetup s = plastic_grain(LinearSolver::direct);
+  s.comm = MPI_COMM_WORLD;
+  ContactProblem p(s);
+  ASSERT_TRUE(p.run().converged);
+  const std::vector<CellSample> cells = p.cell_samples();
+  std::vector<dealii::Point<2>> centres;
+  for (std::size_t k = 0; k < cells.size(); k += 7)
+    centres.push_back(cells[k].centre);
+  const std::vector<CellSample> at = p.samples_at(centres);
+  ASSERT_EQ(at.size(), centres.size());
+  unsigned plastic = 0;
+  for (std::size_t k = 0; k < at.size(); ++k) {
+    const CellSample& c = cells[7 * k];
+    EXPECT_EQ(at[k].centre, c.centre);
+    EXPECT_EQ(at[k].material, c.material);
+    EXPECT_EQ((at[k].stress - c.stress).norm(), 0.0);
+    // The strain is recomputed from u at both call sites: equal up to the last bits (the
+    // compiler may contract the two inlined loops differently).
+    EXPECT_LE((at[k].strain - c.strain).norm(), 1e-14 * c.strain.norm());
+    EXPECT_EQ(at[k].alpha, c.alpha);
+    plastic += c.alpha > 0 ? 1 : 0;
+  }
+  EXPECT_GT(plastic, 0u);
 }
 
 TEST(Parallel, AdaptiveRefinementKeepsTheForcesBalancedAcrossRanks) {

@@ -85,6 +85,7 @@ SolvedCase solve_and_write(const msdm::PressedSandCase& c, MPI_Comm comm, const 
   const auto sites = msdm::fem::block_site_positions(c);
   const std::vector<double> tr = problem.volumetric_strain_at(sites);
   const auto disp = problem.displacement_at(sites);
+  const auto cells = problem.samples_at(sites); // collective
   out.min_tr_eps = *std::min_element(tr.begin(), tr.end());
   out.max_tr_eps = *std::max_element(tr.begin(), tr.end());
   const bool writer = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
@@ -95,10 +96,16 @@ SolvedCase solve_and_write(const msdm::PressedSandCase& c, MPI_Comm comm, const 
     return out;
   msdm::reports::write_atomically(dir / "sites.csv", [&](const fs::path& tmp) {
     std::ofstream f(tmp);
-    f << "i,j,X_m,Y_m,ux_m,uy_m,tr_eps\n";
-    for (std::size_t k = 0; k < sites.size(); ++k)
-      f << fmt::format("{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", k % c.nx, k / c.nx,
-                       sites[k][0], sites[k][1], disp[k][0], disp[k][1], tr[k]);
+    f << "i,j,X_m,Y_m,ux_m,uy_m,tr_eps,sxx_Pa,syy_Pa,sxy_Pa,eps_xx,eps_yy,eps_xy,"
+         "tr_eps_cell,alpha\n";
+    for (std::size_t k = 0; k < sites.size(); ++k) {
+      const msdm::fem::CellSample& s = cells[k];
+      f << fmt::format("{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
+                       "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
+                       k % c.nx, k / c.nx, sites[k][0], sites[k][1], disp[k][0], disp[k][1], tr[k],
+                       s.stress[0][0], s.stress[1][1], s.stress[0][1], s.strain[0][0],
+                       s.strain[1][1], s.strain[0][1], s.tr_eps, s.alpha);
+    }
   });
   msdm::reports::write_atomically(dir / "contact.csv", [&](const fs::path& tmp) {
     std::ofstream f(tmp);

@@ -148,6 +148,10 @@ public:
   const std::vector<ContactNode>& contact_nodes() const;
   // Collective (every rank must call): each rank computes its own cells, all get all.
   std::vector<CellSample> cell_samples() const;
+  // Collective: the cell fields (stress, strain, tr eps and equivalent plastic strain, cell
+  // averages) of the active cell holding each point, centre = that cell's centre. Stress and
+  // plastic state live on the owning rank only, so each rank fills its points and all get all.
+  std::vector<CellSample> samples_at(const std::vector<dealii::Point<2>>& points) const;
   // Collective; the first rank writes the whole mesh into one file.
   void write_vtu(const std::string& path) const;
 
