@@ -17,6 +17,7 @@ add_library(msdm_core
   src/wear.cpp
   src/abrasion.cpp
   src/microstructure.cpp
+  src/thesis_code.cpp
 )
 target_include_directories(msdm_core PUBLIC include)
 target_compile_definitions(msdm_core PUBLIC MSDM_VERSION="${PROJECT_VERSION}")
@@ -25,7 +26,8 @@ target_link_libraries(msdm_core
   PRIVATE msdm_build_flags)
 
 # Run drivers that write run folders (used by `msdm run` and by the validation harness).
-add_library(msdm_runner tools/run_pressed_sand.cpp tools/run_g65.cpp tools/terminal_progress.cpp)
+add_library(msdm_runner tools/run_pressed_sand.cpp tools/run_g65.cpp tools/run_thesis_code.cpp
+            tools/terminal_progress.cpp)
 target_include_directories(msdm_runner PUBLIC tools)
 target_link_libraries(msdm_runner
   PUBLIC msdm_core msdm_reports nlohmann_json::nlohmann_json

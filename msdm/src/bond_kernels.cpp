@@ -101,14 +101,24 @@ std::size_t update_bonds_reference(Lattice& lat) {
   const int nown = lat.nown();
   const int ndir = lat.ndir();
   const BondLawOptions law = lat.spec.law;
-  std::size_t broken = 0;
-#pragma omp parallel for schedule(static) reduction(+ : broken) if (n >= kParallelMin)
-  for (std::size_t p = 0; p < n; ++p)
+  auto site = [&](std::size_t p) {
+    std::size_t b = 0;
     for (int slot = 0; slot < nown; ++slot) {
       // An absent bond has no partner: its flags are not live, so q is not used.
       const std::int32_t q = lat.neighbour[p * ndir + kSlotDirection[slot]];
-      broken += update_one_bond(lat, law, p, slot, q == kNoSite ? p : std::size_t(q));
+      b += update_one_bond(lat, law, p, slot, q == kNoSite ? p : std::size_t(q));
     }
+    return b;
+  };
+  std::size_t broken = 0;
+  if (!share_loop(n, kParallelMin)) {
+    for (std::size_t p = 0; p < n; ++p)
+      broken += site(p);
+  } else {
+#pragma omp parallel for schedule(static) reduction(+ : broken)
+    for (std::size_t p = 0; p < n; ++p)
+      broken += site(p);
+  }
   parallel_for(n, [&](std::size_t p) { gather_site(lat, p); });
   return broken;
 }
@@ -231,7 +241,12 @@ std::size_t slot_pass_general(Lattice& lat, int slot, std::size_t begin, std::si
   const BondLawOptions law = lat.spec.law;
   std::size_t broken = 0;
   const std::size_t n = end > begin ? end - begin : 0;
-#pragma omp parallel for schedule(static) reduction(+ : broken) if (n >= kParallelMin)
+  if (!share_loop(n, kParallelMin)) {
+    for (std::size_t p = begin; p < end; ++p)
+      broken += update_one_bond(lat, law, p, slot, p + off);
+    return broken;
+  }
+#pragma omp parallel for schedule(static) reduction(+ : broken)
   for (std::size_t p = begin; p < end; ++p)
     broken += update_one_bond(lat, law, p, slot, p + off);
   return broken;

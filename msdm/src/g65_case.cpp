@@ -50,7 +50,7 @@ using KeyReader = std::function<void(const TomlReader&, G65Case&, std::string& m
 
 struct SweepKey {
   const char* name;
-  bool physical, thesis; // the presets that accept it
+  bool physical, thesis; // the presets that accept it (thesis_code: as thesis)
   KeyReader read;
 };
 
@@ -191,6 +191,58 @@ void read_thesis(const TomlReader& root, G65Case& c, std::string& material) {
   find_key("relative_load")->read(w, c, material);
 }
 
+// The replica of the thesis's program: its set-up is fixed (109 x 57 sites, 3 x 3 grains, its
+// units), so only the material, the relative load and the switches are read.
+void read_thesis_code(const TomlReader& root, G65Case& c, std::string& material) {
+  root.allow({"problem", "title", "preset", "materials", "specimen", "wheel", "thesis_code",
+              "output", "sweep"});
+  c.lattice.stencil = Stencil::von_neumann;
+  c.lattice.l0_m = 1.0;
+  c.lattice.t_m = 1.0;
+  c.sand = thesis_sand();
+  c.grain_n = 3;
+  c.dt_s = 1.0 / 400.0;
+  c.speed_m_s = 8.0;
+  c.wear_count = WearCount::isolated_sites;
+  c.remove_above_surface = true;
+  TomlReader sp = root.table("specimen", true);
+  sp.allow({"material"});
+  sweep_keys()[0].read(sp, c, material);
+  TomlReader w = root.table("wheel", false);
+  w.allow({"relative_load"});
+  find_key("relative_load")->read(w, c, material);
+
+  TomlReader q = root.table("thesis_code", false);
+  const std::vector<SwitchInfo>& info = thesis_code_switch_info();
+  std::vector<const char*> keys;
+  for (const SwitchInfo& k : info)
+    keys.push_back(k.key);
+  keys.push_back("Q6_threshold");
+  keys.push_back("particles");
+  q.allow(keys);
+  for (std::size_t k = 0; k < info.size(); ++k) {
+    if (!q.has(info[k].key))
+      continue;
+    const std::string v = q.string(info[k].key);
+    if (!set_switch(c.thesis_code, k, v)) {
+      std::string list;
+      for (const char* a : info[k].values)
+        list += (list.empty() ? "\"" : ", \"") + std::string(a) + "\"";
+      q.fail(info[k].key, "\"" + v + "\"", "must be one of " + list + " (" + info[k].what + ")");
+    }
+  }
+  c.thesis_code.q6_threshold =
+      q.number("Q6_threshold", c.thesis_code.q6_threshold,
+               Range::open_closed(0.0, 1000.0, "spacings above the surface (Q6 = \"threshold\")"));
+  c.thesis_code.particles =
+      int(q.integer("particles", c.thesis_code.particles, 1, 1000, "sand particles (Q11)"));
+  if (c.thesis_code.q11 == ThesisCodeSwitches::Release::sequential &&
+      c.thesis_code.q1 == ThesisCodeSwitches::Scope::local)
+    q.fail("Q11", "\"sequential\"",
+           "needs Q1 = \"global\" (with the literal scope every pass acts through particle 1)");
+  c.grains = c.thesis_code.particles;
+}
+
 void read_common(const TomlReader& root, G65Case& c) {
   TomlReader wr = root.table("wear", false);
   wr.allow({"count", "remove_above_surface", "interval_steps"});
@@ -222,11 +274,28 @@ void read_common(const TomlReader& root, G65Case& c) {
   c.checkpoint_every = out.integer("checkpoint_every_steps", 0, 0, 1L << 40, "0: none");
 }
 
+// The replica has no time step, seed or wear interval to choose: only its movie.
+void read_replica_output(const TomlReader& root, G65Case& c) {
+  TomlReader out = root.table("output", false);
+  out.allow({"movie", "frames"});
+  c.movie_pass = out.boolean("movie", false) ? 1 : 0;
+  c.frames_per_pass = int(out.integer("frames", 40, 2, 100000, "frames of the run's movie"));
+}
+
 // Geometry and materials once every value is known: refinement, materials by name (in the
 // thesis units for the thesis preset), and the checks that need several keys at once.
 void finalize(G65Case& c, const MaterialTable& table, const TomlReader& where,
               const std::string& material) {
-  if (c.preset == "thesis") {
+  if (c.preset == "thesis_code") {
+    // The replica derives its own input line from the tensile data (SI), as section 2 says.
+    c.specimen = lookup_material(table, where, "material", material);
+    const double ad = double(round_half_away(29.0 * std::sqrt(c.relative_load)));
+    if (2 * ad > ThesisCodeReplica::NXm)
+      throw InputError(where.where("material"), "wheel.relative_load",
+                       fmt::format("{:g}", c.relative_load),
+                       "the program refuses: \"this is an error, Please reduce the value of Cd\" "
+                       "(2 round(29 sqrt(L)) > 109)");
+  } else if (c.preset == "thesis") {
     c.specimen = thesis_units(lookup_material(table, where, "material", material));
     const int half = int(std::lround(29.0 * std::sqrt(c.relative_load)));
     if (half > (c.nx - 1) / 2)
@@ -286,7 +355,7 @@ G65File read_g65_case(const std::string& path) {
   G65File f;
   G65Case& c = f.base;
   c.file = path;
-  c.preset = root.choice("preset", "physical", {"physical", "thesis"});
+  c.preset = root.choice("preset", "physical", {"physical", "thesis", "thesis_code"});
   c.title = root.string("title", "rubber-wheel abrasion");
   c.materials_file = resolve_materials_file(root, path);
   const MaterialTable table = read_materials(c.materials_file);
@@ -294,9 +363,14 @@ G65File read_g65_case(const std::string& path) {
   std::string material;
   if (c.preset == "thesis")
     read_thesis(root, c, material);
+  else if (c.preset == "thesis_code")
+    read_thesis_code(root, c, material);
   else
     read_physical(root, c, material);
-  read_common(root, c);
+  if (c.preset == "thesis_code")
+    read_replica_output(root, c);
+  else
+    read_common(root, c);
   if (c.dt_s > 0.0 && c.dt_location.file.empty())
     c.dt_location = {path, 0};
 
@@ -327,7 +401,9 @@ G65File read_g65_case(const std::string& path) {
       list += (list.empty() ? "" : ", ") + std::string(a);
     if (!key)
       sw.fail(name.c_str(), "(unknown key)", "not a sweepable key; allowed: " + list);
-    if ((c.preset == "thesis" && !key->thesis) || (c.preset == "physical" && !key->physical))
+    if ((c.preset != "physical" && !key->thesis) || (c.preset == "physical" && !key->physical) ||
+        (c.preset == "thesis_code" && std::string(key->name) != "material" &&
+         std::string(key->name) != "relative_load"))
       sw.fail(name.c_str(), "(given)", "not used by preset = \"" + c.preset + "\"");
     axes.push_back({key, sw.array_items(key->name)});
   }

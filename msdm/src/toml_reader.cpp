@@ -44,6 +44,10 @@ void TomlReader::fail(const char* key, const std::string& value, const std::stri
 }
 
 void TomlReader::allow(std::initializer_list<const char*> keys) const {
+  allow(std::vector<const char*>(keys));
+}
+
+void TomlReader::allow(const std::vector<const char*>& keys) const {
   for (const auto& [k, node] : table_) {
     const std::string name(k.str());
     const bool known =

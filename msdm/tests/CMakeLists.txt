@@ -16,6 +16,9 @@ msdm_test(msdm_unit_tests unit 1
   test_cell_list.cpp
   test_bond_kernels.cpp
 )
+msdm_test(msdm_thesis_code_tests verification 1
+  test_thesis_code.cpp
+)
 msdm_test(msdm_abrasion_tests verification 2
   test_abrasion.cpp
   test_microstructure.cpp

@@ -5,6 +5,7 @@
 #include "msdm_reports/atomic_file.hpp"
 #include "msdm_reports/frame_vtu.hpp"
 #include "msdm_reports/lattice_vtu.hpp"
+#include "run_thesis_code.hpp"
 #include "summary_json.hpp"
 #include "terminal_progress.hpp"
 
@@ -78,6 +79,10 @@ struct RunOutcome {
 // One run into 'dir'. Completion is marked by summary.json, written last.
 RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool quiet,
                    bool show_progress) {
+  if (run.c.preset == "thesis_code") { // seconds per run: no checkpoints, no progress bar
+    const ReplicaRun r = run_thesis_code(run, dir);
+    return {true, r.seconds, r.summary["wear"]["worn_sites"].get<std::size_t>()};
+  }
   const auto t0 = Clock::now();
   AbrasionSim sim(run.c);
   fs::create_directories(dir);
@@ -214,6 +219,11 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
   return out;
 }
 
+// A diagnostic that a run kind does not compute (null in its summary) is an empty cell.
+std::string optional_number(const json& v) {
+  return v.is_number() ? fmt::format("{:.6g}", v.get<double>()) : std::string();
+}
+
 // One row per run, built from the runs' summaries (so resumed and MPI-split sweeps agree).
 void write_sweep_table(const G65File& f, const fs::path& out) {
   std::vector<json> rows;
@@ -252,14 +262,14 @@ void write_sweep_table(const G65File& f, const fs::path& out) {
     }
     const double w = s["wear"]["volume_loss_mm3"].get<double>();
     csv += fmt::format(
-        ",{:.9g},{:.9g},{},{},{},{:.9g},{:.9g},{:.6g},{},{:.6g},{:.6g},{:.3f}",
+        ",{:.9g},{:.9g},{},{},{},{:.9g},{:.9g},{:.6g},{},{},{},{:.3f}",
         s["time"]["dt_s"].get<double>(), s["lattice"]["spacing_m"].get<double>(),
         s["wear"]["worn_sites"].get<std::size_t>(),
         s["wear"]["worn_isolated_sites"].get<std::size_t>(),
         s["wear"]["above_surface_sites"].get<std::size_t>(), w,
         reference > 0.0 ? w / reference : 0.0, s["wear"]["mean_sand_damage_pct"].get<double>(),
-        s["time"]["steps"].get<std::size_t>(), s["diagnostics"]["ke_ie_ratio"].get<double>(),
-        s["diagnostics"]["speed_over_wave_speed"].get<double>(),
+        s["time"]["steps"].get<std::size_t>(), optional_number(s["diagnostics"]["ke_ie_ratio"]),
+        optional_number(s["diagnostics"]["speed_over_wave_speed"]),
         s["timings_s"]["total"].get<double>());
     const json& ms = s["microstructure"];
     const json& fb = s["wear"]["failed_bonds"];
@@ -277,7 +287,8 @@ void write_sweep_table(const G65File& f, const fs::path& out) {
 int run_g65(const G65File& f, const G65RunOptions& opt) {
   // Everything that can reject the input happens before any folder is touched.
   for (const SweepRun& r : f.runs)
-    AbrasionSim probe(r.c);
+    if (r.c.preset != "thesis_code") // the replica's inputs are checked when the case is read
+      AbrasionSim probe(r.c);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
 
@@ -295,6 +306,21 @@ int run_g65(const G65File& f, const G65RunOptions& opt) {
       return 130;
     }
     const json s = json::parse(read_file(opt.out / "summary.json"));
+    if (r.c.preset == "thesis_code") {
+      const json& tc = s["thesis_code"];
+      fmt::print("thesis-code replica on {} at relative load {:g} (switches {}): ed {}, kk {}, "
+                 "{} sand steps, {} metal sub-steps, {} particles, ended by {}; isolated sites "
+                 "anywhere {}, cut-off sites {}; {:.1f} s\n",
+                 r.c.specimen.name, r.c.relative_load,
+                 tc["switches"]["all_literal"].get<bool>() ? "all literal" : "some changed",
+                 tc["ed"].get<long>(), tc["kk"].get<long>(), tc["sand_steps"].get<long>(),
+                 tc["metal_substeps"].get<long>(), tc["particles_released"].get<int>(),
+                 tc["end"].get<std::string>(), tc["isolated_sites_whole_specimen"].get<long>(),
+                 tc["cluster_sites"].get<long>(), o.seconds);
+      fmt::print("  wrote {}/{{summary.json, final.vtu{}}}\n", opt.out.string(),
+                 r.c.movie_pass > 0 ? ", run.pvd" : "");
+      return 0;
+    }
     fmt::print("g65 ({} preset): {} on {}, {} grains: worn {} sites ({:.6g} {}), thesis count {}, "
                "sand damage {:.1f} %\n",
                r.c.preset, r.c.sand.name, r.c.specimen.name, r.c.grains, o.worn_sites,

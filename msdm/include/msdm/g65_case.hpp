@@ -4,11 +4,14 @@
 // the engine:
 // - preset "physical" (default): SI units, Hertz line contact of the wheel, mass scaling;
 // - preset "thesis": the thesis code's own set-up in its normalized units (model.md section 6),
-//   with its slips left out.
+//   with its slips left out;
+// - preset "thesis_code": a replica of the thesis's program itself, slips included, each behind
+//   a switch (thesis_code.hpp; it does not use the engine).
 
 #include "msdm/input_error.hpp"
 #include "msdm/lattice.hpp"
 #include "msdm/material.hpp"
+#include "msdm/thesis_code.hpp"
 
 #include <cstdint>
 #include <string>
@@ -29,7 +32,8 @@ enum class DepthLimit : std::uint8_t {
 
 struct G65Case {
   std::string file, title, materials_file;
-  std::string preset = "physical"; // "physical" or "thesis"
+  std::string preset = "physical"; // "physical", "thesis" or "thesis_code"
+  ThesisCodeSwitches thesis_code;  // preset "thesis_code": the replica's switches
   LatticeSpec lattice;
   int refine = 1;
   Material specimen, sand;

@@ -19,13 +19,40 @@ void set_threads(int n);
 // at a barrier on a busy machine costs more than the loop).
 inline constexpr std::size_t kParallelMin = 1024;
 
+// Whether a loop of 'units' independent pieces (with at least 'min_units' worth sharing) opens
+// a parallel region. A region with if(false), or with a team of one, still costs libgomp a team
+// set-up and a futex call: with dozens of small bodies per step that was about half of a
+// rubber-wheel run. So the serial case calls the loop body directly, with no region at all.
+// Every loop below gives the same bits on either path: its iterations write only their own
+// indices and its sums are taken in a fixed order.
+inline bool share_loop(std::size_t units, std::size_t min_units) {
+  return units >= min_units && max_threads() > 1;
+}
+
 template <class Body> void parallel_for(std::size_t n, Body&& body) {
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
+  if (!share_loop(n, kParallelMin)) {
+    for (std::size_t i = 0; i < n; ++i)
+      body(i);
+    return;
+  }
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
     body(i);
 }
 
 inline constexpr std::size_t kReductionBlock = 4096;
+
+// body(b) for b in [0, nblocks), shared among the threads when there are at least two blocks.
+template <class Block> void parallel_blocks(std::size_t nblocks, Block&& body) {
+  if (!share_loop(nblocks, 2)) {
+    for (std::size_t b = 0; b < nblocks; ++b)
+      body(b);
+    return;
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t b = 0; b < nblocks; ++b)
+    body(b);
+}
 
 // Calls chunk(b, e) on consecutive ranges of at most kChunk indices covering [begin, end),
 // in parallel. Hot kernels take their arrays as __restrict parameters of 'chunk' so that
@@ -35,7 +62,14 @@ template <class Chunk> void chunked_for(std::size_t begin, std::size_t end, Chun
   if (end <= begin)
     return;
   const std::size_t nchunks = (end - begin + kChunk - 1) / kChunk;
-#pragma omp parallel for schedule(static) if (nchunks > 1)
+  if (!share_loop(nchunks, 2)) {
+    for (std::size_t k = 0; k < nchunks; ++k) {
+      const std::size_t b = begin + k * kChunk;
+      chunk(b, b + kChunk < end ? b + kChunk : end);
+    }
+    return;
+  }
+#pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < nchunks; ++k) {
     const std::size_t b = begin + k * kChunk;
     chunk(b, b + kChunk < end ? b + kChunk : end);
@@ -48,7 +82,14 @@ std::size_t chunked_count(std::size_t begin, std::size_t end, Chunk&& chunk) {
     return 0;
   const std::size_t nchunks = (end - begin + kChunk - 1) / kChunk;
   std::size_t total = 0;
-#pragma omp parallel for schedule(static) reduction(+ : total) if (nchunks > 1)
+  if (!share_loop(nchunks, 2)) {
+    for (std::size_t k = 0; k < nchunks; ++k) {
+      const std::size_t b = begin + k * kChunk;
+      total += chunk(b, b + kChunk < end ? b + kChunk : end);
+    }
+    return total;
+  }
+#pragma omp parallel for schedule(static) reduction(+ : total)
   for (std::size_t k = 0; k < nchunks; ++k) {
     const std::size_t b = begin + k * kChunk;
     total += chunk(b, b + kChunk < end ? b + kChunk : end);
@@ -59,14 +100,14 @@ std::size_t chunked_count(std::size_t begin, std::size_t end, Chunk&& chunk) {
 template <class Term> double deterministic_sum(std::size_t n, Term&& term) {
   const std::size_t nblocks = (n + kReductionBlock - 1) / kReductionBlock;
   std::vector<double> partial(nblocks, 0.0);
-#pragma omp parallel for schedule(static) if (nblocks > 1)
-  for (std::size_t b = 0; b < nblocks; ++b) {
+  auto block = [&](std::size_t b) {
     const std::size_t end = (b + 1) * kReductionBlock < n ? (b + 1) * kReductionBlock : n;
     double s = 0.0;
     for (std::size_t i = b * kReductionBlock; i < end; ++i)
       s += term(i);
     partial[b] = s;
-  }
+  };
+  parallel_blocks(nblocks, block);
   double total = 0.0;
   for (double p : partial)
     total += p;
@@ -76,8 +117,7 @@ template <class Term> double deterministic_sum(std::size_t n, Term&& term) {
 template <class Term> double deterministic_max(std::size_t n, Term&& term) {
   const std::size_t nblocks = (n + kReductionBlock - 1) / kReductionBlock;
   std::vector<double> partial(nblocks, 0.0);
-#pragma omp parallel for schedule(static) if (nblocks > 1)
-  for (std::size_t b = 0; b < nblocks; ++b) {
+  auto block = [&](std::size_t b) {
     const std::size_t end = (b + 1) * kReductionBlock < n ? (b + 1) * kReductionBlock : n;
     double m = 0.0;
     for (std::size_t i = b * kReductionBlock; i < end; ++i) {
@@ -85,7 +125,8 @@ template <class Term> double deterministic_max(std::size_t n, Term&& term) {
       m = v > m ? v : m;
     }
     partial[b] = m;
-  }
+  };
+  parallel_blocks(nblocks, block);
   double m = 0.0;
   for (double p : partial)
     m = p > m ? p : m;

@@ -42,6 +42,7 @@ public:
 
   // Declares the keys this section accepts; throws on any other.
   void allow(std::initializer_list<const char*> keys) const;
+  void allow(const std::vector<const char*>& keys) const;
 
   bool has(const char* key) const { return table_.contains(key); }
   double number(const char* key, const Range& r) const;

@@ -1,0 +1,19 @@
+#pragma once
+// One run of the thesis-code replica (preset "thesis_code") into a run folder: summary.json
+// (written last: it marks the run complete), final.vtu and, when asked, a movie of the run.
+
+#include "msdm/g65_case.hpp"
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+namespace msdm::tools {
+
+struct ReplicaRun {
+  double seconds = 0.0;
+  nlohmann::json summary;
+};
+
+ReplicaRun run_thesis_code(const SweepRun& run, const std::filesystem::path& dir);
+
+} // namespace msdm::tools
