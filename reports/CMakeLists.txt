@@ -6,6 +6,7 @@ add_library(msdm_reports
   src/field_report.cpp
   src/frame_vtu.cpp
   src/charts.cpp
+  src/verdict_grid.cpp
 )
 target_include_directories(msdm_reports PUBLIC include)
 target_link_libraries(msdm_reports

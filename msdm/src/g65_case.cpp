@@ -164,14 +164,24 @@ void read_physical(const TomlReader& root, G65Case& c, std::string& material) {
 
 void read_thesis(const TomlReader& root, G65Case& c, std::string& material) {
   // Everything not listed is fixed by the preset (model.md section 6).
-  root.allow({"problem", "title", "preset", "materials", "specimen", "wheel", "wear", "run",
-              "output", "sweep"});
+  root.allow({"problem", "title", "preset", "materials", "lattice", "bond_law", "specimen",
+              "wheel", "wear", "run", "output", "sweep"});
   c.lattice.stencil = Stencil::von_neumann;
   c.lattice.plane = PlaneMode::stress;
   c.lattice.l0_m = 1.0;
   c.lattice.t_m = 1.0;
   c.lattice.mass_scale = 1.0;
   c.lattice.law = {Plasticity::thesis, YieldMode::tension_only, FractureCriterion::total_strain};
+  // Two of the preset's choices may be changed (the validation ladder steps through them): the
+  // stencil and the plasticity update.
+  TomlReader lat = root.table("lattice", false);
+  lat.allow({"stencil"});
+  if (lat.choice("stencil", "von_neumann", {"von_neumann", "moore"}) == "moore")
+    c.lattice.stencil = Stencil::moore;
+  TomlReader law = root.table("bond_law", false);
+  law.allow({"plasticity"});
+  if (law.choice("plasticity", "thesis", {"thesis", "return_mapping"}) == "return_mapping")
+    c.lattice.law.plasticity = Plasticity::return_mapping;
   c.sand = thesis_sand();
   c.grain_n = 3;
   c.grains = 6;
@@ -348,8 +358,32 @@ std::uint64_t microstructure_seed(const G65Case& c) {
   return c.microstructure_seed >= 0 ? std::uint64_t(c.microstructure_seed) : c.seed;
 }
 
-G65File read_g65_case(const std::string& path) {
-  const toml::table root_table = parse_toml_file(path);
+namespace {
+void apply_override(toml::table& root, const std::string& path, const CaseOverride& o) {
+  toml::table* t = &root;
+  std::string key = o.key;
+  for (std::size_t dot; (dot = key.find('.')) != std::string::npos; key = key.substr(dot + 1)) {
+    const std::string part = key.substr(0, dot);
+    if (!t->contains(part))
+      t->insert(part, toml::table{});
+    t = (*t)[part].as_table();
+    if (!t)
+      throw InputError({path, 0}, o.key, o.value_toml, "an override needs a table at " + part);
+  }
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + o.value_toml);
+  } catch (const toml::parse_error& e) {
+    throw InputError({path, 0}, o.key, o.value_toml, "an override must be a TOML value");
+  }
+  t->insert_or_assign(key, *parsed["v"].node());
+}
+} // namespace
+
+G65File read_g65_case(const std::string& path, const std::vector<CaseOverride>& overrides) {
+  toml::table root_table = parse_toml_file(path);
+  for (const CaseOverride& o : overrides)
+    apply_override(root_table, path, o);
   TomlReader root(root_table, path, "", 1);
   root.choice("problem", "", {"g65"});
   G65File f;

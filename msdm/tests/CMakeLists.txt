@@ -37,6 +37,10 @@ add_test(NAME msdm_cli_bad_input_exit_code
 add_test(NAME msdm_cli_run_pressed_sand
   COMMAND ${CMAKE_COMMAND} -DMSDM=$<TARGET_FILE:msdm> -DSRC=${PROJECT_SOURCE_DIR}
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_run -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_run.cmake)
+add_test(NAME msdm_cli_thesis_code
+  COMMAND ${CMAKE_COMMAND} -DMSDM=$<TARGET_FILE:msdm> -DSRC=${PROJECT_SOURCE_DIR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_thesis_code
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_thesis_code.cmake)
 add_test(NAME msdm_cli_g65
   COMMAND ${CMAKE_COMMAND} -DMSDM=$<TARGET_FILE:msdm> -DSRC=${PROJECT_SOURCE_DIR}
           -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_g65
@@ -44,3 +48,4 @@ add_test(NAME msdm_cli_g65
 set_tests_properties(msdm_cli_bad_input_exit_code msdm_cli_run_pressed_sand
   PROPERTIES LABELS unit)
 set_tests_properties(msdm_cli_g65 PROPERTIES LABELS unit PROCESSORS 2)
+set_tests_properties(msdm_cli_thesis_code PROPERTIES LABELS verification PROCESSORS 2)

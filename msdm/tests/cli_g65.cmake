@@ -39,8 +39,9 @@ if(nframes LESS 5)
   message(FATAL_ERROR "single run: ${nframes} movie frames, expected at least 5")
 endif()
 
-# 2. A sweep straight through, and the same sweep interrupted and resumed.
-file(WRITE ${OUT}/sweep.toml "${head}[sand]\ngrains = 4\n[sweep]\nseed = [1, 2, 3]\n")
+# 2. A sweep straight through, and the same sweep interrupted and resumed. Enough grains that
+# the sweep takes a few seconds, so the interrupt after one second lands inside it.
+file(WRITE ${OUT}/sweep.toml "${head}[sand]\ngrains = 30\n[sweep]\nseed = [1, 2, 3]\n")
 run_ok(${MSDM} run ${OUT}/sweep.toml --out ${OUT}/straight --jobs 1 --quiet)
 execute_process(COMMAND timeout --preserve-status -s INT 1 ${MSDM} run ${OUT}/sweep.toml --out ${OUT}/resumed
                         --jobs 1 --quiet RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

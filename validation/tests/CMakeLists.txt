@@ -38,3 +38,10 @@ add_test(NAME validation_figures
           -DOUT=${CMAKE_BINARY_DIR}/validation_figures -P ${CMAKE_CURRENT_SOURCE_DIR}/run_figures.cmake
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(validation_figures PROPERTIES LABELS validation PROCESSORS 2 TIMEOUT 900)
+
+# The reduced ladder (validation/ladder_ci.toml): thesis-code replica -> physical preset.
+add_test(NAME validation_ladder
+  COMMAND ${CMAKE_COMMAND} "-DLAUNCH=${launcher}" -DTOOL=$<TARGET_FILE:msdm-validate>
+          -DOUT=${CMAKE_BINARY_DIR}/validation_ladder -P ${CMAKE_CURRENT_SOURCE_DIR}/run_ladder.cmake
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(validation_ladder PROPERTIES LABELS validation PROCESSORS 2 TIMEOUT 900)

@@ -15,6 +15,7 @@
 #include "msdm_validation/gates.hpp"
 #include "msdm_validation/strain_suite.hpp"
 #include "msdm_validation/wear_suite.hpp"
+#include "msdm_validation/ladder.hpp"
 #include "wear_report.hpp"
 
 #include <CLI/CLI.hpp>
@@ -316,6 +317,15 @@ int main(int argc, char** argv) {
   wear->add_option("--jobs", jobs, "runs at once (default: cores)")->check(CLI::Range(1, 1024));
   wear->add_flag("--resume", resume, "reuse finished runs in the report folder");
   wear->add_flag("--quiet", g_quiet, "no progress messages");
+  std::string ladder_file = "validation/ladder.toml";
+  auto* ladder = app.add_subcommand(
+      "ladder", "step from the thesis's program (the thesis-code replica) to the physical model, "
+                "one change per rung, checking the chapter-3 claims at every rung");
+  ladder->add_option("--ladder", ladder_file, "ladder definition (TOML)");
+  ladder->add_option("--out", out, "report folder (created if missing)")->required();
+  ladder->add_option("--jobs", jobs, "runs at once (default: cores)")->check(CLI::Range(1, 1024));
+  ladder->add_flag("--resume", resume, "reuse finished runs in the report folder");
+  ladder->add_flag("--quiet", g_quiet, "no progress messages");
   std::string figures_file = "validation/figures.toml";
   fs::path gallery;
   std::vector<std::string> figure_ids;
@@ -352,6 +362,15 @@ int main(int argc, char** argv) {
       fo.resume = resume;
       fo.quiet = g_quiet;
       return run_figures(spec, fo);
+    }
+    if (*ladder) {
+      const LadderSpec spec = read_ladder(ladder_file);
+      fs::create_directories(out);
+      const std::vector<LadderRow> rows =
+          run_ladder(spec, {out.string(), jobs, resume, g_quiet});
+      const double secs =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      return write_ladder_report(spec, rows, out.string(), secs);
     }
     if (*wear) {
       if (!wear_gates.empty())

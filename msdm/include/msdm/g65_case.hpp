@@ -97,7 +97,14 @@ struct G65File {
 // The seed of the specimen's microstructure.
 std::uint64_t microstructure_seed(const G65Case& c);
 
+// A value set over a case file's own before it is read: a dotted key ("thesis_code.Q1",
+// "lattice.stencil", "sweep.relative_load") and the value as TOML text ("\"global\"", "[0.5, 2]").
+// The validation ladder changes one thing per rung this way; the run's echoed inputs show it.
+struct CaseOverride {
+  std::string key, value_toml;
+};
+
 // Reads and validates a g65 case file (problem = "g65"), expanding its sweep.
-G65File read_g65_case(const std::string& path);
+G65File read_g65_case(const std::string& path, const std::vector<CaseOverride>& overrides = {});
 
 } // namespace msdm

@@ -28,6 +28,14 @@ void render_frame_strip(const std::filesystem::path& png, const std::string& tit
                         const std::vector<std::filesystem::path>& frames,
                         const std::vector<std::string>& captions);
 
+// A grid of verdicts (rows x columns), one coloured cell each: 0 does not hold (red), 1 holds
+// (green), 2 unresolved (amber), 3 untestable (grey); each cell with a short text (a number), a
+// legend of the colours below. Row labels on the left, column labels above.
+void render_verdict_grid(const std::filesystem::path& png, const std::string& title,
+                         const std::vector<std::string>& rows, const std::vector<std::string>& cols,
+                         const std::vector<std::vector<int>>& verdict,
+                         const std::vector<std::vector<std::string>>& text);
+
 // Share of the PNG's pixels that differ from its most common colour (the background): 0 for a
 // blank image. Throws std::runtime_error when the file cannot be read as a PNG.
 double png_ink_fraction(const std::filesystem::path& png);
