@@ -381,16 +381,9 @@ constexpr char kMagic[8] = {'M', 'S', 'D', 'M', 'C', 'K', 'P', '1'};
 } // namespace
 
 std::uint64_t AbrasionSim::fingerprint() const {
-  // Everything that shapes the trajectory: the case as resolved (sweep values applied).
-  const std::string text = fmt::format(
-      "{}|{}|{}|{}x{}|{}|{}|{:a}|{:a}|{:a}|{}|{}|{}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{}|{}|{}|{}|"
-      "{}|{:a}|{:a}|{}|{}",
-      c_.preset, c_.specimen.name, c_.sand.name, c_.nx, c_.ny, c_.grain_n, c_.grains,
-      c_.lattice.l0_m, c_.lattice.t_m, c_.lattice.mass_scale, int(c_.lattice.stencil),
-      int(c_.lattice.plane), int(c_.lattice.law.plasticity), c_.wheel_radius_m, c_.wheel_width_m,
-      c_.rubber_E_Pa, c_.load_N, c_.speed_m_s, c_.load_sharing, c_.relative_load,
-      int(c_.depth_limit), int(c_.wear_count), int(c_.remove_above_surface), c_.wear_interval_steps,
-      int(c_.lattice.law.yield), dt_, c_.specimen.E_Pa, c_.seed, int(c_.lattice.law.fracture));
+  // Everything that shapes the trajectory: the whole resolved case (sweep values applied, every
+  // material property, the microstructure) and the time step chosen from it.
+  const std::string text = canonical_case_text(c_) + fmt::format("|chosen_dt={:a}", dt_);
   return fnv1a(text.data(), text.size());
 }
 

@@ -86,7 +86,9 @@ void read_lattice_section(const TomlReader& root, LatticeSpec& spec, int& refine
                                                                              : PlaneMode::strain;
   const double l0 = r.number("spacing_m", Range::closed(1e-9, 1e-2, "1 nm to 1 cm"));
   refine = int(r.integer("refine", 1, 1, 16, "each refinement multiplies every site count"));
-  spec.l0_m = l0 / refine;
+  // The spacing as given: each problem divides it by 'refine' once, with its site counts
+  // (apply_refinement), so that a swept refine and a [lattice] refine act alike.
+  spec.l0_m = l0;
   // The thickness stays as given (a physical property of the specimen slice); the thesis's
   // t = l0 is the default at the unrefined spacing.
   spec.t_m = r.number("thickness_m", l0, Range::closed(1e-9, 1.0));
@@ -170,6 +172,7 @@ void read_pressed_sand(const TomlReader& root, const std::string& path, PressedS
   TomlReader block = root.table("block", true);
   block.allow({"material", "nx", "ny"});
   c.block_material = lookup(table, block, "material");
+  c.lattice.l0_m /= c.refine;
   c.nx = int(block.integer("nx", 3, 100000)) * c.refine;
   c.ny = int(block.integer("ny", 2, 100000)) * c.refine;
 

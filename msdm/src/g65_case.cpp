@@ -164,8 +164,8 @@ void read_physical(const TomlReader& root, G65Case& c, std::string& material) {
 
 void read_thesis(const TomlReader& root, G65Case& c, std::string& material) {
   // Everything not listed is fixed by the preset (model.md section 6).
-  root.allow({"problem", "title", "preset", "materials", "lattice", "bond_law", "specimen",
-              "wheel", "wear", "run", "output", "sweep"});
+  root.allow({"problem", "title", "preset", "materials", "lattice", "bond_law", "specimen", "wheel",
+              "wear", "run", "output", "sweep"});
   c.lattice.stencil = Stencil::von_neumann;
   c.lattice.plane = PlaneMode::stress;
   c.lattice.l0_m = 1.0;
@@ -353,6 +353,40 @@ std::string value_text(const toml::table& item) {
 }
 
 } // namespace
+
+namespace {
+std::string material_text(const Material& m) {
+  return fmt::format("{}:{:a}:{:a}:{:a}:{:a}:{:a}:{:a}:{:a}:{}:{:a}", m.name, m.E_Pa, m.sigma_y_Pa,
+                     m.sigma_T_Pa, m.eps_f, m.eps_T, m.rho_kg_m3, m.poisson, int(m.brittle),
+                     m.hardness_HRC);
+}
+} // namespace
+
+std::string canonical_case_text(const G65Case& c) {
+  // Reminders that a new field needs a place below (sizes on this platform, x86-64 libstdc++).
+  static_assert(sizeof(Material) == 136, "Material changed: update material_text()");
+  static_assert(sizeof(LatticeSpec) == 48, "LatticeSpec changed: update canonical_case_text()");
+  static_assert(sizeof(G65Case) == 856, "G65Case changed: update canonical_case_text()");
+  const LatticeSpec& l = c.lattice;
+  const ThesisCodeSwitches& q = c.thesis_code;
+  std::string switches;
+  for (std::size_t k = 0; k < thesis_code_switch_info().size(); ++k)
+    switches += switch_value(q, k) + ",";
+  return fmt::format(
+      "preset={}|lattice={},{},{:a},{:a},{:a},{},{},{},{:a}|refine={}|specimen={}|sand={}|"
+      "reinforcement={}|sites={}x{}|grain={}|grains={}|fraction={:a}|particle_sites={}|"
+      "microstructure_seed={}|wheel={:a},{:a},{:a},{:a},{:a},{:a},{:a}|depth={}|wear={},{},{}|"
+      "dt={:a},{:a},{:a}|seed={}|max_steps={}|thesis_code={}{:a},{}",
+      c.preset, int(l.stencil), int(l.plane), l.l0_m, l.t_m, l.mass_scale, int(l.law.plasticity),
+      int(l.law.yield), int(l.law.fracture), l.interface_strength_Pa, c.refine,
+      material_text(c.specimen), material_text(c.sand),
+      c.reinforcement_fraction > 0.0 ? material_text(c.reinforcement) : std::string("none"), c.nx,
+      c.ny, c.grain_n, c.grains, c.reinforcement_fraction, c.reinforcement_sites,
+      microstructure_seed(c), c.wheel_radius_m, c.wheel_width_m, c.rubber_E_Pa, c.load_N,
+      c.speed_m_s, c.load_sharing, c.relative_load, int(c.depth_limit), int(c.wear_count),
+      int(c.remove_above_surface), c.wear_interval_steps, c.dt_s, c.dt_safety, c.dt_factor, c.seed,
+      c.max_steps_per_pass, switches, q.q6_threshold, q.particles);
+}
 
 std::uint64_t microstructure_seed(const G65Case& c) {
   return c.microstructure_seed >= 0 ? std::uint64_t(c.microstructure_seed) : c.seed;

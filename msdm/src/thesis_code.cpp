@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <fmt/format.h>
 #include <stdexcept>
 
@@ -429,10 +430,7 @@ void ThesisCodeReplica::contact(int P) {
 }
 
 void ThesisCodeReplica::transfer_metal_internal() {
-  for (MetalSite& m : m_) { // 7.2
-    m.Fa = {m.Fa.x + m.F.x, m.Fa.y + m.F.y};
-    m.F = {0.0, 0.0};
-  }
+  pending_transfer_ = true; // done site by site in metal_rest_of_substep, which follows
 }
 
 void ThesisCodeReplica::transfer_sand_internal(int P) {
@@ -446,21 +444,41 @@ void ThesisCodeReplica::transfer_sand_internal(int P) {
 
 void ThesisCodeReplica::metal_rest_of_substep() {
   ++substeps_;
-  for (int i = 1; i <= NXm; ++i) // 7.3: fixed sites too; they are put back in 7.5
-    for (int j = 1; j <= NYm; ++j) {
-      MetalSite& m = m_[mi(i, j)];
-      if (!metal_live(m))
-        continue;
-      const Vec v{(m.Fa.x * dt_) / Mm_ + m.V0.x, (m.Fa.y * dt_) / Mm_ + m.V0.y};
-      m.V0 = v;
-      m.RN = {m.R0.x + v.x * dt_, m.R0.y + v.y * dt_};
-    }
-  for (MetalSite& m : m_) { // 7.4
-    m.Fa = {0.0, 0.0};
-    m.F = {0.0, 0.0};
+  // 7.2-7.6 as one sweep over the columns. The program runs them as separate loops over every
+  // site; here column i+1 is integrated (7.2-7.4) just before the bonds of column i are
+  // evaluated (7.5), and column i-1 is checked for deletion (7.6) just after: each reads only
+  // what the separate loops would have given it (the bonds of column i read positions of
+  // columns i-1..i+1, all integrated, none deleted yet; deletion reads a site's own positions,
+  // final once the next column's bonds are done), and the metal is streamed once instead of
+  // three times.
+  for (int j = 1; j <= NYm; ++j)
+    integrate_site(1, j);
+  for (int i = 1; i <= NXm; ++i) {
+    if (i < NXm)
+      for (int j = 1; j <= NYm; ++j)
+        integrate_site(i + 1, j);
+    for (int j = 1; j <= NYm; ++j)
+      bond_site(i, j);
+    if (i > 1)
+      for (int j = 1; j <= NYm; ++j)
+        delete_site(i - 1, j);
   }
-  metal_bonds();  // 7.5
-  delete_risen(); // 7.6
+  for (int j = 1; j <= NYm; ++j)
+    delete_site(NXm, j);
+  pending_transfer_ = false;
+}
+
+void ThesisCodeReplica::integrate_site(int i, int j) {
+  MetalSite& m = m_[mi(i, j)];
+  if (pending_transfer_) // 7.2
+    m.Fa = {m.Fa.x + m.F.x, m.Fa.y + m.F.y};
+  if (metal_live(m)) { // 7.3: fixed sites too; they are put back in 7.5
+    const Vec v{(m.Fa.x * dt_) / Mm_ + m.V0.x, (m.Fa.y * dt_) / Mm_ + m.V0.y};
+    m.V0 = v;
+    m.RN = {m.R0.x + v.x * dt_, m.R0.y + v.y * dt_};
+  }
+  m.Fa = {0.0, 0.0}; // 7.4
+  m.F = {0.0, 0.0};
 }
 
 bool ThesisCodeReplica::metal_copy_update(int i, int j, Copy c, int slot) {
@@ -476,11 +494,12 @@ bool ThesisCodeReplica::metal_copy_update(int i, int j, Copy c, int slot) {
   const double Ly = n.RN.y - s.RN.y;
   const double L = std::sqrt(Lx * Lx + Ly * Ly);
   const double Eem = in_.Eem, Epm = in_.Epm;
-  if ((L >= b.L0 && L <= b.Ly) && b.flag == 1) { // a: elastic
-    const double dL = L - b.L0;
-    out = {Eem * (Lx * (dL / L)), Eem * (Ly * (dL / L))};
-  }
-  if (L < b.L0) { // b: compression, linear about the current rest length, never yields
+  // a (elastic: L0 <= L <= Ly) and b (compression: L < L0, linear about the current rest
+  // length, never yielding) assign the same formula, and with the flag 1 the rest length never
+  // exceeds the yield length (it is below Lfm, step 1, and Ly >= min(L0 + W, Lfm)). So the two
+  // together are L <= Ly, false for NaN as both are: one test instead of a branch on the sign
+  // of the stretch, which no predictor can guess.
+  if (L <= b.Ly) {
     const double dL = L - b.L0;
     out = {Eem * (Lx * (dL / L)), Eem * (Ly * (dL / L))};
   }
@@ -502,75 +521,80 @@ bool ThesisCodeReplica::metal_copy_update(int i, int j, Copy c, int slot) {
 }
 
 void ThesisCodeReplica::metal_bonds() {
+  for (int i = 1; i <= NXm; ++i)
+    for (int j = 1; j <= NYm; ++j)
+      bond_site(i, j);
+}
+
+void ThesisCodeReplica::bond_site(int i, int j) {
   const bool reset_all = sw_.q3 == ThesisCodeSwitches::Stale::reset;
   const bool q4_literal = sw_.q4 == ThesisCodeSwitches::SurfaceForce::in_y2_block;
-  for (int i = 1; i <= NXm; ++i)
-    for (int j = 1; j <= NYm; ++j) {
-      MetalSite& m = m_[mi(i, j)];
-      if (!metal_live(m))
-        continue;
-      if (i == 1) {
-        if (j == 1) {
-          m.copy[x2].flag = 0;
-          m.copy[y1].flag = 0;
-          m.RN = m.R0;
-        } else if (j < NYm) {
-          m.copy[x2].flag = 0;
-          m.RN = m.R0;
-        } // (1, 57): no branch
-      } else if (i == NXm) {
-        m.copy[x1].flag = 0;
-        if (j == 1)
-          m.copy[y1].flag = 0;
-        if (j == NYm)
-          m.copy[y2].flag = 0;
-        m.RN = m.R0;
-      } else if (j == NYm) {
-        m.copy[y2].flag = 0;
-        m.RN = m.R0;
-      } else if (j == 1) {
-        m.copy[y1].flag = 0;
-        reset_slots(reset_all);
-        metal_copy_update(i, j, x1, 0);
-        metal_copy_update(i, j, x2, 1);
-        const bool y2_live = metal_copy_update(i, j, y2, 2);
-        // Q4 literal: the sum is assigned inside the y2 copy's block, so a surface site whose
-        // lower copy is broken gets no internal force at all.
-        if (y2_live || !q4_literal)
-          m.F = {(F_[0].x + F_[1].x) + F_[2].x, (F_[0].y + F_[1].y) + F_[2].y};
-      } else {
-        for (BondCopy& b : m.copy)
-          if (b.Ly > Lfm_)
-            b.Ly = Lfm_;
-        reset_slots(reset_all);
-        metal_copy_update(i, j, x1, 0);
-        metal_copy_update(i, j, x2, 1);
-        metal_copy_update(i, j, y1, 2);
-        metal_copy_update(i, j, y2, 3);
-        m.F = {((F_[0].x + F_[1].x) + F_[2].x) + F_[3].x,
-               ((F_[0].y + F_[1].y) + F_[2].y) + F_[3].y};
-      }
-      m.R0 = m.RN;
-    }
+  MetalSite& m = m_[mi(i, j)];
+  if (!metal_live(m))
+    return;
+  if (i == 1) {
+    if (j == 1) {
+      m.copy[x2].flag = 0;
+      m.copy[y1].flag = 0;
+      m.RN = m.R0;
+    } else if (j < NYm) {
+      m.copy[x2].flag = 0;
+      m.RN = m.R0;
+    } // (1, 57): no branch
+  } else if (i == NXm) {
+    m.copy[x1].flag = 0;
+    if (j == 1)
+      m.copy[y1].flag = 0;
+    if (j == NYm)
+      m.copy[y2].flag = 0;
+    m.RN = m.R0;
+  } else if (j == NYm) {
+    m.copy[y2].flag = 0;
+    m.RN = m.R0;
+  } else if (j == 1) {
+    m.copy[y1].flag = 0;
+    reset_slots(reset_all);
+    metal_copy_update(i, j, x1, 0);
+    metal_copy_update(i, j, x2, 1);
+    const bool y2_live = metal_copy_update(i, j, y2, 2);
+    // Q4 literal: the sum is assigned inside the y2 copy's block, so a surface site whose
+    // lower copy is broken gets no internal force at all.
+    if (y2_live || !q4_literal)
+      m.F = {(F_[0].x + F_[1].x) + F_[2].x, (F_[0].y + F_[1].y) + F_[2].y};
+  } else {
+    for (BondCopy& b : m.copy)
+      if (b.Ly > Lfm_)
+        b.Ly = Lfm_;
+    reset_slots(reset_all);
+    metal_copy_update(i, j, x1, 0);
+    metal_copy_update(i, j, x2, 1);
+    metal_copy_update(i, j, y1, 2);
+    metal_copy_update(i, j, y2, 3);
+    m.F = {((F_[0].x + F_[1].x) + F_[2].x) + F_[3].x, ((F_[0].y + F_[1].y) + F_[2].y) + F_[3].y};
+  }
+  m.R0 = m.RN;
 }
 
 void ThesisCodeReplica::delete_risen() {
+  for (int i = 1; i <= NXm; ++i)
+    for (int j = 1; j <= NYm; ++j)
+      delete_site(i, j);
+}
+
+void ThesisCodeReplica::delete_site(int i, int j) {
   if (sw_.q6 == ThesisCodeSwitches::Deletion::off)
     return;
   const double top = sw_.q6 == ThesisCodeSwitches::Deletion::threshold
                          ? double(NYm) + sw_.q6_threshold
                          : double(NYm);
-  for (int i = 1; i <= NXm; ++i)
-    for (int j = 1; j <= NYm; ++j) {
-      MetalSite& m = m_[mi(i, j)];
-      // Q6 literal: any upward excursion past the original surface, even 1e-9, deletes.
-      if ((m.RN.y > top && m.R0.y != kDeletedAt) || m.RN.x < 1) {
-        kk_ = kk_ + 1;
-        m.R0 = m.RN = {kDeletedAt, kDeletedAt};
-        m.copy[x1].flag = 0;
-        m.copy[y2].flag = 0;
-      }
-    }
+  MetalSite& m = m_[mi(i, j)];
+  // Q6 literal: any upward excursion past the original surface, even 1e-9, deletes.
+  if ((m.RN.y > top && m.R0.y != kDeletedAt) || m.RN.x < 1) {
+    kk_ = kk_ + 1;
+    m.R0 = m.RN = {kDeletedAt, kDeletedAt};
+    m.copy[x1].flag = 0;
+    m.copy[y2].flag = 0;
+  }
 }
 
 void ThesisCodeReplica::metal_new_positions_from_current() {

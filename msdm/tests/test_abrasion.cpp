@@ -40,6 +40,66 @@ G65Case load(const std::string& name, const std::string& text) {
   return read_g65_case(write_case(name, text).string()).runs.front().c;
 }
 
+// [lattice] refine divides the spacing once: four times the sites on the same specimen in
+// metres, the stable step halved (it scales with the spacing at a fixed thickness). The same
+// through a swept refine.
+TEST(G65Case, RefineHalvesTheSpacingOnceForTheSameSpecimen) {
+  const std::string plain = small_case();
+  std::string refined = plain;
+  refined.replace(refined.find("spacing_m = 100e-6\n"), 19,
+                  "spacing_m = 100e-6\nthickness_m = 100e-6\nrefine = 2\n");
+  std::string fixed_t = plain;
+  fixed_t.replace(fixed_t.find("spacing_m = 100e-6\n"), 19,
+                  "spacing_m = 100e-6\nthickness_m = 100e-6\n");
+  const G65Case a = load("refine1", fixed_t), b = load("refine2", refined);
+  EXPECT_DOUBLE_EQ(b.lattice.l0_m, a.lattice.l0_m / 2);
+  EXPECT_EQ(b.nx, 2 * a.nx);
+  EXPECT_EQ(b.ny, 2 * a.ny);
+  EXPECT_EQ(b.grain_n, 2 * a.grain_n);
+  const AbrasionSim sa(a), sb(b);
+  EXPECT_NEAR(sb.specimen_width_m(), sa.specimen_width_m(), 0.06 * sa.specimen_width_m());
+  EXPECT_NEAR(sb.dt_s() / sa.dt_s(), 0.5, 1e-9);
+  // A swept refine gives the same case as [lattice] refine.
+  const G65Case c =
+      read_g65_case(write_case("refine_sweep", fixed_t + "[sweep]\nrefine = [2]\n").string())
+          .runs.front()
+          .c;
+  EXPECT_DOUBLE_EQ(c.lattice.l0_m, b.lattice.l0_m);
+  EXPECT_EQ(c.nx, b.nx);
+}
+
+// The checkpoint fingerprint covers the whole resolved case: any input that shapes the run
+// changes it (a checkpoint of the edited case would otherwise resume).
+TEST(Checkpoint, FingerprintCoversMicrostructureAndEveryMaterialProperty) {
+  const std::string table_path = std::string(MSDM_SOURCE_DIR) + "/cases/materials.toml";
+  auto fp = [&](const std::string& name, const std::string& spec_extra,
+                const std::string& table = "") {
+    std::string text = small_case();
+    text.replace(text.find("ny = 12\n"), 8, "ny = 12\n" + spec_extra);
+    if (!table.empty()) { // the same case on an edited materials table
+      const fs::path mp = fs::temp_directory_path() / ("msdm_fp_" + name + "_materials.toml");
+      std::ofstream(mp) << table;
+      text.replace(text.find(table_path), table_path.size(), mp.string());
+    }
+    return AbrasionSim(load("fp_" + name, text)).fingerprint();
+  };
+  const std::string sic = "reinforcement = \"SiC\"\nreinforcement_fraction = 0.1\n";
+  const std::uint64_t base = fp("base", sic);
+  EXPECT_EQ(base, fp("base_again", sic));
+  EXPECT_NE(base, fp("fraction", "reinforcement = \"SiC\"\nreinforcement_fraction = 0.2\n"));
+  EXPECT_NE(base, fp("sites", sic + "reinforcement_sites = 3\n"));
+  EXPECT_NE(base, fp("seed", sic + "microstructure_seed = 7\n"));
+  EXPECT_NE(base, fp("interface", sic + "interface_strength_Pa = 2e8\n"));
+  EXPECT_NE(base, fp("plain", ""));
+  // A property other than E of the specimen's material, edited in the materials table.
+  std::ifstream in(table_path);
+  std::string table((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string same = table;
+  table.replace(table.find("sigma_y_Pa = 300e6"), 18, "sigma_y_Pa = 310e6");
+  EXPECT_EQ(base, fp("table_same", sic, same));
+  EXPECT_NE(base, fp("sigma_y", sic, table));
+}
+
 TEST(Hertz, HalfWidthPeakAndTotalForce) {
   const double N = 130.0, w = 0.0127, R = 0.1143, E = 6.6e6;
   const HertzLineContact h = hertz_line_contact(N, w, R, E);

@@ -94,6 +94,13 @@ struct G65File {
   std::string relative_to = "max"; // relative losses: "max" of the sweep or a run name
 };
 
+// Every input of a resolved case that shapes its run, as text in one canonical form (numbers in
+// hexadecimal floating point, materials with all their properties): the checkpoint fingerprint
+// hashes it. The outputs (movie, checkpoint interval), the echo and the file names are left out.
+// A new field of G65Case, Material or LatticeSpec must be added here: a size check in
+// g65_case.cpp fails the build until it is.
+std::string canonical_case_text(const G65Case& c);
+
 // The seed of the specimen's microstructure.
 std::uint64_t microstructure_seed(const G65Case& c);
 

@@ -169,6 +169,9 @@ private:
     Vec R0, RN, V0, Fa, F;
     std::array<std::uint8_t, 4> flag{1, 1, 1, 1};
   };
+  void integrate_site(int i, int j); // 7.2-7.4 for one site
+  void bond_site(int i, int j);      // 7.5 for one site
+  void delete_site(int i, int j);    // 7.6 for one site
   static std::size_t mi(int i, int j) { return std::size_t(i) * (NYm + 2) + std::size_t(j); }
   static std::size_t si(int p, int i, int j) {
     return (std::size_t(p) * (NXs + 2) + std::size_t(i)) * (NYs + 2) + std::size_t(j);
@@ -207,6 +210,7 @@ private:
   int sn_ = 1, Yt_ = 0;
   long kk_ = 0, k_ = 100, substeps_ = 0;
   bool ended_ = false;
+  bool pending_transfer_ = false; // 7.2 owed to the next metal update
   std::string end_;
   int pass_ = 1; // sequential release: the particle now passing
 };
