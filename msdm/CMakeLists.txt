@@ -20,7 +20,15 @@ add_library(msdm_core
   src/thesis_code.cpp
 )
 target_include_directories(msdm_core PUBLIC include)
-target_compile_definitions(msdm_core PUBLIC MSDM_VERSION="${PROJECT_VERSION}")
+# The version every tool prints (--version) and every summary.json records, with the commit the
+# build was configured from ("unknown" outside a git checkout), as 0.1.0+<commit>.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE MSDM_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET
+                RESULT_VARIABLE git_rc)
+if(NOT git_rc EQUAL 0 OR NOT MSDM_COMMIT)
+  set(MSDM_COMMIT "unknown")
+endif()
+target_compile_definitions(msdm_core PUBLIC MSDM_VERSION="${PROJECT_VERSION}+${MSDM_COMMIT}")
 target_link_libraries(msdm_core
   PUBLIC tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX Eigen3::Eigen fmt::fmt
   PRIVATE msdm_build_flags)

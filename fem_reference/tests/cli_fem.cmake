@@ -92,3 +92,9 @@ if(MPIEXEC)
     message(FATAL_ERROR "2 ranks: mpi_ranks ${ranks}, contact force ${force}, ${n} site lines")
   endif()
 endif()
+
+# --version: exit 0, the tool's name and the commit it was built from.
+execute_process(COMMAND ${TOOL} --version RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "msdm-fem [0-9]+\\.[0-9]+\\.[0-9]+\\+([0-9a-f]+|unknown)")
+  message(FATAL_ERROR "--version: exit ${rc}: ${out}${err}")
+endif()

@@ -192,6 +192,7 @@ int main(int argc, char** argv) {
                "A pressed-sand case is solved once; a rubber-wheel (g65) case as quasi-static\n"
                "snapshots of its grain under the wheel's load at --positions in the contact.\n"
                "Runs under mpirun -np N as well (the first rank writes)."};
+  app.set_version_flag("--version", std::string("msdm-fem ") + MSDM_VERSION);
   std::string case_file, positions_text = "0,0.25,0.5,0.75,0.9";
   fs::path out;
   Overrides o;

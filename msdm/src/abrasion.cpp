@@ -84,6 +84,7 @@ Lattice build_g65_lattice(const G65Case& c) {
 
 AbrasionSim::AbrasionSim(const G65Case& c) : c_(c), lat_(build_g65_lattice(c)), ff_(lat_) {
   limit_ = estimate_stable_step(lat_, true);
+  check_stable_step(limit_, lat_, {c.materials_file, 0});
   if (c.dt_s > 0.0) {
     check_time_step(c.dt_s, limit_, c.dt_location, "run.dt_s");
     dt_ = c.dt_s * c.dt_factor;

@@ -4,6 +4,7 @@
 #include "msdm/microstructure.hpp"
 #include "msdm/toml_reader.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <fmt/format.h>
 #include <functional>
@@ -503,6 +504,18 @@ G65File read_g65_case(const std::string& path, const std::vector<CaseOverride>& 
       run.name += (run.name.empty() ? "" : "_") + k + "-" + v;
     if (run.name.empty())
       run.name = "run";
+    // A run's folder is one path component: anything but letters, digits, '.', '-' and '_'
+    // becomes '_' (a material named "x/../../y" must not write outside --out).
+    for (char& ch : run.name)
+      if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '-' || ch == '_'))
+        ch = '_';
+    if (run.name == "." || run.name == "..")
+      run.name = "run" + run.name;
+    for (const SweepRun& other : f.runs)
+      if (other.name == run.name)
+        sw.fail(axes.empty() ? "sweep" : axes.front().key->name, "(" + run.name + ")",
+                "two runs of the sweep would share the folder '" + run.name +
+                    "': its values repeat or print alike (give distinct values)");
     f.runs.push_back(std::move(run));
   }
   if (f.relative_to != "max") {

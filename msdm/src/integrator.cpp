@@ -79,6 +79,19 @@ ForceStats SymplecticEuler::step(Lattice& lat, ForceField& ff,
   return ff.evaluate(lat, loads);
 }
 
+void check_stable_step(const StableStep& limit, const Lattice& lat, const InputLocation& where) {
+  if (std::isnormal(limit.dt_critical_s) && std::isfinite(limit.dt_critical_s))
+    return;
+  const std::size_t p = limit.stiffest_site < lat.size() ? limit.stiffest_site : 0;
+  const Material& m = lat.phases.empty() ? Material{} : lat.phases[lat.phase[p]];
+  throw InputError(where, "materials." + m.name + ".E_Pa / rho_kg_m3",
+                   fmt::format("E_Pa = {:g}, rho_kg_m3 = {:g}", m.E_Pa, m.rho_kg_m3),
+                   fmt::format("the stable time step of this lattice is {:g} s (omega_max = {:g} "
+                               "rad/s): a modulus or density so extreme that the bond stiffness "
+                               "or the site mass over- or underflows; give physical values",
+                               limit.dt_critical_s, limit.omega_max_rad_s));
+}
+
 void check_time_step(double dt_s, const StableStep& limit, const InputLocation& where,
                      const std::string& key) {
   if (!(dt_s > 0.0) || dt_s > limit.dt_critical_s)

@@ -37,6 +37,7 @@ PressedSandProblem build_pressed_sand(const PressedSandCase& c) {
       lat.fix[s] = kFixX;
   }
   prob.limit = estimate_stable_step(lat, true);
+  check_stable_step(prob.limit, lat, {c.materials_file, 0});
   if (c.solver.dt_s > 0.0)
     check_time_step(c.solver.dt_s, prob.limit, c.dt_location, "solver.dt_s");
   return prob;

@@ -4,15 +4,36 @@
 
 #include <chrono>
 #include <cmath>
+#include <fmt/format.h>
+#include <limits>
 
 namespace msdm {
 
 double max_free_force(const Lattice& lat) {
+  // A NaN would be skipped by the max (every comparison with it is false) and read as a small
+  // residual, so a non-finite force counts as an infinite one.
   return deterministic_max(lat.size(), [&](std::size_t p) {
     const double ax = (lat.fix[p] & kFixX) ? 0.0 : std::abs(lat.fx[p]);
     const double ay = (lat.fix[p] & kFixY) ? 0.0 : std::abs(lat.fy[p]);
+    if (!(ax <= INFINITY) || !(ay <= INFINITY))
+      return std::numeric_limits<double>::infinity();
     return ax > ay ? ax : ay;
   });
+}
+
+std::string first_non_finite(const Lattice& lat) {
+  const std::pair<const char*, const std::vector<double>*> fields[] = {
+      {"x", &lat.x},   {"y", &lat.y},   {"vx", &lat.vx},
+      {"vy", &lat.vy}, {"fx", &lat.fx}, {"fy", &lat.fy}};
+  for (std::size_t p = 0; p < lat.size(); ++p)
+    for (const auto& [name, v] : fields)
+      if (!std::isfinite((*v)[p])) {
+        const Body& b = lat.bodies[lat.body[p]];
+        const std::size_t k = p - b.first_site;
+        return fmt::format("{} = {} at site {} ({} site ({}, {}))", name, (*v)[p], p, b.name,
+                           k % std::size_t(b.nx), k / std::size_t(b.nx));
+      }
+  return "";
 }
 
 RelaxationResult relax(Lattice& lat, ForceField& ff, const std::vector<PointLoad>& loads,
@@ -33,7 +54,8 @@ RelaxationResult relax(Lattice& lat, ForceField& ff, const std::vector<PointLoad
   double omega = 0.0;
   std::size_t it = 0;
   double residual = max_free_force(lat);
-  for (; it < opt.max_iterations && residual > opt.tolerance * scale; ++it) {
+  for (; it < opt.max_iterations && residual > opt.tolerance * scale && std::isfinite(residual);
+       ++it) {
     if (it % opt.damping_update_every == 0) {
       // u . F_int = u . F - u . F_ext over free DOFs.
       const double uF = deterministic_sum(n, [&](std::size_t p) {
@@ -83,6 +105,8 @@ RelaxationResult relax(Lattice& lat, ForceField& ff, const std::vector<PointLoad
   res.residual_N = residual;
   res.relative_residual = residual / scale;
   res.converged = residual <= opt.tolerance * scale;
+  if (!std::isfinite(residual))
+    res.failure = "the state is not finite: " + first_non_finite(lat);
   res.contacts = stats.contacts;
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
 #include <sstream>
@@ -190,6 +191,17 @@ TomlReader TomlReader::item_reader(const toml::table& item) const {
 }
 
 toml::table parse_toml_file(const std::string& path) {
+  // Only a regular, non-empty file is an input: a directory, /dev/null, /dev/zero or a FIFO
+  // would otherwise read as an empty table (or never end), and every key would look missing.
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status))
+    throw InputError({path, 0}, "(file)", "\"" + path + "\"", "cannot be opened for reading");
+  if (!std::filesystem::is_regular_file(status))
+    throw InputError({path, 0}, "(file)", "\"" + path + "\"",
+                     "not a regular file (a directory, device or pipe)");
+  if (std::filesystem::file_size(path, ec) == 0)
+    throw InputError({path, 0}, "(file)", "\"" + path + "\"", "the file is empty");
   std::ifstream in(path);
   if (!in)
     throw InputError({path, 0}, "(file)", "\"" + path + "\"", "cannot be opened for reading");

@@ -39,3 +39,9 @@ execute_process(COMMAND ${MSDM} calibrate Al6061 --materials ${SRC}/cases/materi
 if(NOT rc EQUAL 0 OR NOT out MATCHES "C11")
   message(FATAL_ERROR "calibrate: exit ${rc}\n${out}")
 endif()
+
+# --version: exit 0, the tool's name and the commit it was built from.
+execute_process(COMMAND ${MSDM} --version RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "msdm [0-9]+\\.[0-9]+\\.[0-9]+\\+([0-9a-f]+|unknown)")
+  message(FATAL_ERROR "--version: exit ${rc}: ${out}${err}")
+endif()

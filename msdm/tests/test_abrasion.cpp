@@ -4,6 +4,7 @@
 
 #include "msdm/abrasion.hpp"
 #include "msdm/g65_case.hpp"
+#include "msdm/input_error.hpp"
 #include "msdm/parallel.hpp"
 #include "msdm/wear.hpp"
 #include "msdm/wheel.hpp"
@@ -98,6 +99,38 @@ TEST(Checkpoint, FingerprintCoversMicrostructureAndEveryMaterialProperty) {
   table.replace(table.find("sigma_y_Pa = 300e6"), 18, "sigma_y_Pa = 310e6");
   EXPECT_EQ(base, fp("table_same", sic, same));
   EXPECT_NE(base, fp("sigma_y", sic, table));
+}
+
+// Run folders: one path component each, and never shared by two runs of a sweep.
+TEST(G65Case, SweepRunNamesAreUniqueSinglePathComponents) {
+  auto refused = [&](const std::string& name, const std::string& sweep) {
+    try {
+      load(name, small_case() + "[sweep]\n" + sweep);
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("share the folder"), std::string::npos) << e.what();
+      return;
+    }
+    ADD_FAILURE() << "accepted: " << sweep;
+  };
+  refused("dup_equal", "load_N = [50, 50]\n");
+  refused("dup_alike", "load_N = [50.0000001, 50.0000002]\n");
+  // A hostile material name cannot leave the sweep folder.
+  const fs::path table = fs::temp_directory_path() / "msdm_hostile_materials.toml";
+  {
+    std::ifstream in(std::string(MSDM_SOURCE_DIR) + "/cases/materials.toml");
+    std::string t((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    t += "\n[\"x/../../../../ESCAPED\"]\nE_Pa = 66e9\nsigma_y_Pa = 300e6\nsigma_T_Pa = 349e6\n"
+         "eps_f = 0.15\nrho_kg_m3 = 2700.0\n";
+    std::ofstream(table) << t;
+  }
+  std::string text = small_case() + "[sweep]\nmaterial = [\"x/../../../../ESCAPED\", \"Al6061\"]\n";
+  const std::string src = std::string(MSDM_SOURCE_DIR) + "/cases/materials.toml";
+  text.replace(text.find(src), src.size(), table.string());
+  const G65File f = read_g65_case(write_case("hostile", text).string());
+  for (const SweepRun& r : f.runs) {
+    EXPECT_EQ(fs::path(r.name).filename().string(), r.name);
+    EXPECT_EQ(r.name.find('/'), std::string::npos);
+  }
 }
 
 TEST(Hertz, HalfWidthPeakAndTotalForce) {

@@ -75,6 +75,43 @@ TEST_F(CaseErrors, GoodCaseIsAccepted) {
   EXPECT_DOUBLE_EQ(cf.pressed_sand.lattice.t_m, 10e-6);
 }
 
+// Values inside the table's ranges whose derived stable step is zero or not finite: refused as
+// input (exit 2 in the tool) naming the material, not run to a NaN "converged" state.
+TEST_F(CaseErrors, ExtremeMaterialGivesNoStableStep) {
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"E_Pa = 66e9", "E_Pa = 1e308"},
+                                 {"rho_kg_m3 = 2700.0", "rho_kg_m3 = 1e-300"}}) {
+    std::ifstream in(dir / "materials.toml");
+    std::string t((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    in.close();
+    const std::string original = t;
+    t.replace(t.find(from), from.size(), to);
+    std::ofstream(dir / "materials.toml") << t;
+    const std::string m = error_of(kGoodCase);
+    EXPECT_NE(m.find("materials.Al6061.E_Pa / rho_kg_m3"), std::string::npos) << m;
+    EXPECT_NE(m.find("stable time step"), std::string::npos) << m;
+    std::ofstream(dir / "materials.toml") << original;
+  }
+}
+
+// Empty and special files are refused by name, not read as an empty case.
+TEST_F(CaseErrors, EmptyAndSpecialFilesAreRefused) {
+  auto refused = [](const std::string& path, const std::string& why) {
+    try {
+      read_case(path);
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+      return;
+    }
+    ADD_FAILURE() << "accepted " << path;
+  };
+  refused(write("empty.toml", ""), "the file is empty");
+  refused(dir.string(), "not a regular file");
+  refused("/dev/null", "not a regular file");
+  refused("/dev/zero", "not a regular file");
+  refused((dir / "missing.toml").string(), "cannot be opened");
+}
+
 TEST_F(CaseErrors, UnknownTopLevelKey) {
   const std::string m = error_of(std::string("forse_N = 3\n") + kGoodCase);
   EXPECT_NE(m.find("case.toml:1:"), std::string::npos) << m;

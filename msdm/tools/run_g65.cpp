@@ -87,9 +87,12 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
   AbrasionSim sim(run.c);
   fs::create_directories(dir);
   const fs::path ckpt = dir / "checkpoint.bin";
-  if (resume && fs::exists(ckpt))
+  if (resume && fs::exists(ckpt)) {
+    if (!fs::is_regular_file(ckpt)) // a FIFO would block the read forever
+      throw InputError({ckpt.string(), 0}, "--resume", "\"" + ckpt.string() + "\"",
+                       "a checkpoint must be a regular file (delete it to start the run afresh)");
     sim.restore_checkpoint(read_file(ckpt), ckpt.string());
-  else if (fs::exists(ckpt))
+  } else if (fs::exists(ckpt))
     fs::remove(ckpt); // a fresh run: an old checkpoint must not be picked up later
 
   TerminalProgress progress(quiet || !show_progress);

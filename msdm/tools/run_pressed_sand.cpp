@@ -76,6 +76,7 @@ int run_pressed_sand(const PressedSandCase& c, const RunOptions& opt) {
         {"residual_N", rr.residual_N},
         {"relative_residual", rr.relative_residual},
         {"converged", rr.converged},
+        {"failure", rr.failure},
         {"contacts", rr.contacts},
         {"broken_bonds", rr.broken_bonds}}},
       {"results",
@@ -100,8 +101,11 @@ int run_pressed_sand(const PressedSandCase& c, const RunOptions& opt) {
              rr.broken_bonds);
   fmt::print("  wrote {}/{{summary.json, sites.csv, lattice.vtu}}\n", opt.out.string());
   if (!rr.converged) {
-    fmt::print(stderr, "msdm: the relaxation did not reach the tolerance {:g} in {} iterations\n",
-               c.solver.tolerance, c.solver.max_iterations);
+    if (!rr.failure.empty())
+      fmt::print(stderr, "msdm: the relaxation failed: {}\n", rr.failure);
+    else
+      fmt::print(stderr, "msdm: the relaxation did not reach the tolerance {:g} in {} iterations\n",
+                 c.solver.tolerance, c.solver.max_iterations);
     return 1;
   }
   return 0;

@@ -21,6 +21,13 @@ file(READ ${OUT}/fail/junit.xml junit)
 if(NOT junit MATCHES "failures=\"1\"")
   message(FATAL_ERROR "junit.xml does not record the failure:\n${junit}")
 endif()
+# The README's one-case command: no gates unless --gates names a file, so it passes.
+execute_process(COMMAND ${TOOL} compare ${SRC}/cases/pressed_sand.toml --constants lattice
+                --out ${OUT}/one_case --no-figures --quiet
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS ${OUT}/one_case/summary.md)
+  message(FATAL_ERROR "compare without --gates: exit ${rc}\n${out}${err}")
+endif()
 file(WRITE ${OUT}/bad.toml "[[gate]]\nname = \"x\"\n")
 execute_process(COMMAND ${TOOL} compare ${SRC}/cases/pressed_sand.toml --gates ${OUT}/bad.toml
                 --out ${OUT}/bad --quiet RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
@@ -46,4 +53,10 @@ execute_process(COMMAND ${TOOL} figures --suite ${OUT}/figs_bad.toml --out ${OUT
                 --quiet RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
 if(NOT rc EQUAL 2 OR EXISTS ${OUT}/fig_bad_key OR NOT err MATCHES "colour")
   message(FATAL_ERROR "unknown key in a figure file: exit ${rc}\n${err}")
+endif()
+
+# --version: exit 0, the tool's name and the commit it was built from.
+execute_process(COMMAND ${TOOL} --version RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "msdm-validate [0-9]+\\.[0-9]+\\.[0-9]+\\+([0-9a-f]+|unknown)")
+  message(FATAL_ERROR "--version: exit ${rc}: ${out}${err}")
 endif()

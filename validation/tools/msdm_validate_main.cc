@@ -13,9 +13,9 @@
 #include "msdm_reports/atomic_file.hpp"
 #include "msdm_reports/field_report.hpp"
 #include "msdm_validation/gates.hpp"
+#include "msdm_validation/ladder.hpp"
 #include "msdm_validation/strain_suite.hpp"
 #include "msdm_validation/wear_suite.hpp"
-#include "msdm_validation/ladder.hpp"
 #include "wear_report.hpp"
 
 #include <CLI/CLI.hpp>
@@ -291,6 +291,7 @@ int write_report(const Report& rep, const fs::path& out, const std::string& gate
 int main(int argc, char** argv) {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   CLI::App app{"msdm-validate: MSDM strain fields against the deal.II reference, with gates"};
+  app.set_version_flag("--version", std::string("msdm-validate ") + MSDM_VERSION);
   app.require_subcommand(1);
   fs::path out;
   std::string suite_file = "validation/suite.toml", gates_file = "validation/gates.toml", case_file,
@@ -341,7 +342,9 @@ int main(int argc, char** argv) {
   figures->add_flag("--quiet", g_quiet, "no progress messages");
   for (auto* sc : {suite, compare}) {
     sc->add_option("--out", out, "report folder (created if missing)")->required();
-    sc->add_option("--gates", gates_file, "gates file (TOML); empty for none");
+    sc->add_option("--gates", gates_file,
+                   sc == suite ? "gates file (TOML); empty for none"
+                               : "gates file (TOML) to apply (default: none for one case)");
     sc->add_flag("--no-figures", no_figures, "do not render PNG figures");
     sc->add_flag("--quiet", g_quiet, "no progress messages");
   }
@@ -350,6 +353,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
+  // One case is not the suite: `compare` applies gates only when a gates file is named (the
+  // suite's gates refer to metrics of comparisons that one case does not compute).
+  if (*compare && compare->count("--gates") == 0)
+    gates_file.clear();
   const auto t0 = std::chrono::steady_clock::now();
   try {
     if (*figures) {
@@ -366,8 +373,7 @@ int main(int argc, char** argv) {
     if (*ladder) {
       const LadderSpec spec = read_ladder(ladder_file);
       fs::create_directories(out);
-      const std::vector<LadderRow> rows =
-          run_ladder(spec, {out.string(), jobs, resume, g_quiet});
+      const std::vector<LadderRow> rows = run_ladder(spec, {out.string(), jobs, resume, g_quiet});
       const double secs =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       return write_ladder_report(spec, rows, out.string(), secs);

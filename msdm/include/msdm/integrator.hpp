@@ -18,6 +18,12 @@ struct StableStep {
   std::size_t stiffest_site = 0;
 };
 
+// Refuses a lattice whose stable step is zero, subnormal, infinite or NaN (a material with an
+// extreme E_Pa or rho_kg_m3 overflows the stiffness or underflows the mass): InputError at
+// 'where' naming the phase of the stiffest site, so `check` says so instead of "dt 0 s".
+void check_stable_step(const StableStep& limit, const struct Lattice& lat,
+                       const InputLocation& where);
+
 // Gershgorin bound of the largest eigenvalue of M^-1 K for the elastic bond stiffnesses,
 // plus an allowance of two contacts per contact-capable site when bodies can touch. The
 // bound is exact for a uniform chain and an upper bound otherwise, so dt_critical is safe.

@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace msdm {
@@ -34,7 +35,11 @@ struct RelaxationResult {
   double seconds = 0.0;
   std::size_t contacts = 0;
   std::size_t broken_bonds = 0;
+  std::string failure; // why it stopped unconverged, when not for the iteration limit
 };
+
+// The first non-finite position, velocity or force, named by site and body ("" if none).
+std::string first_non_finite(const Lattice& lat);
 
 using RelaxationProgress = std::function<void(std::size_t iteration, double relative_residual)>;
 
