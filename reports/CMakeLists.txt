@@ -7,6 +7,7 @@ add_library(msdm_reports
   src/frame_vtu.cpp
   src/charts.cpp
   src/verdict_grid.cpp
+  src/output_folder.cpp
 )
 target_include_directories(msdm_reports PUBLIC include)
 target_link_libraries(msdm_reports

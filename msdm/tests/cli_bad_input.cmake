@@ -42,3 +42,18 @@ execute_process(COMMAND ${MSDM} --help RESULT_VARIABLE rc OUTPUT_VARIABLE out)
 if(NOT rc EQUAL 0 OR NOT out MATCHES "calibrate")
   message(FATAL_ERROR "--help: exit code ${rc}\n${out}")
 endif()
+
+# A bad --out is bad input, found before any solve: a file where the folder should be, a path
+# below a file, an empty path. Exit 2, '--out' named, the file left as it was.
+file(WRITE ${OUT}/a_file "keep me\n")
+foreach(bad "${OUT}/a_file" "${OUT}/a_file/below" "")
+  execute_process(COMMAND ${MSDM} run ${SRC}/cases/pressed_sand.toml --out "${bad}"
+                  RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+  if(NOT rc EQUAL 2 OR NOT err MATCHES "'--out'")
+    message(FATAL_ERROR "--out '${bad}': exit code ${rc}, expected 2 naming --out\n${err}")
+  endif()
+endforeach()
+file(READ ${OUT}/a_file kept)
+if(NOT kept STREQUAL "keep me\n")
+  message(FATAL_ERROR "--out onto a file changed the file")
+endif()

@@ -5,6 +5,7 @@
 #include "msdm_reports/atomic_file.hpp"
 #include "msdm_reports/frame_vtu.hpp"
 #include "msdm_reports/lattice_vtu.hpp"
+#include "msdm_reports/output_folder.hpp"
 #include "run_thesis_code.hpp"
 #include "summary_json.hpp"
 #include "terminal_progress.hpp"
@@ -292,6 +293,9 @@ int run_g65(const G65File& f, const G65RunOptions& opt) {
   for (const SweepRun& r : f.runs)
     if (r.c.preset != "thesis_code") // the replica's inputs are checked when the case is read
       AbrasionSim probe(r.c);
+  // Then the output folder: refused before any run if it cannot be one, locked while we write
+  // (MPI: rank 0 holds the lock for all ranks).
+  const reports::OutputFolder claim(opt.out, opt.rank == 0);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
 

@@ -5,6 +5,7 @@
 #include "msdm/pressed_sand.hpp"
 #include "msdm_reports/atomic_file.hpp"
 #include "msdm_reports/lattice_vtu.hpp"
+#include "msdm_reports/output_folder.hpp"
 #include "msdm_reports/site_csv.hpp"
 #include "summary_json.hpp"
 #include "terminal_progress.hpp"
@@ -20,6 +21,7 @@ int run_pressed_sand(const PressedSandCase& c, const RunOptions& opt) {
   // Everything that can reject the input happens before the run folder is touched.
   PressedSandProblem prob = build_pressed_sand(c);
   const double t_build = seconds_since(t_start);
+  const reports::OutputFolder claim(opt.out); // a bad --out is refused before the solve
 
   TerminalProgress progress(opt.quiet);
   const auto t_solve0 = Clock::now();

@@ -7,6 +7,7 @@
 #include "msdm_reports/atomic_file.hpp"
 #include "msdm_reports/charts.hpp"
 #include "msdm_reports/field_report.hpp"
+#include "msdm_reports/output_folder.hpp"
 #include "msdm_validation/strain_suite.hpp"
 #include "msdm_validation/wear_suite.hpp"
 #include "run_g65.hpp"
@@ -364,8 +365,8 @@ int run_figures(const FigureSuiteSpec& spec, const FigureOptions& opt) {
       chosen.push_back(&f);
   const WearSuiteSpec claims = read_wear_suite(spec.claims_file);
   for (const FigureSweep& sw : spec.sweeps)
-    read_g65_case(sw.case_file); // every input validated before anything runs
-  fs::create_directories(opt.out);
+    read_g65_case(sw.case_file);              // every input validated before anything runs
+  const reports::OutputFolder claim(opt.out); // then the folder: refused, or locked while we write
 
   std::string why;
   const bool draw = reports::can_render(why);

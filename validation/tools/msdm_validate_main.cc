@@ -12,6 +12,7 @@
 #include "msdm/input_error.hpp"
 #include "msdm_reports/atomic_file.hpp"
 #include "msdm_reports/field_report.hpp"
+#include "msdm_reports/output_folder.hpp"
 #include "msdm_validation/gates.hpp"
 #include "msdm_validation/ladder.hpp"
 #include "msdm_validation/strain_suite.hpp"
@@ -372,7 +373,7 @@ int main(int argc, char** argv) {
     }
     if (*ladder) {
       const LadderSpec spec = read_ladder(ladder_file);
-      fs::create_directories(out);
+      const reports::OutputFolder claim(out);
       const std::vector<LadderRow> rows = run_ladder(spec, {out.string(), jobs, resume, g_quiet});
       const double secs =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -384,16 +385,22 @@ int main(int argc, char** argv) {
       const WearSuiteSpec spec = read_wear_suite(wear_file);
       for (const WearSweepSpec& sw : spec.sweeps)
         read_g65_case(sw.case_file);
-      fs::create_directories(out);
+      const reports::OutputFolder claim(out);
       WearSuiteOptions wo{out.string(), jobs, resume, g_quiet};
       const WearSuiteResult res = run_wear_suite(spec, wo);
       const double secs =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       return write_wear_report(spec, res, out, wear_gates, secs);
     }
-    // Everything that reads input is validated before any solver runs.
+    // Everything that reads input is validated before any solver runs, the output folder too.
     if (!gates_file.empty())
       read_gates(gates_file);
+    if (*suite)
+      for (const auto& item : read_suite(suite_file).comparisons)
+        read_case(item.case_file);
+    else
+      read_case(case_file);
+    const reports::OutputFolder claim(out);
     Report rep;
     auto add = [&](const std::string& name, const std::string& file, const std::string& c) {
       try {

@@ -1,0 +1,67 @@
+#include "msdm_reports/output_folder.hpp"
+
+#include "msdm/input_error.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <string>
+#include <sys/file.h>
+#include <unistd.h>
+
+namespace msdm::reports {
+
+namespace fs = std::filesystem;
+
+namespace {
+[[noreturn]] void refuse(const fs::path& dir, const std::string& why) {
+  throw InputError({dir.string(), 0}, "--out", "\"" + dir.string() + "\"", why);
+}
+} // namespace
+
+OutputFolder::OutputFolder(const fs::path& dir, bool lock) {
+  if (dir.empty())
+    refuse(dir, "an output folder is needed (an empty path is none)");
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    refuse(dir, "exists and is not a folder");
+  fs::create_directories(dir, ec);
+  if (ec)
+    refuse(dir, "cannot be created: " + ec.message());
+  // Writable: a probe file, removed at once (permission bits do not tell, e.g. for root or on a
+  // read-only mount).
+  const fs::path probe = dir / fmt::format(".msdm.probe-{}", ::getpid());
+  const int p = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (p < 0)
+    refuse(dir, std::string("is not writable: ") + std::strerror(errno));
+  ::close(p);
+  ::unlink(probe.c_str());
+  if (!lock)
+    return;
+  lock_path_ = dir / ".msdm.lock";
+  fd_ = ::open(lock_path_.c_str(), O_RDWR | O_CREAT, 0644);
+  if (fd_ < 0)
+    refuse(dir, std::string("cannot create its lock file: ") + std::strerror(errno));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    char owner[32] = {0};
+    const ssize_t n = ::pread(fd_, owner, sizeof owner - 1, 0);
+    ::close(fd_);
+    fd_ = -1;
+    refuse(dir, fmt::format("another msdm tool is writing into it (pid {}); wait for it or "
+                            "choose another folder",
+                            n > 0 ? std::string(owner, std::size_t(n)) : std::string("?")));
+  }
+  const std::string pid = std::to_string(::getpid());
+  if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, pid.data(), pid.size(), 0) < 0)
+    refuse(dir, std::string("cannot write its lock file: ") + std::strerror(errno));
+}
+
+OutputFolder::~OutputFolder() {
+  if (fd_ < 0)
+    return;
+  ::unlink(lock_path_.c_str()); // while still holding the lock, so no waiter sees a stale file
+  ::close(fd_);
+}
+
+} // namespace msdm::reports
