@@ -18,12 +18,7 @@ function(expect_same_runs b what)
   endforeach()
 endfunction()
 
-function(run_ok)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${ARGN}: exit code ${rc}\n${out}${err}")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake)
 
 # 1. One run with a .pvd movie of its first pass.
 file(WRITE ${OUT}/single.toml "${head}[sand]\ngrains = 2\n[output]\nmovie_pass = 1\nframes_per_pass = 5\n")

@@ -3,12 +3,7 @@
 # nothing written). Invoked by ctest with -DMSDM=<tool> -DSRC=<source dir> -DOUT=<scratch dir>.
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
-function(run_ok)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${ARGN}: exit code ${rc}\n${out}${err}")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake)
 foreach(t 1 2)
   run_ok(${MSDM} run ${SRC}/cases/g65/thesis_code_single.toml --out ${OUT}/t${t} --threads ${t})
   foreach(f summary.json final.vtu run.pvd)

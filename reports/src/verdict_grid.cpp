@@ -21,8 +21,8 @@ namespace msdm::reports {
 namespace {
 template <class T> using Ptr = vtkSmartPointer<T>;
 
-Ptr<vtkTextActor> label(const std::string& s, double x, double y, int size, int hjust,
-                        int vjust, bool bold = false) {
+Ptr<vtkTextActor> label(const std::string& s, double x, double y, int size, int hjust, int vjust,
+                        bool bold = false) {
   auto t = Ptr<vtkTextActor>::New();
   t->SetInput(s.c_str());
   t->SetDisplayPosition(int(x), int(y));
@@ -78,8 +78,8 @@ void render_verdict_grid(const std::filesystem::path& png, const std::string& ti
   renderer->AddActor2D(actor);
   renderer->AddActor2D(label(title, W / 2.0, H - 14.0, 16, 1, 2, true));
   for (std::size_t c = 0; c < cols.size(); ++c)
-    renderer->AddActor2D(label(cols[c], label_w + cell_w * (double(c) + 0.5), H - top + 8.0, 12,
-                               1, 0, true));
+    renderer->AddActor2D(
+        label(cols[c], label_w + cell_w * (double(c) + 0.5), H - top + 8.0, 12, 1, 0, true));
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const double y0 = H - top - cell_h * double(r + 1);
     renderer->AddActor2D(label(rows[r], label_w - 8.0, y0 + cell_h / 2, 12, 2, 1));

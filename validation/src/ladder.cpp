@@ -315,8 +315,9 @@ int write_ladder_report(const LadderSpec& spec, const std::vector<LadderRow>& ro
     for (const LadderClaim& c : r.claims) {
       const std::string v = c.has_value ? fmt::format("{:.2f}", c.value) : "-";
       md += fmt::format("{} ({}) | ", verdict_name(c.verdict), v);
-      csv += fmt::format("{},\"{}\",{},{},{},{},{}\n", k, r.rung, r.preset, r.across, c.column,
-                         verdict_name(c.verdict), c.has_value ? fmt::format("{:.6g}", c.value) : "");
+      csv +=
+          fmt::format("{},\"{}\",{},{},{},{},{}\n", k, r.rung, r.preset, r.across, c.column,
+                      verdict_name(c.verdict), c.has_value ? fmt::format("{:.6g}", c.value) : "");
       grid.back().push_back(int(c.verdict));
       text.back().push_back(v);
       jc.push_back({{"claim", c.column},
@@ -346,7 +347,7 @@ int write_ladder_report(const LadderSpec& spec, const std::vector<LadderRow>& ro
                                verdict_name(rows[k - 1].claims[c].verdict),
                                verdict_name(r.claims[c].verdict));
     md += fmt::format("{}. **{}**: {}{}\n", k, r.rung, r.why.empty() ? "" : r.why + " ",
-                      k == 0 ? "(the start)"
+                      k == 0          ? "(the start)"
                       : flips.empty() ? "Flips no verdict."
                                       : "Flips " + flips + ".");
   }

@@ -29,8 +29,9 @@ inline bool share_loop(std::size_t units, std::size_t min_units) {
   return units >= min_units && max_threads() > 1;
 }
 
-template <class Body> void parallel_for(std::size_t n, Body&& body) {
-  if (!share_loop(n, kParallelMin)) {
+// body(i) for i in [0, n), shared among the threads when n >= min_units.
+template <class Body> void shared_loop(std::size_t n, std::size_t min_units, Body&& body) {
+  if (!share_loop(n, min_units)) {
     for (std::size_t i = 0; i < n; ++i)
       body(i);
     return;
@@ -40,18 +41,15 @@ template <class Body> void parallel_for(std::size_t n, Body&& body) {
     body(i);
 }
 
+template <class Body> void parallel_for(std::size_t n, Body&& body) {
+  shared_loop(n, kParallelMin, body);
+}
+
 inline constexpr std::size_t kReductionBlock = 4096;
 
 // body(b) for b in [0, nblocks), shared among the threads when there are at least two blocks.
 template <class Block> void parallel_blocks(std::size_t nblocks, Block&& body) {
-  if (!share_loop(nblocks, 2)) {
-    for (std::size_t b = 0; b < nblocks; ++b)
-      body(b);
-    return;
-  }
-#pragma omp parallel for schedule(static)
-  for (std::size_t b = 0; b < nblocks; ++b)
-    body(b);
+  shared_loop(nblocks, 2, body);
 }
 
 // Calls chunk(b, e) on consecutive ranges of at most kChunk indices covering [begin, end),
@@ -61,19 +59,10 @@ inline constexpr std::size_t kChunk = 2048;
 template <class Chunk> void chunked_for(std::size_t begin, std::size_t end, Chunk&& chunk) {
   if (end <= begin)
     return;
-  const std::size_t nchunks = (end - begin + kChunk - 1) / kChunk;
-  if (!share_loop(nchunks, 2)) {
-    for (std::size_t k = 0; k < nchunks; ++k) {
-      const std::size_t b = begin + k * kChunk;
-      chunk(b, b + kChunk < end ? b + kChunk : end);
-    }
-    return;
-  }
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < nchunks; ++k) {
+  parallel_blocks((end - begin + kChunk - 1) / kChunk, [&](std::size_t k) {
     const std::size_t b = begin + k * kChunk;
     chunk(b, b + kChunk < end ? b + kChunk : end);
-  }
+  });
 }
 // The same, summing the chunks' integer results (integer sums are exact in any order).
 template <class Chunk>
