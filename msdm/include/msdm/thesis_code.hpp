@@ -131,9 +131,6 @@ public:
   double peak_load() const { return Fm_; }
   double contact_stiffness() const { return Msd_; }
   double metal_mass() const { return Mm_; }
-  const ThesisCodeSwitches& switches() const { return sw_; }
-  const ThesisCodeInput& input() const { return in_; }
-  double relative_load() const { return Fnn_; }
   // The program's wear region C(i, j) of section 9 under switch Q5.
   bool in_wear_region(int i, int j) const;
   // ed of the current state (section 9).
@@ -156,7 +153,6 @@ public:
   Vec& metal_new_position(int i, int j) { return m_[mi(i, j)].RN; }
   const Vec& metal_internal_force(int i, int j) const { return m_[mi(i, j)].F; }
   long deleted_count() const { return kk_; }
-  const std::string& end_reason() const { return end_; }
 
   static constexpr double kDeletedAt = 1000.0;
 
