@@ -51,6 +51,7 @@ set(MSDM_VTK_COMPONENTS CommonCore CommonDataModel CommonColor IOXML IOImage Ren
 # Debian's VTK is built with MPI and refers to MPI::MPI_C.
 find_package(MPI REQUIRED COMPONENTS C CXX)
 find_package(VTK REQUIRED COMPONENTS ${MSDM_VTK_COMPONENTS})
+find_package(X11 REQUIRED) # to ask whether a display opens before VTK renders (VTK aborts)
 set(MSDM_VTK_TARGETS)
 foreach(c ${MSDM_VTK_COMPONENTS})
   list(APPEND MSDM_VTK_TARGETS VTK::${c})

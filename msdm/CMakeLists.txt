@@ -18,6 +18,7 @@ add_library(msdm_core
   src/abrasion.cpp
   src/microstructure.cpp
   src/thesis_code.cpp
+  src/memory_budget.cpp
 )
 target_include_directories(msdm_core PUBLIC include)
 # The version every tool prints (--version) and every summary.json records, with the commit the

@@ -8,11 +8,12 @@ add_library(msdm_reports
   src/charts.cpp
   src/verdict_grid.cpp
   src/output_folder.cpp
+  src/display_check.cpp
 )
 target_include_directories(msdm_reports PUBLIC include)
 target_link_libraries(msdm_reports
   PUBLIC msdm_core
-  PRIVATE ${MSDM_VTK_TARGETS} fmt::fmt msdm_build_flags)
+  PRIVATE ${MSDM_VTK_TARGETS} X11::X11 fmt::fmt msdm_build_flags)
 # VTK's object factories (OpenGL2 rendering, FreeType text) register through autoinit.
 vtk_module_autoinit(TARGETS msdm_reports MODULES ${MSDM_VTK_TARGETS})
 

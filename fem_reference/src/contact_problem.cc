@@ -32,6 +32,7 @@
 #include <map>
 #include <numeric>
 #include <stdexcept>
+#include <unistd.h>
 
 namespace msdm::fem {
 
@@ -1015,10 +1016,18 @@ void ContactProblem::write_vtu(const std::string& path) const {
   out.build_patches(m.mapping, m.s.degree);
   if (m.rank != 0)
     return;
-  std::ofstream f(path);
+  // Under a temporary name, renamed into place only when the stream reports no error after the
+  // close (a full disk shows there), so no truncated fem.vtu is ever left under its name.
+  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
+  std::ofstream f(tmp);
   out.write_vtu(f);
-  if (!f)
-    throw std::runtime_error("cannot write " + path);
+  f.close();
+  if (!f) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot write " + path + " (disk full, quota or size limit?)");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw std::runtime_error("cannot rename " + tmp + " to " + path);
 }
 
 } // namespace msdm::fem

@@ -10,6 +10,7 @@
 
 #include "msdm/abrasion.hpp"
 #include "msdm/input_error.hpp"
+#include "msdm/pressed_sand.hpp"
 #include "msdm_fem/case_setup.hpp"
 #include "msdm_reports/atomic_file.hpp"
 
@@ -94,8 +95,7 @@ SolvedCase solve_and_write(const msdm::PressedSandCase& c, MPI_Comm comm, const 
   problem.write_vtu((dir / "fem.vtu").string()); // collective; the first rank writes
   if (!writer)
     return out;
-  msdm::reports::write_atomically(dir / "sites.csv", [&](const fs::path& tmp) {
-    std::ofstream f(tmp);
+  msdm::reports::write_stream_atomically(dir / "sites.csv", [&](std::ostream& f) {
     f << "i,j,X_m,Y_m,ux_m,uy_m,tr_eps,sxx_Pa,syy_Pa,sxy_Pa,eps_xx,eps_yy,eps_xy,"
          "tr_eps_cell,alpha\n";
     for (std::size_t k = 0; k < sites.size(); ++k) {
@@ -107,8 +107,7 @@ SolvedCase solve_and_write(const msdm::PressedSandCase& c, MPI_Comm comm, const 
                        s.strain[1][1], s.strain[0][1], s.tr_eps, s.alpha);
     }
   });
-  msdm::reports::write_atomically(dir / "contact.csv", [&](const fs::path& tmp) {
-    std::ofstream f(tmp);
+  msdm::reports::write_stream_atomically(dir / "contact.csv", [&](std::ostream& f) {
     f << "x_m,force_N,pressure_Pa,gap_m,active\n";
     for (const auto& n : problem.contact_nodes())
       f << fmt::format("{:.17g},{:.17g},{:.17g},{:.17g},{}\n", n.x_m, n.force_N, n.pressure_Pa,
@@ -271,7 +270,7 @@ int main(int argc, char** argv) {
         msdm::reports::write_text_atomically(out / "snapshots.csv", table);
         const nlohmann::json summary = {
             {"tool", "msdm-fem"},        {"version", MSDM_VERSION},
-            {"case_file", case_file},    {"inputs", nlohmann::json::parse(g.toml_json)},
+            {"case_file", case_file},    {"inputs", nlohmann::json::parse(*g.toml_json)},
             {"contact_half_width_m", a}, {"peak_pressure_Pa", sim.hertz().p_max_Pa},
             {"snapshots", list}};
         msdm::reports::write_text_atomically(out / "summary.json", summary.dump(2) + "\n");
@@ -284,6 +283,9 @@ int main(int argc, char** argv) {
     msdm::PressedSandCase& c = cf.pressed_sand;
     o.apply(c.fem);
     msdm::fem::setup_from_case(c); // refuses impossible combinations before any output
+    // The case must be one `msdm run` accepts too (one set of [solver] rules, and a material
+    // without a finite stable step refused by key rather than failing inside deal.II).
+    (void)msdm::build_pressed_sand(c);
     const SolvedCase r =
         solve_and_write(c, comm, out, {{"inputs", nlohmann::json::parse(c.toml_json)}});
     if (writer) {

@@ -10,6 +10,7 @@
 #include <functional>
 #include <map>
 #include <sstream>
+#include <unordered_set>
 
 namespace msdm {
 
@@ -144,7 +145,8 @@ void read_physical(const TomlReader& root, G65Case& c, std::string& material) {
   TomlReader sa = root.table("sand", false);
   sa.allow({"material", "grain_sites", "grains"});
   c.grain_n = int(sa.integer("grain_sites", 3, 1, 100, "edge of a square grain in sites"));
-  c.grains = int(sa.integer("grains", 6, 1, 100000, "grains passing one after another"));
+  // A site's body index is one byte and the specimen is body 0: at most 254 grains.
+  c.grains = int(sa.integer("grains", 6, 1, 254, "grains passing one after another"));
   c.sand.name = sa.string("material", "silica_sand");
 
   TomlReader w = root.table("wheel", false);
@@ -367,7 +369,7 @@ std::string canonical_case_text(const G65Case& c) {
   // Reminders that a new field needs a place below (sizes on this platform, x86-64 libstdc++).
   static_assert(sizeof(Material) == 136, "Material changed: update material_text()");
   static_assert(sizeof(LatticeSpec) == 48, "LatticeSpec changed: update canonical_case_text()");
-  static_assert(sizeof(G65Case) == 856, "G65Case changed: update canonical_case_text()");
+  static_assert(sizeof(G65Case) == 840, "G65Case changed: update canonical_case_text()");
   const LatticeSpec& l = c.lattice;
   const ThesisCodeSwitches& q = c.thesis_code;
   std::string switches;
@@ -445,14 +447,14 @@ G65File read_g65_case(const std::string& path, const std::vector<CaseOverride>& 
 
   std::ostringstream js;
   js << toml::json_formatter{root_table};
-  c.toml_json = js.str();
+  c.toml_json = std::make_shared<const std::string>(js.str());
 
   // The sweep: the Cartesian product of its arrays, keys in alphabetical order (the last varies
   // fastest).
   TomlReader sw = root.table("sweep", false);
   struct Axis {
     const SweepKey* key;
-    std::vector<toml::table> items;
+    std::vector<TomlReader::ArrayItem> items;
   };
   std::vector<Axis> axes;
   std::vector<const char*> allowed{"relative_to"};
@@ -484,6 +486,7 @@ G65File read_g65_case(const std::string& path, const std::vector<CaseOverride>& 
   std::size_t total = 1;
   for (const Axis& a : axes)
     total *= a.items.size();
+  std::unordered_set<std::string> names; // 10^5 runs: no quadratic search for repeats
   for (std::size_t r = 0; r < total; ++r) {
     SweepRun run;
     run.c = c;
@@ -495,9 +498,9 @@ G65File read_g65_case(const std::string& path, const std::vector<CaseOverride>& 
       rest /= axes[a].items.size();
     }
     for (std::size_t a = 0; a < axes.size(); ++a) {
-      const toml::table& item = axes[a].items[idx[a]];
+      const TomlReader::ArrayItem& item = axes[a].items[idx[a]];
       axes[a].key->read(sw.item_reader(item), run.c, mat);
-      run.values.emplace_back(axes[a].key->name, value_text(item));
+      run.values.emplace_back(axes[a].key->name, value_text(item.table));
     }
     finalize(run.c, table, root.table("specimen", true), mat);
     for (const auto& [k, v] : run.values)
@@ -511,11 +514,10 @@ G65File read_g65_case(const std::string& path, const std::vector<CaseOverride>& 
         ch = '_';
     if (run.name == "." || run.name == "..")
       run.name = "run" + run.name;
-    for (const SweepRun& other : f.runs)
-      if (other.name == run.name)
-        sw.fail(axes.empty() ? "sweep" : axes.front().key->name, "(" + run.name + ")",
-                "two runs of the sweep would share the folder '" + run.name +
-                    "': its values repeat or print alike (give distinct values)");
+    if (!names.insert(run.name).second)
+      sw.fail(axes.empty() ? "sweep" : axes.front().key->name, "(" + run.name + ")",
+              "two runs of the sweep would share the folder '" + run.name +
+                  "': its values repeat or print alike (give distinct values)");
     f.runs.push_back(std::move(run));
   }
   if (f.relative_to != "max") {

@@ -35,8 +35,8 @@ std::string TomlReader::dotted(const char* key) const {
 
 InputLocation TomlReader::where(const char* key) const {
   InputLocation w{file_, line_};
-  if (const toml::node* n = table_.get(key))
-    w.line = int(n->source().begin.line);
+  if (const toml::node* n = table_.get(key); n && n->source().begin.line > 0)
+    w.line = int(n->source().begin.line); // a copied node (an array item) has no source
   return w;
 }
 
@@ -170,24 +170,25 @@ TomlReader TomlReader::table(const char* key, bool required) const {
   return TomlReader(*t, file_, dotted(key), int(n->source().begin.line));
 }
 
-std::vector<toml::table> TomlReader::array_items(const char* key) const {
+std::vector<TomlReader::ArrayItem> TomlReader::array_items(const char* key) const {
   const toml::node* n = table_.get(key);
   if (!n)
     fail(key, "(missing)", "required; an array");
   const toml::array* a = n->as_array();
   if (!a || a->empty())
     fail(key, show(*n), "must be a non-empty array, e.g. [1, 2, 3]");
-  std::vector<toml::table> out;
+  std::vector<ArrayItem> out;
   for (const toml::node& item : *a) {
-    toml::table t;
-    item.visit([&](auto&& v) { t.insert(key, v); });
+    ArrayItem t;
+    item.visit([&](auto&& v) { t.table.insert(key, v); });
+    t.line = item.source().begin.line > 0 ? int(item.source().begin.line) : where(key).line;
     out.push_back(std::move(t));
   }
   return out;
 }
 
-TomlReader TomlReader::item_reader(const toml::table& item) const {
-  return TomlReader(item, file_, prefix_, line_);
+TomlReader TomlReader::item_reader(const ArrayItem& item) const {
+  return TomlReader(item.table, file_, prefix_, item.line);
 }
 
 toml::table parse_toml_file(const std::string& path) {

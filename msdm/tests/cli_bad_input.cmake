@@ -28,6 +28,26 @@ expect_refused(negative_force "${negative}" "key 'grain.force_N' = -0.02: must b
 string(REPLACE "[solver]" "[solver]\ndt_s = 1.0" big_dt "${good}")
 expect_refused(dt_above_limit "${big_dt}" "key 'solver.dt_s' = 1: must be in (0, ")
 
+# Sizes inside the ranges but beyond the memory (issue 19 #10): refused by `check` and `run`
+# with the estimate, before anything is allocated.
+string(REPLACE "nx = 100\nny = 50" "nx = 20000\nny = 20000" huge "${good}")
+expect_refused(huge_block "${huge}" "key '(memory)' = 400000100 sites: needs about")
+file(WRITE ${OUT}/huge_check.toml "${huge}")
+execute_process(COMMAND ${MSDM} check ${OUT}/huge_check.toml RESULT_VARIABLE rc ERROR_VARIABLE err
+                OUTPUT_QUIET)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "more than the .* this machine has available")
+  message(FATAL_ERROR "check of a 20000 x 20000 block: exit code ${rc}\n${err}")
+endif()
+execute_process(COMMAND ${MSDM} run ${SRC}/cases/pressed_sand.toml --out ${OUT}/run_small_budget
+                --max-memory 1M RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "allowed by --max-memory" OR EXISTS ${OUT}/run_small_budget)
+  message(FATAL_ERROR "--max-memory 1M: exit code ${rc}\n${err}")
+endif()
+# A value of 100 KB is named by its start and its length, not echoed whole (issue 19 #12).
+string(REPEAT "x" 100000 long_name)
+string(REPLACE "material = \"Al6061\"" "material = \"${long_name}\"" long "${good}")
+expect_refused(long_value "${long}" "... (100002 characters in all)")
+
 # Command-line errors are bad input too.
 execute_process(COMMAND ${MSDM} run RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
 if(NOT rc EQUAL 2)

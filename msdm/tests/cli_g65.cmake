@@ -47,8 +47,50 @@ file(GLOB partial ${OUT}/resumed/runs/*/checkpoint.bin)
 if(NOT partial)
   message(FATAL_ERROR "interrupted sweep left no checkpoint\n${out}${err}")
 endif()
+# Resuming with an edited case (issue 19 #2): refused before any run, naming what differs.
+file(WRITE ${OUT}/sweep_edited.toml "${head}[sand]\ngrains = 29\n[sweep]\nseed = [1, 2, 3]\n")
+execute_process(COMMAND ${MSDM} run ${OUT}/sweep_edited.toml --out ${OUT}/resumed --jobs 1 --quiet
+                --resume RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "another case \\(inputs that differ: grains\\)")
+  message(FATAL_ERROR "resume with an edited case: exit code ${rc}, expected 2\n${out}${err}")
+endif()
+# A killed writer's temporary file is cleaned when the run starts again.
+file(GLOB partial_dirs LIST_DIRECTORIES true ${OUT}/resumed/runs/*)
+list(GET partial_dirs 0 first_dir)
+file(WRITE ${first_dir}/final.vtu.tmp-99999-0 "left by a SIGKILL")
 run_ok(${MSDM} run ${OUT}/sweep.toml --out ${OUT}/resumed --jobs 1 --quiet --resume)
 expect_same_runs(resumed "the resumed sweep")
+file(GLOB_RECURSE stale ${OUT}/resumed/*.tmp-*)
+if(stale)
+  message(FATAL_ERROR "temporary files left after the resumed sweep: ${stale}")
+endif()
+# A finished run is "already complete" only for the case that wrote it.
+file(WRITE ${OUT}/single_edited.toml "${head}[sand]\ngrains = 3\n[output]\nmovie_pass = 1\nframes_per_pass = 5\n")
+execute_process(COMMAND ${MSDM} run ${OUT}/single_edited.toml --out ${OUT}/single --quiet --resume
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "inputs that differ: grains")
+  message(FATAL_ERROR "'already complete' for an edited case: exit code ${rc}\n${out}${err}")
+endif()
+
+# A run interrupted inside its movie pass and resumed lists every frame, as a straight run does
+# (issue 19 #9). The lattice is large enough that the interrupt lands inside pass 1.
+string(REPLACE "nx = 30\nny = 12" "nx = 150\nny = 30" movie_head "${head}")
+file(WRITE ${OUT}/movie.toml "${movie_head}[sand]\ngrains = 2\n[output]\nmovie_pass = 1\nframes_per_pass = 20\n")
+run_ok(${MSDM} run ${OUT}/movie.toml --out ${OUT}/movie_straight --quiet)
+execute_process(COMMAND timeout --preserve-status -s INT 1.5 ${MSDM} run ${OUT}/movie.toml
+                        --out ${OUT}/movie_resumed --quiet RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+if(NOT rc EQUAL 130)
+  message(FATAL_ERROR "interrupted movie run: exit code ${rc}, expected 130")
+endif()
+run_ok(${MSDM} run ${OUT}/movie.toml --out ${OUT}/movie_resumed --quiet --resume)
+foreach(f pass1.pvd passes.csv)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/movie_straight/${f}
+                          ${OUT}/movie_resumed/${f} RESULT_VARIABLE diff)
+  if(NOT diff EQUAL 0)
+    file(READ ${OUT}/movie_resumed/${f} got)
+    message(FATAL_ERROR "resumed movie run: ${f} differs from the straight run\n${got}")
+  endif()
+endforeach()
 
 # 3. The same sweep under MPI, two ranks (when an MPI launcher is present).
 if(MPIEXEC)
@@ -57,6 +99,16 @@ if(MPIEXEC)
   run_ok(${MPIEXEC} --oversubscribe -np 2 ${MSDM} run ${OUT}/sweep.toml --out ${OUT}/mpi
          --jobs 1 --quiet)
   expect_same_runs(mpi "the 2-rank MPI sweep")
+  # Interrupted on every rank (what Ctrl-C in a terminal does): 130, and a resume completes it
+  # bit-identically (issue 19 #12).
+  execute_process(COMMAND sh -c "${MPIEXEC} --oversubscribe -np 2 ${MSDM} run ${OUT}/sweep.toml --out ${OUT}/mpi_intr --jobs 1 --quiet & m=$!; sleep 1.5; pkill -INT -f '^${MSDM} run .*mpi_intr'; wait $m"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 130)
+    message(FATAL_ERROR "interrupted MPI sweep: exit code ${rc}, expected 130\n${out}${err}")
+  endif()
+  run_ok(${MPIEXEC} --oversubscribe -np 2 ${MSDM} run ${OUT}/sweep.toml --out ${OUT}/mpi_intr
+         --jobs 1 --quiet --resume)
+  expect_same_runs(mpi_intr "the interrupted and resumed MPI sweep")
   file(READ ${OUT}/mpi/sweep.csv table)
   string(REGEX MATCHALL ",done\n" done "${table}")
   list(LENGTH done ndone)

@@ -8,6 +8,7 @@
 #include "msdm/calibration.hpp"
 #include "msdm/case_spec.hpp"
 #include "msdm/input_error.hpp"
+#include "msdm/memory_budget.hpp"
 #include "msdm/parallel.hpp"
 #include "msdm/pressed_sand.hpp"
 #include "run_g65.hpp"
@@ -125,6 +126,11 @@ int main(int argc, char** argv) {
 
   auto* check = app.add_subcommand("check", "validate a case file without running it");
   check->add_option("case", case_file, "case file (TOML)")->required();
+  std::string max_memory;
+  for (CLI::App* sc : {run, check})
+    sc->add_option("--max-memory", max_memory,
+                   "refuse a case whose estimated memory exceeds this (e.g. 8G; default: the "
+                   "memory this machine has available)");
 
   std::string material, stencil = "moore", plane = "stress", materials = "cases/materials.toml";
   auto* cal = app.add_subcommand("calibrate", "effective elastic constants of the lattice, "
@@ -148,8 +154,17 @@ int main(int argc, char** argv) {
   try {
     if (*cal)
       return calibrate(material, stencil, plane, materials);
+    const std::size_t memory_limit = max_memory.empty() ? 0 : parse_memory_size(max_memory);
     if (read_problem_kind(case_file) == "g65") {
       const G65File gf = read_g65_case(case_file);
+      // Before anything is allocated: the largest run, as many at once as will run here.
+      MemoryEstimate largest;
+      for (const SweepRun& r : gf.runs)
+        if (const MemoryEstimate e = estimate_memory(r.c); e.bytes > largest.bytes)
+          largest = e;
+      const std::size_t here = (gf.runs.size() + std::size_t(mpi.size) - 1) / std::size_t(mpi.size);
+      check_memory(largest, *check || !gf.has_sweep ? 1 : int(std::min<std::size_t>(jobs, here)),
+                   memory_limit, case_file);
       if (*check) {
         const AbrasionSim sim(gf.runs.front().c);
         fmt::print("{}: valid g65 case ({} preset), {} run(s), {} sites, dt {:.4g} (limit {:.4g}), "
@@ -162,6 +177,7 @@ int main(int argc, char** argv) {
       return tools::run_g65(gf, opt);
     }
     const CaseFile cf = read_case(case_file);
+    check_memory(estimate_memory(cf.pressed_sand), 1, memory_limit, case_file);
     if (*check) {
       const PressedSandProblem prob = build_pressed_sand(cf.pressed_sand);
       fmt::print("{}: valid {} case, {} sites, stable dt {:.4g} s\n", case_file, cf.problem,

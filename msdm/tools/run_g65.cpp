@@ -15,6 +15,7 @@
 #include <csignal>
 #include <fmt/format.h>
 #include <fstream>
+#include <map>
 #include <mpi.h>
 #include <mutex>
 #include <omp.h>
@@ -71,22 +72,119 @@ std::string passes_csv(const std::vector<PassResult>& passes) {
   return s;
 }
 
+// The resolved case a run folder was written for, one canonical field per line: a finished run
+// or a checkpoint is reused only for the case that wrote it (issue 19 #2).
+constexpr const char* kCaseRecord = "resolved_case.txt";
+
+std::string case_record(const G65Case& c) {
+  std::string s = canonical_case_text(c);
+  std::replace(s.begin(), s.end(), '|', '\n');
+  return s + "\n";
+}
+
+std::map<std::string, std::string> record_fields(const std::string& text) {
+  std::map<std::string, std::string> m;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    const std::size_t eq = line.find('=');
+    m[line.substr(0, eq)] = eq == std::string::npos ? "" : line.substr(eq + 1);
+  }
+  return m;
+}
+
+// Why the results in 'dir' cannot be reused for this case, or empty when they can (or there are
+// none).
+std::string reuse_mismatch(const fs::path& dir, const G65Case& c) {
+  const char* found = fs::exists(dir / "summary.json")     ? "summary.json"
+                      : fs::exists(dir / "checkpoint.bin") ? "checkpoint.bin"
+                                                           : nullptr;
+  if (!found)
+    return {};
+  const fs::path rec = dir / kCaseRecord;
+  if (!fs::is_regular_file(rec))
+    return (dir / found).string() + " has no " + kCaseRecord +
+           " beside it (written by an older msdm): which case wrote it is unknown";
+  const std::string old_text = read_file(rec);
+  const std::string new_text = case_record(c);
+  if (old_text == new_text)
+    return {};
+  const auto a = record_fields(old_text), b = record_fields(new_text);
+  std::vector<std::string> differ;
+  for (const auto& [k, v] : b)
+    if (!a.count(k) || a.at(k) != v)
+      differ.push_back(k);
+  for (const auto& [k, v] : a)
+    if (!b.count(k))
+      differ.push_back(k);
+  std::string list;
+  for (const std::string& k : differ)
+    list += (list.empty() ? "" : ", ") + k;
+  return dir.string() + " was written for another case (inputs that differ: " + list + ")";
+}
+
 struct RunOutcome {
   bool finished = false;
   double seconds = 0.0;
   std::size_t worn_sites = 0;
 };
 
+// Temporary files of a writer that was killed (SIGKILL, power loss): nobody else writes here
+// while we hold the output folder's lock, so any left are stale.
+void remove_stale_temporaries(const fs::path& dir) {
+  std::error_code ec;
+  for (const fs::path& d : {dir, dir / "movie"})
+    for (fs::directory_iterator it(d, ec), end; !ec && it != end; it.increment(ec))
+      if (it->path().filename().string().find(".tmp-") != std::string::npos)
+        fs::remove(it->path(), ec);
+}
+
+// The movie's frame list, kept on disk beside the frames so a resumed run lists the frames
+// written before the interrupt too (a frame rewritten after the resume replaces its entry).
+class MovieIndex {
+public:
+  MovieIndex(const fs::path& dir, bool resume) : file_(dir / "movie" / "frames.txt") {
+    if (!resume) {
+      std::error_code ec;
+      fs::remove_all(dir / "movie", ec); // an earlier run's frames must not mix with these
+      return;
+    }
+    std::ifstream in(file_);
+    double t = 0.0;
+    for (std::string name; in >> t >> name;)
+      frames_[name] = t;
+  }
+  void add(const std::string& name, double t) {
+    frames_[name] = t;
+    std::string text;
+    for (const auto& [n, time] : frames_)
+      text += fmt::format("{:.17g} {}\n", time, n);
+    reports::write_text_atomically(file_, text);
+  }
+  std::vector<std::pair<double, std::string>> frames() const {
+    std::vector<std::pair<double, std::string>> v;
+    for (const auto& [n, t] : frames_)
+      v.emplace_back(t, n);
+    std::sort(v.begin(), v.end());
+    return v;
+  }
+
+private:
+  fs::path file_;
+  std::map<std::string, double> frames_; // names sort by pass and step
+};
+
 // One run into 'dir'. Completion is marked by summary.json, written last.
 RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool quiet,
                    bool show_progress) {
+  fs::create_directories(dir);
+  remove_stale_temporaries(dir);
+  reports::write_text_atomically(dir / kCaseRecord, case_record(run.c));
   if (run.c.preset == "thesis_code") { // seconds per run: no checkpoints, no progress bar
     const ReplicaRun r = run_thesis_code(run, dir);
     return {true, r.seconds, r.summary["wear"]["worn_sites"].get<std::size_t>()};
   }
   const auto t0 = Clock::now();
   AbrasionSim sim(run.c);
-  fs::create_directories(dir);
   const fs::path ckpt = dir / "checkpoint.bin";
   if (resume && fs::exists(ckpt)) {
     if (!fs::is_regular_file(ckpt)) // a FIFO would block the read forever
@@ -97,7 +195,7 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
     fs::remove(ckpt); // a fresh run: an old checkpoint must not be picked up later
 
   TerminalProgress progress(quiet || !show_progress);
-  std::vector<std::pair<double, std::string>> frames;
+  MovieIndex movie(dir, resume && fs::exists(ckpt));
   AbrasionCallbacks cb;
   cb.stop = &g_stop;
   cb.progress = [&](int pass, std::size_t step, std::size_t est) {
@@ -109,7 +207,7 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
     cb.frame = [&](int pass, std::size_t step, double t) {
       const std::string name = fmt::format("movie/pass{}_{:08d}.vtu", pass, step);
       reports::write_frame_vtu(dir / name, sim.lattice());
-      frames.emplace_back(t, name);
+      movie.add(name, t);
     };
   }
   auto save = [&] { reports::write_text_atomically(ckpt, sim.checkpoint_bytes()); };
@@ -125,7 +223,7 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
 
   const AbrasionTotals t = sim.totals();
   const Lattice& lat = sim.lattice();
-  if (!frames.empty())
+  if (const auto frames = movie.frames(); !frames.empty())
     reports::write_pvd(dir / fmt::format("pass{}.pvd", run.c.movie_pass), frames);
   SiteStrain no_strain;
   no_strain.tr_eps.assign(lat.size(), 0.0);
@@ -156,7 +254,7 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
       {"materials_file", c.materials_file},
       {"run", run.name},
       {"swept", values},
-      {"inputs", json::parse(c.toml_json)},
+      {"inputs", json::parse(*c.toml_json)},
       {"calibration", calibration_json(c)},
       {"threads", max_threads()},
       {"specimen", material_json(c.specimen)},
@@ -213,8 +311,12 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
       {"passes", passes},
       {"seed", c.seed},
       {"timings_s", {{"total", out.seconds}}},
-      {"files", {"summary.json", "passes.csv", "final.vtu"}},
+      {"files", {"summary.json", "passes.csv", "final.vtu", kCaseRecord}},
   };
+  if (c.movie_pass > 0) {
+    summary["files"].push_back(fmt::format("pass{}.pvd", c.movie_pass));
+    summary["files"].push_back("movie/");
+  }
   reports::write_text_atomically(dir / "summary.json", summary.dump(2) + "\n");
   std::error_code ec;
   fs::remove(ckpt, ec);
@@ -296,6 +398,21 @@ int run_g65(const G65File& f, const G65RunOptions& opt) {
   // Then the output folder: refused before any run if it cannot be one, locked while we write
   // (MPI: rank 0 holds the lock for all ranks).
   const reports::OutputFolder claim(opt.out, opt.rank == 0);
+  if (opt.resume) { // every reused result checked before any run starts
+    std::string why;
+    std::size_t bad = 0;
+    for (const SweepRun& r : f.runs) {
+      const std::string m = reuse_mismatch(f.has_sweep ? opt.out / "runs" / r.name : opt.out, r.c);
+      if (!m.empty() && ++bad <= 3) // the first few say enough
+        why += (why.empty() ? "" : "; ") + m;
+    }
+    if (bad > 3)
+      why += fmt::format("; and {} more run folders", bad - 3);
+    if (bad > 0)
+      throw InputError({f.base.file, 0}, "--resume", "\"" + opt.out.string() + "\"",
+                       why + "; resume with the case that wrote it, or run without --resume to "
+                             "start afresh");
+  }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
 

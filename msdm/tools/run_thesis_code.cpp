@@ -174,7 +174,7 @@ ReplicaRun run_thesis_code(const SweepRun& run, const fs::path& dir) {
   json values = json::object();
   for (const auto& [k, v] : run.values)
     values[k] = v;
-  json files = {"summary.json", "final.vtu"};
+  json files = {"summary.json", "final.vtu", "resolved_case.txt"};
   if (c.movie_pass > 0) {
     files.push_back("run.pvd");
     files.push_back("movie/");
@@ -188,7 +188,7 @@ ReplicaRun run_thesis_code(const SweepRun& run, const fs::path& dir) {
       {"materials_file", c.materials_file},
       {"run", run.name},
       {"swept", values},
-      {"inputs", json::parse(c.toml_json)},
+      {"inputs", json::parse(*c.toml_json)},
       {"calibration",
        {{"preset", "thesis_code"},
         {"units", "the program's: l0 = 1, moduli / 100 GPa, dt = 1/400"},

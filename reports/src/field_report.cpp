@@ -100,17 +100,9 @@ void write_multiblock(const fs::path& path, const std::vector<FieldBlock>& block
   auto w = Ptr<vtkXMLMultiBlockDataWriter>::New();
   w->SetInputData(mb);
   w->SetFileName(path.c_str());
-  if (w->Write() != 1)
-    throw std::runtime_error("VTK could not write " + path.string());
-}
-
-bool can_render(std::string& why) {
-  const char* d = std::getenv("DISPLAY");
-  if (!d || !*d) {
-    why = "no X display (DISPLAY is unset): run under xvfb-run to get the PNG figures";
-    return false;
-  }
-  return true;
+  if (w->Write() != 1 || w->GetErrorCode() != 0)
+    throw std::runtime_error("VTK could not write " + path.string() +
+                             " (disk full, quota or size limit?)");
 }
 
 void render_maps(const fs::path& png, const std::string& title, const FieldBlock& block,

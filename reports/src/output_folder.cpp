@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <exception>
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <string>
@@ -26,6 +27,8 @@ OutputFolder::OutputFolder(const fs::path& dir, bool lock) {
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
     refuse(dir, "exists and is not a folder");
+  created_ = !fs::exists(dir, ec);
+  dir_ = dir;
   fs::create_directories(dir, ec);
   if (ec)
     refuse(dir, "cannot be created: " + ec.message());
@@ -58,10 +61,16 @@ OutputFolder::OutputFolder(const fs::path& dir, bool lock) {
 }
 
 OutputFolder::~OutputFolder() {
-  if (fd_ < 0)
-    return;
-  ::unlink(lock_path_.c_str()); // while still holding the lock, so no waiter sees a stale file
-  ::close(fd_);
+  if (fd_ >= 0) {
+    ::unlink(lock_path_.c_str()); // while still holding the lock, so no waiter sees a stale file
+    ::close(fd_);
+  }
+  // Refused input found after the claim (an error thrown through us): a folder we made and
+  // nothing was written into goes again, so bad input leaves no output at all.
+  if (created_ && std::uncaught_exceptions() > exceptions_at_claim_) {
+    std::error_code ec;
+    fs::remove(dir_, ec); // only when empty
+  }
 }
 
 } // namespace msdm::reports

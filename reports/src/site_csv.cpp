@@ -9,8 +9,7 @@
 namespace msdm::reports {
 
 void write_site_csv(const std::filesystem::path& path, const Lattice& lat, const SiteStrain& site) {
-  write_atomically(path, [&](const std::filesystem::path& tmp) {
-    std::ofstream out(tmp);
+  write_stream_atomically(path, [&](std::ostream& out) {
     out << "site,body,i,j,phase,fixed,X_m,Y_m,ux_m,uy_m,tr_eps,det_F_minus_1\n";
     for (std::size_t s = 0; s < lat.size(); ++s) {
       const Body& b = lat.bodies[lat.body[s]];
@@ -20,9 +19,6 @@ void write_site_csv(const std::filesystem::path& path, const Lattice& lat, const
                          int(lat.fix[s]), lat.X[s], lat.Y[s], lat.x[s] - lat.X[s],
                          lat.y[s] - lat.Y[s], site.tr_eps[s], site.det_F_minus_1[s]);
     }
-    out.close();
-    if (!out)
-      throw std::runtime_error("cannot write " + tmp.string());
   });
 }
 

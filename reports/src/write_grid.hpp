@@ -20,6 +20,7 @@ inline void write_grid(const std::filesystem::path& path, vtkUnstructuredGrid* g
     writer->EncodeAppendedDataOff();
     if (writer->Write() != 1)
       throw std::runtime_error("VTK could not write " + tmp.string());
+    check_written(tmp, path, writer->GetErrorCode());
   });
 }
 

@@ -23,8 +23,7 @@ inline void write_png(vtkRenderWindow* win, const std::filesystem::path& png) {
     w->SetFileName(tmp.c_str());
     w->SetInputConnection(grab->GetOutputPort());
     w->Write();
-    if (!std::filesystem::exists(tmp) || std::filesystem::file_size(tmp) == 0)
-      throw std::runtime_error("VTK wrote no PNG to " + tmp.string());
+    check_written(tmp, png, w->GetErrorCode());
   });
 }
 

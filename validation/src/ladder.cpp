@@ -104,7 +104,7 @@ LadderSpec read_ladder(const std::string& path) {
   s.file = path;
   if (root.has("materials")) {
     s.materials.clear();
-    for (const toml::table& item : root.array_items("materials"))
+    for (const TomlReader::ArrayItem& item : root.array_items("materials"))
       s.materials.push_back(root.item_reader(item).string("materials"));
   }
   const std::vector<const toml::table*> rungs = array_of_tables(root_table, root, "rung");
@@ -381,6 +381,10 @@ int write_ladder_report(const LadderSpec& spec, const std::vector<LadderRow>& ro
       json{{"ladder", spec.file}, {"seconds", seconds}, {"rungs", j}, {"files", files}}.dump(2) +
           "\n");
   fmt::print("ladder: {} rungs in {:.0f} s; report {}/ladder.md\n", rows.size(), seconds, out);
+  if (reports::display_is_broken()) {
+    fmt::print(stderr, "msdm-validate ladder: no heat map: {}\n", why);
+    return 1;
+  }
   return 0;
 }
 

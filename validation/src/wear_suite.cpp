@@ -56,7 +56,7 @@ WearSuiteSpec read_wear_suite(const std::string& path) {
                         {"load_N", "speed_m_s", "relative_load", "dt_factor", "fraction_asked",
                          "particle_sites", "interface_strength_Pa"});
     c.series = r.choice("series", "material", {"material", "fraction_asked", "particle_sites"});
-    for (const toml::table& item : r.array_items("materials"))
+    for (const TomlReader::ArrayItem& item : r.array_items("materials"))
       c.materials.push_back(r.item_reader(item).string("materials"));
     c.tolerance = r.number("tolerance", c.check == "flat" ? 0.1 : 0.0, Range::closed(0.0, 10.0));
     c.robustness = r.boolean("robustness", false);
@@ -68,7 +68,7 @@ WearSuiteSpec read_wear_suite(const std::string& path) {
   TomlReader rb = root.table("robustness", false);
   rb.allow({"seeds", "dt_factor"});
   if (rb.has("seeds"))
-    for (const toml::table& item : rb.array_items("seeds"))
+    for (const TomlReader::ArrayItem& item : rb.array_items("seeds"))
       s.robustness_seeds.push_back(rb.item_reader(item).integer("seeds", 0, 1L << 62));
   s.robustness_dt_factor = rb.number("dt_factor", 0.5, Range::open(0.0, 1.0));
   return s;

@@ -45,3 +45,11 @@ add_test(NAME validation_ladder
           -DOUT=${CMAKE_BINARY_DIR}/validation_ladder -P ${CMAKE_CURRENT_SOURCE_DIR}/run_ladder.cmake
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(validation_ladder PROPERTIES LABELS validation PROCESSORS 2 TIMEOUT 900)
+
+# Generated bad input (validation/tests/bad_inputs.cmake): at least 60 mutated cases, each
+# refused by the tools it is given to with exit 2, the key named and nothing written.
+add_test(NAME bad_input_generated
+  COMMAND ${CMAKE_COMMAND} -DMSDM=$<TARGET_FILE:msdm> -DFEM=$<TARGET_FILE:msdm-fem>
+          -DVALIDATE=$<TARGET_FILE:msdm-validate> -DSRC=${PROJECT_SOURCE_DIR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bad_inputs -P ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.cmake)
+set_tests_properties(bad_input_generated PROPERTIES LABELS unit TIMEOUT 600)

@@ -28,6 +28,17 @@ execute_process(COMMAND ${TOOL} compare ${SRC}/cases/pressed_sand.toml --constan
 if(NOT rc EQUAL 0 OR NOT EXISTS ${OUT}/one_case/summary.md)
   message(FATAL_ERROR "compare without --gates: exit ${rc}\n${out}${err}")
 endif()
+# A stale DISPLAY (set, no X server behind it): VTK would abort; the report is written whole,
+# the pictures are not, and the exit code says so (issue 19 #6).
+set(ENV{DISPLAY} ":987")
+execute_process(COMMAND ${TOOL} compare ${SRC}/cases/pressed_sand.toml --constants lattice
+                --out ${OUT}/stale_display --quiet
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+unset(ENV{DISPLAY})
+if(NOT rc EQUAL 1 OR NOT EXISTS ${OUT}/stale_display/summary.json
+   OR NOT err MATCHES "DISPLAY=:987 is set but no X server answers")
+  message(FATAL_ERROR "stale DISPLAY: exit ${rc}, expected 1 with the report written\n${out}${err}")
+endif()
 file(WRITE ${OUT}/bad.toml "[[gate]]\nname = \"x\"\n")
 execute_process(COMMAND ${TOOL} compare ${SRC}/cases/pressed_sand.toml --gates ${OUT}/bad.toml
                 --out ${OUT}/bad --quiet RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)

@@ -47,7 +47,7 @@ FigureSuiteSpec read_figure_suite(const std::string& path) {
     w.name = r.string("name");
     w.case_file = resolve(r, "case");
     if (r.has("seeds"))
-      for (const toml::table& item : r.array_items("seeds"))
+      for (const TomlReader::ArrayItem& item : r.array_items("seeds"))
         w.seeds.push_back(r.item_reader(item).integer("seeds", 1, 1L << 40));
     if (!sweeps.insert(w.name).second)
       r.fail("name", "\"" + w.name + "\"", "each sweep needs its own name");
@@ -74,7 +74,7 @@ FigureSuiteSpec read_figure_suite(const std::string& path) {
       f.x = r.choice("x", "", columns);
       f.y = r.choice("y", "volume_loss", columns);
       f.series = r.choice("series", "material", {"material", "fraction_asked", "particle_sites"});
-      for (const toml::table& item : r.array_items("values"))
+      for (const TomlReader::ArrayItem& item : r.array_items("values"))
         f.values.push_back(r.item_reader(item).string("values"));
       f.x_label = r.string("x_label");
       f.y_label = r.string("y_label");
@@ -83,7 +83,7 @@ FigureSuiteSpec read_figure_suite(const std::string& path) {
       f.case_file = resolve(r, "case");
     }
     if (r.has("claims"))
-      for (const toml::table& item : r.array_items("claims"))
+      for (const TomlReader::ArrayItem& item : r.array_items("claims"))
         f.claims.push_back(r.item_reader(item).string("claims"));
     f.frames = int(r.integer("frames", 4, 2, 12, "frames in the PNG strip"));
     s.figures.push_back(f);
@@ -473,6 +473,10 @@ int run_figures(const FigureSuiteSpec& spec, const FigureOptions& opt) {
       fmt::print(stderr, "msdm-validate figures: figure {}: {}\n", r.spec->id, r.problem);
   say(opt, fmt::format("wrote {}/figures.md ({} figures, {:.0f} s)", opt.out.string(),
                        results.size(), secs));
+  if (reports::display_is_broken()) { // everything else is written; the pictures are not
+    fmt::print(stderr, "msdm-validate figures: no PNG figures: {}\n", why);
+    return 1;
+  }
   return failures ? 1 : 0;
 }
 

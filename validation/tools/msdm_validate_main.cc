@@ -284,6 +284,10 @@ int write_report(const Report& rep, const fs::path& out, const std::string& gate
     unmet += g.status == GateStatus::goal_not_met;
   fmt::print("{} passed, {} failed, {} goals not met ({:.0f} s)\n",
              int(results.size()) - failed - unmet, failed, unmet, seconds);
+  if (figures && reports::display_is_broken()) { // everything else is written
+    fmt::print(stderr, "msdm-validate: no PNG figures: {}\n", why);
+    return 1;
+  }
   return failed ? 1 : 0;
 }
 

@@ -14,6 +14,7 @@
 #include "msdm/thesis_code.hpp"
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -76,7 +77,9 @@ struct G65Case {
   int frames_per_pass = 40;  // frames of that series
   long checkpoint_every = 0; // steps between checkpoints (0: none, except on interrupt)
 
-  std::string toml_json; // the case file echoed as JSON (sweep values applied)
+  // The case file echoed as JSON (the sweep as written), shared: a sweep of 10^5 runs would
+  // otherwise copy the whole file, sweep arrays included, into every run.
+  std::shared_ptr<const std::string> toml_json;
 };
 
 // One run of a sweep: its name, the case with the swept values applied, and those values.

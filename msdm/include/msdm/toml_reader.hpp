@@ -56,9 +56,13 @@ public:
                      std::initializer_list<const char*> allowed) const;
   // The items of a non-empty array under 'key', each as a one-key table {key = item}, so the
   // same getters (and error messages) serve a swept value and a single one.
-  std::vector<toml::table> array_items(const char* key) const;
-  // A reader over one of those item tables, reporting errors at this section's key.
-  TomlReader item_reader(const toml::table& item) const;
+  struct ArrayItem {
+    toml::table table;
+    int line = 0; // where the item is written (an array can span lines)
+  };
+  std::vector<ArrayItem> array_items(const char* key) const;
+  // A reader over one of those item tables, reporting errors at the item's line.
+  TomlReader item_reader(const ArrayItem& item) const;
   // A sub-table; an empty one when absent and not required.
   TomlReader table(const char* key, bool required) const;
 

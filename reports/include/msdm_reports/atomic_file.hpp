@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <ostream>
 #include <string>
 
 namespace msdm::reports {
@@ -11,5 +12,12 @@ namespace msdm::reports {
 void write_atomically(const std::filesystem::path& path,
                       const std::function<void(const std::filesystem::path& tmp)>& write);
 void write_text_atomically(const std::filesystem::path& path, const std::string& text);
+// 'write' fills a stream; its state after the close is checked (a full disk shows there).
+void write_stream_atomically(const std::filesystem::path& path,
+                             const std::function<void(std::ostream&)>& write);
+// Throws unless 'tmp' is a non-empty regular file and the writer reported no error (VTK
+// writers return 1 and set an error code on a full disk).
+void check_written(const std::filesystem::path& tmp, const std::filesystem::path& path,
+                   unsigned long vtk_error_code = 0);
 
 } // namespace msdm::reports

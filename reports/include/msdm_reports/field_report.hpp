@@ -26,7 +26,10 @@ void write_multiblock(const std::filesystem::path& path, const std::vector<Field
                       const std::vector<std::pair<std::string, std::string>>& texts);
 
 // Whether VTK can render here (an X display is set); 'why' says what is missing.
+// An unset DISPLAY is a headless machine (pictures skipped with a note); a DISPLAY that is set
+// but cannot be opened is a broken environment: the tools write everything else and exit 1.
 bool can_render(std::string& why);
+bool display_is_broken();
 
 // Side-by-side colour maps of the named arrays of 'block', one colour scale [lo, hi] and one
 // colour bar, with a title above each panel.

@@ -5,6 +5,7 @@
 // same folder is refused instead of leaving a mix of two runs. Refusals are msdm::InputError
 // naming '--out' (exit code 2 in the tools), thrown before anything is computed or written.
 
+#include <exception>
 #include <filesystem>
 
 namespace msdm::reports {
@@ -18,8 +19,10 @@ public:
   OutputFolder& operator=(const OutputFolder&) = delete;
 
 private:
-  std::filesystem::path lock_path_;
+  std::filesystem::path dir_, lock_path_;
   int fd_ = -1;
+  bool created_ = false;
+  int exceptions_at_claim_ = std::uncaught_exceptions();
 };
 
 } // namespace msdm::reports
