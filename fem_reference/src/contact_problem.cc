@@ -590,6 +590,11 @@ struct ContactProblem::Impl {
         if (p.active && !p.is_master)
           inhom = std::max(inhom, std::abs(u[p.master] + p.offset - u[p.slave]));
       rel_residual = res / load_scale(load_factor);
+      if (!std::isfinite(rel_residual)) // a NaN would pass no test below and loop to the limit
+        throw std::runtime_error("the FEM residual is not finite (" + std::to_string(rel_residual) +
+                                 ") at Newton iteration " + std::to_string(it) +
+                                 " of load factor " + std::to_string(load_factor) +
+                                 ": the solve is stopped");
       if (std::getenv("MSDM_FEM_DEBUG") && rank == 0)
         std::fprintf(stderr, "newton %u: rel residual %.3e, tie violation %.3e\n", it, rel_residual,
                      inhom);

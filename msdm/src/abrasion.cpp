@@ -2,6 +2,7 @@
 
 #include "msdm/microstructure.hpp"
 #include "msdm/parallel.hpp"
+#include "msdm/relaxation.hpp"
 #include "msdm/wear.hpp"
 
 #include <algorithm>
@@ -190,6 +191,21 @@ void AbrasionSim::start_pass() {
   ff_.evaluate(lat_, loads_);
 }
 
+void AbrasionSim::check_finite() const {
+  // One sum over the state: a NaN or an infinity anywhere makes it non-finite, and only then is
+  // the culprit looked for (a wear count of a NaN state would be a wrong answer with exit 0).
+  double sum = 0.0;
+  for (std::size_t p = 0; p < lat_.size(); ++p)
+    sum += lat_.x[p] + lat_.y[p] + lat_.vx[p] + lat_.vy[p];
+  if (!std::isfinite(sum)) {
+    std::string where = first_non_finite(lat_);
+    throw std::runtime_error(fmt::format(
+        "the state is not finite at pass {}, step {} of the pass: {}; the run is stopped "
+        "(a time step above the stable limit, or a material far outside its range?)",
+        pass_ + 1, step_in_pass_, where.empty() ? std::string("(position or velocity)") : where));
+  }
+}
+
 void AbrasionSim::wear_check() {
   bool removed = false;
   const Body& sp = lat_.bodies[kSpecimen];
@@ -281,8 +297,10 @@ bool AbrasionSim::run(const AbrasionCallbacks& cb) {
       current_.max_contacts = std::max(current_.max_contacts, st.contacts);
       ++step_in_pass_;
       ++total_steps_;
-      if (step_in_pass_ % std::size_t(c_.wear_interval_steps) == 0)
+      if (step_in_pass_ % std::size_t(c_.wear_interval_steps) == 0) {
+        check_finite();
         wear_check();
+      }
       const int pass_no = pass_ + 1;
       const bool movie = cb.frame && pass_no == c_.movie_pass;
       if (driven_.empty() || step_in_pass_ >= pass_steps) {

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <limits>
 
 namespace msdm {
 namespace {
@@ -216,6 +217,23 @@ TEST(Abrasion, WearsAndReportsDiagnostics) {
   EXPECT_NEAR(t.volume_loss_mm3, double(t.worn_sites) * 1e-3, 1e-12); // (100 um)^3 per site
 }
 
+// A state that turns non-finite mid-run (here: one velocity set to NaN behind the engine's
+// back) stops the run at the next wear check with the quantity and the site named, instead of
+// counting wear on it and finishing with exit 0 (issue 19 #1).
+TEST(Abrasion, NonFiniteStateStopsTheRunNamingIt) {
+  AbrasionSim sim(load("nan_state", small_case()));
+  auto& lat = const_cast<Lattice&>(sim.lattice()); // the test's way in; nothing else mutates it
+  lat.vy[7] = std::numeric_limits<double>::quiet_NaN();
+  try {
+    sim.run({});
+    ADD_FAILURE() << "a NaN state ran to the end";
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("the state is not finite at pass 1"), std::string::npos) << m;
+    EXPECT_NE(m.find("site 7 (specimen site (7, 0))"), std::string::npos) << m;
+  }
+}
+
 TEST(Abrasion, ResumeFromCheckpointIsBitIdentical) {
   const G65Case c = load("resume", small_case());
   AbrasionSim straight(c);
@@ -324,6 +342,13 @@ TEST(G65Case, BadInputNamesKeyValueAndRange) {
                "not a sweepable key");
   expect_error("sweep_value", small_case("[sweep]\nload_N = [50.0, -1.0]\n"), "sweep.load_N",
                "must be > 0");
+  // The line of the bad item itself, in an array written over several lines (issue 19 #12).
+  expect_error("sweep_line", small_case("[sweep]\nload_N = [50.0,\n  -1.0]\n"),
+               ".toml:18: key 'sweep.load_N' = -1", "must be > 0");
+  std::string many = small_case();
+  many.replace(many.find("grains = 2"), 10, "grains = 300");
+  expect_error("grains_range", many, ".toml:12: key 'sand.grains' = 300",
+               "must be an integer in [1, 254]");
   expect_error("sweep_empty", small_case("[sweep]\nload_N = []\n"), "sweep.load_N",
                "non-empty array");
   expect_error("material", small_case("[sweep]\nmaterial = [\"Al6061\", \"Adamantium\"]\n"),

@@ -200,6 +200,13 @@ foreach(tool run fem compare)
   expect_refused(extreme_E_${tool} "E_Pa / rho_kg_m3" ${OUT}/mat/extreme/materials.toml ${cmd})
 endforeach()
 
+# The two tools agree on [solver]: a time step above the lattice's stable limit, refused by
+# `msdm run`, is refused by msdm-fem too (issue 19 #12).
+string(REPLACE "[solver]" "[solver]\ndt_s = 1.0" big_dt "${ps}")
+file(WRITE ${OUT}/big_dt.toml "${big_dt}")
+math(EXPR cases "${cases} + 1")
+expect_refused(big_dt_fem "solver.dt_s" ${OUT}/big_dt.toml ${FEM} ${OUT}/big_dt.toml)
+
 message(STATUS "bad input: ${cases} distinct cases, ${invocations} tool runs, all refused "
                "with exit 2, the key named and nothing written")
 if(cases LESS 60)

@@ -100,6 +100,7 @@ public:
 private:
   void start_pass();
   void end_pass();
+  void check_finite() const; // throws std::runtime_error naming the first non-finite value
   void wear_check();
   void update_driven_row();
   void apply_wheel();
