@@ -73,6 +73,14 @@ if(NOT rc EQUAL 2 OR NOT err MATCHES "fem.adaptive_cycles" OR NOT err MATCHES "1
    OR EXISTS ${OUT}/badad)
   message(FATAL_ERROR "bad adaptive_cycles: exit ${rc}\n${err}")
 endif()
+# A bad --out (a file) is refused before the solve, naming --out, the file left alone.
+file(WRITE ${OUT}/a_file "keep me\n")
+execute_process(COMMAND ${TOOL} ${SRC}/cases/pressed_sand.toml --out ${OUT}/a_file
+                RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+file(READ ${OUT}/a_file kept)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "'--out'" OR NOT kept STREQUAL "keep me\n")
+  message(FATAL_ERROR "--out onto a file: exit ${rc}\n${err}")
+endif()
 
 # The same case under two MPI ranks: one set of files, the same balance.
 if(MPIEXEC)

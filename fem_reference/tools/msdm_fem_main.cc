@@ -13,6 +13,7 @@
 #include "msdm/pressed_sand.hpp"
 #include "msdm_fem/case_setup.hpp"
 #include "msdm_reports/atomic_file.hpp"
+#include "msdm_reports/output_folder.hpp"
 
 #include <CLI/CLI.hpp>
 #include <deal.II/base/mpi.h>
@@ -229,6 +230,7 @@ int main(int argc, char** argv) {
       msdm::fem::setup_from_case(base); // refuses impossible combinations before any output
       g.grains = 1;
       const msdm::AbrasionSim sim(g);
+      const msdm::reports::OutputFolder claim(out, writer); // checked and locked before a solve
       const double a = sim.hertz().half_width_m;
       if (writer)
         fmt::print("msdm-fem: {} snapshots of {} (contact half-width a = {:.4g} mm)\n",
@@ -286,6 +288,7 @@ int main(int argc, char** argv) {
     // The case must be one `msdm run` accepts too (one set of [solver] rules, and a material
     // without a finite stable step refused by key rather than failing inside deal.II).
     (void)msdm::build_pressed_sand(c);
+    const msdm::reports::OutputFolder claim(out, writer); // checked and locked before a solve
     const SolvedCase r =
         solve_and_write(c, comm, out, {{"inputs", nlohmann::json::parse(c.toml_json)}});
     if (writer) {
