@@ -29,7 +29,8 @@ execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJEC
 if(NOT git_rc EQUAL 0 OR NOT MSDM_COMMIT)
   set(MSDM_COMMIT "unknown")
 endif()
-target_compile_definitions(msdm_core PUBLIC MSDM_VERSION="${PROJECT_VERSION}+${MSDM_COMMIT}")
+configure_file(src/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
+target_sources(msdm_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
 target_link_libraries(msdm_core
   PUBLIC tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX Eigen3::Eigen fmt::fmt
   PRIVATE msdm_build_flags)

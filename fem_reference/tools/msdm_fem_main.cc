@@ -11,6 +11,7 @@
 #include "msdm/abrasion.hpp"
 #include "msdm/input_error.hpp"
 #include "msdm/pressed_sand.hpp"
+#include "msdm/version.hpp"
 #include "msdm_fem/case_setup.hpp"
 #include "msdm_reports/atomic_file.hpp"
 #include "msdm_reports/output_folder.hpp"

@@ -11,6 +11,7 @@
 #include "msdm/memory_budget.hpp"
 #include "msdm/parallel.hpp"
 #include "msdm/pressed_sand.hpp"
+#include "msdm/version.hpp"
 #include "run_g65.hpp"
 #include "run_pressed_sand.hpp"
 

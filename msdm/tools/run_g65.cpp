@@ -2,6 +2,7 @@
 
 #include "msdm/abrasion.hpp"
 #include "msdm/parallel.hpp"
+#include "msdm/version.hpp"
 #include "msdm_reports/atomic_file.hpp"
 #include "msdm_reports/frame_vtu.hpp"
 #include "msdm_reports/lattice_vtu.hpp"

@@ -3,6 +3,7 @@
 #include "msdm/calibration.hpp"
 #include "msdm/parallel.hpp"
 #include "msdm/pressed_sand.hpp"
+#include "msdm/version.hpp"
 #include "msdm_reports/atomic_file.hpp"
 #include "msdm_reports/lattice_vtu.hpp"
 #include "msdm_reports/output_folder.hpp"

@@ -4,6 +4,7 @@
 #include "msdm/parallel.hpp"
 #include "msdm/strain.hpp"
 #include "msdm/thesis_code.hpp"
+#include "msdm/version.hpp"
 #include "msdm_reports/atomic_file.hpp"
 #include "msdm_reports/frame_vtu.hpp"
 #include "msdm_reports/lattice_vtu.hpp"

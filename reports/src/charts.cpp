@@ -22,6 +22,7 @@
 #include <vtkPlot.h>
 #include <vtkPointData.h>
 #include <vtkProperty.h>
+#include <vtkRect.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkTable.h>
@@ -58,15 +59,18 @@ Ptr<vtkTable> xy_table(const std::string& x_name, const std::string& y_name,
 
 } // namespace
 
-void render_line_chart(const fs::path& png, const std::string& title, const std::string& x_label,
-                       const std::string& y_label, const std::vector<ChartSeries>& series,
-                       bool log_x, bool log_y) {
-  auto view = Ptr<vtkContextView>::New();
-  view->GetRenderer()->SetBackground(1, 1, 1);
-  view->GetRenderWindow()->SetOffScreenRendering(1);
-  view->GetRenderWindow()->SetSize(760, 520);
+namespace {
+
+// One chart into 'view', filling it or the rectangle 'rect' (pixels, from the lower left).
+void add_chart(vtkContextView* view, const vtkRectf* rect, const std::string& title,
+               const std::string& x_label, const std::string& y_label,
+               const std::vector<ChartSeries>& series, bool log_x, bool log_y) {
   auto chart = Ptr<vtkChartXY>::New();
   view->GetScene()->AddItem(chart);
+  if (rect) {
+    chart->SetAutoSize(false);
+    chart->SetSize(*rect);
+  }
   chart->SetTitle(title);
   chart->SetShowLegend(true);
   chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(x_label);
@@ -132,6 +136,42 @@ void render_line_chart(const fs::path& png, const std::string& title, const std:
       seg->SetLegendVisibility(false);
     }
   }
+}
+
+} // namespace
+
+void render_line_chart(const fs::path& png, const std::string& title, const std::string& x_label,
+                       const std::string& y_label, const std::vector<ChartSeries>& series,
+                       bool log_x, bool log_y) {
+  auto view = Ptr<vtkContextView>::New();
+  view->GetRenderer()->SetBackground(1, 1, 1);
+  view->GetRenderWindow()->SetOffScreenRendering(1);
+  view->GetRenderWindow()->SetSize(760, 520);
+  add_chart(view, nullptr, title, x_label, y_label, series, log_x, log_y);
+  write_png(view->GetRenderWindow(), png);
+}
+
+void render_chart_panels(const fs::path& png, const std::string& title,
+                         const std::vector<ChartPanel>& panels) {
+  const int w = 620, h = 500, top = 44;
+  const int n = int(panels.size());
+  auto view = Ptr<vtkContextView>::New();
+  view->GetRenderer()->SetBackground(1, 1, 1);
+  view->GetRenderWindow()->SetOffScreenRendering(1);
+  view->GetRenderWindow()->SetSize(w * n, h + top);
+  for (int k = 0; k < n; ++k) {
+    const ChartPanel& p = panels[std::size_t(k)];
+    const vtkRectf rect(float(k * w), 0.0f, float(w), float(h));
+    add_chart(view, &rect, p.title, p.x_label, p.y_label, p.series, p.log_x, p.log_y);
+  }
+  auto text = Ptr<vtkTextActor>::New();
+  text->SetInput(title.c_str());
+  text->GetTextProperty()->SetFontSize(20);
+  text->GetTextProperty()->SetBold(true);
+  text->GetTextProperty()->SetColor(0, 0, 0);
+  text->GetTextProperty()->SetJustificationToCentered();
+  text->SetDisplayPosition(w * n / 2, h + 12);
+  view->GetRenderer()->AddActor2D(text);
   write_png(view->GetRenderWindow(), png);
 }
 

@@ -24,19 +24,6 @@ namespace msdm::validation {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
-const char* verdict_name(Verdict v) {
-  switch (v) {
-  case Verdict::holds:
-    return "holds";
-  case Verdict::does_not_hold:
-    return "does not hold";
-  case Verdict::unresolved:
-    return "unresolved";
-  default:
-    return "untestable";
-  }
-}
-
 namespace {
 
 // A TOML value written back as TOML text (for a CaseOverride).

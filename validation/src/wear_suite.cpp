@@ -169,8 +169,33 @@ std::string join(const std::vector<double>& v) {
 
 } // namespace
 
+namespace {
+ClaimOutcome judge(const WearClaimSpec& c, const std::vector<SweepRow>& rows,
+                   const std::string& wear_column);
+} // namespace
+
 ClaimOutcome check_claim(const WearClaimSpec& c, const std::vector<SweepRow>& rows,
                          const std::string& wear_column) {
+  ClaimOutcome o = judge(c, rows, wear_column);
+  o.verdict = o.holds ? Verdict::holds : Verdict::does_not_hold;
+  // Nothing wore (or no sand was damaged) in any run the claim reads: an order or a trend of
+  // zeros is no evidence either way.
+  const std::string column = c.check == "sand_hardness" ? "mean_sand_damage_pct" : wear_column;
+  bool any = false;
+  for (const auto& [name, se] : mean_series(c, rows, column))
+    for (double v : se.y)
+      any = any || v != 0.0;
+  if (!any) {
+    o.holds = false;
+    o.verdict = Verdict::untestable;
+    o.detail = "nothing wore in any run (" + column + " 0 everywhere): " + o.detail;
+  }
+  return o;
+}
+
+namespace {
+ClaimOutcome judge(const WearClaimSpec& c, const std::vector<SweepRow>& rows,
+                   const std::string& wear_column) {
   ClaimOutcome o;
   o.id = c.id;
   o.check = c.check;
@@ -304,8 +329,6 @@ ClaimOutcome check_claim(const WearClaimSpec& c, const std::vector<SweepRow>& ro
   o.detail = detail;
   return o;
 }
-
-namespace {
 
 // Archard: wear ~ load x sliding distance / hardness (Table 5-1 HRC as the hardness index; the
 // distance is the same for every run of a sweep, so speed does not enter).

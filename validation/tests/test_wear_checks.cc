@@ -76,6 +76,28 @@ TEST(WearChecks, RankingLinearAndMaximum) {
   EXPECT_TRUE(check_claim(sand, rows, "volume_loss").holds);
 }
 
+// Nothing wore anywhere: a ranking or a trend of zeros is untestable, not "does not hold"; one
+// run that wore makes the claim testable again (and then it fails here).
+TEST(WearChecks, AllZeroWearIsUntestable) {
+  const std::vector<std::string> mats{"A", "B"};
+  const auto zeros = table(mats, {1, 2, 3}, [](std::size_t, double) { return 0.0; });
+  for (const char* check : {"ranking", "linear", "rises"}) {
+    const ClaimOutcome o = check_claim({"c", "s", check, "load_N", mats}, zeros, "volume_loss");
+    EXPECT_EQ(o.verdict, Verdict::untestable) << check;
+    EXPECT_FALSE(o.holds) << check;
+    EXPECT_NE(o.detail.find("nothing wore"), std::string::npos) << o.detail;
+  }
+  const auto one =
+      table(mats, {1, 2, 3}, [](std::size_t m, double L) { return m == 1 && L == 3 ? 1.0 : 0.0; });
+  const ClaimOutcome o = check_claim({"c", "s", "ranking", "load_N", mats}, one, "volume_loss");
+  EXPECT_EQ(o.verdict, Verdict::does_not_hold);
+  EXPECT_EQ(std::string(verdict_name(o.verdict)), "does not hold");
+  const auto ordered =
+      table(mats, {1, 2, 3}, [](std::size_t m, double L) { return (2.0 - double(m)) * L; });
+  EXPECT_EQ(check_claim({"c", "s", "ranking", "load_N", mats}, ordered, "volume_loss").verdict,
+            Verdict::holds);
+}
+
 TEST(WearChecks, UnfinishedRunIsAnError) {
   auto rows = table({"A", "B"}, {1, 2}, [](std::size_t, double L) { return L; });
   rows[1]["status"] = "not run";

@@ -59,7 +59,7 @@ FigureSuiteSpec read_figure_suite(const std::string& path) {
   for (const toml::table* t : tables("figure")) {
     TomlReader r(*t, path, "figure", int(t->source().begin.line));
     r.allow({"id", "kind", "sweep", "case", "x", "y", "series", "values", "title", "x_label",
-             "y_label", "thesis", "claims", "log_x", "frames"});
+             "y_label", "thesis", "claims", "log_x", "frames", "beside"});
     FigureSpec f;
     f.id = r.string("id");
     if (!ids.insert(f.id).second)
@@ -79,6 +79,9 @@ FigureSuiteSpec read_figure_suite(const std::string& path) {
       f.x_label = r.string("x_label");
       f.y_label = r.string("y_label");
       f.log_x = r.boolean("log_x", false);
+      if (r.has("beside"))
+        for (const TomlReader::ArrayItem& item : r.array_items("beside"))
+          f.beside.push_back(r.item_reader(item).string("beside"));
     } else {
       f.case_file = resolve(r, "case");
     }
@@ -88,6 +91,14 @@ FigureSuiteSpec read_figure_suite(const std::string& path) {
     f.frames = int(r.integer("frames", 4, 2, 12, "frames in the PNG strip"));
     s.figures.push_back(f);
   }
+  for (const FigureSpec& f : s.figures)
+    for (const std::string& id : f.beside) {
+      const auto it = std::find_if(s.figures.begin(), s.figures.end(),
+                                   [&](const FigureSpec& g) { return g.id == id; });
+      if (it == s.figures.end() || it->kind != "curves" || id == f.id)
+        throw InputError({path, 0}, "figure.beside", "\"" + id + "\"",
+                         "figure " + f.id + ": the id of another curves figure of this file");
+    }
   return s;
 }
 
@@ -96,6 +107,7 @@ namespace {
 struct ClaimLine {
   std::string id, check;
   bool holds = false;
+  Verdict verdict = Verdict::does_not_hold;
   std::string detail;
 };
 
@@ -104,6 +116,8 @@ struct FigureResult {
   std::string png, csv, extra; // file names in the output folder ("" when not written)
   std::string got;             // what we got, one sentence
   std::vector<ClaimLine> claims;
+  reports::ChartPanel
+      panel;         // curves: what the PNG shows, for a figure that draws it beside its own
   double ink = -1.0; // share of non-background pixels of the PNG (-1: not drawn)
   std::string problem;
 };
@@ -157,7 +171,7 @@ void check_claims(const FigureSpec& f, const std::vector<WearClaimSpec>& claims,
       throw std::runtime_error(fmt::format(
           "figure {}: no claim {} across {} by {} in the claims file", f.id, id, f.x, f.series));
     const ClaimOutcome o = check_claim(*found, rows, "volume_loss");
-    res.claims.push_back({id, found->check, o.holds, o.detail});
+    res.claims.push_back({id, found->check, o.holds, o.verdict, o.detail});
   }
 }
 
@@ -191,6 +205,7 @@ void curves(const FigureSpec& f, const std::vector<SweepRow>& rows,
   res.csv = "fig" + f.id + ".csv";
   reports::write_text_atomically(out / res.csv, csv);
   check_claims(f, claims, rows, res);
+  res.panel = {f.title, f.x_label, f.y_label, chart, f.log_x, false};
   if (draw) {
     res.png = "fig" + f.id + ".png";
     reports::render_line_chart(out / res.png, f.title, f.x_label, f.y_label, chart, f.log_x);
@@ -228,8 +243,9 @@ void strain_maps(const FigureSpec& f, bool draw, FigureResult& res, const fs::pa
                         "{:.1f} %; whole specimen: sign agreement {:.1f} %",
                         100 * w.sign_agreement, w.pearson_r, 100 * w.rel_l2,
                         100 * c.whole.sign_agreement);
-  res.claims.push_back(
-      {"ch3_strain", "sign agreement >= 95 % in the window", w.sign_agreement >= 0.95, res.got});
+  const bool agree = w.sign_agreement >= 0.95;
+  res.claims.push_back({"ch3_strain", "sign agreement >= 95 % in the window", agree,
+                        agree ? Verdict::holds : Verdict::does_not_hold, res.got});
   if (draw) {
     std::sort(both.begin(), both.end());
     const double lo = both[std::size_t(0.01 * double(both.size() - 1))];
@@ -343,7 +359,7 @@ std::string verdicts(const FigureResult& r) {
   std::string s;
   for (const ClaimLine& c : r.claims)
     s += fmt::format("{}{} ({}): **{}**", s.empty() ? "" : "; ", c.id, c.check,
-                     c.holds ? "holds" : "does not hold");
+                     verdict_name(c.verdict));
   return s;
 }
 
@@ -360,8 +376,17 @@ int run_figures(const FigureSuiteSpec& spec, const FigureOptions& opt) {
         known += (known.empty() ? "" : ", ") + f.id;
       throw InputError({spec.file, 0}, "figure", id, "one of the figures' ids: " + known);
     }
-  for (const FigureSpec& f : spec.figures)
+  auto wanted = [&](const FigureSpec& f) {
     if (opt.only.empty() || std::find(opt.only.begin(), opt.only.end(), f.id) != opt.only.end())
+      return true;
+    for (const FigureSpec& g : spec.figures) // drawn beside a chosen figure
+      if (std::find(opt.only.begin(), opt.only.end(), g.id) != opt.only.end() &&
+          std::find(g.beside.begin(), g.beside.end(), f.id) != g.beside.end())
+        return true;
+    return false;
+  };
+  for (const FigureSpec& f : spec.figures)
+    if (wanted(f))
       chosen.push_back(&f);
   const WearSuiteSpec claims = read_wear_suite(spec.claims_file);
   for (const FigureSweep& sw : spec.sweeps)
@@ -407,6 +432,27 @@ int run_figures(const FigureSuiteSpec& spec, const FigureOptions& opt) {
     }
     results.push_back(r);
   }
+  // Figures with curves of other models beside their own: one PNG with a panel each, and every
+  // panel's verdicts, labelled by its figure.
+  for (FigureResult& r : results) {
+    if (r.spec->beside.empty())
+      continue;
+    std::vector<reports::ChartPanel> panels{r.panel};
+    for (const std::string& id : r.spec->beside)
+      for (const FigureResult& o : results)
+        if (o.spec->id == id) {
+          panels.push_back(o.panel);
+          for (ClaimLine c : o.claims) {
+            c.id = fmt::format("{} [{}]", c.id, o.spec->title);
+            r.claims.push_back(c);
+          }
+          r.got += fmt::format(". Beside it ({}): {}", o.spec->title, o.got);
+        }
+    if (draw) {
+      reports::render_chart_panels(opt.out / r.png, r.spec->title, panels);
+      r.ink = reports::png_ink_fraction(opt.out / r.png);
+    }
+  }
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   // figures.md: one line per figure; figures.json for CI.
@@ -428,7 +474,11 @@ int run_figures(const FigureSuiteSpec& spec, const FigureOptions& opt) {
                       csv_cell(r.got), verdicts(r));
     nlohmann::json cj = nlohmann::json::array();
     for (const ClaimLine& c : r.claims)
-      cj.push_back({{"id", c.id}, {"check", c.check}, {"holds", c.holds}, {"detail", c.detail}});
+      cj.push_back({{"id", c.id},
+                    {"check", c.check},
+                    {"holds", c.holds},
+                    {"verdict", verdict_name(c.verdict)},
+                    {"detail", c.detail}});
     js["figures"].push_back({{"id", f.id},
                              {"title", f.title},
                              {"png", r.png},
@@ -443,7 +493,7 @@ int run_figures(const FigureSuiteSpec& spec, const FigureOptions& opt) {
   for (const FigureResult& r : results)
     for (const ClaimLine& c : r.claims)
       md += fmt::format("- figure {}, {} ({}): {} -- {}\n", r.spec->id, c.id, c.check,
-                        c.holds ? "holds" : "does not hold", c.detail);
+                        verdict_name(c.verdict), c.detail);
   reports::write_text_atomically(opt.out / "figures.md", md);
   reports::write_text_atomically(opt.out / "figures.json", js.dump(2) + "\n");
 

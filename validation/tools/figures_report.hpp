@@ -23,6 +23,9 @@ struct FigureSpec {
   std::vector<std::string> values; // the series shown, in order
   std::string title, x_label, y_label, thesis;
   std::vector<std::string> claims; // ids of the claims file's claims checked on this figure
+  // curves: ids of other curve figures drawn beside this one in its PNG (other models of the
+  // same claim, each in its own units), their verdicts listed with this figure's
+  std::vector<std::string> beside;
   bool log_x = false;
   int frames = 4; // pass_movie: frames in the PNG strip
 };

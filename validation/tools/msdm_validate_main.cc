@@ -10,6 +10,7 @@
 #include "gate_junit.hpp"
 #include "msdm/g65_case.hpp"
 #include "msdm/input_error.hpp"
+#include "msdm/version.hpp"
 #include "msdm_reports/atomic_file.hpp"
 #include "msdm_reports/field_report.hpp"
 #include "msdm_reports/output_folder.hpp"

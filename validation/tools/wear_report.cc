@@ -10,8 +10,8 @@
 namespace msdm::validation {
 
 namespace {
-std::string verdict(bool holds) {
-  return holds ? "holds" : "does not hold";
+std::string verdict(const ClaimOutcome& o) {
+  return verdict_name(o.verdict);
 }
 std::string csv_cell(std::string s) {
   for (char& ch : s)
@@ -36,7 +36,7 @@ int write_wear_report(const WearSuiteSpec& spec, const WearSuiteResult& res,
   for (const std::string& l : res.calibration_lines)
     md += "- " + l + "\n";
   md += "\n| claim | check | sweep | variant | MSDM | numbers |\n|---|---|---|---|---|---|\n";
-  std::string csv = "claim,check,sweep,variant,holds,detail\n";
+  std::string csv = "claim,check,sweep,variant,holds,verdict,detail\n";
   nlohmann::json js = {{"tool", "msdm-validate wear"},
                        {"suite", spec.file},
                        {"calibration", res.calibration_lines},
@@ -44,14 +44,15 @@ int write_wear_report(const WearSuiteSpec& spec, const WearSuiteResult& res,
   nlohmann::json claims = nlohmann::json::array();
   auto row = [&](const ClaimOutcome& o) {
     md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", o.id, o.check, o.sweep, o.variant,
-                      verdict(o.holds), o.detail);
-    csv += fmt::format("{},{},{},{},{},{}\n", o.id, o.check, o.sweep, o.variant, o.holds ? 1 : 0,
-                       csv_cell(o.detail));
+                      verdict(o), o.detail);
+    csv += fmt::format("{},{},{},{},{},{},{}\n", o.id, o.check, o.sweep, o.variant, o.holds ? 1 : 0,
+                       verdict(o), csv_cell(o.detail));
     claims.push_back({{"claim", o.id},
                       {"check", o.check},
                       {"sweep", o.sweep},
                       {"variant", o.variant},
                       {"holds", o.holds},
+                      {"verdict", verdict(o)},
                       {"detail", o.detail},
                       {"metrics", o.metrics}});
   };
@@ -60,19 +61,24 @@ int write_wear_report(const WearSuiteSpec& spec, const WearSuiteResult& res,
   md += "\n## Archard baseline on the same runs\n\n| claim | check | sweep | Archard | numbers "
         "|\n|---|---|---|---|---|\n";
   for (const ClaimOutcome& o : res.archard) {
-    md += fmt::format("| {} | {} | {} | {} | {} |\n", o.id, o.check, o.sweep, verdict(o.holds),
-                      o.detail);
-    csv += fmt::format("{},{},{},Archard,{},{}\n", o.id, o.check, o.sweep, o.holds ? 1 : 0,
-                       csv_cell(o.detail));
+    md += fmt::format("| {} | {} | {} | {} | {} |\n", o.id, o.check, o.sweep, verdict(o), o.detail);
+    csv += fmt::format("{},{},{},Archard,{},{},{}\n", o.id, o.check, o.sweep, o.holds ? 1 : 0,
+                       verdict(o), csv_cell(o.detail));
   }
   md += "\n## MSDM against Archard\n\n";
   for (const ClaimOutcome& a : res.archard) {
-    const double m = res.metrics.at("wear." + a.sweep + "." + a.id + ".holds");
-    md += fmt::format("- {} ({}): MSDM {}, Archard {} -> {}\n", a.id, a.sweep, verdict(m > 0.5),
-                      verdict(a.holds),
-                      (m > 0.5) == a.holds ? "same verdict"
-                      : m > 0.5            ? "MSDM better"
-                                           : "Archard better");
+    const ClaimOutcome* m = nullptr;
+    for (const ClaimOutcome& o : res.outcomes)
+      if (!m && o.id == a.id && o.sweep == a.sweep && o.variant == "base")
+        m = &o;
+    if (!m)
+      continue;
+    md += fmt::format("- {} ({}): MSDM {}, Archard {} -> {}\n", a.id, a.sweep, verdict(*m),
+                      verdict(a),
+                      m->verdict == a.verdict        ? "same verdict"
+                      : m->verdict == Verdict::holds ? "MSDM better"
+                      : a.verdict == Verdict::holds  ? "Archard better"
+                                                     : "neither holds");
   }
   js["claims"] = claims;
   js["metrics"] = res.metrics;
@@ -100,7 +106,7 @@ int write_wear_report(const WearSuiteSpec& spec, const WearSuiteResult& res,
   fmt::print("msdm-validate wear: report in {} (summary.md, claims.csv, summary.json, junit.xml)\n",
              out.string());
   for (const ClaimOutcome& o : res.outcomes)
-    fmt::print("  {:<18} {:<10} {:<14} {}\n", o.id, o.variant, verdict(o.holds), o.detail);
+    fmt::print("  {:<18} {:<10} {:<14} {}\n", o.id, o.variant, verdict(o), o.detail);
   int unmet = 0;
   for (const GateResult& g : gates) {
     unmet += g.status == GateStatus::goal_not_met;

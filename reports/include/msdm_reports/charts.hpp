@@ -22,6 +22,16 @@ void render_line_chart(const std::filesystem::path& png, const std::string& titl
                        const std::vector<ChartSeries>& series, bool log_x = false,
                        bool log_y = false);
 
+// Several such charts side by side in one PNG under one title, each with its own axes (the
+// panels may show different models in different units).
+struct ChartPanel {
+  std::string title, x_label, y_label;
+  std::vector<ChartSeries> series;
+  bool log_x = false, log_y = false;
+};
+void render_chart_panels(const std::filesystem::path& png, const std::string& title,
+                         const std::vector<ChartPanel>& panels);
+
 // Frames (.vtu written by write_frame_vtu) side by side, sites and bonds coloured by body, one
 // caption per frame, the same view for all.
 void render_frame_strip(const std::filesystem::path& png, const std::string& title,

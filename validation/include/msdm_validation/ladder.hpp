@@ -6,6 +6,7 @@
 // load, the pooled ranking, linearity in load. The report shows which rung flips which verdict.
 
 #include "msdm/g65_case.hpp"
+#include "msdm_validation/verdict.hpp"
 
 #include <string>
 #include <vector>
@@ -27,10 +28,6 @@ struct LadderSpec {
 
 // Reads a ladder file; 'base = "other.toml"' takes the rungs (and materials) of another file.
 LadderSpec read_ladder(const std::string& path); // throws msdm::InputError
-
-// The verdict words used everywhere (docs/validation.md).
-enum class Verdict { does_not_hold = 0, holds = 1, unresolved = 2, untestable = 3 };
-const char* verdict_name(Verdict v);
 
 struct LadderClaim {
   std::string column; // "rank load 1", ..., "rank pooled", "linear"

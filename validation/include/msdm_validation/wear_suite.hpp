@@ -6,6 +6,7 @@
 // (robustness), and against an Archard baseline (wear ~ load x distance / hardness).
 
 #include "msdm/g65_case.hpp"
+#include "msdm_validation/verdict.hpp"
 
 #include <map>
 #include <string>
@@ -55,6 +56,9 @@ std::vector<SweepRow> read_sweep_csv(const std::string& path);
 struct ClaimOutcome {
   std::string id, check, sweep, variant; // variant: "base", "seed 2", "dt/2", ...
   bool holds = false;
+  // holds or does not hold; untestable when nothing wore in any run the claim reads (a ranking
+  // or a trend of zeros says nothing about the model).
+  Verdict verdict = Verdict::does_not_hold;
   std::string detail; // numbers behind the verdict, one line
   std::map<std::string, double> metrics;
 };
