@@ -404,12 +404,38 @@ void ThesisCodeReplica::contact(int P) {
     return;
   const int c0 = whole ? 1 : qq1_, c1 = whole ? NXm : qq_;
   const int r1 = whole ? NYm : NYm - 1;
+  // The program loops sand sites outside, metal sites inside. Here the loops are swapped: each
+  // force sum still receives its terms in the program's order (a sand site's over the metal
+  // sites in (ii, jj) order, a metal site's over the sand sites in (i, j) order), nothing read
+  // changes during the loop, so the sums are bit-identical, and a metal site outside the
+  // grain's box (widened by the 1.5-spacing filter and a margin for rounding) is skipped with
+  // four comparisons instead of nine distance tests.
+  double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
   for (int i = 1; i <= NXs; ++i)
     for (int j = 1; j <= NYs; ++j) {
-      SandSite& s = s_[si(P, i, j)];
-      for (int ii = c0; ii <= c1; ++ii)
-        for (int jj = 1; jj <= r1; ++jj) {
-          MetalSite& m = m_[mi(ii, jj)];
+      const Vec& r = s_[si(P, i, j)].R0;
+      if (r.x < xlo)
+        xlo = r.x;
+      if (r.x > xhi)
+        xhi = r.x;
+      if (r.y < ylo)
+        ylo = r.y;
+      if (r.y > yhi)
+        yhi = r.y;
+    }
+  constexpr double reach = 1.5 + 1e-6;
+  xlo -= reach;
+  xhi += reach;
+  ylo -= reach;
+  yhi += reach;
+  for (int ii = c0; ii <= c1; ++ii)
+    for (int jj = 1; jj <= r1; ++jj) {
+      MetalSite& m = m_[mi(ii, jj)];
+      if (!(m.R0.x >= xlo && m.R0.x <= xhi && m.R0.y >= ylo && m.R0.y <= yhi))
+        continue; // also NaN, which fails every pair's filter below
+      for (int i = 1; i <= NXs; ++i)
+        for (int j = 1; j <= NYs; ++j) {
+          SandSite& s = s_[si(P, i, j)];
           const double Lx = s.R0.x - m.R0.x;
           const double Ly = s.R0.y - m.R0.y;
           // Pairs further apart than 1.5 spacings cannot act (L <= 1 is false for them), and
@@ -442,7 +468,9 @@ void ThesisCodeReplica::transfer_sand_internal(int P) {
     }
 }
 
-void ThesisCodeReplica::metal_rest_of_substep() {
+// Flattened: the per-site and per-bond calls inlined, so the four bond copies of a site (their
+// square roots and divisions independent) can overlap in the pipeline.
+[[gnu::flatten]] void ThesisCodeReplica::metal_rest_of_substep() {
   ++substeps_;
   // 7.2-7.6 as one sweep over the columns. The program runs them as separate loops over every
   // site; here column i+1 is integrated (7.2-7.4) just before the bonds of column i are
