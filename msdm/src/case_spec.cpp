@@ -76,9 +76,13 @@ Material lookup_material(const MaterialTable& table, const TomlReader& r, const 
 }
 
 void read_lattice_section(const TomlReader& root, LatticeSpec& spec, int& refine,
-                          double default_mass_scale) {
+                          double default_mass_scale, SurfaceRule default_surface) {
   TomlReader r = root.table("lattice", true);
-  r.allow({"stencil", "plane", "spacing_m", "thickness_m", "refine", "mass_scale"});
+  r.allow({"stencil", "plane", "spacing_m", "thickness_m", "refine", "mass_scale", "surface"});
+  spec.surface = r.choice("surface", std::string(to_string(default_surface)),
+                          {"node_based", "uniform"}) == "node_based"
+                     ? SurfaceRule::node_based
+                     : SurfaceRule::uniform;
   spec.stencil = r.choice("stencil", "moore", {"moore", "von_neumann"}) == "moore"
                      ? Stencil::moore
                      : Stencil::von_neumann;
@@ -166,7 +170,7 @@ void read_pressed_sand(const TomlReader& root, const std::string& path, PressedS
   c.materials_file = resolve_materials_file(root, path);
   const MaterialTable table = read_materials(c.materials_file);
 
-  read_lattice_section(root, c.lattice, c.refine, 1.0);
+  read_lattice_section(root, c.lattice, c.refine, 1.0, SurfaceRule::node_based);
   read_bond_law_section(root, c.lattice.law);
 
   TomlReader block = root.table("block", true);

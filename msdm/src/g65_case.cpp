@@ -123,7 +123,9 @@ void read_physical(const TomlReader& root, G65Case& c, std::string& material) {
   root.allow({"problem", "title", "preset", "materials", "lattice", "bond_law", "specimen", "sand",
               "wheel", "wear", "run", "output", "sweep"});
   // Mass scaling default: the one global time-compression factor (docs/g65.md).
-  read_lattice_section(root, c.lattice, c.refine, 4000.0);
+  // uniform until the wear claims are rerun on the final numerics (issue 14); node_based is
+  // there to be asked for (docs/g65.md).
+  read_lattice_section(root, c.lattice, c.refine, 4000.0, SurfaceRule::uniform);
   read_bond_law_section(root, c.lattice.law);
 
   TomlReader sp = root.table("specimen", true);
@@ -368,20 +370,20 @@ std::string material_text(const Material& m) {
 std::string canonical_case_text(const G65Case& c) {
   // Reminders that a new field needs a place below (sizes on this platform, x86-64 libstdc++).
   static_assert(sizeof(Material) == 136, "Material changed: update material_text()");
-  static_assert(sizeof(LatticeSpec) == 48, "LatticeSpec changed: update canonical_case_text()");
-  static_assert(sizeof(G65Case) == 840, "G65Case changed: update canonical_case_text()");
+  static_assert(sizeof(LatticeSpec) == 56, "LatticeSpec changed: update canonical_case_text()");
+  static_assert(sizeof(G65Case) == 848, "G65Case changed: update canonical_case_text()");
   const LatticeSpec& l = c.lattice;
   const ThesisCodeSwitches& q = c.thesis_code;
   std::string switches;
   for (std::size_t k = 0; k < thesis_code_switch_info().size(); ++k)
     switches += switch_value(q, k) + ",";
   return fmt::format(
-      "preset={}|lattice={},{},{:a},{:a},{:a},{},{},{},{:a}|refine={}|specimen={}|sand={}|"
+      "preset={}|lattice={},{},{:a},{:a},{:a},{},{},{},{:a},{}|refine={}|specimen={}|sand={}|"
       "reinforcement={}|sites={}x{}|grain={}|grains={}|fraction={:a}|particle_sites={}|"
       "microstructure_seed={}|wheel={:a},{:a},{:a},{:a},{:a},{:a},{:a}|depth={}|wear={},{},{}|"
       "dt={:a},{:a},{:a}|seed={}|max_steps={}|thesis_code={}{:a},{}",
       c.preset, int(l.stencil), int(l.plane), l.l0_m, l.t_m, l.mass_scale, int(l.law.plasticity),
-      int(l.law.yield), int(l.law.fracture), l.interface_strength_Pa, c.refine,
+      int(l.law.yield), int(l.law.fracture), l.interface_strength_Pa, int(l.surface), c.refine,
       material_text(c.specimen), material_text(c.sand),
       c.reinforcement_fraction > 0.0 ? material_text(c.reinforcement) : std::string("none"), c.nx,
       c.ny, c.grain_n, c.grains, c.reinforcement_fraction, c.reinforcement_sites,

@@ -5,6 +5,10 @@
 
 namespace msdm {
 
+std::string_view to_string(SurfaceRule r) {
+  return r == SurfaceRule::node_based ? "node_based" : "uniform";
+}
+
 std::size_t Lattice::bond_index(std::size_t site, int dir) const {
   if (kOwns[dir])
     return bond(site, kOwnedSlot[dir]);
@@ -72,6 +76,24 @@ BondParams make_bond_params(const LatticeSpec& spec, const Material& a, const Ma
   return p;
 }
 
+namespace {
+// A bond that stands for half as much material: every stiffness and force halved, strains and
+// lengths kept, so it yields and breaks at the same strains as a whole one.
+BondParams halved(BondParams p) {
+  p.k_e_N_m *= 0.5;
+  p.k_p_N_m *= 0.5;
+  p.H_N_m *= 0.5;
+  p.k_c_N_m *= 0.5;
+  if (p.inv_ke_plus_H != 0.0)
+    p.inv_ke_plus_H *= 2.0;
+  if (p.f_y0_N != kNever)
+    p.f_y0_N *= 0.5;
+  if (p.f_interface_N != kNever)
+    p.f_interface_N *= 0.5;
+  return p;
+}
+} // namespace
+
 Lattice build_lattice(const LatticeSpec& spec, std::vector<Material> phases,
                       const std::vector<BodyLayout>& layouts) {
   if (phases.empty() || phases.size() > 255)
@@ -113,7 +135,16 @@ Lattice build_lattice(const LatticeSpec& spec, std::vector<Material> phases,
         if (lat.phase[s] >= nph)
           throw std::invalid_argument("build_lattice: phase index out of range");
         lat.body[s] = std::uint8_t(bi);
-        lat.mass[s] = lat.phases[lat.phase[s]].rho_kg_m3 * cell_volume * spec.mass_scale;
+        // node_based: the site's share of the cells around it (1, 1/2 on an edge, 1/4 at a
+        // corner).
+        double share = 1.0;
+        if (spec.surface == SurfaceRule::node_based) {
+          if (b.nx > 1 && (i == 0 || i + 1 == b.nx))
+            share *= 0.5;
+          if (b.ny > 1 && (j == 0 || j + 1 == b.ny))
+            share *= 0.5;
+        }
+        lat.mass[s] = share * lat.phases[lat.phase[s]].rho_kg_m3 * cell_volume * spec.mass_scale;
         for (int d = 0; d < ndir; ++d) {
           const int qi = i + kDirections[d].di, qj = j + kDirections[d].dj;
           if (qi >= 0 && qi < b.nx && qj >= 0 && qj < b.ny)
@@ -128,8 +159,8 @@ Lattice build_lattice(const LatticeSpec& spec, std::vector<Material> phases,
   lat.fx.assign(n, 0.0);
   lat.fy.assign(n, 0.0);
 
-  // Bond classes: one per (phase a, phase b, nearest/diagonal).
-  std::vector<int> class_of(nph * nph * 2, -1);
+  // Bond classes: one per (phase a, phase b, nearest/diagonal, along an edge or not).
+  std::vector<int> class_of(nph * nph * 4, -1);
   lat.bond_class.assign(n * nown, 0);
   lat.bond_flags.assign(n * nown, 0);
   lat.rest_m.assign(n * nown, 0.0);
@@ -142,12 +173,23 @@ Lattice build_lattice(const LatticeSpec& spec, std::vector<Material> phases,
       if (q == kNoSite)
         continue;
       const bool diag = kDirections[d].diagonal;
-      const std::size_t key = (lat.phase[s] * nph + lat.phase[q]) * 2 + (diag ? 1 : 0);
+      // Along an edge of its body: a horizontal bond in the bottom or top row, a vertical one
+      // in the first or last column (both ends on that edge).
+      bool edge = false;
+      if (spec.surface == SurfaceRule::node_based && !diag) {
+        const Body& b = lat.bodies[lat.body[s]];
+        const std::size_t local = s - b.first_site;
+        const int i = int(local % std::size_t(b.nx)), j = int(local / std::size_t(b.nx));
+        edge = kDirections[d].dj == 0 ? (j == 0 || j + 1 == b.ny) : (i == 0 || i + 1 == b.nx);
+      }
+      const std::size_t key =
+          ((lat.phase[s] * nph + lat.phase[q]) * 2 + (diag ? 1 : 0)) * 2 + (edge ? 1 : 0);
       if (class_of[key] < 0) {
         class_of[key] = int(lat.bond_classes.size());
-        lat.bond_classes.push_back(make_bond_params(spec, lat.phases[lat.phase[s]],
-                                                    lat.phases[lat.phase[q]],
-                                                    lat.phase[s] == lat.phase[q], diag));
+        const BondParams p =
+            make_bond_params(spec, lat.phases[lat.phase[s]], lat.phases[lat.phase[q]],
+                             lat.phase[s] == lat.phase[q], diag);
+        lat.bond_classes.push_back(edge ? halved(p) : p);
       }
       const std::size_t bi = lat.bond(s, slot);
       lat.bond_class[bi] = std::uint8_t(class_of[key]);

@@ -262,6 +262,7 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
       {"lattice",
        {{"stencil", std::string(to_string(c.lattice.stencil))},
         {"plane", std::string(to_string(c.lattice.plane))},
+        {"surface", std::string(to_string(c.lattice.surface))},
         {"spacing_m", c.lattice.l0_m},
         {"thickness_m", c.lattice.t_m},
         {"mass_scale", c.lattice.mass_scale},

@@ -56,6 +56,7 @@ int run_pressed_sand(const PressedSandCase& c, const RunOptions& opt) {
       {"lattice",
        {{"stencil", std::string(to_string(c.lattice.stencil))},
         {"plane", std::string(to_string(c.lattice.plane))},
+        {"surface", std::string(to_string(c.lattice.surface))},
         {"spacing_m", c.lattice.l0_m},
         {"thickness_m", c.lattice.t_m},
         {"refine", c.refine},

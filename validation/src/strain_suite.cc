@@ -3,6 +3,7 @@
 #include "msdm/abrasion.hpp"
 #include "msdm/input_error.hpp"
 #include "msdm/pressed_sand.hpp"
+#include "msdm/strain.hpp"
 #include "msdm/toml_reader.hpp"
 #include "msdm_fem/case_setup.hpp"
 
@@ -81,10 +82,24 @@ SuiteSpec read_suite(const std::string& path) {
   return spec;
 }
 
-std::vector<bool> contact_window(const std::vector<Point2>& at, double w, double top) {
-  std::vector<bool> m(at.size());
-  for (std::size_t k = 0; k < at.size(); ++k)
-    m[k] = std::abs(at[k].x) <= 1.5 * w && at[k].y >= top - 1.5 * w;
+std::vector<bool> contact_window(int nx, int ny, int grain_width_sites) {
+  // |x| <= 1.5 w and top - y <= 1.5 w in doubled site units: integers, no rounding at the edge.
+  std::vector<bool> m(std::size_t(nx) * ny);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      m[std::size_t(j) * nx + i] = std::abs(2 * i - (nx - 1)) <= 3 * grain_width_sites &&
+                                   2 * (ny - 1 - j) <= 3 * grain_width_sites;
+  return m;
+}
+
+std::vector<bool> corner_disks(int nx, int ny, int corner_x2, int radius2) {
+  std::vector<bool> m(std::size_t(nx) * ny);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const long x2 = 2 * i - (nx - 1), y2 = 2 * (ny - 1 - j);
+      const long dl = x2 + corner_x2, dr = x2 - corner_x2, r2 = long(radius2) * radius2;
+      m[std::size_t(j) * nx + i] = dl * dl + y2 * y2 <= r2 || dr * dr + y2 * y2 <= r2;
+    }
   return m;
 }
 
@@ -94,18 +109,43 @@ double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-// The case refined by r (the case file itself must be at refine 1).
+// The case refined by r (the case file itself must be at refine 1), nested: the sites of each
+// level are sites of the next, the block and the grain span the same region at every level.
 PressedSandCase refined(const PressedSandCase& base, int r) {
   PressedSandCase c = base;
   c.refine = r;
-  c.nx = base.nx * r;
-  c.ny = base.ny * r;
-  c.grain_n = base.grain_n * r;
+  c.nx = (base.nx - 1) * r + 1;
+  c.ny = (base.ny - 1) * r + 1;
+  c.grain_n = (base.grain_n - 1) * r + 1;
   c.lattice.l0_m = base.lattice.l0_m / r;
   return c;
 }
 
-SiteField run_msdm(const PressedSandCase& c, std::size_t& iterations, double& seconds) {
+// Where the window and the corner disks are, in the sites of one level.
+struct WindowGeometry {
+  int width_sites = 0; // w, the window's unit, in spacings
+  int corner_x2 = 0;   // the grain corners' distance from the centre line, in half spacings
+  int radius2 = 0;     // the corner disks' radius (two thesis spacings), in half spacings
+};
+
+// A case as read (its own refine r0 applied by the reader): w = n spacings, corners at the
+// grain's outer sites, disks of two unrefined spacings.
+WindowGeometry window_of(const PressedSandCase& c) {
+  return {c.grain_n, c.grain_n - 1, 4 * c.refine};
+}
+
+void mark_window(SiteField& f, const WindowGeometry& g) {
+  f.window = contact_window(f.nx, f.ny, g.width_sites);
+  f.corners = corner_disks(f.nx, f.ny, g.corner_x2, g.radius2);
+  f.window_no_corners.resize(f.window.size());
+  for (std::size_t k = 0; k < f.window.size(); ++k) {
+    f.window_no_corners[k] = f.window[k] && !f.corners[k];
+    f.corners[k] = f.corners[k] && f.window[k];
+  }
+}
+
+SiteField run_msdm(const PressedSandCase& c, const WindowGeometry& g, std::size_t& iterations,
+                   double& seconds) {
   const auto t0 = Clock::now();
   PressedSandProblem prob = build_pressed_sand(c);
   const PressedSandResult res = solve_pressed_sand(prob, c);
@@ -118,14 +158,79 @@ SiteField run_msdm(const PressedSandCase& c, std::size_t& iterations, double& se
   SiteField f;
   f.nx = b.nx;
   f.ny = b.ny;
-  double top = -INFINITY;
   for (std::size_t s = b.first_site; s < b.first_site + b.size(); ++s) {
     f.at.push_back({lat.X[s], lat.Y[s]});
     f.tr_eps.push_back(res.site_strain.tr_eps[s]);
-    top = std::max(top, lat.Y[s]);
   }
-  f.window = contact_window(f.at, c.grain_n * c.lattice.l0_m, top);
+  mark_window(f, g);
+  f.lattice = std::make_shared<const Lattice>(lat);
   return f;
+}
+
+// MSDM's site estimator on another solution's displacements at the block's sites.
+std::vector<double> lattice_estimator(const Lattice& solved,
+                                      const std::vector<dealii::Tensor<1, 2>>& u) {
+  Lattice lat = solved;
+  const Body& b = lat.bodies[PressedSandProblem::kBlock];
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    const std::size_t s = b.first_site + k;
+    lat.x[s] = lat.X[s] + u[k][0];
+    lat.y[s] = lat.Y[s] + u[k][1];
+  }
+  const SiteStrain st = site_volumetric_strain(lat);
+  return std::vector<double>(st.tr_eps.begin() + std::ptrdiff_t(b.first_site),
+                             st.tr_eps.begin() + std::ptrdiff_t(b.first_site + b.size()));
+}
+
+// Cell averages of tr(eps) over the window's lattice cells: MSDM's area change of each cell,
+// and the continuum's exact average, the flux of u through the cell's edges over its area
+// (Gauss-Legendre, three points on each of the 'segments' element edges an edge spans, exact
+// for the FEM's polynomial u). Cell centres in 'at'.
+void cell_averages(const SiteField& f, const fem::ContactProblem& fine, int segments,
+                   std::vector<double>& msdm, std::vector<double>& cont, std::vector<Point2>& at) {
+  const Lattice& lat = *f.lattice;
+  const Body& b = lat.bodies[PressedSandProblem::kBlock];
+  const CellStrain cs = cell_volumetric_strain(lat);
+  const double h = lat.spec.l0_m;
+  static const double gx[3] = {-std::sqrt(0.6), 0.0, std::sqrt(0.6)};
+  static const double gw[3] = {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
+  // Integral of u_c along the edge from p to p + h e (e a unit axis, c the normal component).
+  auto edge = [&](double x0, double y0, bool along_x, int c) {
+    std::vector<dealii::Point<2>> pts;
+    std::vector<double> w;
+    const double seg = h / segments;
+    for (int k = 0; k < segments; ++k)
+      for (int q = 0; q < 3; ++q) {
+        const double t = (k + 0.5 + 0.5 * gx[q]) * seg;
+        pts.emplace_back(along_x ? x0 + t : x0, along_x ? y0 : y0 + t);
+        w.push_back(0.5 * seg * gw[q]);
+      }
+    const std::vector<dealii::Tensor<1, 2>> u = fine.displacement_at(pts);
+    double sum = 0.0;
+    for (std::size_t k = 0; k < u.size(); ++k)
+      sum += w[k] * u[k][c];
+    return sum;
+  };
+  for (std::size_t k = 0; k < cs.corners.size(); ++k) {
+    const auto& q = cs.corners[k];
+    if (q[0] < b.first_site || q[0] >= b.first_site + b.size())
+      continue;
+    bool inside = true;
+    for (std::size_t s : q)
+      inside = inside && f.window[s - b.first_site];
+    if (!inside)
+      continue;
+    double x0 = INFINITY, y0 = INFINITY;
+    for (std::size_t s : q) {
+      x0 = std::min(x0, lat.X[s]);
+      y0 = std::min(y0, lat.Y[s]);
+    }
+    const double flux = edge(x0 + h, y0, false, 0) - edge(x0, y0, false, 0) +
+                        edge(x0, y0 + h, true, 1) - edge(x0, y0, true, 1);
+    msdm.push_back(cs.area_change[k]);
+    cont.push_back(flux / (h * h));
+    at.push_back({x0 + 0.5 * h, y0 + 0.5 * h});
+  }
 }
 
 std::vector<dealii::Point<2>> to_points(const std::vector<Point2>& at) {
@@ -135,18 +240,22 @@ std::vector<dealii::Point<2>> to_points(const std::vector<Point2>& at) {
   return p;
 }
 
-// The continuum limit of the case's geometry: each site stands for an l0 x l0 cell, so the
-// block is nx l0 x ny l0 with its bottom on the bottom sites and the grain n l0 wide.
+// The continuum the lattice discretises: the region its sites span (node-based cells, docs/
+// decisions.md), the block (nx - 1) l0 x (ny - 1) l0 with its top on the top sites and the grain
+// (n - 1) l0 wide, as the same-node reference of case_setup has it, meshed r times finer.
+// Nested refinements of the lattice ((nx - 1) r + 1 sites) span the same region.
 fem::ProblemSetup continuum_setup(const PressedSandCase& base, int fem_refine) {
   PressedSandCase c = base;
   fem::ProblemSetup s = fem::setup_from_case(c);
   const double l0 = base.lattice.l0_m;
   const unsigned r = unsigned(fem_refine);
-  s.block = fem::MeshedRect::uniform(-0.5 * base.nx * l0, 0.0, base.nx * l0, base.ny * l0,
-                                     unsigned(base.nx) * r, unsigned(base.ny) * r);
-  const double w = base.grain_n * l0;
-  s.grain = fem::MeshedRect::uniform(-0.5 * w, base.ny * l0 + l0 / r, w, w,
-                                     unsigned(base.grain_n) * r, unsigned(base.grain_n) * r);
+  s.block = fem::MeshedRect::uniform(-0.5 * (base.nx - 1) * l0, 0.0, (base.nx - 1) * l0,
+                                     (base.ny - 1) * l0, unsigned(base.nx - 1) * r,
+                                     unsigned(base.ny - 1) * r);
+  const double w = (base.grain_n - 1) * l0;
+  s.grain =
+      fem::MeshedRect::uniform(-0.5 * w, (base.ny - 1) * l0 + l0 / r, w, w,
+                               unsigned(base.grain_n - 1) * r, unsigned(base.grain_n - 1) * r);
   s.grain_gap_m = l0 / r;
   return s;
 }
@@ -169,6 +278,16 @@ void solve_and_compare(Comparison& c, const fem::ProblemSetup& setup, Progress p
   const std::vector<bool> all(c.fem.size(), true);
   c.whole = compare_fields(c.msdm.tr_eps, c.fem, c.msdm.at, all);
   c.window = compare_fields(c.msdm.tr_eps, c.fem, c.msdm.at, c.msdm.window);
+  c.window_no_corners = compare_fields(c.msdm.tr_eps, c.fem, c.msdm.at, c.msdm.window_no_corners);
+  c.corners = compare_fields(c.msdm.tr_eps, c.fem, c.msdm.at, c.msdm.corners);
+  if (c.msdm.lattice) { // a static solve: its lattice is at rest, the estimator applies
+    c.fem_lattice_estimator =
+        lattice_estimator(*c.msdm.lattice, prob.displacement_at(to_points(c.msdm.at)));
+    c.like_window =
+        compare_fields(c.msdm.tr_eps, c.fem_lattice_estimator, c.msdm.at, c.msdm.window);
+    c.like_window_no_corners =
+        compare_fields(c.msdm.tr_eps, c.fem_lattice_estimator, c.msdm.at, c.msdm.window_no_corners);
+  }
 }
 } // namespace
 
@@ -183,7 +302,7 @@ Comparison run_comparison(const std::string& name, const std::string& case_file,
   const fem::ProblemSetup setup = fem::setup_from_case(pc); // refuses impossible combinations
   if (progress)
     progress(fmt::format("{} ({}): msdm", name, role(constants)));
-  c.msdm = run_msdm(pc, c.msdm_iterations, c.msdm_seconds);
+  c.msdm = run_msdm(pc, window_of(pc), c.msdm_iterations, c.msdm_seconds);
   solve_and_compare(c, setup, progress);
   return c;
 }
@@ -237,7 +356,7 @@ Comparison run_dynamic_snapshot(const std::string& name, const std::string& g65_
     f.at.push_back({lat.X[s], lat.Y[s]});
     f.tr_eps.push_back(strain.tr_eps[s]);
   }
-  f.window = contact_window(f.at, g.grain_n * g.lattice.l0_m, sim.surface_y_m());
+  mark_window(f, {g.grain_n, g.grain_n - 1, 4 * g.refine});
   c.msdm = f;
   c.msdm_seconds = seconds_since(t0);
 
@@ -270,13 +389,25 @@ ConvergenceStudy run_convergence(const SuiteSpec& spec, Progress progress) {
     const PressedSandCase c = refined(base, r);
     std::size_t its;
     double secs;
-    SiteField f = run_msdm(c, its, secs);
+    // The window and the corner disks fixed in physical units at every level.
+    SiteField f = run_msdm(c, {base.grain_n * r, (base.grain_n - 1) * r, 4 * r}, its, secs);
     if (progress)
       progress(fmt::format("convergence: sampling the fine FEM at {} sites", f.at.size()));
     std::vector<double> fem = fine.volumetric_strain_at(to_points(f.at));
     const std::vector<bool> all(f.at.size(), true);
     s.whole.push_back(compare_fields(f.tr_eps, fem, f.at, all));
     s.window.push_back(compare_fields(f.tr_eps, fem, f.at, f.window));
+    s.window_no_corners.push_back(compare_fields(f.tr_eps, fem, f.at, f.window_no_corners));
+    s.corners.push_back(compare_fields(f.tr_eps, fem, f.at, f.corners));
+    if (s.fem_refine % r != 0)
+      throw std::runtime_error(fmt::format(
+          "convergence: fem_refine {} is not a multiple of refine {}: the lattice cells would "
+          "cut the FEM's elements",
+          s.fem_refine, r));
+    std::vector<double> cm, cc;
+    std::vector<Point2> centres;
+    cell_averages(f, fine, s.fem_refine / r, cm, cc, centres);
+    s.cells.push_back(compare_fields(cm, cc, centres, std::vector<bool>(cm.size(), true)));
     s.h_m.push_back(c.lattice.l0_m);
     s.min_tr_eps.push_back(s.window.back().min_a);
     double sum = 0;
@@ -290,13 +421,17 @@ ConvergenceStudy run_convergence(const SuiteSpec& spec, Progress progress) {
     s.fields.push_back(std::move(f));
     s.fem.push_back(std::move(fem));
   }
-  std::vector<double> ew, ea;
-  for (std::size_t k = 0; k < s.refine.size(); ++k) {
-    ew.push_back(s.window[k].rel_l2);
-    ea.push_back(s.whole[k].rel_l2);
-  }
-  s.order_window = observed_order(s.h_m, ew);
-  s.order_whole = observed_order(s.h_m, ea);
+  // Observed order of one metric over the levels.
+  auto order = [&](const std::vector<FieldMetrics>& m) {
+    std::vector<double> e;
+    for (const FieldMetrics& f : m)
+      e.push_back(f.rel_l2);
+    return observed_order(s.h_m, e);
+  };
+  s.order_window = order(s.window);
+  s.order_whole = order(s.whole);
+  s.order_window_no_corners = order(s.window_no_corners);
+  s.order_cells = order(s.cells);
   const std::size_t n = s.refine.size();
   s.gci_mean_tr_eps =
       grid_convergence_index(s.mean_tr_eps[n - 1], s.mean_tr_eps[n - 2], s.mean_tr_eps[n - 3],
@@ -306,7 +441,16 @@ ConvergenceStudy run_convergence(const SuiteSpec& spec, Progress progress) {
 
 void add_metrics(std::map<std::string, double>& out, const Comparison& c) {
   const std::string p = c.name + "." + role(c.constants) + ".";
-  for (const auto& [where, m] : {std::pair{"whole", &c.whole}, std::pair{"window", &c.window}}) {
+  std::vector<std::pair<const char*, const FieldMetrics*>> parts = {
+      {"whole", &c.whole},
+      {"window", &c.window},
+      {"window_no_corners", &c.window_no_corners},
+      {"corners", &c.corners}};
+  if (!c.fem_lattice_estimator.empty()) {
+    parts.push_back({"like_estimator.window", &c.like_window});
+    parts.push_back({"like_estimator.window_no_corners", &c.like_window_no_corners});
+  }
+  for (const auto& [where, m] : parts) {
     const std::string q = p + where + ".";
     out[q + "rel_l2"] = m->rel_l2;
     out[q + "pearson_r"] = m->pearson_r;
@@ -323,8 +467,13 @@ void add_metrics(std::map<std::string, double>& out, const ConvergenceStudy& s) 
     out[p + "window.rel_l2." + r] = s.window[k].rel_l2;
     out[p + "whole.rel_l2." + r] = s.whole[k].rel_l2;
     out[p + "window.sign_agreement." + r] = s.window[k].sign_agreement;
+    out[p + "window_no_corners.rel_l2." + r] = s.window_no_corners[k].rel_l2;
+    out[p + "corners.rel_l2." + r] = s.corners[k].rel_l2;
+    out[p + "cells.rel_l2." + r] = s.cells[k].rel_l2;
   }
   out[p + "window.order"] = s.order_window;
+  out[p + "window_no_corners.order"] = s.order_window_no_corners;
+  out[p + "cells.order"] = s.order_cells;
   out[p + "whole.order"] = s.order_whole;
   if (s.gci_mean_tr_eps.valid)
     out[p + "gci_mean_tr_eps"] = s.gci_mean_tr_eps.gci_fine;

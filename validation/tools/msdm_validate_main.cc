@@ -226,13 +226,27 @@ int write_report(const Report& rep, const fs::path& out, const std::string& gate
   md += "| comparison | role | region | rel. L2 | Pearson r | sign agreement | max abs error (at, "
         "um) "
         "| most compressive points apart (um) |\n|---|---|---|---|---|---|---|---|\n";
-  for (const Comparison& c : rep.comparisons)
-    for (const auto& [where, m] : {std::pair{"whole", &c.whole}, std::pair{"window", &c.window}})
+  for (const Comparison& c : rep.comparisons) {
+    std::vector<std::pair<const char*, const FieldMetrics*>> parts = {
+        {"whole", &c.whole},
+        {"window (old metric, corners in)", &c.window},
+        {"window without the corner disks", &c.window_no_corners},
+        {"corner disks alone (not a goal)", &c.corners}};
+    if (!c.fem_lattice_estimator.empty()) {
+      parts.push_back({"window, like with like", &c.like_window});
+      parts.push_back({"window without corners, like with like", &c.like_window_no_corners});
+    }
+    for (const auto& [where, m] : parts)
       md += fmt::format("| {} | {} | {} | {:.2f} % | {:.4f} | {:.1f} % | {:.3g} ({:.0f}, {:.0f}) | "
                         "{:.1f} |\n",
                         c.name, role(c.constants), where, 100 * m->rel_l2, m->pearson_r,
                         100 * m->sign_agreement, m->max_abs_error, m->max_error_at.x * 1e6,
                         m->max_error_at.y * 1e6, m->min_distance_m * 1e6);
+  }
+  md += "\nCorner disks: two thesis spacings around each grain corner, where tr(eps) is "
+        "singular. Like with like: MSDM's own site estimator applied to the FEM's displacements "
+        "at the sites, against MSDM (the same-node comparison without the estimator mismatch "
+        "at the surface).\n";
   for (const std::string& n : rep.notes)
     md += "\n- " + n;
   if (rep.has_convergence) {
@@ -240,16 +254,22 @@ int write_report(const Report& rep, const fs::path& out, const std::string& gate
     md += fmt::format("\n\n## Convergence: {} ({}), against one FEM solution at {} elements per "
                       "spacing ({} dofs), continuum-limit geometry\n\n",
                       s.name, role(s.constants), s.fem_refine, s.fem_dofs);
-    md += "| refine | spacing (um) | window rel. L2 | whole rel. L2 | window sign agreement | "
-          "min tr(eps) in window | mean tr(eps) in window |\n|---|---|---|---|---|---|---|\n";
+    md +=
+        "| refine | spacing (um) | window rel. L2 (old, corners in) | window without corners | "
+        "cell averages | corner disks alone | whole rel. L2 | window sign agreement | min "
+        "tr(eps) in window | mean tr(eps) in window |\n|---|---|---|---|---|---|---|---|---|---|\n";
     for (std::size_t k = 0; k < s.refine.size(); ++k)
-      md += fmt::format("| {} | {:.3g} | {:.2f} % | {:.2f} % | {:.1f} % | {:.4e} | {:.4e} |\n",
+      md += fmt::format("| {} | {:.3g} | {:.2f} % | {:.2f} % | {:.2f} % | {:.2f} % | {:.2f} % | "
+                        "{:.1f} % | {:.4e} | {:.4e} |\n",
                         s.refine[k], s.h_m[k] * 1e6, 100 * s.window[k].rel_l2,
-                        100 * s.whole[k].rel_l2, 100 * s.window[k].sign_agreement, s.min_tr_eps[k],
-                        s.mean_tr_eps[k]);
-    md += fmt::format("\nObserved order (least squares over the levels): window {:.2f}, whole "
-                      "{:.2f}. ",
-                      s.order_window, s.order_whole);
+                        100 * s.window_no_corners[k].rel_l2, 100 * s.cells[k].rel_l2,
+                        100 * s.corners[k].rel_l2, 100 * s.whole[k].rel_l2,
+                        100 * s.window[k].sign_agreement, s.min_tr_eps[k], s.mean_tr_eps[k]);
+    md += fmt::format("\nObserved order (least squares over the levels): window {:.2f} (old), "
+                      "window without corners {:.2f}, cell averages {:.2f}, whole {:.2f}. "
+                      "Refinements nest ((nx - 1) r + 1 sites); the continuum is the region the "
+                      "sites span. ",
+                      s.order_window, s.order_window_no_corners, s.order_cells, s.order_whole);
     if (s.gci_mean_tr_eps.valid)
       md += fmt::format("GCI (Roache/Celik, Fs = 1.25) of the mean tr(eps) in the window on the "
                         "finest lattice: {:.2f} % (apparent order {:.2f}, extrapolated {:.4e}). "

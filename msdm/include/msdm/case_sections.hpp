@@ -8,9 +8,9 @@
 
 namespace msdm {
 
-// [lattice]: stencil, plane, spacing_m, thickness_m, refine, mass_scale.
+// [lattice]: stencil, plane, spacing_m, thickness_m, refine, mass_scale, surface.
 void read_lattice_section(const TomlReader& root, LatticeSpec& spec, int& refine,
-                          double default_mass_scale);
+                          double default_mass_scale, SurfaceRule default_surface);
 // [bond_law]: plasticity, yield, fracture.
 void read_bond_law_section(const TomlReader& root, BondLawOptions& law);
 // The 'materials' key (relative to the case file) or cases' materials.toml beside it.

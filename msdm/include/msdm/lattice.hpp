@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace msdm {
@@ -35,6 +36,15 @@ struct Body {
   std::size_t size() const { return std::size_t(nx) * ny; }
 };
 
+// How the lattice treats its boundary (docs/decisions.md). uniform: every bond has the full
+// stiffness of its direction and every site the mass of a whole cell (the thesis). node_based:
+// the lattice read as bilinear cells whose corners are the sites, so a nearest bond lying along
+// a body's edge belongs to one cell, not two, and has half the stiffness (its yield and
+// interface forces halved too, so every strain criterion is unchanged), and an edge site has
+// half, a corner site a quarter of a cell's mass. Applied to the bodies' initial edges.
+enum class SurfaceRule : std::uint8_t { uniform, node_based };
+std::string_view to_string(SurfaceRule r);
+
 struct LatticeSpec {
   Stencil stencil = Stencil::moore;
   PlaneMode plane = PlaneMode::stress;
@@ -46,6 +56,7 @@ struct LatticeSpec {
   // breaks once its force reaches c t L sigma_i, the force it carries when its own axial stress
   // is sigma_i (c: the direction's calibration constant). kNever: no interface criterion.
   double interface_strength_Pa = kNever;
+  SurfaceRule surface = SurfaceRule::uniform;
 };
 
 struct Lattice {

@@ -8,9 +8,11 @@
 //    one fine FEM solution of the continuum-limit geometry; observed order and GCI.
 
 #include "msdm/case_spec.hpp"
+#include "msdm/lattice.hpp"
 #include "msdm_validation/field_metrics.hpp"
 
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -22,14 +24,24 @@ struct SiteField {
   std::vector<Point2> at;
   std::vector<double> tr_eps;
   std::vector<bool> window; // the contact window
+  // The window without disks of two thesis spacings around the grain's two corners, where
+  // tr(eps) is singular and a point value depends on where the sites fall; and those disks.
+  std::vector<bool> window_no_corners, corners;
+  // The solved block lattice, for estimators applied to the reference's displacements.
+  std::shared_ptr<const Lattice> lattice;
 };
 
 struct Comparison {
   std::string name, constants; // constants: "lattice" (verification) or "material" (validation)
   std::string case_file;
   SiteField msdm;
-  std::vector<double> fem; // FEM tr_eps at the same sites
+  std::vector<double> fem; // FEM tr_eps at the same sites (its L2 projection)
   FieldMetrics whole, window;
+  FieldMetrics window_no_corners, corners;
+  // Like with like: MSDM's own site estimator applied to the FEM's displacements at the sites,
+  // against MSDM (the estimator mismatch at the surface removed).
+  std::vector<double> fem_lattice_estimator;
+  FieldMetrics like_window, like_window_no_corners;
   std::size_t msdm_iterations = 0;
   double msdm_seconds = 0, fem_seconds = 0;
   std::size_t fem_dofs = 0;
@@ -41,6 +53,11 @@ struct ConvergenceStudy {
   std::vector<double> h_m;
   std::vector<FieldMetrics> whole, window;
   double order_whole = 0, order_window = 0;
+  // Well posed: the window without the grain-corner disks (sites), and cell averages of the
+  // window's lattice cells against the continuum's exact cell averages (flux of u through the
+  // cell's edges over its area); the corner disks alone, reported, not a goal.
+  std::vector<FieldMetrics> window_no_corners, corners, cells;
+  double order_window_no_corners = 0, order_cells = 0;
   int fem_refine = 0;
   std::size_t fem_dofs = 0;
   // GCI of the mean tr(eps) over the window (the peak strain sits at the grain's corner
@@ -79,7 +96,12 @@ Comparison run_dynamic_snapshot(const std::string& name, const std::string& g65_
                                 const std::string& constants, Progress progress);
 
 // The contact window: |x| <= 1.5 w and within 1.5 w of the top, w the grain's width.
-std::vector<bool> contact_window(const std::vector<Point2>& at, double grain_width_m, double top_m);
+// The contact window of a block of nx x ny sites (row-major), exactly by site indices: within
+// 1.5 w of the centre line and of the top row, w = grain_width_sites spacings (an integer).
+std::vector<bool> contact_window(int nx, int ny, int grain_width_sites);
+// Sites within 'radius_sites' spacings of the grain's bottom corners, at +-corner_half_sites
+// spacings from the centre line on the top row (half-integers allowed: both given doubled).
+std::vector<bool> corner_disks(int nx, int ny, int corner_x2, int radius2);
 
 // Flat metric names for gates and reports, e.g. "moore_elastic.verification.window.rel_l2".
 void add_metrics(std::map<std::string, double>& out, const Comparison& c);
