@@ -21,7 +21,7 @@ build: configure
 	cmake --build $(BUILD) -j$(JOBS)
 
 test: build
-	ctest --test-dir $(BUILD) -LE slow --output-on-failure -j$(JOBS)
+	ctest --test-dir $(BUILD) -LE slow --output-on-failure -j$(JOBS) --output-junit ctest-junit.xml
 
 test-all: build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)

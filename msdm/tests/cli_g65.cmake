@@ -34,6 +34,18 @@ if(nframes LESS 5)
   message(FATAL_ERROR "single run: ${nframes} movie frames, expected at least 5")
 endif()
 
+# A folder of an earlier run is refused unless --overwrite, which clears it (issue 16).
+execute_process(COMMAND ${MSDM} run ${OUT}/single.toml --out ${OUT}/single --quiet
+                RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "is not empty" OR NOT err MATCHES "--overwrite")
+  message(FATAL_ERROR "rerun into a run folder: exit code ${rc}, expected 2\n${err}")
+endif()
+file(WRITE ${OUT}/single/movie/stale_frame.vtu "from an earlier run")
+run_ok(${MSDM} run ${OUT}/single.toml --out ${OUT}/single --quiet --overwrite)
+if(EXISTS ${OUT}/single/movie/stale_frame.vtu OR NOT EXISTS ${OUT}/single/summary.json)
+  message(FATAL_ERROR "--overwrite did not clear the folder or did not write the run")
+endif()
+
 # 2. A sweep straight through, and the same sweep interrupted and resumed. Enough grains that
 # the sweep takes a few seconds, so the interrupt after one second lands inside it.
 file(WRITE ${OUT}/sweep.toml "${head}[sand]\ngrains = 30\n[sweep]\nseed = [1, 2, 3]\n")

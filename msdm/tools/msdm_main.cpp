@@ -12,6 +12,7 @@
 #include "msdm/parallel.hpp"
 #include "msdm/pressed_sand.hpp"
 #include "msdm/version.hpp"
+#include "msdm_reports/output_folder.hpp"
 #include "run_g65.hpp"
 #include "run_pressed_sand.hpp"
 
@@ -120,6 +121,9 @@ int main(int argc, char** argv) {
       ->required();
   run->add_option("--out", out, "run folder to write (created if missing)")->required();
   run->add_flag("--quiet", quiet, "no progress output");
+  bool overwrite = false;
+  run->add_flag("--overwrite", overwrite,
+                "clear a non-empty --out folder first (without it, or --resume, it is refused)");
   run->add_flag("--resume", resume,
                 "g65: continue from the last checkpoint and skip sweep runs already finished");
   run->add_option("--jobs", jobs, "g65 sweeps: runs at once on this machine (default: cores)")
@@ -156,6 +160,16 @@ int main(int argc, char** argv) {
     if (*cal)
       return calibrate(material, stencil, plane, materials);
     const std::size_t memory_limit = max_memory.empty() ? 0 : parse_memory_size(max_memory);
+    // A folder of an earlier run is not written over silently: old frames or files would sit
+    // beside the new results. Every rank looks before any writes (barrier).
+    if (*run && !resume && !overwrite && reports::has_results(out))
+      throw InputError({}, "--out", "\"" + out.string() + "\"",
+                       "is not empty (an earlier run's folder?): give --overwrite to clear it "
+                       "first, --resume to continue it, or another folder");
+    if (*run && resume && overwrite)
+      throw InputError({}, "--overwrite", "(given)", "not with --resume");
+    if (mpi.size > 1)
+      MPI_Barrier(MPI_COMM_WORLD);
     if (read_problem_kind(case_file) == "g65") {
       const G65File gf = read_g65_case(case_file);
       // Before anything is allocated: the largest run, as many at once as will run here.
@@ -174,7 +188,7 @@ int main(int argc, char** argv) {
                    sim.stable_step().dt_critical_s, sim.steps_per_pass_estimate());
         return 0;
       }
-      tools::G65RunOptions opt{out, quiet, resume, jobs, mpi.rank, mpi.size};
+      tools::G65RunOptions opt{out, quiet, resume, overwrite, jobs, mpi.rank, mpi.size};
       return tools::run_g65(gf, opt);
     }
     const CaseFile cf = read_case(case_file);
@@ -185,7 +199,7 @@ int main(int argc, char** argv) {
                  prob.lattice.size(), prob.limit.dt_critical_s);
       return 0;
     }
-    tools::RunOptions opt{out, quiet};
+    tools::RunOptions opt{out, quiet, overwrite};
     return tools::run_pressed_sand(cf.pressed_sand, opt);
   } catch (const InputError& e) {
     fmt::print(stderr, "msdm: error: {}\n", e.what());

@@ -400,7 +400,11 @@ int run_g65(const G65File& f, const G65RunOptions& opt) {
   // Then the output folder: refused before any run if it cannot be one, locked while we write
   // (MPI: rank 0 holds the lock for all ranks).
   const reports::OutputFolder claim(opt.out, opt.rank == 0);
-  if (opt.resume) { // every reused result checked before any run starts
+  if (opt.overwrite && opt.rank == 0)
+    claim.clear_contents();
+  if (opt.ranks > 1)
+    MPI_Barrier(MPI_COMM_WORLD); // no rank writes before the folder is cleared
+  if (opt.resume) {              // every reused result checked before any run starts
     std::string why;
     std::size_t bad = 0;
     for (const SweepRun& r : f.runs) {

@@ -10,6 +10,7 @@ struct G65RunOptions {
   std::filesystem::path out;
   bool quiet = false;
   bool resume = false;     // continue from checkpoints and skip finished sweep runs
+  bool overwrite = false;  // clear the folder first (msdm run --overwrite)
   int jobs = 1;            // sweep runs at once on this machine
   int rank = 0, ranks = 1; // MPI: this process's share of a sweep
 };

@@ -23,6 +23,8 @@ int run_pressed_sand(const PressedSandCase& c, const RunOptions& opt) {
   PressedSandProblem prob = build_pressed_sand(c);
   const double t_build = seconds_since(t_start);
   const reports::OutputFolder claim(opt.out); // a bad --out is refused before the solve
+  if (opt.overwrite)
+    claim.clear_contents();
 
   TerminalProgress progress(opt.quiet);
   const auto t_solve0 = Clock::now();

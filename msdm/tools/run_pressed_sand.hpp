@@ -9,6 +9,7 @@ namespace msdm::tools {
 struct RunOptions {
   std::filesystem::path out;
   bool quiet = false;
+  bool overwrite = false; // clear the folder first (msdm run --overwrite)
 };
 
 // Solves the case and writes summary.json, sites.csv and lattice.vtu into opt.out.

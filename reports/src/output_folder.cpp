@@ -60,6 +60,21 @@ OutputFolder::OutputFolder(const fs::path& dir, bool lock) {
     refuse(dir, std::string("cannot write its lock file: ") + std::strerror(errno));
 }
 
+bool has_results(const fs::path& dir) {
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+    if (it->path().filename() != ".msdm.lock")
+      return true;
+  return false;
+}
+
+void OutputFolder::clear_contents() const {
+  std::error_code ec;
+  for (fs::directory_iterator it(dir_, ec), end; !ec && it != end; it.increment(ec))
+    if (it->path() != lock_path_)
+      fs::remove_all(it->path(), ec);
+}
+
 OutputFolder::~OutputFolder() {
   if (fd_ >= 0) {
     ::unlink(lock_path_.c_str()); // while still holding the lock, so no waiter sees a stale file

@@ -53,3 +53,12 @@ add_test(NAME bad_input_generated
           -DVALIDATE=$<TARGET_FILE:msdm-validate> -DSRC=${PROJECT_SOURCE_DIR}
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bad_inputs -P ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.cmake)
 set_tests_properties(bad_input_generated PROPERTIES LABELS unit TIMEOUT 600)
+
+# The full ladder (validation/ladder.toml, 444 runs, about 14 minutes on 2 cores): opt-in
+# ('slow', make test-all). Its report must be written whole.
+add_test(NAME validation_ladder_full
+  COMMAND ${CMAKE_COMMAND} "-DLAUNCH=${launcher}" -DTOOL=$<TARGET_FILE:msdm-validate>
+          -DOUT=${CMAKE_BINARY_DIR}/validation_ladder_full -DLADDER=validation/ladder.toml -DCLAIMS=9
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_ladder.cmake
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(validation_ladder_full PROPERTIES LABELS slow PROCESSORS 2 TIMEOUT 3600)

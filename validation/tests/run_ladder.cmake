@@ -1,8 +1,15 @@
-# The reduced ladder (validation/ladder_ci.toml): every rung runs, the report has a row per rung
+# The reduced ladder (validation/ladder_ci.toml; -DLADDER= names another, e.g. the full one):
+# every rung runs, the report has a row per rung
 # and a verdict per claim from the one vocabulary, and the heat map is drawn when there is a
 # display (xvfb-run).
+if(NOT LADDER)
+  set(LADDER validation/ladder_ci.toml)
+endif()
+if(NOT CLAIMS)
+  set(CLAIMS 4) # per rung: each load, pooled, linear (the reduced ladder has two loads)
+endif()
 file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${LAUNCH} ${TOOL} ladder --ladder validation/ladder_ci.toml --out ${OUT}
+execute_process(COMMAND ${LAUNCH} ${TOOL} ladder --ladder ${LADDER} --out ${OUT}
                         --jobs 2 --quiet
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}${err}")
@@ -25,8 +32,8 @@ endif()
 math(EXPR last "${n} - 1")
 foreach(i RANGE ${last})
   string(JSON nc LENGTH "${js}" rungs ${i} claims)
-  if(NOT nc EQUAL 4)
-    message(FATAL_ERROR "rung ${i}: ${nc} claims, expected 4 (2 loads, pooled, linear)")
+  if(NOT nc EQUAL CLAIMS)
+    message(FATAL_ERROR "rung ${i}: ${nc} claims, expected ${CLAIMS} (the loads, pooled, linear)")
   endif()
   math(EXPR lc "${nc} - 1")
   foreach(c RANGE ${lc})
@@ -37,7 +44,9 @@ foreach(i RANGE ${last})
   endforeach()
 endforeach()
 # Two loads: linearity cannot be tested on them, whatever the rung.
-string(JSON v GET "${js}" rungs 1 claims 3 verdict)
-if(NOT v STREQUAL "untestable")
-  message(FATAL_ERROR "linearity on two loads reads '${v}', expected untestable")
+if(CLAIMS EQUAL 4)
+  string(JSON v GET "${js}" rungs 1 claims 3 verdict)
+  if(NOT v STREQUAL "untestable")
+    message(FATAL_ERROR "linearity on two loads reads '${v}', expected untestable")
+  endif()
 endif()

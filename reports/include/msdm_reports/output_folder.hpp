@@ -10,11 +10,16 @@
 
 namespace msdm::reports {
 
+// Whether 'dir' holds anything but a lock file (a folder of an earlier run).
+bool has_results(const std::filesystem::path& dir);
+
 class OutputFolder {
 public:
   // lock = false for the secondary MPI ranks, which write into the folder rank 0 holds.
   explicit OutputFolder(const std::filesystem::path& dir, bool lock = true);
   ~OutputFolder();
+  // Removes everything in the folder but the lock (--overwrite), while holding the lock.
+  void clear_contents() const;
   OutputFolder(const OutputFolder&) = delete;
   OutputFolder& operator=(const OutputFolder&) = delete;
 
