@@ -12,10 +12,10 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(MSDM_WERROR "Treat warnings as errors" OFF)
-# The tools are built and run on the same machine (also in CI), so the kernels may use its
-# vector units. Results stay bit-identical across thread counts; across machines with
-# different instruction sets they may differ in the last bits.
-option(MSDM_NATIVE "Compile for this machine's instruction set (-march=native)" ON)
+# Off by default, so a build runs on any x86-64 machine; `make` (and so CI) turns it on, since
+# there the tools are built and run on the same machine. Contraction is off, so the results do
+# not depend on it (no fused multiply-adds); thread counts never change a bit.
+option(MSDM_NATIVE "Compile for this machine's instruction set (-march=native)" OFF)
 option(MSDM_WITH_FEM "Build the deal.II reference (fem_reference/)" ON)
 
 # Floating-point contraction is switched off so that a result does not depend on whether the

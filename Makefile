@@ -5,7 +5,7 @@ JOBS  ?= 2
 OUT   ?= $(BUILD)/runs/validation
 # Rendering the figures needs an X display; xvfb-run provides one when there is none.
 XVFB  := $(shell command -v xvfb-run >/dev/null 2>&1 && [ -z "$$DISPLAY" ] && echo "xvfb-run -a")
-CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DMSDM_WERROR=ON
+CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DMSDM_WERROR=ON -DMSDM_NATIVE=ON
 
 .PHONY: deps configure build test test-all demo figures robustness bench format clean
 
