@@ -4,6 +4,7 @@ add_library(msdm_core
   src/parallel.cpp
   src/stencil.cpp
   src/lattice.cpp
+  src/absorbing_layer.cpp
   src/bond_kernels.cpp
   src/forces.cpp
   src/integrator.cpp

@@ -79,8 +79,12 @@ PressedSandCase static_counterpart(const G65Case& g, double force_N) {
   pc.lattice = g.lattice;
   pc.block_material = g.specimen;
   pc.grain_material = g.sand;
-  pc.nx = g.nx;
-  pc.ny = g.ny;
+  // With an absorbing boundary the lattice specimen is the block plus its layer: the damping
+  // acts on velocities only, so the static counterpart is the whole extended block (its bottom
+  // at y = 0, the lattice's at y = -L l0).
+  const int L = g.boundary == SpecimenBoundary::absorbing ? g.absorbing_layer_sites : 0;
+  pc.nx = g.nx + 2 * L;
+  pc.ny = g.ny + L;
   pc.grain_n = g.grain_n;
   pc.force_N = force_N;
   pc.grain_guided = true;

@@ -1,5 +1,6 @@
 #include "msdm/abrasion.hpp"
 
+#include "msdm/absorbing_layer.hpp"
 #include "msdm/microstructure.hpp"
 #include "msdm/parallel.hpp"
 #include "msdm/relaxation.hpp"
@@ -42,18 +43,26 @@ constexpr std::array<int, 6> kThesisDepthBands{8, 6, 4, 2, 1, 0};
 } // namespace
 
 Lattice build_g65_lattice(const G65Case& c) {
+  // The specimen (nx x ny sites, its surface at y = (ny - 1) l0 and its
+  // columns centred on x = 0) and, with an absorbing boundary, L more columns on each side and
+  // L more rows below: the same matrix material, its outer edges fixed.
+  const int L = c.boundary == SpecimenBoundary::absorbing ? c.absorbing_layer_sites : 0;
   BodyLayout specimen;
   specimen.body.name = "specimen";
-  specimen.body.nx = c.nx;
-  specimen.body.ny = c.ny;
-  specimen.body.i0 = -0.5 * (c.nx - 1); // contact centre at x = 0
-  specimen.phase.assign(std::size_t(c.nx) * c.ny, 0);
+  specimen.body.nx = c.nx + 2 * L;
+  specimen.body.ny = c.ny + L;
+  specimen.body.i0 = -0.5 * (c.nx - 1) - L; // contact centre at x = 0
+  specimen.body.j0 = -double(L);
+  specimen.phase.assign(specimen.body.size(), 0);
   std::vector<Material> phases{c.specimen, c.sand}; // phase 0 matrix, 1 sand, 2 particles
   if (c.reinforcement_fraction > 0.0) {
+    // Particles in the specimen proper; the layer is matrix (it only carries waves away).
     const ParticleLayout layout = place_particles(c.nx, c.ny, c.reinforcement_sites,
                                                   c.reinforcement_fraction, microstructure_seed(c));
-    for (std::size_t k = 0; k < layout.is_particle.size(); ++k)
-      specimen.phase[k] = layout.is_particle[k] ? 2 : 0;
+    for (int j = 0; j < c.ny; ++j)
+      for (int i = 0; i < c.nx; ++i)
+        if (layout.is_particle[std::size_t(j) * c.nx + i])
+          specimen.phase[std::size_t(j + L) * specimen.body.nx + std::size_t(i + L)] = 2;
     phases.push_back(c.reinforcement);
   }
   std::vector<BodyLayout> layouts{specimen};
@@ -63,7 +72,7 @@ Lattice build_g65_lattice(const G65Case& c) {
     grain.body.nx = grain.body.ny = c.grain_n;
     // Start: over the specimen's first free column, its bottom row one spacing above the
     // surface (touching, no force yet), so the wheel never presses it beside the specimen.
-    grain.body.i0 = specimen.body.i0 + 1.0;
+    grain.body.i0 = -0.5 * (c.nx - 1) + 1.0;
     grain.body.j0 = c.ny;
     grain.phase.assign(std::size_t(c.grain_n) * c.grain_n, 1);
     layouts.push_back(grain);
@@ -76,6 +85,11 @@ Lattice build_g65_lattice(const G65Case& c) {
     for (int i = 0; i < b.nx; ++i)
       if (i == 0 || i == b.nx - 1 || j == 0)
         lat.fix[b.site(i, j)] = kFixXY;
+  if (L > 0) {
+    AbsorbingLayerShape shape;
+    shape.sites = L;
+    add_absorbing_layer(lat, AbrasionSim::kSpecimen, shape);
+  }
   for (std::size_t s = b.size(); s < lat.size(); ++s) { // grains wait for their pass
     lat.active[s] = 0;
     lat.fix[s] = kFixXY;

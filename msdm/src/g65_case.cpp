@@ -1,5 +1,7 @@
 #include "msdm/g65_case.hpp"
 
+#include "msdm/absorbing_layer.hpp"
+
 #include "msdm/case_sections.hpp"
 #include "msdm/microstructure.hpp"
 #include "msdm/toml_reader.hpp"
@@ -104,6 +106,19 @@ const std::vector<SweepKey>& sweep_keys() {
                   "an interface strength is > 0 Pa (or -1: none)");
          c.lattice.interface_strength_Pa = v == none ? kNever : v;
        }},
+      {"mass_scale", true, false,
+       [](const TomlReader& r, G65Case& c, std::string&) {
+         c.lattice.mass_scale = r.number("mass_scale", c.lattice.mass_scale,
+                                         Range::closed(1e-6, 1e12, "factor on every site mass"));
+       }},
+      {"boundary", true, false,
+       [](const TomlReader& r, G65Case& c, std::string&) {
+         const bool absorbing =
+             r.choice("boundary", c.boundary == SpecimenBoundary::absorbing ? "absorbing" : "fixed",
+                      {"fixed", "absorbing"}) == "absorbing";
+         c.boundary = absorbing ? SpecimenBoundary::absorbing : SpecimenBoundary::fixed;
+         c.absorbing_layer_sites = absorbing ? AbsorbingLayerShape{}.sites : 0;
+       }},
       {"refine", true, false,
        [](const TomlReader& r, G65Case& c, std::string&) {
          c.refine = int(r.integer("refine", c.refine, 1, 8, "lattice spacing divided by it"));
@@ -129,11 +144,12 @@ void read_physical(const TomlReader& root, G65Case& c, std::string& material) {
   read_bond_law_section(root, c.lattice.law);
 
   TomlReader sp = root.table("specimen", true);
-  sp.allow({"material", "nx", "ny", "reinforcement", "reinforcement_fraction",
+  sp.allow({"material", "nx", "ny", "boundary", "reinforcement", "reinforcement_fraction",
             "reinforcement_sites", "microstructure_seed", "interface_strength_Pa"});
   sweep_keys()[0].read(sp, c, material);
   c.nx = int(sp.integer("nx", 109, 8, 100000));
   c.ny = int(sp.integer("ny", 57, 4, 100000));
+  find_key("boundary")->read(sp, c, material);
   c.reinforcement.name = sp.string("reinforcement", "");
   find_key("reinforcement_fraction")->read(sp, c, material);
   find_key("reinforcement_sites")->read(sp, c, material);
@@ -328,6 +344,7 @@ void finalize(G65Case& c, const MaterialTable& table, const TomlReader& where,
     c.ny *= c.refine;
     c.grain_n *= c.refine;
     c.reinforcement_sites *= c.refine;
+    c.absorbing_layer_sites *= c.refine;
     if (c.reinforcement_fraction > 0.0) {
       c.reinforcement = lookup_material(table, where, "reinforcement", c.reinforcement.name);
       try {
@@ -371,7 +388,7 @@ std::string canonical_case_text(const G65Case& c) {
   // Reminders that a new field needs a place below (sizes on this platform, x86-64 libstdc++).
   static_assert(sizeof(Material) == 136, "Material changed: update material_text()");
   static_assert(sizeof(LatticeSpec) == 56, "LatticeSpec changed: update canonical_case_text()");
-  static_assert(sizeof(G65Case) == 848, "G65Case changed: update canonical_case_text()");
+  static_assert(sizeof(G65Case) == 856, "G65Case changed: update canonical_case_text()");
   const LatticeSpec& l = c.lattice;
   const ThesisCodeSwitches& q = c.thesis_code;
   std::string switches;
@@ -381,7 +398,7 @@ std::string canonical_case_text(const G65Case& c) {
       "preset={}|lattice={},{},{:a},{:a},{:a},{},{},{},{:a},{}|refine={}|specimen={}|sand={}|"
       "reinforcement={}|sites={}x{}|grain={}|grains={}|fraction={:a}|particle_sites={}|"
       "microstructure_seed={}|wheel={:a},{:a},{:a},{:a},{:a},{:a},{:a}|depth={}|wear={},{},{}|"
-      "dt={:a},{:a},{:a}|seed={}|max_steps={}|thesis_code={}{:a},{}",
+      "dt={:a},{:a},{:a}|seed={}|max_steps={}|thesis_code={}{:a},{}|boundary={},{}",
       c.preset, int(l.stencil), int(l.plane), l.l0_m, l.t_m, l.mass_scale, int(l.law.plasticity),
       int(l.law.yield), int(l.law.fracture), l.interface_strength_Pa, int(l.surface), c.refine,
       material_text(c.specimen), material_text(c.sand),
@@ -390,7 +407,8 @@ std::string canonical_case_text(const G65Case& c) {
       microstructure_seed(c), c.wheel_radius_m, c.wheel_width_m, c.rubber_E_Pa, c.load_N,
       c.speed_m_s, c.load_sharing, c.relative_load, int(c.depth_limit), int(c.wear_count),
       int(c.remove_above_surface), c.wear_interval_steps, c.dt_s, c.dt_safety, c.dt_factor, c.seed,
-      c.max_steps_per_pass, switches, q.q6_threshold, q.particles);
+      c.max_steps_per_pass, switches, q.q6_threshold, q.particles, int(c.boundary),
+      c.absorbing_layer_sites);
 }
 
 std::uint64_t microstructure_seed(const G65Case& c) {

@@ -68,14 +68,46 @@ void kick_drift_chunk(std::size_t begin, std::size_t end, double dt, double* __r
     y[p] = free_y ? y[p] + dt * vy1 : y[p];
   }
 }
+
+// The same with the damping's decay factor on the new velocity.
+void damped_kick_drift_chunk(std::size_t begin, std::size_t end, double dt, double* __restrict x,
+                             double* __restrict y, double* __restrict vx, double* __restrict vy,
+                             const double* __restrict fx, const double* __restrict fy,
+                             const double* __restrict m, const std::uint8_t* __restrict fix,
+                             const double* __restrict keep) {
+#pragma omp simd
+  for (std::size_t p = begin; p < end; ++p) {
+    const double inv_m = 1.0 / m[p];
+    const double vx1 = (vx[p] + dt * fx[p] * inv_m) * keep[p];
+    const double vy1 = (vy[p] + dt * fy[p] * inv_m) * keep[p];
+    const bool free_x = !(fix[p] & kFixX), free_y = !(fix[p] & kFixY);
+    vx[p] = free_x ? vx1 : vx[p];
+    vy[p] = free_y ? vy1 : vy[p];
+    x[p] = free_x ? x[p] + dt * vx1 : x[p];
+    y[p] = free_y ? y[p] + dt * vy1 : y[p];
+  }
+}
 } // namespace
 
 ForceStats SymplecticEuler::step(Lattice& lat, ForceField& ff,
                                  const std::vector<PointLoad>& loads) {
-  chunked_for(0, lat.size(), [&](std::size_t b, std::size_t e) {
-    kick_drift_chunk(b, e, dt_, lat.x.data(), lat.y.data(), lat.vx.data(), lat.vy.data(),
-                     lat.fx.data(), lat.fy.data(), lat.mass.data(), lat.fix.data());
-  });
+  if (lat.damping_1_s.empty()) {
+    chunked_for(0, lat.size(), [&](std::size_t b, std::size_t e) {
+      kick_drift_chunk(b, e, dt_, lat.x.data(), lat.y.data(), lat.vx.data(), lat.vy.data(),
+                       lat.fx.data(), lat.fy.data(), lat.mass.data(), lat.fix.data());
+    });
+  } else {
+    if (keep_.size() != lat.size()) {
+      keep_.resize(lat.size());
+      for (std::size_t p = 0; p < lat.size(); ++p)
+        keep_[p] = std::exp(-lat.damping_1_s[p] * dt_);
+    }
+    chunked_for(0, lat.size(), [&](std::size_t b, std::size_t e) {
+      damped_kick_drift_chunk(b, e, dt_, lat.x.data(), lat.y.data(), lat.vx.data(), lat.vy.data(),
+                              lat.fx.data(), lat.fy.data(), lat.mass.data(), lat.fix.data(),
+                              keep_.data());
+    });
+  }
   return ff.evaluate(lat, loads);
 }
 

@@ -215,7 +215,8 @@ double bytes_per_site(const Lattice& lat) {
                        bytes(lat.vy) + bytes(lat.fx) + bytes(lat.fy) + bytes(lat.mass) +
                        bytes(lat.phase) + bytes(lat.fix) + bytes(lat.body) + bytes(lat.active) +
                        bytes(lat.neighbour) + bytes(lat.bond_class) + bytes(lat.bond_flags) +
-                       bytes(lat.rest_m) + bytes(lat.alpha_m) + bytes(lat.coef);
+                       bytes(lat.rest_m) + bytes(lat.alpha_m) + bytes(lat.coef) +
+                       bytes(lat.damping_1_s);
   return total / n;
 }
 

@@ -28,6 +28,7 @@ msdm_test(msdm_verification_tests verification 2
   test_surface.cpp
   test_effective_constants.cpp
   test_energy.cpp
+  test_absorbing.cpp
   test_pressed_sand.cpp
 )
 

@@ -352,8 +352,11 @@ Comparison run_dynamic_snapshot(const std::string& name, const std::string& g65_
   SiteField f;
   f.nx = b.nx;
   f.ny = b.ny;
+  // The static counterpart's block has its bottom at y = 0 (with an absorbing layer the
+  // lattice's is at -L l0; fem::static_counterpart).
+  const double y_shift = -b.j0 * g.lattice.l0_m;
   for (std::size_t s = b.first_site; s < b.first_site + b.size(); ++s) {
-    f.at.push_back({lat.X[s], lat.Y[s]});
+    f.at.push_back({lat.X[s], lat.Y[s] + y_shift});
     f.tr_eps.push_back(strain.tr_eps[s]);
   }
   mark_window(f, {g.grain_n, g.grain_n - 1, 4 * g.refine});

@@ -1,4 +1,5 @@
-add_executable(msdm_validation_tests test_metrics_gates.cc test_wear_checks.cc)
+add_executable(msdm_validation_tests test_metrics_gates.cc test_wear_checks.cc
+  test_uncertain_verdicts.cc)
 target_link_libraries(msdm_validation_tests PRIVATE msdm_validation GTest::gtest GTest::gtest_main
                                                     msdm_build_flags)
 gtest_discover_tests(msdm_validation_tests PROPERTIES LABELS unit)

@@ -31,6 +31,11 @@ enum class DepthLimit : std::uint8_t {
   bands    // the thesis code: load only while the grain's top is above a stepped depth
 };
 
+// The specimen's sides and bottom (docs/decisions.md, "Absorbing boundary"): fixed (the thesis),
+// or fixed behind an absorbing layer of extra sites that carries waves away as the half-space
+// the specimen is cut from would.
+enum class SpecimenBoundary : std::uint8_t { fixed, absorbing };
+
 struct G65Case {
   std::string file, title, materials_file;
   std::string preset = "physical"; // "physical", "thesis" or "thesis_code"
@@ -39,8 +44,10 @@ struct G65Case {
   int refine = 1;
   Material specimen, sand;
   int nx = 109, ny = 57; // specimen sites (after refinement)
-  int grain_n = 3;       // grain edge in sites (after refinement)
-  int grains = 6;        // grains passing one after another
+  SpecimenBoundary boundary = SpecimenBoundary::fixed;
+  int absorbing_layer_sites = 0; // extra sites beyond each side and the bottom (after refinement)
+  int grain_n = 3;               // grain edge in sites (after refinement)
+  int grains = 6;                // grains passing one after another
   // Composite specimen (model.md section 4): square particles of 'reinforcement' placed at
   // random in the matrix ('specimen'), fraction of the area, edge in sites (after refinement).
   Material reinforcement;

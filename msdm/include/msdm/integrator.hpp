@@ -30,7 +30,9 @@ void check_stable_step(const StableStep& limit, const struct Lattice& lat,
 StableStep estimate_stable_step(const Lattice& lat, bool with_contact);
 
 // Advances positions and velocities by one step; forces must be current on entry and are
-// current on exit. Fixed degrees of freedom do not move.
+// current on exit. Fixed degrees of freedom do not move. Sites with a damping rate (an
+// absorbing layer) have their new velocity multiplied by exp(-rate dt): the exact decay of the
+// damping term over the step, stable for any rate.
 class SymplecticEuler {
 public:
   SymplecticEuler(double dt_s) : dt_(dt_s) {}
@@ -39,6 +41,7 @@ public:
 
 private:
   double dt_;
+  std::vector<double> keep_; // exp(-damping dt) per site, built on the first damped step
 };
 
 // Throws InputError naming 'key' when dt is not in (0, dt_critical].

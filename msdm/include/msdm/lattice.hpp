@@ -75,6 +75,9 @@ struct Lattice {
   // piece of sand). A removed site is fixed, has no live bonds and is ignored by contact.
   std::vector<std::uint8_t> active;
   std::vector<std::int32_t> neighbour; // site * ndir + direction -> site or kNoSite
+  // Mass-proportional viscous damping rate per site (1/s): the force -rate m v. Empty (the
+  // default) for none; an absorbing layer (absorbing_layer.hpp) sets it.
+  std::vector<double> damping_1_s;
 
   // Owned bonds, slot-major: index slot * size() + site (see bond()), so that the force
   // kernel's per-slot loops over sites read contiguous memory.

@@ -1,0 +1,40 @@
+#pragma once
+// Steady-state wear rate of one run (issue 14): the slope of cumulative volume loss against
+// sliding distance after a run-in, with a 95 % confidence interval from batch means.
+// - Run-in: the truncation point d that minimises the marginal standard error of what is left,
+//   MSER(d) = var(y_d..y_n-1) / (n - d), over d up to half the passes (White 1997, "An effective
+//   truncation heuristic for bias reduction in simulation output"), where y_k is the wear of
+//   pass k per metre of sliding.
+// - Rate: total loss after the run-in over the distance slid after it (the slope of the
+//   cumulative curve through its end points, which is the mean of y weighted by distance).
+// - Interval: the passes after the run-in in B = floor(sqrt(n)) (at least 2) consecutive
+//   batches; the half-width is t(0.975, B - 1) s_B / sqrt(B) with s_B the standard deviation
+//   of the batch rates, so correlation between neighbouring passes (the damaged surface each
+//   grain leaves for the next) widens the interval as it should.
+// - Stationarity: the line through the batch rates against their position; a run is stationary
+//   unless that slope's 95 % interval excludes zero.
+
+#include <cstddef>
+#include <vector>
+
+namespace msdm::validation {
+
+struct WearRate {
+  double rate_mm3_per_m = 0.0;
+  double ci95_half_mm3_per_m = 0.0; // infinite when there are too few passes
+  double u_stat_mm3_per_m = 0.0;    // standard uncertainty: the half-width / t quantile
+  std::size_t passes = 0, run_in_passes = 0, batches = 0;
+  bool stationary = true;
+  double drift_per_batch_mm3_per_m = 0.0; // slope of the batch rates, with its half-width
+  double drift_ci95_half = 0.0;
+};
+
+// loss_mm3[k], distance_m[k]: volume lost and distance slid in pass k (distance > 0).
+// Throws std::invalid_argument on mismatched sizes or non-positive distances.
+WearRate steady_wear_rate(const std::vector<double>& loss_mm3,
+                          const std::vector<double>& distance_m);
+
+// Two-sided 95 % quantile of Student's t with 'dof' degrees of freedom (GSL).
+double t_quantile_975(double dof);
+
+} // namespace msdm::validation

@@ -1,0 +1,118 @@
+#include "msdm_validation/claim_verdicts.hpp"
+
+#include <algorithm>
+#include <gsl/gsl_cdf.h>
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+#include <memory>
+#include <stdexcept>
+
+namespace msdm::validation {
+
+namespace {
+
+// Phi(z) with the degenerate cases of zero uncertainty made exact.
+double probability_positive(double mean, double sd) {
+  if (sd <= 0.0)
+    return mean > 0.0 ? 1.0 : 0.0;
+  return gsl_cdf_ugaussian_P(mean / sd);
+}
+
+using Rng = std::unique_ptr<gsl_rng, decltype(&gsl_rng_free)>;
+Rng make_rng(std::uint64_t seed) {
+  Rng r(gsl_rng_alloc(gsl_rng_mt19937), &gsl_rng_free);
+  gsl_rng_set(r.get(), static_cast<unsigned long>(seed));
+  return r;
+}
+
+double draw(gsl_rng* r, const Uncertain& v) {
+  const double u = v.u();
+  return u > 0.0 ? v.value + gsl_ran_gaussian(r, u) : v.value;
+}
+
+} // namespace
+
+Verdict verdict_from(double p_claim, double p_opposite) {
+  if (p_claim >= kVerdictConfidence)
+    return Verdict::holds;
+  if (p_opposite >= kVerdictConfidence)
+    return Verdict::does_not_hold;
+  return Verdict::unresolved;
+}
+
+double probability_greater(const Uncertain& a, const Uncertain& b) {
+  return probability_positive(a.value - b.value, std::hypot(a.u(), b.u()));
+}
+
+ClaimVerdict ranking_verdict(const std::vector<Uncertain>& largest_first, std::uint64_t seed,
+                             int draws) {
+  if (largest_first.size() < 2)
+    throw std::invalid_argument("ranking_verdict: a ranking needs at least two values");
+  ClaimVerdict out;
+  for (std::size_t k = 0; k + 1 < largest_first.size(); ++k)
+    out.p_opposite =
+        std::max(out.p_opposite, probability_greater(largest_first[k + 1], largest_first[k]));
+  Rng rng = make_rng(seed);
+  int ordered = 0;
+  std::vector<double> v(largest_first.size());
+  for (int d = 0; d < draws; ++d) {
+    for (std::size_t k = 0; k < v.size(); ++k)
+      v[k] = draw(rng.get(), largest_first[k]);
+    ordered += std::is_sorted(v.begin(), v.end(), std::greater<double>()) &&
+                       std::adjacent_find(v.begin(), v.end()) == v.end()
+                   ? 1
+                   : 0;
+  }
+  out.p_claim = double(ordered) / double(draws);
+  out.verdict = verdict_from(out.p_claim, out.p_opposite);
+  return out;
+}
+
+ClaimVerdict trend_verdict(const std::vector<double>& x, const std::vector<Uncertain>& y,
+                           int sign) {
+  if (x.size() != y.size() || x.size() < 2 || (sign != 1 && sign != -1))
+    throw std::invalid_argument("trend_verdict: needs matching x and y (n >= 2), sign +-1");
+  const double n = double(x.size());
+  double xm = 0.0;
+  for (double v : x)
+    xm += v / n;
+  double sxx = 0.0;
+  for (double v : x)
+    sxx += (v - xm) * (v - xm);
+  if (!(sxx > 0.0))
+    throw std::invalid_argument("trend_verdict: all x are equal");
+  // slope = sum c_i y_i with c_i = (x_i - xm) / sxx, so var(slope) = sum c_i^2 u_i^2.
+  double slope = 0.0, var = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double c = (x[i] - xm) / sxx;
+    slope += c * y[i].value;
+    var += c * c * y[i].u() * y[i].u();
+  }
+  ClaimVerdict out;
+  out.p_claim = probability_positive(sign * slope, std::sqrt(var));
+  out.p_opposite = probability_positive(-sign * slope, std::sqrt(var));
+  out.verdict = verdict_from(out.p_claim, out.p_opposite);
+  return out;
+}
+
+ClaimVerdict interior_maximum_verdict(const std::vector<Uncertain>& y, std::uint64_t seed,
+                                      int draws) {
+  if (y.size() < 3)
+    throw std::invalid_argument("interior_maximum_verdict: needs at least three values");
+  Rng rng = make_rng(seed);
+  int inside = 0;
+  std::vector<double> v(y.size());
+  for (int d = 0; d < draws; ++d) {
+    for (std::size_t k = 0; k < v.size(); ++k)
+      v[k] = draw(rng.get(), y[k]);
+    const std::size_t at = std::size_t(std::max_element(v.begin(), v.end()) - v.begin());
+    inside += at != 0 && at + 1 != v.size() ? 1 : 0;
+  }
+  ClaimVerdict out;
+  out.p_claim = double(inside) / double(draws);
+  out.p_opposite = 1.0 - out.p_claim;
+  out.verdict = verdict_from(out.p_claim, out.p_opposite);
+  return out;
+}
+
+} // namespace msdm::validation

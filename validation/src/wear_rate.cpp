@@ -1,0 +1,119 @@
+#include "msdm_validation/wear_rate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <gsl/gsl_cdf.h>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+
+namespace msdm::validation {
+
+double t_quantile_975(double dof) {
+  return gsl_cdf_tdist_Pinv(0.975, dof);
+}
+
+namespace {
+
+double mean_of(const std::vector<double>& v, std::size_t begin) {
+  double s = 0.0;
+  for (std::size_t k = begin; k < v.size(); ++k)
+    s += v[k];
+  return s / double(v.size() - begin);
+}
+
+double mser(const std::vector<double>& y, std::size_t d) {
+  const double m = mean_of(y, d);
+  double ss = 0.0;
+  for (std::size_t k = d; k < y.size(); ++k)
+    ss += (y[k] - m) * (y[k] - m);
+  const double n = double(y.size() - d);
+  return ss / (n * n);
+}
+
+} // namespace
+
+WearRate steady_wear_rate(const std::vector<double>& loss_mm3,
+                          const std::vector<double>& distance_m) {
+  if (loss_mm3.size() != distance_m.size())
+    throw std::invalid_argument("steady_wear_rate: loss and distance differ in length");
+  for (double d : distance_m)
+    if (!(d > 0.0))
+      throw std::invalid_argument("steady_wear_rate: a pass slid no distance");
+  WearRate out;
+  const std::size_t n = loss_mm3.size();
+  out.passes = n;
+  out.ci95_half_mm3_per_m = out.u_stat_mm3_per_m = std::numeric_limits<double>::infinity();
+  if (n == 0)
+    return out;
+  std::vector<double> y(n);
+  for (std::size_t k = 0; k < n; ++k)
+    y[k] = loss_mm3[k] / distance_m[k];
+
+  // Run-in: MSER over d <= n/2 (ties: the earliest).
+  std::size_t best = 0;
+  if (n >= 4) {
+    double best_value = mser(y, 0);
+    for (std::size_t d = 1; d <= n / 2; ++d)
+      if (const double v = mser(y, d); v < best_value) {
+        best_value = v;
+        best = d;
+      }
+  }
+  out.run_in_passes = best;
+  const std::size_t m = n - best;
+  double loss = 0.0, dist = 0.0;
+  for (std::size_t k = best; k < n; ++k) {
+    loss += loss_mm3[k];
+    dist += distance_m[k];
+  }
+  out.rate_mm3_per_m = loss / dist;
+  if (m < 4)
+    return out; // too few passes for two batches of two: the interval stays infinite
+
+  const std::size_t B = std::max<std::size_t>(2, std::size_t(std::floor(std::sqrt(double(m)))));
+  out.batches = B;
+  std::vector<double> batch(B, 0.0);
+  for (std::size_t b = 0; b < B; ++b) {
+    // Batch b holds passes [best + b m / B, best + (b + 1) m / B): sizes differ by at most one.
+    const std::size_t lo = best + b * m / B, hi = best + (b + 1) * m / B;
+    double l = 0.0, s = 0.0;
+    for (std::size_t k = lo; k < hi; ++k) {
+      l += loss_mm3[k];
+      s += distance_m[k];
+    }
+    batch[b] = l / s;
+  }
+  const double bm = std::accumulate(batch.begin(), batch.end(), 0.0) / double(B);
+  double ss = 0.0;
+  for (double v : batch)
+    ss += (v - bm) * (v - bm);
+  const double sd = std::sqrt(ss / double(B - 1));
+  const double t = t_quantile_975(double(B - 1));
+  out.ci95_half_mm3_per_m = t * sd / std::sqrt(double(B));
+  out.u_stat_mm3_per_m = sd / std::sqrt(double(B));
+
+  if (B >= 3) {
+    // Drift: least squares of the batch rates on the batch index, slope's standard error from
+    // the residuals (B - 2 degrees of freedom).
+    const double xm = 0.5 * double(B - 1);
+    double sxx = 0.0, sxy = 0.0;
+    for (std::size_t b = 0; b < B; ++b) {
+      sxx += (double(b) - xm) * (double(b) - xm);
+      sxy += (double(b) - xm) * (batch[b] - bm);
+    }
+    const double slope = sxy / sxx;
+    double rss = 0.0;
+    for (std::size_t b = 0; b < B; ++b) {
+      const double r = batch[b] - bm - slope * (double(b) - xm);
+      rss += r * r;
+    }
+    const double se = std::sqrt(rss / double(B - 2) / sxx);
+    out.drift_per_batch_mm3_per_m = slope;
+    out.drift_ci95_half = t_quantile_975(double(B - 2)) * se;
+    out.stationary = std::abs(slope) <= out.drift_ci95_half;
+  }
+  return out;
+}
+
+} // namespace msdm::validation

@@ -1,0 +1,150 @@
+// The steady-state wear-rate estimator on synthetic cumulative-loss series with a known slope
+// and noise (coverage of its 95 % interval, run-in detection, a drifting series flagged), and
+// the three-outcome verdicts on constructed cases.
+
+#include "msdm_validation/claim_verdicts.hpp"
+#include "msdm_validation/wear_rate.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+#include <gtest/gtest.h>
+#include <stdexcept>
+
+namespace msdm::validation {
+namespace {
+
+struct Series {
+  std::vector<double> loss_mm3, distance_m;
+};
+
+// Pass k slides 'dist' metres and loses rate x dist (1 + noise) mm^3, plus 'run_in_extra'
+// mm^3 in each of the first 'run_in' passes, plus a drift of 'drift' x k in the rate.
+Series synthetic(gsl_rng* r, int n, double rate, double noise, int run_in, double run_in_extra,
+                 double drift = 0.0) {
+  Series s;
+  for (int k = 0; k < n; ++k) {
+    const double dist = 0.0103;
+    double loss = (rate + drift * k) * dist * (1.0 + noise * gsl_ran_gaussian(r, 1.0));
+    if (k < run_in)
+      loss += run_in_extra;
+    s.loss_mm3.push_back(loss);
+    s.distance_m.push_back(dist);
+  }
+  return s;
+}
+
+TEST(WearRate, IntervalCoversTheTrueSlopeAtAbout95Percent) {
+  gsl_rng* r = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(r, 11);
+  const double rate = 12.5; // mm^3/m
+  int covered = 0, stationary = 0;
+  const int trials = 2000;
+  double width = 0.0;
+  for (int t = 0; t < trials; ++t) {
+    const Series s = synthetic(r, 64, rate, 0.6, 0, 0.0);
+    const WearRate w = steady_wear_rate(s.loss_mm3, s.distance_m);
+    covered += std::abs(w.rate_mm3_per_m - rate) <= w.ci95_half_mm3_per_m ? 1 : 0;
+    stationary += w.stationary ? 1 : 0;
+    width += w.ci95_half_mm3_per_m / trials;
+  }
+  gsl_rng_free(r);
+  const double coverage = double(covered) / trials;
+  std::printf("coverage %.3f, mean half-width %.3f mm^3/m (rate %.1f, 60 %% noise per pass), "
+              "stationary %.3f\n",
+              coverage, width, rate, double(stationary) / trials);
+  // MSER cuts a few passes even from a stationary series, choosing the cut that looks least
+  // noisy, which makes the interval slightly short (coverage about 0.93 here, not 0.95).
+  EXPECT_GT(coverage, 0.92);
+  EXPECT_LT(coverage, 0.98);
+  EXPECT_GT(double(stationary) / trials, 0.9);
+  // Expected half-width: t(7) 0.6 rate / sqrt(n - run-in); about 2.1 mm^3/m here.
+  EXPECT_GT(width, 1.5);
+  EXPECT_LT(width, 3.0);
+}
+
+TEST(WearRate, RunInIsCutAndTheSlopeRecovered) {
+  gsl_rng* r = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(r, 5);
+  // The first 8 passes lose an extra 0.5 mm^3 each (a fresh surface): 4x the steady loss.
+  const Series s = synthetic(r, 60, 12.5, 0.2, 8, 0.5);
+  gsl_rng_free(r);
+  const WearRate w = steady_wear_rate(s.loss_mm3, s.distance_m);
+  std::printf("run-in %zu passes, rate %.2f +- %.2f mm^3/m\n", w.run_in_passes, w.rate_mm3_per_m,
+              w.ci95_half_mm3_per_m);
+  EXPECT_GE(w.run_in_passes, 8u);
+  EXPECT_LE(w.run_in_passes, 12u);
+  EXPECT_NEAR(w.rate_mm3_per_m, 12.5, w.ci95_half_mm3_per_m);
+  // Without the cut the rate would be about 12.5 + 8 x 0.5 / (60 x 0.0103) = 19 mm^3/m.
+  EXPECT_LT(w.rate_mm3_per_m, 14.0);
+}
+
+TEST(WearRate, ADriftingRateIsNotStationary) {
+  gsl_rng* r = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(r, 9);
+  // The rate doubles over the run: 10 -> 20 mm^3/m.
+  const Series s = synthetic(r, 64, 10.0, 0.1, 0, 0.0, 10.0 / 64);
+  gsl_rng_free(r);
+  const WearRate w = steady_wear_rate(s.loss_mm3, s.distance_m);
+  EXPECT_FALSE(w.stationary);
+  EXPECT_GT(w.drift_per_batch_mm3_per_m, w.drift_ci95_half);
+}
+
+TEST(WearRate, TooFewPassesGiveNoInterval) {
+  const WearRate w = steady_wear_rate({1.0, 1.1, 0.9}, {0.01, 0.01, 0.01});
+  EXPECT_NEAR(w.rate_mm3_per_m, 100.0, 1e-9);
+  EXPECT_TRUE(std::isinf(w.ci95_half_mm3_per_m));
+  EXPECT_THROW(steady_wear_rate({1.0}, {0.0}), std::invalid_argument);
+  EXPECT_THROW(steady_wear_rate({1.0, 2.0}, {0.01}), std::invalid_argument);
+}
+
+TEST(ClaimVerdicts, RankingHoldsFailsOrIsUnresolved) {
+  // Well separated in the claimed order: holds.
+  EXPECT_EQ(ranking_verdict({{10, 0, 0.5}, {8, 0, 0.5}, {5, 0.3, 0.3}}).verdict, Verdict::holds);
+  // Neighbours reversed by 6 standard uncertainties: does not hold.
+  const ClaimVerdict rev = ranking_verdict({{10, 0, 0.5}, {14, 0, 0.5}, {5, 0, 0.5}});
+  EXPECT_EQ(rev.verdict, Verdict::does_not_hold);
+  EXPECT_GT(rev.p_opposite, 0.99);
+  // Right order, but one pair inside its uncertainty: unresolved, not "does not hold".
+  const ClaimVerdict close = ranking_verdict({{10, 0, 0.5}, {9.8, 0, 0.5}, {5, 0, 0.5}});
+  EXPECT_EQ(close.verdict, Verdict::unresolved);
+  EXPECT_GT(close.p_claim, 0.4);
+  EXPECT_LT(close.p_claim, 0.75);
+  // Numerical and statistical parts combine: u_num alone can make a pair unresolved.
+  EXPECT_EQ(ranking_verdict({{10, 0, 0.1}, {9, 0, 0.1}}).verdict, Verdict::holds);
+  EXPECT_EQ(ranking_verdict({{10, 1.0, 0.1}, {9, 0, 0.1}}).verdict, Verdict::unresolved);
+  // The probability of two values in order: Phi(1 / sqrt(2)) for a one-sigma gap each.
+  EXPECT_NEAR(probability_greater({1, 0, 1}, {0, 0, 1}), 0.76025, 1e-4);
+  // The same seed gives the same probability.
+  EXPECT_EQ(ranking_verdict({{10, 0, 1}, {9, 0, 1}, {8, 0, 1}}, 3).p_claim,
+            ranking_verdict({{10, 0, 1}, {9, 0, 1}, {8, 0, 1}}, 3).p_claim);
+}
+
+TEST(ClaimVerdicts, TrendFromTheSlopesUncertainty) {
+  const std::vector<double> load{25, 50, 75, 100, 125, 150};
+  auto series = [](double slope, double u) {
+    std::vector<Uncertain> y;
+    for (int i = 0; i < 6; ++i)
+      y.push_back({1.0 + slope * i, 0.0, u});
+    return y;
+  };
+  EXPECT_EQ(trend_verdict(load, series(0.5, 0.2), +1).verdict, Verdict::holds);
+  EXPECT_EQ(trend_verdict(load, series(0.5, 0.2), -1).verdict, Verdict::does_not_hold);
+  EXPECT_EQ(trend_verdict(load, series(0.05, 0.5), +1).verdict, Verdict::unresolved);
+  // The slope's standard uncertainty is u / sqrt(sxx), sxx = 625 x 17.5 = 10937.5: the slope
+  // 0.002 is 0.4183 of it -> p = Phi(0.4183).
+  EXPECT_NEAR(trend_verdict(load, series(0.05, 0.5), +1).p_claim, 0.66215, 1e-4);
+}
+
+TEST(ClaimVerdicts, InteriorMaximum) {
+  EXPECT_EQ(interior_maximum_verdict({{1, 0, 0.1}, {3, 0, 0.1}, {2, 0, 0.1}}).verdict,
+            Verdict::holds);
+  EXPECT_EQ(interior_maximum_verdict({{1, 0, 0.1}, {2, 0, 0.1}, {3, 0, 0.1}}).verdict,
+            Verdict::does_not_hold);
+  EXPECT_EQ(interior_maximum_verdict({{1, 0, 0.5}, {3, 0, 0.5}, {2.9, 0, 0.5}}).verdict,
+            Verdict::unresolved);
+}
+
+} // namespace
+} // namespace msdm::validation
