@@ -167,6 +167,11 @@ void AbrasionSim::apply_wheel() {
   double F = grain_load_N(xc);
   if (c_.depth_limit == DepthLimit::surface && yc < surface_y_)
     F = 0.0;
+  if (c_.depth_limit == DepthLimit::worn_surface) {
+    const int L = c_.boundary == SpecimenBoundary::absorbing ? c_.absorbing_layer_sites : 0;
+    if (yc < worn_surface_y(lat_, kSpecimen, L, L + c_.nx - 1, xc, hertz_.half_width_m))
+      F = 0.0;
+  }
   if (c_.depth_limit == DepthLimit::bands) {
     const double band_w = specimen_width_m() / 12.0;
     const std::size_t band = std::size_t(std::abs(xc) / band_w);

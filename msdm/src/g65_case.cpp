@@ -177,10 +177,12 @@ void read_physical(const TomlReader& root, G65Case& c, std::string& material) {
   find_key("speed_m_s")->read(w, c, material);
   c.load_sharing = w.number("load_sharing", c.load_sharing,
                             Range::closed(1e-3, 1e9, "grain footprints of pressure per grain"));
-  const std::string depth = w.choice("depth_limit", "surface", {"surface", "none", "bands"});
-  c.depth_limit = depth == "surface" ? DepthLimit::surface
-                  : depth == "none"  ? DepthLimit::none
-                                     : DepthLimit::bands;
+  const std::string depth =
+      w.choice("depth_limit", "surface", {"surface", "none", "bands", "worn_surface"});
+  for (DepthLimit d :
+       {DepthLimit::surface, DepthLimit::none, DepthLimit::bands, DepthLimit::worn_surface})
+    if (depth == to_string(d))
+      c.depth_limit = d;
 }
 
 void read_thesis(const TomlReader& root, G65Case& c, std::string& material) {
@@ -383,6 +385,24 @@ std::string material_text(const Material& m) {
                      m.hardness_HRC);
 }
 } // namespace
+
+const char* to_string(DepthLimit d) {
+  switch (d) {
+  case DepthLimit::surface:
+    return "surface";
+  case DepthLimit::none:
+    return "none";
+  case DepthLimit::bands:
+    return "bands";
+  case DepthLimit::worn_surface:
+    return "worn_surface";
+  }
+  return "?";
+}
+
+const char* to_string(SpecimenBoundary b) {
+  return b == SpecimenBoundary::absorbing ? "absorbing" : "fixed";
+}
 
 std::string canonical_case_text(const G65Case& c) {
   // Reminders that a new field needs a place below (sizes on this platform, x86-64 libstdc++).

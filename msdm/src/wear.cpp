@@ -1,5 +1,7 @@
 #include "msdm/wear.hpp"
 
+#include <cmath>
+
 namespace msdm {
 
 namespace {
@@ -86,6 +88,34 @@ void remove_sites(Lattice& lat, const std::vector<std::size_t>& sites) {
     lat.fix[p] = kFixXY;
     lat.vx[p] = lat.vy[p] = 0.0;
   }
+}
+
+double worn_surface_y(const Lattice& lat, std::size_t b, int i_first, int i_last, double x_m,
+                      double half_width_m) {
+  const Body& body = lat.bodies[b];
+  const double l0 = lat.spec.l0_m;
+  double sum = 0.0;
+  int n = 0;
+  int nearest = i_first;
+  double nearest_d = INFINITY;
+  auto column_top = [&](int i) {
+    for (int j = body.ny - 1; j > 0; --j)
+      if (lat.active[body.site(i, j)])
+        return lat.Y[body.site(i, j)];
+    return lat.Y[body.site(i, 0)];
+  };
+  for (int i = i_first; i <= i_last; ++i) {
+    const double d = std::abs((i + body.i0) * l0 - x_m);
+    if (d < nearest_d) {
+      nearest_d = d;
+      nearest = i;
+    }
+    if (d <= half_width_m) {
+      sum += column_top(i);
+      ++n;
+    }
+  }
+  return n > 0 ? sum / double(n) : column_top(nearest);
 }
 
 } // namespace msdm

@@ -188,6 +188,66 @@ TEST(Wear, ConnectedComponentsAndIsolatedSites) {
     EXPECT_FALSE(lat.active[p]);
 }
 
+// The worn surface at the wheel's scale: uniform wear of two rows lowers it two spacings; a
+// grain-wide groove four rows deep lowers it by 4 x 3 / (columns in the window) spacings only.
+TEST(Wear, WornSurfaceFollowsTheScarNotAGroove) {
+  const G65Case c = load("worn_surface", small_case());
+  Lattice lat = build_g65_lattice(c);
+  const Body& b = lat.bodies[AbrasionSim::kSpecimen];
+  const double l0 = c.lattice.l0_m, top = (c.ny - 1) * l0;
+  const double wide = 1.0; // m: every column
+  EXPECT_DOUBLE_EQ(worn_surface_y(lat, 0, 0, b.nx - 1, 0.0, wide), top);
+  std::vector<std::size_t> groove;
+  for (int j = b.ny - 4; j < b.ny; ++j)
+    for (int i = 10; i < 13; ++i)
+      groove.push_back(b.site(i, j));
+  remove_sites(lat, groove);
+  EXPECT_NEAR(worn_surface_y(lat, 0, 0, b.nx - 1, 0.0, wide), top - 4.0 * 3.0 / b.nx * l0, 1e-15);
+  // A window one column wide at the groove sees its bottom.
+  const double x_groove = (11 + b.i0) * l0;
+  EXPECT_NEAR(worn_surface_y(lat, 0, 0, b.nx - 1, x_groove, 0.1 * l0), top - 4.0 * l0, 1e-15);
+  std::vector<std::size_t> rows;
+  for (int j = b.ny - 2; j < b.ny; ++j)
+    for (int i = 0; i < b.nx; ++i)
+      if (lat.active[b.site(i, j)])
+        rows.push_back(b.site(i, j));
+  remove_sites(lat, rows);
+  EXPECT_NEAR(worn_surface_y(lat, 0, 0, b.nx - 1, 0.0, wide),
+              top - 2.0 * l0 - 2.0 * 3.0 / b.nx * l0, 1e-15);
+}
+
+// An absorbing boundary adds the layer around the specimen and leaves the specimen where it was:
+// same surface height, same columns under the grain, damping only in the layer, growing
+// outwards.
+TEST(G65Case, AbsorbingLayerSurroundsTheSpecimen) {
+  std::string text = small_case();
+  const G65Case fixed = load("fixed_bc", text);
+  text.replace(text.find("ny = 12\n"), 8, "ny = 12\nboundary = \"absorbing\"\n");
+  const G65Case absorbing = load("absorbing_bc", text);
+  ASSERT_EQ(absorbing.boundary, SpecimenBoundary::absorbing);
+  const int L = absorbing.absorbing_layer_sites;
+  EXPECT_EQ(L, 16);
+  const Lattice a = build_g65_lattice(fixed), b = build_g65_lattice(absorbing);
+  const Body &sa = a.bodies[0], &sb = b.bodies[0];
+  EXPECT_EQ(sb.nx, sa.nx + 2 * L);
+  EXPECT_EQ(sb.ny, sa.ny + L);
+  for (int j = 0; j < sa.ny; ++j)
+    for (int i = 0; i < sa.nx; ++i) {
+      EXPECT_EQ(a.X[sa.site(i, j)], b.X[sb.site(i + L, j + L)]);
+      EXPECT_EQ(a.Y[sa.site(i, j)], b.Y[sb.site(i + L, j + L)]);
+      EXPECT_EQ(b.damping_1_s[sb.site(i + L, j + L)], 0.0);
+    }
+  EXPECT_TRUE(a.damping_1_s.empty());
+  // Rates grow towards the fixed edges, along the bottom and the sides alike.
+  const int mid = sb.nx / 2;
+  for (int j = 1; j < L; ++j)
+    EXPECT_GT(b.damping_1_s[sb.site(mid, j - 1)], b.damping_1_s[sb.site(mid, j)]);
+  EXPECT_EQ(b.damping_1_s[sb.site(mid, 0)], b.damping_1_s[sb.site(0, sb.ny - 1)]);
+  // The grains start over the same column.
+  EXPECT_EQ(a.X[a.bodies[1].first_site], b.X[b.bodies[1].first_site]);
+  EXPECT_NE(AbrasionSim(fixed).fingerprint(), AbrasionSim(absorbing).fingerprint());
+}
+
 struct Snapshot {
   std::vector<double> x, y, vx, vy, rest;
   std::size_t worn = 0;

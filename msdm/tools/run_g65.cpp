@@ -57,7 +57,8 @@ json calibration_json(const G65Case& c) {
           {"wheel_width_m", c.wheel_width_m},
           {"rubber_E_Pa", c.rubber_E_Pa},
           {"dt_safety", c.dt_safety},
-          {"depth_limit", c.depth_limit == DepthLimit::surface ? "surface" : "other"},
+          {"depth_limit", to_string(c.depth_limit)},
+          {"boundary", to_string(c.boundary)},
           {"sand", material_json(c.sand)}};
 }
 
@@ -276,9 +277,7 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
         {"hertz_half_width_m", sim.hertz().half_width_m},
         {"hertz_p_max_Pa", sim.hertz().p_max_Pa},
         {"peak_grain_load_N", sim.grain_load_N(0.0)},
-        {"depth_limit", c.depth_limit == DepthLimit::bands  ? "bands"
-                        : c.depth_limit == DepthLimit::none ? "none"
-                                                            : "surface"}}},
+        {"depth_limit", to_string(c.depth_limit)}}},
       {"time",
        {{"dt_s", sim.dt_s()},
         {"dt_critical_s", sim.stable_step().dt_critical_s},

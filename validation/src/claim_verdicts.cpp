@@ -49,9 +49,12 @@ ClaimVerdict ranking_verdict(const std::vector<Uncertain>& largest_first, std::u
   if (largest_first.size() < 2)
     throw std::invalid_argument("ranking_verdict: a ranking needs at least two values");
   ClaimVerdict out;
+  // A pair refutes the strict order when it is not in it (reversed or tied) at 95 %: for
+  // values with an uncertainty a tie has probability 0, for exact values (nothing wore in
+  // either) it is certain.
   for (std::size_t k = 0; k + 1 < largest_first.size(); ++k)
     out.p_opposite =
-        std::max(out.p_opposite, probability_greater(largest_first[k + 1], largest_first[k]));
+        std::max(out.p_opposite, 1.0 - probability_greater(largest_first[k], largest_first[k + 1]));
   Rng rng = make_rng(seed);
   int ordered = 0;
   std::vector<double> v(largest_first.size());
@@ -90,7 +93,7 @@ ClaimVerdict trend_verdict(const std::vector<double>& x, const std::vector<Uncer
   }
   ClaimVerdict out;
   out.p_claim = probability_positive(sign * slope, std::sqrt(var));
-  out.p_opposite = probability_positive(-sign * slope, std::sqrt(var));
+  out.p_opposite = 1.0 - out.p_claim; // the other sign, or exactly flat without uncertainty
   out.verdict = verdict_from(out.p_claim, out.p_opposite);
   return out;
 }

@@ -76,7 +76,18 @@ std::string slug(std::size_t k, const std::string& name) {
 
 } // namespace
 
+namespace {
+LadderSpec read_ladder_chain(const std::string& path, std::vector<std::string>& chain);
+} // namespace
+
 LadderSpec read_ladder(const std::string& path) {
+  std::vector<std::string> chain;
+  return read_ladder_chain(path, chain);
+}
+
+namespace {
+LadderSpec read_ladder_chain(const std::string& path, std::vector<std::string>& chain) {
+  chain.push_back(fs::weakly_canonical(path).string());
   const toml::table root_table = parse_toml_file(path);
   TomlReader root(root_table, path, "", 1);
   root.allow({"base", "materials", "rung", "reduce"});
@@ -86,7 +97,11 @@ LadderSpec read_ladder(const std::string& path) {
     const std::string base = (dir / root.string("base")).lexically_normal().string();
     if (!fs::exists(base))
       root.fail("base", "\"" + base + "\"", "ladder file not found");
-    s = read_ladder(base);
+    // A file that is its own base (directly or through others) would recurse without end.
+    if (std::find(chain.begin(), chain.end(), fs::weakly_canonical(base).string()) != chain.end())
+      root.fail("base", "\"" + base + "\"",
+                "a ladder file that is not this one nor one of its bases (a cycle)");
+    s = read_ladder_chain(base, chain);
   }
   s.file = path;
   if (root.has("materials")) {
@@ -141,6 +156,7 @@ LadderSpec read_ladder(const std::string& path) {
   }
   return s;
 }
+} // namespace
 
 std::vector<LadderClaim> ladder_claims(const std::vector<std::string>& claimed,
                                        const std::vector<double>& loads,

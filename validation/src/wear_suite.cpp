@@ -345,6 +345,121 @@ bool archard_rows(const std::vector<SweepRow>& rows, std::vector<SweepRow>& out)
 
 } // namespace
 
+std::map<std::string, std::vector<Uncertain>>
+uncertain_series(const WearClaimSpec& c,
+                 const std::vector<const std::vector<SweepRow>*>& replicates,
+                 const std::vector<SweepRow>* dt_variant, const std::string& column) {
+  std::vector<std::map<std::string, MeanSeries>> reps;
+  for (const std::vector<SweepRow>* r : replicates)
+    reps.push_back(mean_series(c, *r, column));
+  std::map<std::string, MeanSeries> dt;
+  if (dt_variant)
+    dt = mean_series(c, *dt_variant, column);
+  std::map<std::string, std::vector<Uncertain>> out;
+  const double R = double(reps.size());
+  for (const std::string& m : c.materials) {
+    const MeanSeries& base = reps.front().at(m);
+    std::vector<Uncertain>& u = out[m];
+    for (std::size_t i = 0; i < base.y.size(); ++i) {
+      Uncertain p;
+      double ss = 0.0;
+      for (const auto& rep : reps)
+        p.value += rep.at(m).y.at(i) / R;
+      for (const auto& rep : reps)
+        ss += (rep.at(m).y.at(i) - p.value) * (rep.at(m).y.at(i) - p.value);
+      if (reps.size() > 1)
+        p.u_stat = std::sqrt(ss / (R - 1.0) / R);
+      else if (base.n[i] > 1)
+        p.u_stat = base.sd[i] / std::sqrt(double(base.n[i]));
+      else
+        p.u_stat = INFINITY;
+      if (dt_variant)
+        p.u_num = std::abs(dt.at(m).y.at(i) - base.y[i]);
+      u.push_back(p);
+    }
+  }
+  return out;
+}
+
+namespace {
+std::string with_u(const std::vector<Uncertain>& v) {
+  std::string s;
+  for (const Uncertain& p : v)
+    s += fmt::format("{}{:.4g}+-{:.2g}", s.empty() ? "" : " ", p.value, p.u());
+  return "[" + s + "]";
+}
+} // namespace
+
+void judge_with_uncertainty(const WearClaimSpec& c,
+                            const std::map<std::string, std::vector<Uncertain>>& s,
+                            const std::vector<double>& xs, ClaimOutcome& o) {
+  bool finite = true;
+  for (const auto& [m, v] : s)
+    for (const Uncertain& p : v)
+      finite = finite && std::isfinite(p.u());
+  const bool modelled =
+      c.check == "ranking" || c.check == "rises" || c.check == "falls" || c.check == "interior_max";
+  if (!modelled) {
+    o.verdict_u = o.verdict;
+    o.p_claim = NAN;
+    o.detail_u = "judged without uncertainty (no uncertainty model for this check yet)";
+    return;
+  }
+  if (!finite) {
+    o.verdict_u = Verdict::unresolved;
+    o.p_claim = NAN;
+    o.detail_u = "one run per point and no replicate sweep: the scatter is unknown";
+    return;
+  }
+  if (c.check == "ranking") {
+    // The order of the means over the swept values, u of a mean of independent points.
+    std::vector<Uncertain> pooled;
+    for (const std::string& m : c.materials) {
+      const std::vector<Uncertain>& v = s.at(m);
+      Uncertain p;
+      double un = 0.0, us = 0.0;
+      for (const Uncertain& q : v) {
+        p.value += q.value / double(v.size());
+        un += q.u_num / double(v.size()); // numerical errors of one sign add up
+        us += q.u_stat * q.u_stat;
+      }
+      p.u_num = un;
+      p.u_stat = std::sqrt(us) / double(v.size());
+      pooled.push_back(p);
+    }
+    const ClaimVerdict v = ranking_verdict(pooled);
+    o.verdict_u = v.verdict;
+    o.p_claim = v.p_claim;
+    o.detail_u = fmt::format("means {} in the claimed order: P(order) {:.3f}, largest P(a "
+                             "neighbour pair reversed) {:.3f}",
+                             with_u(pooled), v.p_claim, v.p_opposite);
+    return;
+  }
+  // Every series must show it: P(all) is the product (independent series), the claim is
+  // refuted when one series shows the opposite at 95 %.
+  const std::size_t need = c.check == "interior_max" ? 3 : 2;
+  if (xs.size() < need) {
+    o.verdict_u = Verdict::untestable;
+    o.p_claim = NAN;
+    o.detail_u = fmt::format("{} values along {}: the check needs {}", xs.size(), c.across, need);
+    return;
+  }
+  double p_all = 1.0, p_opp = 0.0;
+  std::string detail;
+  for (const std::string& m : c.materials) {
+    const ClaimVerdict v = c.check == "interior_max"
+                               ? interior_maximum_verdict(s.at(m))
+                               : trend_verdict(xs, s.at(m), c.check == "rises" ? 1 : -1);
+    p_all *= v.p_claim;
+    p_opp = std::max(p_opp, v.p_opposite);
+    detail +=
+        fmt::format("{}{}: {} P {:.3f}", detail.empty() ? "" : "; ", m, with_u(s.at(m)), v.p_claim);
+  }
+  o.verdict_u = verdict_from(p_all, p_opp);
+  o.p_claim = p_all;
+  o.detail_u = detail;
+}
+
 G65File sweep_variant(G65File f, long seed, double dt_factor) {
   const bool seeds_swept =
       std::find(f.sweep_keys.begin(), f.sweep_keys.end(), "seed") != f.sweep_keys.end();
@@ -414,6 +529,30 @@ WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions
       ClaimOutcome o = check_claim(c, data.at(v.folder), "volume_loss");
       o.variant = v.label;
       if (v.label == "base") {
+        // With uncertainty: the base and the seed variants are replicates, dt the numerics.
+        const std::string column =
+            c.check == "sand_hardness" ? "mean_sand_damage_pct" : std::string("volume_loss");
+        std::vector<const std::vector<SweepRow>*> reps{&data.at(v.folder)};
+        const std::vector<SweepRow>* dt_rows = nullptr;
+        if (c.robustness)
+          for (const Variant& w : vs) {
+            if (w.seed > 0)
+              reps.push_back(&data.at(w.folder));
+            else if (w.dt != 1.0)
+              dt_rows = &data.at(w.folder);
+          }
+        if (o.verdict == Verdict::untestable) {
+          o.verdict_u = Verdict::untestable;
+          o.p_claim = NAN;
+          o.detail_u = "nothing wore";
+        } else {
+          const auto us = uncertain_series(c, reps, dt_rows, column);
+          judge_with_uncertainty(c, us, mean_series(c, data.at(v.folder), column).begin()->second.x,
+                                 o);
+        }
+        res.metrics[key + ".verdict_u_holds"] = o.verdict_u == Verdict::holds ? 1.0 : 0.0;
+        if (std::isfinite(o.p_claim))
+          res.metrics[key + ".p_claim"] = o.p_claim;
         res.metrics[key + ".holds"] = o.holds ? 1.0 : 0.0;
         for (const auto& [k, val] : o.metrics)
           res.metrics[key + "." + k] = val;

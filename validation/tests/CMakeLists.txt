@@ -63,3 +63,11 @@ add_test(NAME validation_ladder_full
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_ladder.cmake
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(validation_ladder_full PROPERTIES LABELS slow PROCESSORS 2 TIMEOUT 3600)
+
+# Every command in the README's and the docs' code blocks, as written, on reduced inputs
+# (validation/tests/doc_commands.cmake).
+add_test(NAME doc_commands
+  COMMAND ${CMAKE_COMMAND} "-DLAUNCH=${launcher}" -DSRC=${PROJECT_SOURCE_DIR}
+          -DBUILD=${CMAKE_BINARY_DIR} -DOUT=${CMAKE_BINARY_DIR}/doc_commands
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/doc_commands.cmake)
+set_tests_properties(doc_commands PROPERTIES LABELS validation PROCESSORS 2 TIMEOUT 1500)

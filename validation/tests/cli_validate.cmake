@@ -71,3 +71,18 @@ execute_process(COMMAND ${TOOL} --version RESULT_VARIABLE rc OUTPUT_VARIABLE out
 if(NOT rc EQUAL 0 OR NOT out MATCHES "msdm-validate [0-9]+\\.[0-9]+\\.[0-9]+\\+([0-9a-f]+|unknown)")
   message(FATAL_ERROR "--version: exit ${rc}: ${out}${err}")
 endif()
+# A ladder file that is its own base (directly, or as here through another) is refused with
+# exit 2 naming the key, not followed until the stack overflows.
+file(WRITE ${OUT}/ladder_a.toml "base = \"ladder_b.toml\"\n")
+file(WRITE ${OUT}/ladder_b.toml "base = \"ladder_a.toml\"\n")
+execute_process(COMMAND ${TOOL} ladder --ladder ${OUT}/ladder_a.toml --out ${OUT}/cycle --quiet
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "'base'" OR NOT err MATCHES "cycle" OR EXISTS ${OUT}/cycle)
+  message(FATAL_ERROR "ladder base cycle: exit ${rc}\n${out}${err}")
+endif()
+# `summary` on a folder that holds no wear report: exit 2 naming the file.
+execute_process(COMMAND ${TOOL} summary ${OUT}/one_case RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "summary.json" OR NOT err MATCHES "msdm-validate wear")
+  message(FATAL_ERROR "summary of a strain report: exit ${rc}\n${out}${err}")
+endif()

@@ -19,3 +19,24 @@ foreach(claim ch5_rank ch5_d2_max ch5_sand_hardness ch3_rank load_sharing)
     message(FATAL_ERROR "wear report does not mention ${claim}")
   endif()
 endforeach()
+# The README's verdict table is generated from this report (msdm-validate summary), never typed:
+# it must be exactly what the tool prints for the report just written.
+execute_process(COMMAND ${TOOL} summary ${OUT} RESULT_VARIABLE rc OUTPUT_VARIABLE table
+                ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "msdm-validate summary: exit code ${rc}\n${err}")
+endif()
+file(READ README.md readme)
+string(FIND "${readme}" "<!-- wear-verdicts:begin -->\n" begin)
+string(FIND "${readme}" "<!-- wear-verdicts:end -->" end)
+if(begin EQUAL -1 OR end EQUAL -1)
+  message(FATAL_ERROR "README.md has no <!-- wear-verdicts:begin/end --> block")
+endif()
+math(EXPR begin "${begin} + 29")
+math(EXPR len "${end} - ${begin}")
+string(SUBSTRING "${readme}" ${begin} ${len} shown)
+if(NOT shown STREQUAL table)
+  message(FATAL_ERROR "README.md's wear verdict table differs from the report ${OUT}: "
+                      "regenerate it with `build/validation/msdm-validate summary ${OUT}` and "
+                      "paste the output between the markers.\nREADME:\n${shown}\nreport:\n${table}")
+endif()

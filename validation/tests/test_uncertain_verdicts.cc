@@ -114,6 +114,11 @@ TEST(ClaimVerdicts, RankingHoldsFailsOrIsUnresolved) {
   // Numerical and statistical parts combine: u_num alone can make a pair unresolved.
   EXPECT_EQ(ranking_verdict({{10, 0, 0.1}, {9, 0, 0.1}}).verdict, Verdict::holds);
   EXPECT_EQ(ranking_verdict({{10, 1.0, 0.1}, {9, 0, 0.1}}).verdict, Verdict::unresolved);
+  // Exact ties (nothing wore in either, no scatter) refute a strict order; so does a flat line
+  // a rise was claimed for.
+  EXPECT_EQ(ranking_verdict({{6.7, 0, 1.6}, {0, 0, 0}, {0, 0, 0}}).verdict, Verdict::does_not_hold);
+  EXPECT_EQ(trend_verdict({1, 2, 3}, {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, +1).verdict,
+            Verdict::does_not_hold);
   // The probability of two values in order: Phi(1 / sqrt(2)) for a one-sigma gap each.
   EXPECT_NEAR(probability_greater({1, 0, 1}, {0, 0, 1}), 0.76025, 1e-4);
   // The same seed gives the same probability.

@@ -366,6 +366,12 @@ int main(int argc, char** argv) {
   figures->add_option("--jobs", jobs, "runs at once (default: cores)")->check(CLI::Range(1, 1024));
   figures->add_flag("--resume", resume, "reuse finished runs in the output folder");
   figures->add_flag("--quiet", g_quiet, "no progress messages");
+  fs::path report_folder;
+  auto* summary = app.add_subcommand(
+      "summary", "print the verdict table of a written wear report as Markdown (the README's "
+                 "results table is this)");
+  summary->add_option("report", report_folder, "wear report folder (msdm-validate wear --out)")
+      ->required();
   for (auto* sc : {suite, compare}) {
     sc->add_option("--out", out, "report folder (created if missing)")->required();
     sc->add_option("--gates", gates_file,
@@ -385,6 +391,10 @@ int main(int argc, char** argv) {
     gates_file.clear();
   const auto t0 = std::chrono::steady_clock::now();
   try {
+    if (*summary) {
+      fmt::print("{}", wear_verdict_table(report_folder));
+      return 0;
+    }
     if (*figures) {
       const FigureSuiteSpec spec = read_figure_suite(figures_file);
       FigureOptions fo;

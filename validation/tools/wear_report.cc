@@ -1,10 +1,13 @@
 #include "wear_report.hpp"
 
 #include "gate_junit.hpp"
+#include "msdm/input_error.hpp"
 #include "msdm_reports/atomic_file.hpp"
 #include "msdm_validation/gates.hpp"
 
+#include <cmath>
 #include <fmt/format.h>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 namespace msdm::validation {
@@ -35,26 +38,36 @@ int write_wear_report(const WearSuiteSpec& spec, const WearSuiteResult& res,
         "Table 5-1).\n\nCalibration (one global set, docs/g65.md):\n\n";
   for (const std::string& l : res.calibration_lines)
     md += "- " + l + "\n";
-  md += "\n| claim | check | sweep | variant | MSDM | numbers |\n|---|---|---|---|---|---|\n";
-  std::string csv = "claim,check,sweep,variant,holds,verdict,detail\n";
+  md += "Two verdicts per claim: on the point values as before, and with uncertainty (replicates: "
+        "the base sweep and its seed variants; numerics: the dt variant; holds or does not hold "
+        "at 95 %, otherwise unresolved; docs/validation.md, \"Verdicts\").\n";
+  md += "\n| claim | check | sweep | variant | MSDM | with uncertainty | P(claim) | numbers | "
+        "with uncertainty: numbers |\n|---|---|---|---|---|---|---|---|---|\n";
+  std::string csv = "claim,check,sweep,variant,holds,verdict,verdict_with_uncertainty,p_claim,"
+                    "detail,detail_with_uncertainty\n";
   nlohmann::json js = {{"tool", "msdm-validate wear"},
                        {"suite", spec.file},
                        {"calibration", res.calibration_lines},
                        {"seconds", seconds}};
   nlohmann::json claims = nlohmann::json::array();
   auto row = [&](const ClaimOutcome& o) {
-    md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", o.id, o.check, o.sweep, o.variant,
-                      verdict(o), o.detail);
-    csv += fmt::format("{},{},{},{},{},{},{}\n", o.id, o.check, o.sweep, o.variant, o.holds ? 1 : 0,
-                       verdict(o), csv_cell(o.detail));
-    claims.push_back({{"claim", o.id},
-                      {"check", o.check},
-                      {"sweep", o.sweep},
-                      {"variant", o.variant},
-                      {"holds", o.holds},
-                      {"verdict", verdict(o)},
-                      {"detail", o.detail},
-                      {"metrics", o.metrics}});
+    const bool base = o.variant == "base";
+    const std::string vu = base ? verdict_name(o.verdict_u) : "";
+    const std::string p = base && std::isfinite(o.p_claim) ? fmt::format("{:.3f}", o.p_claim) : "";
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", o.id, o.check, o.sweep,
+                      o.variant, verdict(o), vu, p, o.detail, base ? o.detail_u : "");
+    csv += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", o.id, o.check, o.sweep, o.variant,
+                       o.holds ? 1 : 0, verdict(o), vu, p, csv_cell(o.detail),
+                       csv_cell(base ? o.detail_u : ""));
+    nlohmann::json j = {{"claim", o.id},        {"check", o.check},    {"sweep", o.sweep},
+                        {"variant", o.variant}, {"holds", o.holds},    {"verdict", verdict(o)},
+                        {"detail", o.detail},   {"metrics", o.metrics}};
+    if (base) {
+      j["verdict_with_uncertainty"] = vu;
+      j["p_claim"] = std::isfinite(o.p_claim) ? nlohmann::json(o.p_claim) : nlohmann::json();
+      j["detail_with_uncertainty"] = o.detail_u;
+    }
+    claims.push_back(j);
   };
   for (const ClaimOutcome& o : res.outcomes)
     row(o);
@@ -116,6 +129,36 @@ int write_wear_report(const WearSuiteSpec& spec, const WearSuiteResult& res,
   fmt::print("{} gates passed, {} failed, {} goals not met ({:.0f} s)\n",
              int(gates.size()) - failed - unmet, failed, unmet, seconds);
   return failed ? 1 : 0;
+}
+
+std::string wear_verdict_table(const std::filesystem::path& report_folder) {
+  const std::filesystem::path file = report_folder / "summary.json";
+  std::ifstream in(file);
+  if (!in)
+    throw InputError({file.string(), 0}, "summary.json", "(missing)",
+                     "a wear report folder (written by msdm-validate wear)");
+  nlohmann::json js;
+  try {
+    in >> js;
+  } catch (const std::exception& e) {
+    throw InputError({file.string(), 0}, "summary.json", "(not JSON)", e.what());
+  }
+  if (js.value("tool", std::string()) != "msdm-validate wear" || !js.contains("claims"))
+    throw InputError({file.string(), 0}, "tool", js.value("tool", std::string("(none)")),
+                     "a report of msdm-validate wear");
+  std::string md = "| claim | sweep | check | verdict | with uncertainty | P(claim) |\n"
+                   "|---|---|---|---|---|---|\n";
+  for (const nlohmann::json& c : js["claims"]) {
+    if (c.value("variant", std::string()) != "base")
+      continue;
+    const nlohmann::json& p = c.contains("p_claim") ? c["p_claim"] : nlohmann::json();
+    md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", c.value("claim", std::string()),
+                      c.value("sweep", std::string()), c.value("check", std::string()),
+                      c.value("verdict", std::string()),
+                      c.value("verdict_with_uncertainty", std::string()),
+                      p.is_number() ? fmt::format("{:.2f}", p.get<double>()) : std::string("-"));
+  }
+  return md;
 }
 
 } // namespace msdm::validation

@@ -13,4 +13,10 @@ int write_wear_report(const WearSuiteSpec& spec, const WearSuiteResult& res,
                       const std::filesystem::path& out, const std::string& gates_file,
                       double seconds);
 
+// The verdict table of a written wear report (its summary.json): one Markdown row per claim on
+// its base sweep, with the verdict on the point values, the one with uncertainty and P(claim).
+// The README's results table is this output (tested). Throws msdm::InputError when the file is
+// missing or not a wear report.
+std::string wear_verdict_table(const std::filesystem::path& report_folder);
+
 } // namespace msdm::validation

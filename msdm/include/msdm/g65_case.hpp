@@ -25,16 +25,22 @@ enum class WearCount : std::uint8_t {
   isolated_sites // the thesis code: only sites with every bond broken
 };
 enum class DepthLimit : std::uint8_t {
-  surface, // load only while the grain's top row is above the original surface (default): the
-           // rubber cannot follow a grain into its own groove
-  none,    // the wheel presses the grain wherever it is
-  bands    // the thesis code: load only while the grain's top is above a stepped depth
+  surface,     // load only while the grain's top row is above the original surface (default): the
+               // rubber cannot follow a grain into its own groove
+  none,        // the wheel presses the grain wherever it is
+  bands,       // the thesis code: load only while the grain's top is above a stepped depth
+  worn_surface // as surface, but the surface is the worn one seen at the wheel's scale: the
+               // mean height of the specimen's columns within the contact half-width of the
+               // grain (the rubber conforms to a wear scar much wider than a grain, not to a
+               // grain's own groove), so a long run keeps loading its grains (issue 14)
 };
+const char* to_string(DepthLimit d);
 
 // The specimen's sides and bottom (docs/decisions.md, "Absorbing boundary"): fixed (the thesis),
 // or fixed behind an absorbing layer of extra sites that carries waves away as the half-space
 // the specimen is cut from would.
 enum class SpecimenBoundary : std::uint8_t { fixed, absorbing };
+const char* to_string(SpecimenBoundary b);
 
 struct G65Case {
   std::string file, title, materials_file;

@@ -22,6 +22,14 @@ std::vector<std::size_t> detached_from_anchors(const Lattice& lat, std::size_t b
 // Active, free sites of body b with no live bond left (the thesis's worn site).
 std::vector<std::size_t> isolated_sites(const Lattice& lat, std::size_t b);
 
+// The height (reference y, m) of the worn surface a wheel of contact half-width 'half_width_m'
+// presses at x_m: the mean, over the columns i_first..i_last of body b whose reference x lies
+// within the half-width of x_m, of the reference height of each column's topmost active site
+// (a column worn through counts its bottom row). The window is clipped to those columns and
+// never narrower than the nearest column.
+double worn_surface_y(const Lattice& lat, std::size_t b, int i_first, int i_last, double x_m,
+                      double half_width_m);
+
 // Takes sites out of the simulation (see above).
 void remove_sites(Lattice& lat, const std::vector<std::size_t>& sites);
 

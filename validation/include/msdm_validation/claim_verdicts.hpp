@@ -35,8 +35,9 @@ double probability_greater(const Uncertain& a, const Uncertain& b);
 
 // The claim "values are in this order, largest first". p_claim: the probability of the whole
 // order (a parametric bootstrap of 'draws' draws, seeded so it is repeatable); p_opposite: the
-// largest probability that a pair of neighbours is the other way round. It does not hold when
-// some neighbour pair is reversed at 95 %.
+// largest probability that a pair of neighbours is not in the claimed order (the other way
+// round, or tied: exact equal values). It does not hold when some neighbour pair is out of order
+// at 95 %.
 ClaimVerdict ranking_verdict(const std::vector<Uncertain>& largest_first, std::uint64_t seed = 1,
                              int draws = 20000);
 

@@ -6,6 +6,7 @@
 // (robustness), and against an Archard baseline (wear ~ load x distance / hardness).
 
 #include "msdm/g65_case.hpp"
+#include "msdm_validation/claim_verdicts.hpp"
 #include "msdm_validation/verdict.hpp"
 
 #include <map>
@@ -61,6 +62,11 @@ struct ClaimOutcome {
   Verdict verdict = Verdict::does_not_hold;
   std::string detail; // numbers behind the verdict, one line
   std::map<std::string, double> metrics;
+  // The same claim judged with uncertainty (docs/validation.md, "Verdicts"): holds, does not
+  // hold or unresolved at 95 %; p_claim NaN where the check has no uncertainty model yet.
+  Verdict verdict_u = Verdict::unresolved;
+  double p_claim = 0.0;
+  std::string detail_u;
 };
 
 // One curve of a sweep: at each value of c.across the mean over its runs (runs that differ only
@@ -72,6 +78,21 @@ struct MeanSeries {
 };
 std::map<std::string, MeanSeries>
 mean_series(const WearClaimSpec& c, const std::vector<SweepRow>& rows, const std::string& column);
+
+// Each series' points with their uncertainty: the value is the mean over the replicate sweeps
+// (the base and its seed variants), u_stat the standard error over them (with one replicate:
+// over the sweep's own seeds at that point; infinite when there is a single run), u_num the
+// change the dt variant makes (0 without one: not estimated).
+std::map<std::string, std::vector<Uncertain>>
+uncertain_series(const WearClaimSpec& c,
+                 const std::vector<const std::vector<SweepRow>*>& replicates,
+                 const std::vector<SweepRow>* dt_variant, const std::string& column);
+
+// Judges a ranking (on the means over the swept values), a rise or fall, or an interior maximum
+// (every series) with uncertainty; other checks are left as judged without it (p_claim NaN).
+void judge_with_uncertainty(const WearClaimSpec& c,
+                            const std::map<std::string, std::vector<Uncertain>>& s,
+                            const std::vector<double>& xs, ClaimOutcome& o);
 
 // A variant of a sweep: every run's seed replaced by 'seed' (> 0; for a sweep over seeds,
 // shifted by 1000 seed so the runs keep distinct seeds) and dt multiplied by dt_factor.
