@@ -20,6 +20,7 @@ add_library(msdm_core
   src/microstructure.cpp
   src/thesis_code.cpp
   src/memory_budget.cpp
+  src/wear_rate.cpp
 )
 target_include_directories(msdm_core PUBLIC include)
 # The version every tool prints (--version) and every summary.json records, with the commit the
@@ -33,7 +34,7 @@ endif()
 configure_file(src/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 target_sources(msdm_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
 target_link_libraries(msdm_core
-  PUBLIC tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX Eigen3::Eigen fmt::fmt
+  PUBLIC tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX Eigen3::Eigen fmt::fmt GSL::gsl
   PRIVATE msdm_build_flags)
 
 # Run drivers that write run folders (used by `msdm run` and by the validation harness).

@@ -1,7 +1,7 @@
 # The harness: field metrics and gates (plain C++, GSL), the suite driver (the one translation
 # unit that sees deal.II, through fem_reference), and the msdm-validate tool.
 add_library(msdm_validation src/field_metrics.cpp src/gates.cpp src/rank_stats.cpp
-  src/wear_suite.cpp src/strain_suite.cc src/ladder.cpp src/verdict.cpp src/wear_rate.cpp
+  src/wear_suite.cpp src/strain_suite.cc src/ladder.cpp src/verdict.cpp
   src/claim_verdicts.cpp)
 target_include_directories(msdm_validation PUBLIC include)
 target_link_libraries(msdm_validation PUBLIC msdm_core msdm_fem msdm_runner GSL::gsl

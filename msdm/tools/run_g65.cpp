@@ -1,5 +1,7 @@
 #include "run_g65.hpp"
 
+#include "msdm/wear_rate.hpp"
+
 #include "msdm/abrasion.hpp"
 #include "msdm/parallel.hpp"
 #include "msdm/version.hpp"
@@ -13,6 +15,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <fmt/format.h>
 #include <fstream>
@@ -247,6 +250,27 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
   for (const auto& [k, v] : run.values)
     values[k] = v;
   const double v_over_c = c.speed_m_s / sim.wave_speed_m_s();
+  // The steady-state wear rate over the passes (msdm/include/msdm/wear_rate.hpp): each pass
+  // slides the distance the wheel carried its grain.
+  const bool thesis_units = c.preset == "thesis";
+  const double site_volume =
+      thesis_units ? 1.0 : c.lattice.l0_m * c.lattice.l0_m * c.lattice.t_m * 1e9; // mm^3
+  std::vector<double> loss, distance;
+  for (const PassResult& p : sim.passes()) {
+    loss.push_back(double(p.worn_sites) * site_volume);
+    distance.push_back(double(p.steps) * sim.dt_s() * c.speed_m_s);
+  }
+  const WearRate rate = steady_wear_rate(loss, distance);
+  auto finite_or_null = [](double v) { return std::isfinite(v) ? json(v) : json(); };
+  const json rate_json = {
+      {"rate", rate.rate_mm3_per_m},
+      {"ci95_half", finite_or_null(rate.ci95_half_mm3_per_m)},
+      {"unit", thesis_units ? "sites per length unit" : "mm^3/m"},
+      {"passes", rate.passes},
+      {"run_in_passes", rate.run_in_passes},
+      {"batches", rate.batches},
+      {"stationary", rate.stationary},
+      {"method", "MSER run-in, batch means (floor(sqrt(n)) batches), Student t 95 %"}};
   json summary = {
       {"tool", "msdm run"},
       {"version", MSDM_VERSION},
@@ -311,7 +335,9 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
         {"seed", microstructure_seed(c)}}},
       {"passes", passes},
       {"seed", c.seed},
-      {"timings_s", {{"total", out.seconds}}},
+      {"wear_rate", rate_json},
+      {"timings_s",
+       {{"total", out.seconds}, {"per_pass", out.seconds / double(std::max(1, c.grains))}}},
       {"files", {"summary.json", "passes.csv", "final.vtu", kCaseRecord}},
   };
   if (c.movie_pass > 0) {
@@ -353,7 +379,8 @@ void write_sweep_table(const G65File& f, const fs::path& out) {
          "worn_sites,worn_isolated_sites,above_surface_sites,volume_loss,relative_loss,"
          "mean_sand_damage_pct,steps,ke_ie_ratio,speed_over_wave_speed,seconds,reinforcement,"
          "fraction_asked,fraction_achieved,particle_sites,interface_strength_Pa,failed_matrix,"
-         "failed_particle,failed_interface,status\n";
+         "failed_particle,failed_interface,wear_rate,wear_rate_ci95_half,wear_rate_stationary,"
+         "status\n";
   for (std::size_t i = 0; i < f.runs.size(); ++i) {
     const SweepRun& r = f.runs[i];
     const G65Case& c = r.c;
@@ -364,7 +391,7 @@ void write_sweep_table(const G65File& f, const fs::path& out) {
                        c.load_N, c.relative_load, c.speed_m_s, c.seed, c.dt_factor);
     const json& s = rows[i];
     if (s.is_null()) {
-      csv += ",,,,,,,,,,,,,,,,,,,,,not run\n";
+      csv += ",,,,,,,,,,,,,,,,,,,,,,,,not run\n";
       continue;
     }
     const double w = s["wear"]["volume_loss_mm3"].get<double>();
@@ -380,11 +407,16 @@ void write_sweep_table(const G65File& f, const fs::path& out) {
         s["timings_s"]["total"].get<double>());
     const json& ms = s["microstructure"];
     const json& fb = s["wear"]["failed_bonds"];
-    csv += fmt::format(",{},{:g},{:.6g},{},{:g},{},{},{},done\n",
-                       ms["reinforcement"].get<std::string>(), ms["fraction_asked"].get<double>(),
-                       ms["fraction_achieved"].get<double>(), ms["particle_sites"].get<int>(),
-                       ms["interface_strength_Pa"].get<double>(), fb["matrix"].get<std::size_t>(),
-                       fb["particle"].get<std::size_t>(), fb["interface"].get<std::size_t>());
+    csv += fmt::format(",{},{:g},{:.6g},{},{:g},{},{},{}", ms["reinforcement"].get<std::string>(),
+                       ms["fraction_asked"].get<double>(), ms["fraction_achieved"].get<double>(),
+                       ms["particle_sites"].get<int>(), ms["interface_strength_Pa"].get<double>(),
+                       fb["matrix"].get<std::size_t>(), fb["particle"].get<std::size_t>(),
+                       fb["interface"].get<std::size_t>());
+    // Summaries written before the rate existed have none: empty cells.
+    const json& wr = s.contains("wear_rate") ? s["wear_rate"] : json();
+    csv += fmt::format(",{},{},{},done\n", wr.is_null() ? "" : optional_number(wr["rate"]),
+                       wr.is_null() ? "" : optional_number(wr["ci95_half"]),
+                       wr.is_null() ? "" : (wr["stationary"].get<bool>() ? "1" : "0"));
   }
   reports::write_text_atomically(out / "sweep.csv", csv);
 }

@@ -3,7 +3,7 @@
 // the three-outcome verdicts on constructed cases.
 
 #include "msdm_validation/claim_verdicts.hpp"
-#include "msdm_validation/wear_rate.hpp"
+#include "msdm/wear_rate.hpp"
 
 #include <cmath>
 #include <cstdio>

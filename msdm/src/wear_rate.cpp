@@ -1,4 +1,4 @@
-#include "msdm_validation/wear_rate.hpp"
+#include "msdm/wear_rate.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <numeric>
 #include <stdexcept>
 
-namespace msdm::validation {
+namespace msdm {
 
 double t_quantile_975(double dof) {
   return gsl_cdf_tdist_Pinv(0.975, dof);
@@ -116,4 +116,4 @@ WearRate steady_wear_rate(const std::vector<double>& loss_mm3,
   return out;
 }
 
-} // namespace msdm::validation
+} // namespace msdm

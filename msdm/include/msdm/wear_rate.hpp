@@ -17,7 +17,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace msdm::validation {
+namespace msdm {
 
 struct WearRate {
   double rate_mm3_per_m = 0.0;
@@ -37,4 +37,4 @@ WearRate steady_wear_rate(const std::vector<double>& loss_mm3,
 // Two-sided 95 % quantile of Student's t with 'dof' degrees of freedom (GSL).
 double t_quantile_975(double dof);
 
-} // namespace msdm::validation
+} // namespace msdm
