@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Writes a wear gates file from a wear report's summary.json (msdm-validate wear --out DIR).
 
-Every claim gets a goal gate (the thesis's finding holds) and regression gates that record the
+Every claim gets goal gates (the thesis's finding holds on the point values, and holds with its
+uncertainty: docs/validation.md, "Verdicts") and regression gates that record the
 measured metrics as baselines, so a later change of the physics or numerics that makes a metric
 worse fails CI until it is re-recorded on purpose (and said on the issue, with the numbers).
 
@@ -12,7 +13,7 @@ import json
 import sys
 
 HIGHER = ("holds", "spearman", "kendall", "exact_order", "r2_min", "monotone_min",
-          "interior_max", "robust", "rises_for_all")
+          "interior_max", "robust", "rises_for_all", "verdict_u_holds", "p_claim")
 LOWER = ("max_relative_change",)
 
 
@@ -40,10 +41,11 @@ def main():
         if better is None:
             continue
         gid = name.replace(".", "_")
-        if name.endswith(".holds"):
+        if name.endswith(".holds") or name.endswith(".verdict_u_holds"):
+            how = " with its uncertainty (at 95 %)" if name.endswith("verdict_u_holds") else ""
             print(f'\n[[gate]]\nname = "goal_{gid}"\nmetric = "{name}"\nkind = "goal"')
             print(f'better = "higher"\nthreshold = 1.0')
-            print(f'why = "the finding {name.split(".")[2]} (cases/experiments/findings.csv) holds on sweep {name.split(".")[1]}"')
+            print(f'why = "the finding {name.split(".")[2]} (cases/experiments/findings.csv) holds{how} on sweep {name.split(".")[1]}"')
         print(f'\n[[gate]]\nname = "regression_{gid}"\nmetric = "{name}"\nkind = "regression"')
         print(f'better = "{better}"\nbaseline = {value:.6g}\ntolerance = 0.001')
         print(f'why = "recorded {today}; may not get worse"')
