@@ -5,6 +5,7 @@
 // LAMMPS peer with bench/run_engine_bench.sh, which runs both side by side.
 
 #include "msdm/integrator.hpp"
+#include "msdm/microstructure.hpp"
 #include "msdm/parallel.hpp"
 #include "support/test_materials.hpp"
 
@@ -15,16 +16,29 @@ namespace {
 
 using namespace msdm;
 
-Lattice make_lattice(int nx, int ny) {
+// The specimens the wear suite runs: one phase with uniform or node-based free surfaces, and
+// the chapter-4 composite (20 % of 2 x 2-site ceramic particles at random in the metal, with
+// unlike-site bonds between them).
+enum class Plate { plain, node_based, composite };
+
+Lattice make_lattice(int nx, int ny, Plate kind = Plate::plain) {
   const Material m = msdm::testing::hr_steel();
   LatticeSpec spec;
   spec.stencil = Stencil::moore;
   spec.l0_m = 1e-5;
   spec.t_m = 1e-5;
+  if (kind == Plate::node_based)
+    spec.surface = SurfaceRule::node_based;
   BodyLayout layout;
   layout.body = {"plate", nx, ny, 0, 0.0, 0.0, false};
   layout.phase.assign(std::size_t(nx) * ny, 0);
-  Lattice lat = build_lattice(spec, {m}, {layout});
+  if (kind == Plate::composite) {
+    spec.interface_strength_Pa = 150e6;
+    layout.phase = place_particles(nx, ny, 2, 0.2, 1).is_particle;
+  }
+  Lattice lat = kind == Plate::composite
+                    ? build_lattice(spec, {m, msdm::testing::ceramic()}, {layout})
+                    : build_lattice(spec, {m}, {layout});
   const Body& b = lat.bodies[0];
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
@@ -59,6 +73,28 @@ BENCHMARK(BM_MooreStep)
     ->Args({200, 50, 2})
     ->Args({2000, 500, 1})
     ->Args({2000, 500, 2})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
+
+// The same step on the wear suite's specimens at 200 x 50, one thread: plain (as above),
+// node-based free surfaces (edge bond classes), the composite. Their ratios to the plain
+// plate are the unlike-site and mixed-class kernels' cost (issue 18: composite as fast as plain).
+void BM_SpecimenStep(benchmark::State& state) {
+  set_threads(1);
+  Lattice lat = make_lattice(200, 50, Plate(state.range(0)));
+  ForceField ff(lat);
+  ff.evaluate(lat, {});
+  SymplecticEuler integ(0.5 * estimate_stable_step(lat, false).dt_critical_s);
+  for (auto _ : state)
+    integ.step(lat, ff, {});
+  state.counters["site_steps_per_s"] = benchmark::Counter(
+      double(lat.size()) * double(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SpecimenStep)
+    ->ArgNames({"plate"}) // 0 plain, 1 node_based, 2 composite
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
     ->Unit(benchmark::kMicrosecond)
     ->UseRealTime();
 

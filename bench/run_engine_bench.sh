@@ -53,3 +53,19 @@ echo "msdm 2000 x 500, 2 threads: $(mega "$(engine_rate 'MooreStep/nx:2000/ny:50
 import json,sys
 b=json.load(sys.stdin)["benchmarks"][0]
 print("memory: %.0f bytes/site (target <= 256); 10^7 sites: %.2f GiB (target <= 4)" % (b["bytes_per_site"], b["GiB"]))'
+# The wear suite's specimens at 200 x 50, one thread: plain, node-based free surfaces (edge bond
+# classes: per-bond parameters), the chapter-4 composite (unlike-site bonds). Ratios to plain.
+for p in 0 1 2; do
+  : > "$tmp/spec$p"
+  for k in $(seq "$repeats"); do engine_rate "SpecimenStep/plate:$p/" >> "$tmp/spec$p"; done
+done
+p0=$(median < "$tmp/spec0"); p1=$(median < "$tmp/spec1"); p2=$(median < "$tmp/spec2")
+echo "specimen step 200 x 50, 1 thread: plain $(mega "$p0"), node-based $(mega "$p1"), composite $(mega "$p2") M site-steps/s"
+awk -v a="$p0" -v b="$p1" -v c="$p2" 'BEGIN {printf "  plain/node-based %.2f, plain/composite %.2f (target: composite as fast as plain)\n", a / b, a / c}'
+# Whether the bond kernels were vectorised on this machine: packed square roots in their object
+# (a scalar kernel has none; GCC drops to scalar without a word when it cannot if-convert).
+obj=$(find "$build/msdm" -name 'bond_kernels.cpp.o' | head -1)
+if [ -n "$obj" ] && command -v objdump >/dev/null; then
+  n=$(objdump -d --no-show-raw-insn "$obj" | grep -c 'vsqrtpd' || true)
+  echo "bond kernels: $n packed sqrt instructions in $(basename "$obj") ($([ "$n" -gt 0 ] && echo vectorised || echo 'NOT vectorised'))"
+fi

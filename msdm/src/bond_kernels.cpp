@@ -207,7 +207,9 @@ slot_chunk_default(std::size_t begin, std::size_t end, std::size_t off, const do
     }
     rest[p] = live ? r1 : r0;
     alpha[p] = live ? a1 : a0;
-    flags[p] = (live & breaks) ? std::uint8_t(flags[p] | kBondBroken) : flags[p];
+    // Arithmetic, not a select: GCC turns 'c ? f | broken : f' into a conditional byte store,
+    // which AVX2 cannot mask, and then leaves the whole loop scalar.
+    flags[p] = std::uint8_t(flags[p] | std::uint8_t(std::uint8_t(live & breaks) * kBondBroken));
     // Divide unconditionally: a division under a condition may trap, so GCC would not
     // if-convert (and vectorize) the loop.
     const double f_over_l = f / l;

@@ -67,8 +67,14 @@ CellStrain cell_volumetric_strain(const Lattice& lat) {
       }
       return 0.5 * s;
     };
+    // A square with a failed or cut edge is no longer a piece of continuum: no area strain.
+    const bool intact = lat.bond_flags[lat.bond_index(k[0], 0)] == kBondLive &&
+                        lat.bond_flags[lat.bond_index(k[1], 2)] == kBondLive &&
+                        lat.bond_flags[lat.bond_index(k[3], 0)] == kBondLive &&
+                        lat.bond_flags[lat.bond_index(k[0], 2)] == kBondLive;
     const double a0 = area(lat.X, lat.Y);
-    out.area_change[c] = area(lat.x, lat.y) / a0 - 1.0;
+    out.area_change[c] =
+        intact ? area(lat.x, lat.y) / a0 - 1.0 : std::numeric_limits<double>::quiet_NaN();
   });
   return out;
 }

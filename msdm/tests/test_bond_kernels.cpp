@@ -3,6 +3,7 @@
 // bond-law option: same forces and same bond states, to the bit.
 
 #include "msdm/forces.hpp"
+#include "support/test_materials.hpp"
 
 #include <gtest/gtest.h>
 #include <random>
@@ -22,27 +23,17 @@ Material metal(const char* name, double E, double sy) {
   return m;
 }
 
-enum class Phases { one, two_metals, metal_and_ceramic };
+// particles: ceramic blocks in a metal, so the fast kernel meets long runs of one class (the
+// matrix, a particle's inside, a wide particle's unlike edge bonds) and short mixed stretches.
+enum class Phases { one, two_metals, metal_and_ceramic, particles };
 
-// A brittle, stiff particle phase: with a metal, unlike bonds whose halves and interface
-// (interface_strength_Pa) can each fail first.
-Material ceramic() {
-  Material m;
-  m.name = "ceramic";
-  m.E_Pa = 430e9;
-  m.eps_f = 0.004;
-  m.sigma_y_Pa = m.E_Pa * m.eps_f;
-  m.sigma_T_Pa = m.sigma_y_Pa;
-  m.eps_T = m.eps_f;
-  m.brittle = true;
-  m.rho_kg_m3 = 3200;
-  return m;
-}
-
+// The fast kernel takes a bond's parameters as loop constants (one class per body and slot) or
+// gathers them per bond (two phases, or node-based edge bonds: several classes per slot).
 struct KernelCase {
   Stencil stencil;
   BondLawOptions law;
   Phases phases;
+  SurfaceRule surface = SurfaceRule::uniform;
 };
 
 class BondKernels : public ::testing::TestWithParam<KernelCase> {};
@@ -54,20 +45,29 @@ TEST_P(BondKernels, FastMatchesReferenceBitForBit) {
   spec.l0_m = 1e-5;
   spec.t_m = 1e-5;
   spec.law = kc.law;
-  if (kc.phases == Phases::metal_and_ceramic)
+  spec.surface = kc.surface;
+  const bool ceramic_phase =
+      kc.phases == Phases::metal_and_ceramic || kc.phases == Phases::particles;
+  if (ceramic_phase)
     spec.interface_strength_Pa = 150e6;
   BodyLayout a, b, c;
-  a.body = {"a", 23, 11, 0, 0.0, 0.0, true};
-  a.phase.resize(23 * 11);
+  const int anx = kc.phases == Phases::particles ? 70 : 23, any = 11;
+  a.body = {"a", anx, any, 0, 0.0, 0.0, true};
+  a.phase.resize(std::size_t(anx * any));
   std::mt19937 rng(3);
-  for (auto& ph : a.phase)
-    ph = kc.phases != Phases::one ? std::uint8_t(rng() % 2) : 0;
-  b.body = {"b", 5, 4, 0, 30.0, 0.0, true};
+  for (int j = 0; j < any; ++j)
+    for (int i = 0; i < anx; ++i) {
+      std::uint8_t& ph = a.phase[std::size_t(j * anx + i)];
+      if (kc.phases == Phases::particles) // a wide block and a small one
+        ph = (i >= 10 && i < 55 && j >= 4 && j < 8) || (i >= 60 && i < 63 && j >= 1 && j < 4);
+      else
+        ph = kc.phases != Phases::one ? std::uint8_t(rng() % 2) : 0;
+    }
+  b.body = {"b", 5, 4, 0, 80.0, 0.0, true};
   b.phase.assign(20, 0);
-  c.body = {"c", 1, 3, 0, 40.0, 0.0, true}; // a degenerate body: one column
+  c.body = {"c", 1, 3, 0, 90.0, 0.0, true}; // a degenerate body: one column
   c.phase.assign(3, 0);
-  const Material second =
-      kc.phases == Phases::metal_and_ceramic ? ceramic() : metal("m2", 70e9, 200e6);
+  const Material second = ceramic_phase ? testing::ceramic() : metal("m2", 70e9, 200e6);
   Lattice lat = build_lattice(spec, {metal("m1", 200e9, 400e6), second}, {a, b, c});
   // Large random motion: bonds load, yield, unload and break over several evaluations.
   std::uniform_real_distribution<double> u(-0.012 * spec.l0_m, 0.012 * spec.l0_m);
@@ -113,6 +113,14 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(KernelCase{Stencil::moore, {}, Phases::one},
                       KernelCase{Stencil::moore, {}, Phases::two_metals},
                       KernelCase{Stencil::moore, {}, Phases::metal_and_ceramic},
+                      KernelCase{Stencil::moore, {}, Phases::particles},
+                      KernelCase{Stencil::moore,
+                                 law(Plasticity::thesis, YieldMode::tension_only,
+                                     FractureCriterion::total_strain),
+                                 Phases::particles},
+                      KernelCase{Stencil::moore, {}, Phases::one, SurfaceRule::node_based},
+                      KernelCase{
+                          Stencil::moore, {}, Phases::metal_and_ceramic, SurfaceRule::node_based},
                       KernelCase{Stencil::von_neumann, {}, Phases::one},
                       KernelCase{Stencil::von_neumann, {}, Phases::metal_and_ceramic},
                       KernelCase{Stencil::moore,

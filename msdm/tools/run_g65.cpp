@@ -230,10 +230,10 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
   const Lattice& lat = sim.lattice();
   if (const auto frames = movie.frames(); !frames.empty())
     reports::write_pvd(dir / fmt::format("pass{}.pvd", run.c.movie_pass), frames);
-  SiteStrain no_strain;
-  no_strain.tr_eps.assign(lat.size(), 0.0);
-  no_strain.det_F_minus_1.assign(lat.size(), 0.0);
-  reports::write_lattice_vtu(dir / "final.vtu", lat, no_strain, cell_volumetric_strain(lat));
+  // The strains of the final state; NaN where the bonds left cannot carry one (worn away,
+  // failed around a site, or a square with a broken edge).
+  reports::write_lattice_vtu(dir / "final.vtu", lat, site_volumetric_strain(lat),
+                             cell_volumetric_strain(lat));
   reports::write_text_atomically(dir / "passes.csv", passes_csv(sim.passes()));
 
   const G65Case& c = run.c;

@@ -147,10 +147,10 @@ ReplicaRun run_thesis_code(const SweepRun& run, const fs::path& dir) {
     reports::write_pvd(dir / "run.pvd", frames);
   }
   const Lattice& lat = view.update(replica);
-  SiteStrain no_strain;
-  no_strain.tr_eps.assign(lat.size(), 0.0);
-  no_strain.det_F_minus_1.assign(lat.size(), 0.0);
-  reports::write_lattice_vtu(dir / "final.vtu", lat, no_strain, cell_volumetric_strain(lat));
+  // The strains of the final state; NaN where the bonds left cannot carry one (worn away,
+  // failed around a site, or a square with a broken edge).
+  reports::write_lattice_vtu(dir / "final.vtu", lat, site_volumetric_strain(lat),
+                             cell_volumetric_strain(lat));
 
   // Sand damage as elsewhere: sites of each particle with every copy broken, in per cent.
   double damage = 0.0;

@@ -182,7 +182,7 @@ void render_frame_strip(const fs::path& png, const std::string& title,
     throw std::invalid_argument("render_frame_strip: no frames");
   // Frames stacked top to bottom, each a wide panel on the top band of the specimen, where the
   // grain slides; sites drawn as dots (bond lines at this size only make moire).
-  const int panel_w = 1100, panel_h = 230, head = 40;
+  const int panel_w = 1100, panel_h = 230, head = 40, caption_h = 24;
   const int n = int(frames.size());
   auto win = Ptr<vtkRenderWindow>::New();
   win->SetOffScreenRendering(1);
@@ -205,7 +205,12 @@ void render_frame_strip(const fs::path& png, const std::string& title,
       throw std::runtime_error("no sites in frame " + frames[std::size_t(k)].string());
     auto ren = Ptr<vtkRenderer>::New();
     ren->SetBackground(1, 1, 1);
-    ren->SetViewport(0.0, (n - 1 - k) * panel_h / H, 1.0, (n - k) * panel_h / H);
+    // The caption gets a band of its own above the panel, never over the lattice.
+    ren->SetViewport(0.0, (n - 1 - k) * panel_h / H, 1.0, ((n - k) * panel_h - caption_h) / H);
+    auto caption_ren = Ptr<vtkRenderer>::New();
+    caption_ren->SetBackground(1, 1, 1);
+    caption_ren->SetViewport(0.0, ((n - k) * panel_h - caption_h) / H, 1.0, (n - k) * panel_h / H);
+    win->AddRenderer(caption_ren);
     auto mapper = Ptr<vtkDataSetMapper>::New();
     mapper->SetInputData(g);
     mapper->SetScalarModeToUsePointFieldData();
@@ -223,14 +228,14 @@ void render_frame_strip(const fs::path& png, const std::string& title,
     text->GetTextProperty()->SetColor(0, 0, 0);
     text->GetTextProperty()->SetFontSize(14);
     text->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-    text->SetPosition(0.01, 0.04);
-    ren->AddActor2D(text);
+    text->SetPosition(0.01, 0.15);
+    caption_ren->AddActor2D(text);
     if (!camera) {
       // The specimen's width fills the panel; the view shows the band below its top.
       double b[6];
       g->GetBounds(b);
       const double width = b[1] - b[0];
-      const double half_h = 0.5 * width * double(panel_h) / double(panel_w) * 1.04;
+      const double half_h = 0.5 * width * double(panel_h - caption_h) / double(panel_w) * 1.04;
       const double top = b[3];
       camera = Ptr<vtkCamera>::New();
       camera->ParallelProjectionOn();

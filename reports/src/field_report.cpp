@@ -5,13 +5,16 @@
 #include "write_png.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <fmt/format.h>
 #include <fstream>
 #include <stdexcept>
 #include <vtkAxis.h>
+#include <vtkAxisActor2D.h>
 #include <vtkCamera.h>
+#include <vtkCellData.h>
 #include <vtkChartLegend.h>
 #include <vtkChartXY.h>
 #include <vtkContextScene.h>
@@ -29,6 +32,7 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkProperty.h>
+#include <vtkProperty2D.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
@@ -38,6 +42,7 @@
 #include <vtkTable.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+#include <vtkVariant.h>
 #include <vtkXMLMultiBlockDataWriter.h>
 
 namespace msdm::reports {
@@ -69,6 +74,34 @@ Ptr<vtkStructuredGrid> to_grid(const FieldBlock& b) {
     a->InsertNextValue(x);
     grid->GetFieldData()->AddArray(a);
   }
+  return grid;
+}
+
+// A categorical field drawn as one square cell per site (centred on it), so a phase map shows
+// the sites' own values, not colours interpolated between phases.
+Ptr<vtkStructuredGrid> to_site_cells(const FieldBlock& b, const std::string& array) {
+  const std::vector<double>* v = nullptr;
+  for (const auto& [name, values] : b.arrays)
+    if (name == array)
+      v = &values;
+  if (!v)
+    throw std::runtime_error("render: the block " + b.name + " has no array " + array);
+  const double dx = b.nx > 1 ? b.X[1] - b.X[0] : 1.0;
+  const double dy = b.ny > 1 ? b.Y[std::size_t(b.nx)] - b.Y[0] : dx;
+  auto grid = Ptr<vtkStructuredGrid>::New();
+  grid->SetDimensions(b.nx + 1, b.ny + 1, 1);
+  auto pts = Ptr<vtkPoints>::New();
+  pts->SetDataTypeToDouble();
+  for (int j = 0; j <= b.ny; ++j)
+    for (int i = 0; i <= b.nx; ++i)
+      pts->InsertNextPoint(b.X[0] + (i - 0.5) * dx, b.Y[0] + (j - 0.5) * dy, 0.0);
+  grid->SetPoints(pts);
+  auto a = Ptr<vtkDoubleArray>::New();
+  a->SetName(array.c_str());
+  a->SetNumberOfValues(vtkIdType(v->size()));
+  for (std::size_t k = 0; k < v->size(); ++k)
+    a->SetValue(vtkIdType(k), (*v)[k]);
+  grid->GetCellData()->AddArray(a);
   return grid;
 }
 
@@ -105,19 +138,155 @@ void write_multiblock(const fs::path& path, const std::vector<FieldBlock>& block
                              " (disk full, quota or size limit?)");
 }
 
+namespace {
+
+Ptr<vtkLookupTable> make_lut(const MapScale& sc) {
+  auto lut = Ptr<vtkLookupTable>::New();
+  if (sc.kind == MapScale::Kind::categorical) {
+    // Muted grey for the first category (the matrix), strong colours for the others.
+    static const double colours[][3] = {
+        {0.80, 0.80, 0.80}, {0.70, 0.10, 0.10}, {0.10, 0.30, 0.70}, {0.90, 0.60, 0.00}};
+    const int n = int(std::max<std::size_t>(1, sc.categories.size()));
+    lut->SetNumberOfTableValues(n);
+    lut->SetTableRange(-0.5, n - 0.5);
+    for (int i = 0; i < n; ++i) {
+      const double* c = colours[i % 4];
+      lut->SetTableValue(i, c[0], c[1], c[2], 1.0);
+      lut->SetAnnotation(vtkVariant(double(i)), sc.categories.size() > std::size_t(i)
+                                                    ? sc.categories[std::size_t(i)].c_str()
+                                                    : "");
+    }
+    lut->IndexedLookupOn();
+    return lut;
+  }
+  // Diverging blue - white - red, linear in each half.
+  const int n = 255;
+  const double hi = sc.hi > 0.0 ? sc.hi : 1.0;
+  lut->SetNumberOfTableValues(n);
+  lut->SetTableRange(-hi, hi);
+  for (int i = 0; i < n; ++i) {
+    const double t = double(i) / (n - 1) * 2.0 - 1.0; // -1 .. 1
+    const double r = t < 0 ? 1.0 + t * (1.0 - 0.23) : 1.0 - t * (1.0 - 0.70);
+    const double g = t < 0 ? 1.0 + t * (1.0 - 0.30) : 1.0 - t * (1.0 - 0.02);
+    const double bl = t < 0 ? 1.0 + t * (1.0 - 0.75) : 1.0 - t * (1.0 - 0.15);
+    lut->SetTableValue(i, r, g, bl, 1.0);
+  }
+  // Values beyond the range keep a colour of their own (and a swatch on the bar), so a
+  // clipped range never passes for the data's.
+  lut->UseAboveRangeColorOn();
+  lut->SetAboveRangeColor(0.35, 0.0, 0.05, 1.0);
+  lut->UseBelowRangeColorOn();
+  lut->SetBelowRangeColor(0.0, 0.05, 0.35, 1.0);
+  return lut;
+}
+
+} // namespace
+
+namespace {
+
+// Axes in mm along the bottom and left edges of the lattice, placed where the camera draws
+// the lattice's corners, with their ticks, labels and titles outside it.
+void add_axes_mm(vtkRenderer* ren, vtkStructuredGrid* grid) {
+  double bb[6];
+  grid->GetBounds(bb);
+  auto to_viewport = [&](double x, double y) {
+    ren->SetWorldPoint(x, y, 0.0, 1.0);
+    ren->WorldToDisplay();
+    double d[3];
+    ren->GetDisplayPoint(d);
+    ren->DisplayToNormalizedDisplay(d[0], d[1]);
+    ren->NormalizedDisplayToViewport(d[0], d[1]);
+    ren->ViewportToNormalizedViewport(d[0], d[1]);
+    return std::array<double, 2>{d[0], d[1]};
+  };
+  const auto lo = to_viewport(bb[0], bb[2]), hi = to_viewport(bb[1], bb[3]);
+  const double gap = 0.025;
+  auto axis = [&](std::array<double, 2> a, std::array<double, 2> b, double r0, double r1) {
+    auto ax = Ptr<vtkAxisActor2D>::New();
+    ax->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    ax->GetPosition2Coordinate()->SetCoordinateSystemToNormalizedViewport();
+    ax->SetPosition(a[0], a[1]);
+    ax->SetPosition2(b[0], b[1]);
+    ax->SetRange(r0, r1);
+    ax->SetNumberOfLabels(4);
+    ax->SetLabelFormat("%.2f");
+    ax->TitleVisibilityOff();
+    ax->SizeFontRelativeToAxisOff();
+    ax->GetProperty()->SetColor(0, 0, 0);
+    vtkTextProperty* tp = ax->GetLabelTextProperty();
+    tp->SetColor(0, 0, 0);
+    tp->SetFontSize(12);
+    tp->ShadowOff();
+    tp->ItalicOff();
+    tp->BoldOff();
+    ren->AddActor2D(ax);
+  };
+  auto title = [&](const char* text, double x, double y, int justify, double angle) {
+    auto t = Ptr<vtkTextActor>::New();
+    t->SetInput(text);
+    t->GetTextProperty()->SetColor(0, 0, 0);
+    t->GetTextProperty()->SetFontSize(13);
+    t->GetTextProperty()->SetJustification(justify);
+    t->GetTextProperty()->SetVerticalJustificationToTop();
+    t->GetTextProperty()->SetOrientation(angle);
+    t->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    t->SetPosition(x, y);
+    ren->AddActor2D(t);
+  };
+  // An axis draws its ticks and labels to its right when walked from Position to Position2:
+  // the x axis right to left (labels below), the y axis bottom to top (labels left).
+  axis({hi[0], lo[1] - 1.8 * gap}, {lo[0], lo[1] - 1.8 * gap}, bb[1] * 1e3, bb[0] * 1e3);
+  // The y axis further out than the x axis, so their first labels do not meet at the corner.
+  axis({lo[0] - 2 * gap, lo[1]}, {lo[0] - 2 * gap, hi[1]}, bb[2] * 1e3, bb[3] * 1e3);
+  title("x (mm)", 0.5 * (lo[0] + hi[0]), lo[1] - 5 * gap, VTK_TEXT_CENTERED, 0.0);
+  title("y (mm)", lo[0] - 2 * gap, hi[1] + 2.5 * gap, VTK_TEXT_CENTERED, 0.0);
+}
+
+// The categories of a categorical scale as a legend of named colour patches.
+void add_category_legend(vtkRenderer* ren, const MapScale& sc, vtkLookupTable* lut) {
+  const int n = int(sc.categories.size());
+  for (int i = 0; i < n; ++i) {
+    double rgb[3];
+    lut->GetTableValue(i, rgb);
+    auto t = Ptr<vtkTextActor>::New();
+    t->SetInput((" " + sc.categories[std::size_t(i)] + " ").c_str());
+    vtkTextProperty* tp = t->GetTextProperty();
+    tp->SetFontSize(14);
+    tp->SetBackgroundColor(rgb);
+    tp->SetBackgroundOpacity(1.0);
+    const double lum = 0.3 * rgb[0] + 0.59 * rgb[1] + 0.11 * rgb[2];
+    tp->SetColor(lum > 0.5 ? 0.0 : 1.0, lum > 0.5 ? 0.0 : 1.0, lum > 0.5 ? 0.0 : 1.0);
+    tp->FrameOn();
+    tp->SetFrameColor(0, 0, 0);
+    t->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    t->SetPosition(0.08, 0.75 - 0.12 * i);
+    ren->AddActor2D(t);
+  }
+  auto head = Ptr<vtkTextActor>::New();
+  head->SetInput(sc.title.c_str());
+  head->GetTextProperty()->SetColor(0, 0, 0);
+  head->GetTextProperty()->SetFontSize(14);
+  head->GetTextProperty()->BoldOn();
+  head->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  head->SetPosition(0.08, 0.87);
+  ren->AddActor2D(head);
+}
+
+} // namespace
+
 void render_maps(const fs::path& png, const std::string& title, const FieldBlock& block,
                  const std::vector<std::string>& arrays,
-                 const std::vector<std::string>& panel_titles, double lo, double hi,
-                 const std::string& bar_title) {
+                 const std::vector<std::string>& panel_titles, const std::vector<int>& scale_of,
+                 const std::vector<MapScale>& scales) {
   const int panel_w = 520, panel_h = int(panel_w * double(block.ny) / block.nx) + 60;
-  const int n = int(arrays.size());
+  const int bar_w = 130;
+  const int n = int(arrays.size()), nb = int(scales.size());
   auto win = Ptr<vtkRenderWindow>::New();
   win->SetOffScreenRendering(1);
-  win->SetSize(panel_w * n + 110, panel_h + 60);
-  auto lut = Ptr<vtkLookupTable>::New();
-  lut->SetTableRange(lo, hi);
-  lut->SetHueRange(0.667, 0.0); // blue (compressive) to red (tensile)
-  lut->Build();
+  win->SetSize(panel_w * n + bar_w * nb, std::max(panel_h, 300) + 60);
+  std::vector<Ptr<vtkLookupTable>> luts;
+  for (const MapScale& sc : scales)
+    luts.push_back(make_lut(sc));
   const auto grid = to_grid(block);
   const double W = win->GetSize()[0], H = win->GetSize()[1];
   for (int k = 0; k < n; ++k) {
@@ -125,11 +294,18 @@ void render_maps(const fs::path& png, const std::string& title, const FieldBlock
     ren->SetBackground(1, 1, 1);
     ren->SetViewport(k * panel_w / W, 0.0, (k + 1) * panel_w / W, (H - 40) / H);
     auto mapper = Ptr<vtkDataSetMapper>::New();
-    mapper->SetInputData(grid);
-    mapper->SetScalarModeToUsePointFieldData();
+    const MapScale& sc = scales.at(std::size_t(scale_of.at(std::size_t(k))));
+    const bool categorical = sc.kind == MapScale::Kind::categorical;
+    const auto panel_grid = categorical ? to_site_cells(block, arrays[k]) : grid;
+    mapper->SetInputData(panel_grid);
+    if (categorical)
+      mapper->SetScalarModeToUseCellFieldData();
+    else
+      mapper->SetScalarModeToUsePointFieldData();
     mapper->SelectColorArray(arrays[k].c_str());
-    mapper->SetLookupTable(lut);
+    mapper->SetLookupTable(luts.at(std::size_t(scale_of.at(std::size_t(k)))));
     mapper->UseLookupTableScalarRangeOn();
+    mapper->InterpolateScalarsBeforeMappingOn(); // sharp phase boundaries, exact colours
     mapper->ScalarVisibilityOn();
     auto actor = Ptr<vtkActor>::New();
     actor->SetMapper(mapper);
@@ -139,26 +315,40 @@ void render_maps(const fs::path& png, const std::string& title, const FieldBlock
     text->GetTextProperty()->SetColor(0, 0, 0);
     text->GetTextProperty()->SetFontSize(16);
     text->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-    text->SetPosition(0.03, 0.90);
+    text->SetPosition(0.03, 0.92);
     ren->AddActor2D(text);
     ren->ResetCamera();
-    ren->GetActiveCamera()->Zoom(1.3);
+    ren->GetActiveCamera()->Zoom(1.2);
     win->AddRenderer(ren);
+    add_axes_mm(ren, panel_grid);
   }
-  auto bar_ren = Ptr<vtkRenderer>::New();
-  bar_ren->SetBackground(1, 1, 1);
-  bar_ren->SetViewport(n * panel_w / W, 0.0, 1.0, (H - 40) / H);
-  auto bar = Ptr<vtkScalarBarActor>::New();
-  bar->SetLookupTable(lut);
-  bar->SetTitle(bar_title.c_str());
-  bar->SetNumberOfLabels(5);
-  bar->GetTitleTextProperty()->SetColor(0, 0, 0);
-  bar->GetLabelTextProperty()->SetColor(0, 0, 0);
-  bar->SetPosition(0.1, 0.1);
-  bar->SetWidth(0.8);
-  bar->SetHeight(0.8);
-  bar_ren->AddActor2D(bar);
-  win->AddRenderer(bar_ren);
+  for (int k = 0; k < nb; ++k) {
+    auto bar_ren = Ptr<vtkRenderer>::New();
+    bar_ren->SetBackground(1, 1, 1);
+    bar_ren->SetViewport((n * panel_w + k * bar_w) / W, 0.0, (n * panel_w + (k + 1) * bar_w) / W,
+                         (H - 40) / H);
+    if (scales[std::size_t(k)].kind == MapScale::Kind::categorical) {
+      add_category_legend(bar_ren, scales[std::size_t(k)], luts[std::size_t(k)]);
+      win->AddRenderer(bar_ren);
+      continue;
+    }
+    auto bar = Ptr<vtkScalarBarActor>::New();
+    bar->SetLookupTable(luts[std::size_t(k)]);
+    bar->SetTitle(scales[std::size_t(k)].title.c_str());
+    bar->SetNumberOfLabels(5);
+    bar->SetLabelFormat("%-#8.2g");
+    bar->GetTitleTextProperty()->SetColor(0, 0, 0);
+    bar->GetTitleTextProperty()->SetFontSize(12);
+    bar->GetLabelTextProperty()->SetColor(0, 0, 0);
+    bar->GetAnnotationTextProperty()->SetColor(0, 0, 0);
+    bar->DrawAboveRangeSwatchOn();
+    bar->DrawBelowRangeSwatchOn();
+    bar->SetPosition(0.05, 0.04);
+    bar->SetWidth(0.9);
+    bar->SetHeight(0.72);
+    bar_ren->AddActor2D(bar);
+    win->AddRenderer(bar_ren);
+  }
   auto head_ren = Ptr<vtkRenderer>::New();
   head_ren->SetBackground(1, 1, 1);
   head_ren->SetViewport(0.0, (H - 40) / H, 1.0, 1.0);
@@ -171,6 +361,38 @@ void render_maps(const fs::path& png, const std::string& title, const FieldBlock
   head_ren->AddActor2D(head);
   win->AddRenderer(head_ren);
   write_png(win, png);
+}
+
+namespace {
+const std::vector<double>& array_of(const FieldBlock& b, const std::string& name) {
+  for (const auto& [n, v] : b.arrays)
+    if (n == name)
+      return v;
+  throw std::runtime_error("render: the block " + b.name + " has no array " + name);
+}
+double abs_percentile(std::vector<double> v, double q) {
+  for (double& x : v)
+    x = std::abs(x);
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+  if (v.empty())
+    return 1.0;
+  std::sort(v.begin(), v.end());
+  return v[std::size_t(q * double(v.size() - 1))];
+}
+} // namespace
+
+void render_strain_comparison(const fs::path& png, const std::string& title,
+                              const FieldBlock& block) {
+  std::vector<double> both = array_of(block, "tr_eps_msdm");
+  const std::vector<double>& fem = array_of(block, "tr_eps_fem");
+  both.insert(both.end(), fem.begin(), fem.end());
+  MapScale fields, diff;
+  fields.hi = abs_percentile(both, 0.99);
+  fields.title = "tr(eps)\nends: beyond\n99th percentile";
+  diff.hi = abs_percentile(array_of(block, "difference"), 0.99);
+  diff.title = "MSDM - FEM\nends: beyond\n99th percentile";
+  render_maps(png, title, block, {"tr_eps_msdm", "tr_eps_fem", "difference"},
+              {"MSDM tr(eps)", "FEM tr(eps)", "MSDM - FEM"}, {0, 0, 1}, {fields, diff});
 }
 
 void render_loglog(const fs::path& png, const std::string& title, const std::string& x_label,

@@ -54,7 +54,7 @@ void write_frame_vtu(const std::filesystem::path& path, const Lattice& lat) {
   grid->GetPointData()->AddArray(speed);
   grid->GetPointData()->SetActiveScalars("body");
 
-  std::vector<int> broken;
+  std::vector<int> failed, cut;
   std::vector<double> plastic;
   const int nown = lat.nown(), ndir = lat.ndir();
   for (std::size_t p = 0; p < lat.size(); ++p)
@@ -67,17 +67,22 @@ void write_frame_vtu(const std::filesystem::path& path, const Lattice& lat) {
         continue;
       const vtkIdType ids[2] = {id[p], id[q]};
       grid->InsertNextCell(VTK_LINE, 2, ids);
-      broken.push_back((lat.bond_flags[b] & kBondBroken) ? 1 : 0);
+      const std::uint8_t f = lat.bond_flags[b];
+      failed.push_back((f & kBondBroken) && !(f & kBondRemoved) ? 1 : 0);
+      cut.push_back((f & kBondRemoved) ? 1 : 0);
       plastic.push_back(lat.alpha_m[b] / lat.bond_classes[lat.bond_class[b]].L_m);
     }
-  const vtkIdType nb = vtkIdType(broken.size());
-  auto br = make(vtkSmartPointer<vtkIntArray>::New(), "bond_broken", 1, nb);
+  const vtkIdType nb = vtkIdType(failed.size());
+  auto fa = make(vtkSmartPointer<vtkIntArray>::New(), "bond_failed", 1, nb);
+  auto cu = make(vtkSmartPointer<vtkIntArray>::New(), "bond_cut", 1, nb);
   auto pl = make(vtkSmartPointer<vtkDoubleArray>::New(), "bond_plastic_strain", 1, nb);
   for (vtkIdType k = 0; k < nb; ++k) {
-    br->SetValue(k, broken[std::size_t(k)]);
+    fa->SetValue(k, failed[std::size_t(k)]);
+    cu->SetValue(k, cut[std::size_t(k)]);
     pl->SetValue(k, plastic[std::size_t(k)]);
   }
-  grid->GetCellData()->AddArray(br);
+  grid->GetCellData()->AddArray(fa);
+  grid->GetCellData()->AddArray(cu);
   grid->GetCellData()->AddArray(pl);
 
   write_grid(path, grid);

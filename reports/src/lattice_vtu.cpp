@@ -97,7 +97,7 @@ void write_lattice_vtu(const std::filesystem::path& path, const Lattice& lat,
   const double nan = std::numeric_limits<double>::quiet_NaN();
   auto kind = named<vtkUnsignedCharArray>("kind", 1, nq + nb);
   auto cell_eps = named<vtkDoubleArray>("cell_volumetric_strain", 1, nq + nb);
-  auto broken = named<vtkIntArray>("bond_broken", 1, nq + nb);
+  auto cut = named<vtkIntArray>("bond_cut", 1, nq + nb);
   auto plastic = named<vtkDoubleArray>("bond_plastic_strain", 1, nq + nb);
   auto force = named<vtkDoubleArray>("bond_force_N", 1, nq + nb);
   auto failed = named<vtkIntArray>("bond_failed", 1, nq + nb);
@@ -105,7 +105,7 @@ void write_lattice_vtu(const std::filesystem::path& path, const Lattice& lat,
   for (vtkIdType c = 0; c < nq; ++c) {
     kind->SetValue(c, 0);
     cell_eps->SetValue(c, cells.area_change[c]);
-    broken->SetValue(c, -1);
+    cut->SetValue(c, -1);
     plastic->SetValue(c, nan);
     force->SetValue(c, nan);
     failed->SetValue(c, -1);
@@ -118,7 +118,8 @@ void write_lattice_vtu(const std::filesystem::path& path, const Lattice& lat,
     const double l = std::hypot(lat.x[q] - lat.x[p], lat.y[q] - lat.y[p]);
     kind->SetValue(nq + k, 1);
     cell_eps->SetValue(nq + k, nan);
-    broken->SetValue(nq + k, (lat.bond_flags[b] & kBondBroken) ? 1 : 0);
+    // Each bond is intact, failed (by the bond law) or cut (taken out with a worn piece).
+    cut->SetValue(nq + k, (lat.bond_flags[b] & kBondRemoved) ? 1 : 0);
     plastic->SetValue(nq + k, lat.alpha_m[b] / bp.L_m);
     force->SetValue(nq + k, lat.coef[b] * l);
     // Failed by the bond law, not cut when a worn piece was taken out.
@@ -127,7 +128,7 @@ void write_lattice_vtu(const std::filesystem::path& path, const Lattice& lat,
     bkind->SetValue(nq + k, lat.phase[p] == lat.phase[q] ? int(lat.phase[p]) : -1);
   }
   for (auto a : {vtkDataArray::SafeDownCast(kind), vtkDataArray::SafeDownCast(cell_eps),
-                 vtkDataArray::SafeDownCast(broken), vtkDataArray::SafeDownCast(plastic),
+                 vtkDataArray::SafeDownCast(cut), vtkDataArray::SafeDownCast(plastic),
                  vtkDataArray::SafeDownCast(force), vtkDataArray::SafeDownCast(failed),
                  vtkDataArray::SafeDownCast(bkind)})
     grid->GetCellData()->AddArray(a);

@@ -7,9 +7,13 @@
 #include "msdm/strain.hpp"
 #include "msdm_reports/lattice_vtu.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <map>
+#include <vtkCell.h>
 #include <vtkCellData.h>
 #include <vtkFieldData.h>
 #include <vtkIntArray.h>
@@ -41,10 +45,7 @@ TEST(FinalVtu, CompositePhasesAndFailedBondsByKind) {
 
   const auto vtu = dir / "final.vtu";
   const Lattice& lat = sim.lattice();
-  SiteStrain no_strain;
-  no_strain.tr_eps.assign(lat.size(), 0.0);
-  no_strain.det_F_minus_1.assign(lat.size(), 0.0);
-  reports::write_lattice_vtu(vtu, lat, no_strain, cell_volumetric_strain(lat));
+  reports::write_lattice_vtu(vtu, lat, site_volumetric_strain(lat), cell_volumetric_strain(lat));
   auto reader = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
   reader->SetFileName(vtu.string().c_str());
   reader->Update();
@@ -73,6 +74,70 @@ TEST(FinalVtu, CompositePhasesAndFailedBondsByKind) {
   EXPECT_EQ(matrix, t.failed_matrix_bonds);
   EXPECT_EQ(particle, t.failed_particle_bonds);
   EXPECT_GT(sand, 0u) << "the grains' own failures (sand damage) are in the file too";
+
+  // A bond is intact, failed or cut, never two of them; the cut ones are those taken out with
+  // the worn pieces.
+  auto* cut = vtkIntArray::SafeDownCast(g->GetCellData()->GetArray("bond_cut"));
+  ASSERT_NE(cut, nullptr);
+  std::size_t cut_in_file = 0, cut_in_lattice = 0;
+  for (vtkIdType k = 0; k < cut->GetNumberOfValues(); ++k) {
+    EXPECT_FALSE(cut->GetValue(k) == 1 && broken->GetValue(k) == 1) << "bond cell " << k;
+    cut_in_file += cut->GetValue(k) == 1;
+  }
+  for (std::size_t b = 0; b < lat.bond_flags.size(); ++b)
+    cut_in_lattice += (lat.bond_flags[b] & kBondPresent) && (lat.bond_flags[b] & kBondRemoved);
+  EXPECT_GT(cut_in_file, 0u) << "the run wore pieces away";
+  EXPECT_EQ(cut_in_file, cut_in_lattice);
+
+  // Strains only where the bonds can carry one: NaN at worn sites and on squares with a broken
+  // edge, finite (and small) elsewhere.
+  auto* active = vtkDataArray::SafeDownCast(g->GetPointData()->GetArray("active"));
+  auto* tr = vtkDataArray::SafeDownCast(g->GetPointData()->GetArray("tr_eps"));
+  auto* cell = vtkDataArray::SafeDownCast(g->GetCellData()->GetArray("cell_volumetric_strain"));
+  auto* kinds = vtkDataArray::SafeDownCast(g->GetCellData()->GetArray("kind"));
+  ASSERT_NE(tr, nullptr);
+  ASSERT_NE(cell, nullptr);
+  std::size_t worn = 0, finite_sites = 0;
+  for (vtkIdType p = 0; p < tr->GetNumberOfTuples(); ++p) {
+    if (active->GetTuple1(p) == 0) {
+      EXPECT_TRUE(std::isnan(tr->GetTuple1(p))) << "worn site " << p;
+      ++worn;
+    } else
+      finite_sites += std::isfinite(tr->GetTuple1(p));
+  }
+  EXPECT_GT(worn, 0u);
+  EXPECT_GT(finite_sites, lat.size() / 2);
+  // Each square NaN exactly when one of its four edges (bond lines in the file) failed or was
+  // cut.
+  std::map<std::pair<vtkIdType, vtkIdType>, vtkIdType> line_of;
+  for (vtkIdType k = 0; k < g->GetNumberOfCells(); ++k)
+    if (kinds->GetTuple1(k) == 1) {
+      const vtkIdType a = g->GetCell(k)->GetPointId(0), b = g->GetCell(k)->GetPointId(1);
+      line_of[{std::min(a, b), std::max(a, b)}] = k;
+    }
+  std::size_t nan_cells = 0, finite_cells = 0;
+  double max_abs = 0.0;
+  for (vtkIdType q = 0; q < cell->GetNumberOfTuples(); ++q) {
+    if (kinds->GetTuple1(q) != 0)
+      continue;
+    bool intact = true;
+    for (int e = 0; e < 4; ++e) {
+      const vtkIdType a = g->GetCell(q)->GetPointId(e), b = g->GetCell(q)->GetPointId((e + 1) % 4);
+      const vtkIdType line = line_of.at({std::min(a, b), std::max(a, b)});
+      intact = intact && broken->GetValue(line) == 0 && cut->GetValue(line) == 0;
+    }
+    const double v = cell->GetTuple1(q);
+    EXPECT_EQ(std::isnan(v), !intact) << "square " << q;
+    if (std::isnan(v))
+      ++nan_cells;
+    else {
+      ++finite_cells;
+      max_abs = std::max(max_abs, std::abs(v));
+    }
+  }
+  EXPECT_GT(nan_cells, 0u);
+  EXPECT_GT(finite_cells, 0u);
+  EXPECT_LT(max_abs, 0.5) << "an intact square's area strain stays small";
 }
 
 } // namespace

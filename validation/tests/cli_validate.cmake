@@ -65,6 +65,16 @@ execute_process(COMMAND ${TOOL} figures --suite ${OUT}/figs_bad.toml --out ${OUT
 if(NOT rc EQUAL 2 OR EXISTS ${OUT}/fig_bad_key OR NOT err MATCHES "colour")
   message(FATAL_ERROR "unknown key in a figure file: exit ${rc}\n${err}")
 endif()
+# Legend labels: one per value, else exit 2 naming the key and the count wanted.
+string(REPLACE "colour = \"red\"" "" figs "${figs}")
+string(REPLACE "labels = [\"SiC in Al\"]" "labels = [\"SiC in Al\", \"extra\"]" figs "${figs}")
+file(WRITE ${OUT}/figs_bad_labels.toml "${figs}")
+execute_process(COMMAND ${TOOL} figures --suite ${OUT}/figs_bad_labels.toml
+                --out ${OUT}/fig_bad_labels --quiet RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR EXISTS ${OUT}/fig_bad_labels OR NOT err MATCHES "labels"
+   OR NOT err MATCHES "one legend entry per value \\(1\\)")
+  message(FATAL_ERROR "labels of the wrong length: exit ${rc}\n${err}")
+endif()
 
 # --version: exit 0, the tool's name and the commit it was built from.
 execute_process(COMMAND ${TOOL} --version RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

@@ -24,6 +24,20 @@ namespace msdm::validation {
 
 namespace fs = std::filesystem;
 
+namespace {
+// What a series is, for the legend when the figure names no labels: a material's name, or the
+// reinforcement fraction or particle size it was run with.
+std::string default_label(const std::string& series, const std::string& value) {
+  if (series == "fraction_asked") {
+    const double f = std::stod(value);
+    return f == 0.0 ? "unreinforced" : fmt::format("{:g} % reinforcement", 100.0 * f);
+  }
+  if (series == "particle_sites")
+    return fmt::format("particles of {} sites", value);
+  return value;
+}
+} // namespace
+
 FigureSuiteSpec read_figure_suite(const std::string& path) {
   const toml::table root_table = parse_toml_file(path);
   TomlReader root(root_table, path, "", 1);
@@ -58,8 +72,8 @@ FigureSuiteSpec read_figure_suite(const std::string& path) {
       "particle_sites", "volume_loss", "relative_loss", "mean_sand_damage_pct"};
   for (const toml::table* t : tables("figure")) {
     TomlReader r(*t, path, "figure", int(t->source().begin.line));
-    r.allow({"id", "kind", "sweep", "case", "x", "y", "series", "values", "title", "x_label",
-             "y_label", "thesis", "claims", "log_x", "frames", "beside"});
+    r.allow({"id", "kind", "sweep", "case", "x", "y", "series", "values", "labels", "title",
+             "x_label", "y_label", "thesis", "claims", "log_x", "frames", "beside"});
     FigureSpec f;
     f.id = r.string("id");
     if (!ids.insert(f.id).second)
@@ -76,6 +90,15 @@ FigureSuiteSpec read_figure_suite(const std::string& path) {
       f.series = r.choice("series", "material", {"material", "fraction_asked", "particle_sites"});
       for (const TomlReader::ArrayItem& item : r.array_items("values"))
         f.values.push_back(r.item_reader(item).string("values"));
+      if (r.has("labels")) {
+        for (const TomlReader::ArrayItem& item : r.array_items("labels"))
+          f.labels.push_back(r.item_reader(item).string("labels"));
+        if (f.labels.size() != f.values.size())
+          r.fail("labels", fmt::format("{} entries", f.labels.size()),
+                 fmt::format("one legend entry per value ({})", f.values.size()));
+      } else
+        for (const std::string& v : f.values)
+          f.labels.push_back(default_label(f.series, v));
       f.x_label = r.string("x_label");
       f.y_label = r.string("y_label");
       f.log_x = r.boolean("log_x", false);
@@ -187,9 +210,10 @@ void curves(const FigureSpec& f, const std::vector<SweepRow>& rows,
   std::vector<reports::ChartSeries> chart;
   std::string csv = fmt::format("{},{},{}_mean,{}_sd,runs\n", f.series, f.x, f.y, f.y);
   std::string got;
-  for (const std::string& v : f.values) {
+  for (std::size_t k = 0; k < f.values.size(); ++k) {
+    const std::string& v = f.values[k];
     const MeanSeries& m = s.at(v);
-    reports::ChartSeries c{v, m.x, m.y, m.sd};
+    reports::ChartSeries c{f.labels.at(k), m.x, m.y, m.sd};
     chart.push_back(c);
     for (std::size_t i = 0; i < m.x.size(); ++i)
       csv += fmt::format("{},{:.9g},{:.9g},{:.6g},{}\n", v, m.x[i], m.y[i], m.sd[i], m.n[i]);
@@ -223,15 +247,12 @@ void strain_maps(const FigureSpec& f, bool draw, FigureResult& res, const fs::pa
   b.ny = c.msdm.ny;
   std::vector<double> diff(c.fem.size());
   std::string csv = "x_m,y_m,tr_eps_msdm,tr_eps_fem\n";
-  std::vector<double> both;
   for (std::size_t k = 0; k < c.msdm.at.size(); ++k) {
     b.X.push_back(c.msdm.at[k].x);
     b.Y.push_back(c.msdm.at[k].y);
     diff[k] = c.msdm.tr_eps[k] - c.fem[k];
     csv += fmt::format("{:.9g},{:.9g},{:.9g},{:.9g}\n", c.msdm.at[k].x, c.msdm.at[k].y,
                        c.msdm.tr_eps[k], c.fem[k]);
-    both.push_back(c.msdm.tr_eps[k]);
-    both.push_back(c.fem[k]);
   }
   b.arrays = {{"tr_eps_msdm", c.msdm.tr_eps}, {"tr_eps_fem", c.fem}, {"difference", diff}};
   res.csv = "fig" + f.id + ".csv";
@@ -247,13 +268,8 @@ void strain_maps(const FigureSpec& f, bool draw, FigureResult& res, const fs::pa
   res.claims.push_back({"ch3_strain", "sign agreement >= 95 % in the window", agree,
                         agree ? Verdict::holds : Verdict::does_not_hold, res.got});
   if (draw) {
-    std::sort(both.begin(), both.end());
-    const double lo = both[std::size_t(0.01 * double(both.size() - 1))];
-    const double hi = both[std::size_t(0.99 * double(both.size() - 1))];
     res.png = "fig" + f.id + ".png";
-    reports::render_maps(out / res.png, f.title, b, {"tr_eps_msdm", "tr_eps_fem", "difference"},
-                         {"MSDM tr(eps)", "FEM tr(eps)", "MSDM - FEM"}, lo, hi,
-                         "tr(eps) (relative)");
+    reports::render_strain_comparison(out / res.png, f.title, b);
   }
 }
 
@@ -297,9 +313,13 @@ void microstructure(const FigureSpec& f, bool draw, FigureResult& res, const fs:
                   100 * l.achieved_fraction, microstructure_seed(c));
   if (draw) {
     res.png = "fig" + f.id + ".png";
+    reports::MapScale phases;
+    phases.kind = reports::MapScale::Kind::categorical;
+    phases.title = "phase";
+    phases.categories = {c.specimen.name, c.reinforcement.name};
     reports::render_maps(out / res.png, f.title, b, {"particle"},
-                         {fmt::format("{} in {}", c.reinforcement.name, c.specimen.name)}, 0.0, 1.0,
-                         "particle");
+                         {fmt::format("{} in {}", c.reinforcement.name, c.specimen.name)}, {0},
+                         {phases});
   }
 }
 

@@ -21,6 +21,7 @@ struct FigureSpec {
   std::string sweep, case_file;
   std::string x, y, series;
   std::vector<std::string> values; // the series shown, in order
+  std::vector<std::string> labels; // their legend entries ("20 % SiC"); default from the values
   std::string title, x_label, y_label, thesis;
   std::vector<std::string> claims; // ids of the claims file's claims checked on this figure
   // curves: ids of other curve figures drawn beside this one in its PNG (other models of the

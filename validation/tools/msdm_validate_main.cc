@@ -60,12 +60,6 @@ json metrics_json(const FieldMetrics& m) {
           {"min_distance_m", m.min_distance_m}};
 }
 
-double percentile(std::vector<double> v, double q) {
-  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
-  std::sort(v.begin(), v.end());
-  return v[std::size_t(q * double(v.size() - 1))];
-}
-
 reports::FieldBlock block_of(const std::string& name, const SiteField& f,
                              const std::vector<double>& fem, const FieldMetrics& whole,
                              const FieldMetrics& window) {
@@ -94,11 +88,7 @@ reports::FieldBlock block_of(const std::string& name, const SiteField& f,
 }
 
 void render_block(const fs::path& png, const std::string& title, const reports::FieldBlock& b) {
-  std::vector<double> both = b.arrays[0].second;
-  both.insert(both.end(), b.arrays[1].second.begin(), b.arrays[1].second.end());
-  const double lo = percentile(both, 0.01), hi = percentile(both, 0.99);
-  reports::render_maps(png, title, b, {"tr_eps_msdm", "tr_eps_fem", "difference"},
-                       {"MSDM tr(eps)", "FEM tr(eps)", "MSDM - FEM"}, lo, hi, "tr(eps)");
+  reports::render_strain_comparison(png, title, b);
 }
 
 struct Report {

@@ -4,7 +4,8 @@
 // Per site: a least-squares deformation gradient over the site's intact bonds,
 // F = (sum x_b X_b^T)(sum X_b X_b^T)^-1, reported as the small-strain tr(sym(F) - I) and as
 // det F - 1. A site whose intact bonds do not span the plane gets NaN (ParaView shows it as
-// missing). Per lattice cell: the area change of the quadrilateral of its four sites.
+// missing). Per lattice cell: the area change of the quadrilateral of its four sites, NaN when
+// one of its four edge bonds is not intact.
 
 #include "msdm/lattice.hpp"
 

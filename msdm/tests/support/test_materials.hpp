@@ -27,5 +27,12 @@ inline Material hr_steel() {
 inline Material steel() {
   return bilinear("steel", 200e9, 400e6, 500e6, 0.2, 7800);
 }
+// A brittle, stiff particle phase (SiC-like): with a metal, unlike bonds whose halves and
+// interface can each fail first.
+inline Material ceramic() {
+  Material m = bilinear("ceramic", 430e9, 430e9 * 0.004, 430e9 * 0.004, 0.004, 3200);
+  m.brittle = true;
+  return m;
+}
 
 } // namespace msdm::testing

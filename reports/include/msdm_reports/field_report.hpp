@@ -31,12 +31,29 @@ void write_multiblock(const std::filesystem::path& path, const std::vector<Field
 bool can_render(std::string& why);
 bool display_is_broken();
 
-// Side-by-side colour maps of the named arrays of 'block', one colour scale [lo, hi] and one
-// colour bar, with a title above each panel.
+// A colour scale of a map: diverging (blue below zero, white at zero, red above, symmetric
+// about zero over [-hi, hi]: tr(eps) is compressive or tensile) or categorical (one colour per
+// integer value 0..n-1, named in the bar).
+struct MapScale {
+  enum class Kind { diverging, categorical };
+  Kind kind = Kind::diverging;
+  double hi = 1.0; // diverging: the range is [-hi, hi]
+  std::string title;
+  std::vector<std::string> categories; // categorical: the names of 0, 1, ...
+};
+
+// Side-by-side colour maps of the named arrays of 'block', a title above each panel; panel k
+// uses scales[scale_of[k]], and each scale has its own colour bar at the right.
 void render_maps(const std::filesystem::path& png, const std::string& title,
                  const FieldBlock& block, const std::vector<std::string>& arrays,
-                 const std::vector<std::string>& panel_titles, double lo, double hi,
-                 const std::string& bar_title);
+                 const std::vector<std::string>& panel_titles, const std::vector<int>& scale_of,
+                 const std::vector<MapScale>& scales);
+
+// MSDM, FEM and their difference (arrays tr_eps_msdm, tr_eps_fem, difference): the two fields
+// on one diverging scale (the 99th percentile of |tr(eps)| over both, so a corner singularity
+// does not wash the map out; the bar says so), the difference on its own.
+void render_strain_comparison(const std::filesystem::path& png, const std::string& title,
+                              const FieldBlock& block);
 
 struct Series {
   std::string name;

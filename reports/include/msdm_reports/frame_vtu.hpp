@@ -1,6 +1,6 @@
 #pragma once
 // Frames of a simulation for ParaView: the active sites at their current positions with the
-// bonds between them (broken ones flagged), and a .pvd collection that plays them in time.
+// bonds between them (failed and cut ones flagged), and a .pvd collection that plays them in time.
 
 #include "msdm/lattice.hpp"
 
@@ -11,8 +11,9 @@
 
 namespace msdm::reports {
 
-// Point data: body, phase, velocity, speed_m_s; cell data (bond lines): bond_broken,
-// bond_plastic_strain. Removed (worn) sites are left out.
+// Point data: body, phase, velocity, speed_m_s; cell data (bond lines): bond_failed (failed by
+// the bond law), bond_cut (cut when a worn piece was taken out), bond_plastic_strain. Removed
+// (worn) sites are left out.
 void write_frame_vtu(const std::filesystem::path& path, const Lattice& lat);
 
 // A ParaView collection: (time in s, file name relative to the .pvd) per frame.
