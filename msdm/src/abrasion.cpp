@@ -270,8 +270,10 @@ void AbrasionSim::wear_check() {
   }
 
   // How far from quasi-static: kinetic against elastic energy of the specimen.
-  current_.ke_sum_J += kinetic_energy(lat_, sp.first_site, sp.size());
-  current_.ie_sum_J += bond_energy(lat_, sp.first_site, sp.size());
+  last_ke_J_ = kinetic_energy(lat_, sp.first_site, sp.size());
+  last_ie_J_ = bond_energy(lat_, sp.first_site, sp.size());
+  current_.ke_sum_J += last_ke_J_;
+  current_.ie_sum_J += last_ie_J_;
 }
 
 void AbrasionSim::end_pass() {
@@ -319,6 +321,21 @@ bool AbrasionSim::run(const AbrasionCallbacks& cb) {
       if (step_in_pass_ % std::size_t(c_.wear_interval_steps) == 0) {
         check_finite();
         wear_check();
+        if (cb.history) {
+          HistoryRow h;
+          h.pass = pass_ + 1;
+          h.step_in_pass = step_in_pass_;
+          h.step = total_steps_;
+          h.time_s = double(total_steps_) * dt_;
+          h.kinetic_J = last_ke_J_;
+          h.internal_J = last_ie_J_;
+          h.worn_sites = current_.worn_sites;
+          for (const PassResult& p : passes_)
+            h.worn_sites += p.worn_sites;
+          h.sand_lost_sites = current_.sand_lost_sites;
+          h.broken_bonds = current_.broken_bonds;
+          cb.history(h);
+        }
       }
       const int pass_no = pass_ + 1;
       const bool movie = cb.frame && pass_no == c_.movie_pass;

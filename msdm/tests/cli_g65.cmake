@@ -23,11 +23,25 @@ include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake)
 # 1. One run with a .pvd movie of its first pass.
 file(WRITE ${OUT}/single.toml "${head}[sand]\ngrains = 2\n[output]\nmovie_pass = 1\nframes_per_pass = 5\n")
 run_ok(${MSDM} run ${OUT}/single.toml --out ${OUT}/single --quiet)
-foreach(f summary.json passes.csv final.vtu pass1.pvd)
+foreach(f summary.json passes.csv final.vtu pass1.pvd history.csv log.txt)
   if(NOT EXISTS ${OUT}/single/${f})
     message(FATAL_ERROR "single run: ${f} missing")
   endif()
 endforeach()
+# The run's own record: a log with one line per pass and the outcome, a time history with a
+# row per wear check (issue 16).
+file(READ ${OUT}/single/log.txt log)
+if(NOT log MATCHES "pass 1/2: " OR NOT log MATCHES "pass 2/2: " OR NOT log MATCHES "\ndone: worn"
+   OR NOT log MATCHES "resolved inputs: resolved_case.txt")
+  message(FATAL_ERROR "single run: log.txt\n${log}")
+endif()
+file(STRINGS ${OUT}/single/history.csv hist)
+list(GET hist 0 hist_header)
+list(LENGTH hist hist_rows)
+if(NOT hist_header STREQUAL "pass,step_in_pass,step,time_s,kinetic_J,internal_J,ke_ie,worn_sites,sand_lost_sites,broken_bonds"
+   OR hist_rows LESS 10)
+  message(FATAL_ERROR "single run: history.csv has ${hist_rows} lines, header ${hist_header}")
+endif()
 # The steady-state rate: two passes give a rate and no interval (null), per-pass seconds.
 file(READ ${OUT}/single/summary.json js)
 string(JSON rate GET "${js}" wear_rate rate)
@@ -103,7 +117,8 @@ if(NOT rc EQUAL 130)
   message(FATAL_ERROR "interrupted movie run: exit code ${rc}, expected 130")
 endif()
 run_ok(${MSDM} run ${OUT}/movie.toml --out ${OUT}/movie_resumed --quiet --resume)
-foreach(f pass1.pvd passes.csv)
+# The history too: the resumed run drops its rows past the checkpoint and repeats them.
+foreach(f pass1.pvd passes.csv history.csv)
   execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/movie_straight/${f}
                           ${OUT}/movie_resumed/${f} RESULT_VARIABLE diff)
   if(NOT diff EQUAL 0)
@@ -111,6 +126,12 @@ foreach(f pass1.pvd passes.csv)
     message(FATAL_ERROR "resumed movie run: ${f} differs from the straight run\n${got}")
   endif()
 endforeach()
+file(READ ${OUT}/movie_resumed/log.txt log)
+string(REGEX MATCHALL "pass 2/2: " twice "${log}")
+list(LENGTH twice n2)
+if(NOT log MATCHES "\nresumed .* from the checkpoint at step [0-9]+\n" OR NOT n2 EQUAL 1)
+  message(FATAL_ERROR "resumed movie run: log.txt\n${log}")
+endif()
 
 # 3. The same sweep under MPI, two ranks (when an MPI launcher is present).
 if(MPIEXEC)

@@ -9,6 +9,7 @@
 #include "msdm_reports/frame_vtu.hpp"
 #include "msdm_reports/lattice_vtu.hpp"
 #include "msdm_reports/output_folder.hpp"
+#include "run_log.hpp"
 #include "run_thesis_code.hpp"
 #include "summary_json.hpp"
 #include "terminal_progress.hpp"
@@ -199,13 +200,25 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
   } else if (fs::exists(ckpt))
     fs::remove(ckpt); // a fresh run: an old checkpoint must not be picked up later
 
+  const bool resumed = resume && fs::exists(ckpt);
   TerminalProgress progress(quiet || !show_progress);
-  MovieIndex movie(dir, resume && fs::exists(ckpt));
+  MovieIndex movie(dir, resumed);
+  HistoryFile history(dir / kHistoryFile, resumed, sim.total_steps());
+  RunLog log(dir / kLogFile, run.c, run.name, resumed, sim.total_steps(), sim.passes().size());
+  if (!resumed)
+    log.line(fmt::format("threads: {}; dt {:.6g} s (stable limit {:.6g} s), about {} steps per "
+                         "pass",
+                         max_threads(), sim.dt_s(), sim.stable_step().dt_critical_s,
+                         sim.steps_per_pass_estimate()));
   AbrasionCallbacks cb;
   cb.stop = &g_stop;
   cb.progress = [&](int pass, std::size_t step, std::size_t est) {
     progress.update(
         fmt::format("{}: pass {}/{}  step {:>8} of ~{}", run.name, pass, run.c.grains, step, est));
+  };
+  cb.history = [&](const HistoryRow& h) {
+    history.add(h);
+    log.passes_done(sim);
   };
   if (run.c.movie_pass > 0) {
     fs::create_directories(dir / "movie");
@@ -215,13 +228,21 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
       movie.add(name, t);
     };
   }
-  auto save = [&] { reports::write_text_atomically(ckpt, sim.checkpoint_bytes()); };
+  auto save = [&] {
+    reports::write_text_atomically(ckpt, sim.checkpoint_bytes());
+    history.write();
+    log.passes_done(sim);
+    log.write();
+  };
   cb.checkpoint = save;
   const bool done = sim.run(cb);
   progress.done();
   RunOutcome out;
   out.seconds = seconds_since(t0);
   if (!done) {
+    log.line(fmt::format("interrupted at pass {}, step {}; checkpoint written; continue with "
+                         "--resume",
+                         sim.current_pass() + 1, sim.total_steps()));
     save();
     return out;
   }
@@ -235,6 +256,8 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
   reports::write_lattice_vtu(dir / "final.vtu", lat, site_volumetric_strain(lat),
                              cell_volumetric_strain(lat));
   reports::write_text_atomically(dir / "passes.csv", passes_csv(sim.passes()));
+  log.passes_done(sim);
+  history.write();
 
   const G65Case& c = run.c;
   json passes = json::array();
@@ -338,12 +361,22 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
       {"wear_rate", rate_json},
       {"timings_s",
        {{"total", out.seconds}, {"per_pass", out.seconds / double(std::max(1, c.grains))}}},
-      {"files", {"summary.json", "passes.csv", "final.vtu", kCaseRecord}},
+      {"files", {"summary.json", "passes.csv", "final.vtu", kCaseRecord, kHistoryFile, kLogFile}},
   };
   if (c.movie_pass > 0) {
     summary["files"].push_back(fmt::format("pass{}.pvd", c.movie_pass));
     summary["files"].push_back("movie/");
   }
+  log.line(fmt::format("done: worn {} sites ({:.6g} {}), wear rate {:.6g} {}{}, sand damage "
+                       "{:.1f} %, KE/IE {:.3g}, {} steps",
+                       t.worn_sites, thesis_units ? double(t.worn_sites) : t.volume_loss_mm3,
+                       thesis_units ? "sites" : "mm^3", rate.rate_mm3_per_m,
+                       thesis_units ? "sites per length unit" : "mm^3/m",
+                       rate.stationary ? "" : " (not stationary)", t.mean_sand_damage_pct,
+                       t.ke_ie_ratio, t.steps));
+  log.line(fmt::format("seconds: {:.2f} this invocation, {:.2f} per pass", out.seconds,
+                       out.seconds / double(std::max(1, c.grains))));
+  log.write(); // before summary.json, which marks the run complete
   reports::write_text_atomically(dir / "summary.json", summary.dump(2) + "\n");
   std::error_code ec;
   fs::remove(ckpt, ec);
@@ -493,7 +526,8 @@ int run_g65(const G65File& f, const G65RunOptions& opt) {
                s["time"]["dt_s"].get<double>(), s["time"]["dt_critical_s"].get<double>(),
                s["time"]["steps"].get<std::size_t>(), s["diagnostics"]["ke_ie_ratio"].get<double>(),
                s["diagnostics"]["speed_over_wave_speed"].get<double>(), o.seconds);
-    fmt::print("  wrote {}/{{summary.json, passes.csv, final.vtu{}}}\n", opt.out.string(),
+    fmt::print("  wrote {}/{{summary.json, passes.csv, final.vtu, history.csv, log.txt{}}}\n",
+               opt.out.string(),
                r.c.movie_pass > 0 ? fmt::format(", pass{}.pvd", r.c.movie_pass) : "");
     return 0;
   }

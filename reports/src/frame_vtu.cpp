@@ -33,6 +33,10 @@ void write_frame_vtu(const std::filesystem::path& path, const Lattice& lat) {
     arr->SetNumberOfTuples(count);
     return arr;
   };
+  // The site's index in the lattice, the same in every frame and in final.vtu: worn sites drop
+  // out of later frames, so a point's position in a frame is not an identity (ParaView and OVITO
+  // track particles by such an id).
+  auto site_id = make(vtkSmartPointer<vtkIntArray>::New(), "site_id", 1, n);
   auto body = make(vtkSmartPointer<vtkIntArray>::New(), "body", 1, n);
   auto phase = make(vtkSmartPointer<vtkIntArray>::New(), "phase", 1, n);
   auto vel = make(vtkSmartPointer<vtkDoubleArray>::New(), "velocity_m_s", 3, n);
@@ -41,6 +45,7 @@ void write_frame_vtu(const std::filesystem::path& path, const Lattice& lat) {
     if (id[s] < 0)
       continue;
     points->SetPoint(id[s], lat.x[s], lat.y[s], 0.0);
+    site_id->SetValue(id[s], int(s));
     body->SetValue(id[s], lat.body[s]);
     phase->SetValue(id[s], lat.phase[s]);
     vel->SetTuple3(id[s], lat.vx[s], lat.vy[s], 0.0);
@@ -48,6 +53,7 @@ void write_frame_vtu(const std::filesystem::path& path, const Lattice& lat) {
   }
   auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
   grid->SetPoints(points);
+  grid->GetPointData()->AddArray(site_id);
   grid->GetPointData()->AddArray(body);
   grid->GetPointData()->AddArray(phase);
   grid->GetPointData()->AddArray(vel);

@@ -45,7 +45,9 @@ void write_lattice_vtu(const std::filesystem::path& path, const Lattice& lat,
   auto body = named<vtkIntArray>("body", 1, n);
   auto fixed = named<vtkIntArray>("fixed", 1, n);
   auto active = named<vtkIntArray>("active", 1, n);
+  auto site_id = named<vtkIntArray>("site_id", 1, n); // as in the movie frames
   for (vtkIdType s = 0; s < n; ++s) {
+    site_id->SetValue(s, int(s));
     points->SetPoint(s, lat.X[s], lat.Y[s], 0.0);
     disp->SetTuple3(s, lat.x[s] - lat.X[s], lat.y[s] - lat.Y[s], 0.0);
     tr->SetValue(s, site.tr_eps[s]);
@@ -59,7 +61,7 @@ void write_lattice_vtu(const std::filesystem::path& path, const Lattice& lat,
   for (auto a : {vtkDataArray::SafeDownCast(disp), vtkDataArray::SafeDownCast(tr),
                  vtkDataArray::SafeDownCast(det), vtkDataArray::SafeDownCast(phase),
                  vtkDataArray::SafeDownCast(body), vtkDataArray::SafeDownCast(fixed),
-                 vtkDataArray::SafeDownCast(active)})
+                 vtkDataArray::SafeDownCast(active), vtkDataArray::SafeDownCast(site_id)})
     grid->GetPointData()->AddArray(a);
   // Phase index -> material name, so that 'phase' and 'bond_kind' read as materials.
   auto names = vtkSmartPointer<vtkStringArray>::New();

@@ -1,10 +1,12 @@
 // A composite specimen after abrasion, written as the run's final.vtu and read back with VTK's
 // reader: the phases and the failed bonds by kind (matrix, particle, interface) in the file are
-// the ones the run counted.
+// the ones the run counted, failed and cut bonds are told apart, strains are NaN exactly where
+// bonds cannot carry one, and site ids follow the sites into a movie frame.
 
 #include "msdm/abrasion.hpp"
 #include "msdm/g65_case.hpp"
 #include "msdm/strain.hpp"
+#include "msdm_reports/frame_vtu.hpp"
 #include "msdm_reports/lattice_vtu.hpp"
 
 #include <algorithm>
@@ -26,6 +28,13 @@
 namespace msdm {
 namespace {
 
+vtkSmartPointer<vtkUnstructuredGrid> read_vtu(const std::filesystem::path& file) {
+  auto reader = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
+  reader->SetFileName(file.string().c_str());
+  reader->Update();
+  return reader->GetOutput();
+}
+
 TEST(FinalVtu, CompositePhasesAndFailedBondsByKind) {
   const auto dir = std::filesystem::temp_directory_path() / "msdm_frame_vtu_test";
   std::filesystem::create_directories(dir);
@@ -46,10 +55,7 @@ TEST(FinalVtu, CompositePhasesAndFailedBondsByKind) {
   const auto vtu = dir / "final.vtu";
   const Lattice& lat = sim.lattice();
   reports::write_lattice_vtu(vtu, lat, site_volumetric_strain(lat), cell_volumetric_strain(lat));
-  auto reader = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
-  reader->SetFileName(vtu.string().c_str());
-  reader->Update();
-  vtkUnstructuredGrid* g = reader->GetOutput();
+  vtkSmartPointer<vtkUnstructuredGrid> g = read_vtu(vtu);
   auto* names = vtkStringArray::SafeDownCast(g->GetFieldData()->GetAbstractArray("phase_names"));
   ASSERT_NE(names, nullptr);
   ASSERT_EQ(names->GetNumberOfValues(), vtkIdType(sim.lattice().phases.size()));
@@ -138,6 +144,32 @@ TEST(FinalVtu, CompositePhasesAndFailedBondsByKind) {
   EXPECT_GT(nan_cells, 0u);
   EXPECT_GT(finite_cells, 0u);
   EXPECT_LT(max_abs, 0.5) << "an intact square's area strain stays small";
+
+  // Site ids: final.vtu's are the lattice indices; a movie frame holds the active sites only,
+  // each with its lattice index and at that site's current position.
+  auto* ids = vtkDataArray::SafeDownCast(g->GetPointData()->GetArray("site_id"));
+  ASSERT_NE(ids, nullptr);
+  for (vtkIdType p = 0; p < ids->GetNumberOfTuples(); ++p)
+    ASSERT_EQ(ids->GetTuple1(p), double(p));
+  const auto frame = dir / "frame.vtu";
+  reports::write_frame_vtu(frame, lat);
+  vtkSmartPointer<vtkUnstructuredGrid> fg = read_vtu(frame);
+  auto* fids = vtkDataArray::SafeDownCast(fg->GetPointData()->GetArray("site_id"));
+  ASSERT_NE(fids, nullptr);
+  std::vector<std::size_t> active_sites;
+  for (std::size_t s = 0; s < lat.size(); ++s)
+    if (lat.active[s])
+      active_sites.push_back(s);
+  ASSERT_EQ(std::size_t(fids->GetNumberOfTuples()), active_sites.size());
+  ASSERT_LT(active_sites.size(), lat.size()) << "some sites were worn away";
+  for (vtkIdType p = 0; p < fids->GetNumberOfTuples(); ++p) {
+    const std::size_t s = std::size_t(fids->GetTuple1(p));
+    ASSERT_EQ(s, active_sites[std::size_t(p)]);
+    double xyz[3];
+    fg->GetPoint(p, xyz);
+    ASSERT_EQ(xyz[0], lat.x[s]);
+    ASSERT_EQ(xyz[1], lat.y[s]);
+  }
 }
 
 } // namespace

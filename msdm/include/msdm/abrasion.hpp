@@ -51,8 +51,22 @@ struct AbrasionTotals {
   std::size_t failed_matrix_bonds = 0, failed_particle_bonds = 0, failed_interface_bonds = 0;
 };
 
+// One row of a run's time history (LAMMPS's thermo output), taken at every wear check.
+struct HistoryRow {
+  int pass = 0;                    // 1-based
+  std::size_t step_in_pass = 0;    // steps into this pass
+  std::size_t step = 0;            // steps since the run began
+  double time_s = 0.0;             // step x dt (mass-scaled time)
+  double kinetic_J = 0.0;          // specimen kinetic energy
+  double internal_J = 0.0;         // specimen bond energy
+  std::size_t worn_sites = 0;      // specimen sites worn so far, all passes
+  std::size_t sand_lost_sites = 0; // sites lost from this pass's grain so far
+  std::size_t broken_bonds = 0;    // bonds broken in this pass so far
+};
+
 struct AbrasionCallbacks {
   std::function<void(int pass, std::size_t step, std::size_t steps_estimate)> progress;
+  std::function<void(const HistoryRow&)> history;                       // every wear check
   std::function<void(int pass, std::size_t step, double time_s)> frame; // movie frames
   std::function<void()> checkpoint; // every checkpoint_every steps
   const std::atomic<bool>* stop = nullptr;
@@ -79,6 +93,7 @@ public:
   const std::vector<PassResult>& passes() const { return passes_; }
   AbrasionTotals totals() const;
   int current_pass() const { return pass_; }
+  std::size_t total_steps() const { return total_steps_; }
   std::size_t contact_builds() const { return ff_.contact_list_builds(); }
   // Load on the grain at centre position x (m from the contact centre), before the depth
   // limit (N); the wheel contact (physical preset).
@@ -120,7 +135,8 @@ private:
   int pass_ = 0;         // index of the grain now passing (== grains when done)
   bool in_pass_ = false; // the grain of pass_ is active
   std::size_t step_in_pass_ = 0, total_steps_ = 0;
-  std::vector<std::size_t> driven_; // the grain's top surviving row
+  double last_ke_J_ = 0.0, last_ie_J_ = 0.0; // at the last wear check
+  std::vector<std::size_t> driven_;          // the grain's top surviving row
   std::vector<PassResult> passes_;
   PassResult current_;
 };

@@ -11,7 +11,8 @@
 
 namespace msdm::reports {
 
-// Point data: body, phase, velocity, speed_m_s; cell data (bond lines): bond_failed (failed by
+// Point data: site_id (the lattice index, stable across frames), body, phase, velocity_m_s,
+// speed_m_s; cell data (bond lines): bond_failed (failed by
 // the bond law), bond_cut (cut when a worn piece was taken out), bond_plastic_strain. Removed
 // (worn) sites are left out.
 void write_frame_vtu(const std::filesystem::path& path, const Lattice& lat);

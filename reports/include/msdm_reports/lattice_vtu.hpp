@@ -2,7 +2,7 @@
 // The lattice as one VTK unstructured grid (.vtu) that ParaView opens:
 // - points: sites at their reference positions, with point data displacement (apply "Warp By
 //   Vector" to see the deformed shape), tr_eps, det_F_minus_1, phase, body, fixed, active (0 once
-//   a site was removed as wear);
+//   a site was removed as wear), site_id (the lattice index, as in the movie frames);
 // - cells of kind 0: lattice squares (VTK_QUAD) with cell_volumetric_strain (area change; NaN
 //   where an edge bond is not intact, since a square of broken bonds has no area strain);
 // - cells of kind 1: bonds (VTK_LINE) with bond_failed (0/1: failed by the bond law), bond_cut

@@ -1,0 +1,106 @@
+#include "run_log.hpp"
+
+#include "msdm/version.hpp"
+#include "msdm_reports/atomic_file.hpp"
+
+#include <ctime>
+#include <fmt/format.h>
+#include <fstream>
+#include <sstream>
+
+namespace msdm::tools {
+
+namespace fs = std::filesystem;
+
+namespace {
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M:%S UTC", &tm);
+  return buf;
+}
+double seconds_between(std::chrono::steady_clock::time_point a,
+                       std::chrono::steady_clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+} // namespace
+
+const char* HistoryFile::header() {
+  return "pass,step_in_pass,step,time_s,kinetic_J,internal_J,ke_ie,worn_sites,sand_lost_sites,"
+         "broken_bonds\n";
+}
+
+HistoryFile::HistoryFile(fs::path file, bool resume, std::size_t resumed_step)
+    : file_(std::move(file)) {
+  if (!resume || !fs::exists(file_))
+    return;
+  // Keep the rows up to the checkpoint: the run repeats everything after it.
+  std::istringstream in(read_text(file_));
+  std::string line;
+  std::getline(in, line); // header
+  while (std::getline(in, line)) {
+    const std::size_t a = line.find(','), b = line.find(',', a + 1), c = line.find(',', b + 1);
+    if (c == std::string::npos)
+      continue;
+    if (std::stoull(line.substr(b + 1, c - b - 1)) <= resumed_step)
+      rows_ += line + "\n";
+  }
+}
+
+void HistoryFile::add(const HistoryRow& h) {
+  const double ratio = h.internal_J > 0.0 ? h.kinetic_J / h.internal_J : 0.0;
+  rows_ += fmt::format("{},{},{},{:.9g},{:.9g},{:.9g},{:.6g},{},{},{}\n", h.pass, h.step_in_pass,
+                       h.step, h.time_s, h.kinetic_J, h.internal_J, ratio, h.worn_sites,
+                       h.sand_lost_sites, h.broken_bonds);
+}
+
+void HistoryFile::write() const {
+  reports::write_text_atomically(file_, std::string(header()) + rows_);
+}
+
+RunLog::RunLog(fs::path file, const G65Case& c, const std::string& run_name, bool resume,
+               std::size_t resumed_step, std::size_t passes_before)
+    : file_(std::move(file)), last_(std::chrono::steady_clock::now()) {
+  if (resume && fs::exists(file_)) {
+    logged_passes_ = passes_before;
+    text_ = read_text(file_);
+    text_ += fmt::format("resumed {} from the checkpoint at step {}\n", utc_now(), resumed_step);
+    return;
+  }
+  text_ = fmt::format("msdm run {}\ncase: {}\nrun: {}\nresolved inputs: resolved_case.txt\n"
+                      "started: {}\n{} preset, {} on {}, {} grains, load {:g} N, speed {:g} m/s\n",
+                      MSDM_VERSION, c.file, run_name, utc_now(), c.preset, c.sand.name,
+                      c.specimen.name, c.grains, c.load_N, c.speed_m_s);
+}
+
+void RunLog::passes_done(const AbrasionSim& sim) {
+  const auto& passes = sim.passes();
+  for (; logged_passes_ < passes.size(); ++logged_passes_) {
+    const PassResult& p = passes[logged_passes_];
+    const auto now = std::chrono::steady_clock::now();
+    text_ +=
+        fmt::format("pass {}/{}: {} steps, worn {} sites, sand damage {:.1f} %, KE/IE {:.3g}, "
+                    "{} bonds broken, {:.1f} s\n",
+                    logged_passes_ + 1, sim.spec().grains, p.steps, p.worn_sites, p.sand_damage_pct,
+                    p.ke_ie_ratio(), p.broken_bonds, seconds_between(last_, now));
+    last_ = now;
+  }
+}
+
+void RunLog::line(const std::string& text) {
+  text_ += text + "\n";
+}
+
+void RunLog::write() const {
+  reports::write_text_atomically(file_, text_);
+}
+
+} // namespace msdm::tools

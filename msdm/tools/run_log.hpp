@@ -1,0 +1,55 @@
+#pragma once
+// A rubber-wheel run's own record of itself, beside its results:
+// - history.csv: the time history (one row per wear check: energies, wear, sand damage), as
+//   LAMMPS's thermo output, for a spreadsheet or a plot;
+// - log.txt: what was run (version, case, run, threads, start), one line per finished pass,
+//   the outcome and the timings.
+// Both are rewritten whole (atomically) at every checkpoint and at the end, so an interrupted
+// run keeps them up to its checkpoint; a resumed run drops the history rows past the checkpoint
+// it continues from and notes the resume in the log.
+
+#include "msdm/abrasion.hpp"
+
+#include <chrono>
+#include <cstddef>
+#include <filesystem>
+#include <string>
+
+namespace msdm::tools {
+
+inline constexpr const char* kHistoryFile = "history.csv";
+inline constexpr const char* kLogFile = "log.txt";
+
+class HistoryFile {
+public:
+  // resumed_step: the step a resumed run continues from (rows after it are dropped); ignored
+  // when resume is false (an old file is replaced).
+  HistoryFile(std::filesystem::path file, bool resume, std::size_t resumed_step);
+  void add(const HistoryRow& row);
+  void write() const;
+  static const char* header();
+
+private:
+  std::filesystem::path file_;
+  std::string rows_;
+};
+
+class RunLog {
+public:
+  // A resumed run (from 'resumed_step', with 'passes_before' passes finished) appends to the log
+  // it finds.
+  RunLog(std::filesystem::path file, const G65Case& c, const std::string& run_name, bool resume,
+         std::size_t resumed_step, std::size_t passes_before);
+  // Lines for the passes finished since the last call.
+  void passes_done(const AbrasionSim& sim);
+  void line(const std::string& text);
+  void write() const;
+
+private:
+  std::filesystem::path file_;
+  std::string text_;
+  std::size_t logged_passes_ = 0;
+  std::chrono::steady_clock::time_point last_;
+};
+
+} // namespace msdm::tools
