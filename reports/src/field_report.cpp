@@ -42,7 +42,6 @@
 #include <vtkTable.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
-#include <vtkVariant.h>
 #include <vtkXMLMultiBlockDataWriter.h>
 
 namespace msdm::reports {
@@ -77,15 +76,16 @@ Ptr<vtkStructuredGrid> to_grid(const FieldBlock& b) {
   return grid;
 }
 
+const std::vector<double>& array_of(const FieldBlock& b, const std::string& name) {
+  for (const auto& [n, v] : b.arrays)
+    if (n == name)
+      return v;
+  throw std::runtime_error("render: the block " + b.name + " has no array " + name);
+}
 // A categorical field drawn as one square cell per site (centred on it), so a phase map shows
 // the sites' own values, not colours interpolated between phases.
 Ptr<vtkStructuredGrid> to_site_cells(const FieldBlock& b, const std::string& array) {
-  const std::vector<double>* v = nullptr;
-  for (const auto& [name, values] : b.arrays)
-    if (name == array)
-      v = &values;
-  if (!v)
-    throw std::runtime_error("render: the block " + b.name + " has no array " + array);
+  const std::vector<double>* v = &array_of(b, array);
   const double dx = b.nx > 1 ? b.X[1] - b.X[0] : 1.0;
   const double dy = b.ny > 1 ? b.Y[std::size_t(b.nx)] - b.Y[0] : dx;
   auto grid = Ptr<vtkStructuredGrid>::New();
@@ -152,11 +152,7 @@ Ptr<vtkLookupTable> make_lut(const MapScale& sc) {
     for (int i = 0; i < n; ++i) {
       const double* c = colours[i % 4];
       lut->SetTableValue(i, c[0], c[1], c[2], 1.0);
-      lut->SetAnnotation(vtkVariant(double(i)), sc.categories.size() > std::size_t(i)
-                                                    ? sc.categories[std::size_t(i)].c_str()
-                                                    : "");
     }
-    lut->IndexedLookupOn();
     return lut;
   }
   // Diverging blue - white - red, linear in each half.
@@ -340,7 +336,6 @@ void render_maps(const fs::path& png, const std::string& title, const FieldBlock
     bar->GetTitleTextProperty()->SetColor(0, 0, 0);
     bar->GetTitleTextProperty()->SetFontSize(12);
     bar->GetLabelTextProperty()->SetColor(0, 0, 0);
-    bar->GetAnnotationTextProperty()->SetColor(0, 0, 0);
     bar->DrawAboveRangeSwatchOn();
     bar->DrawBelowRangeSwatchOn();
     bar->SetPosition(0.05, 0.04);
@@ -364,12 +359,6 @@ void render_maps(const fs::path& png, const std::string& title, const FieldBlock
 }
 
 namespace {
-const std::vector<double>& array_of(const FieldBlock& b, const std::string& name) {
-  for (const auto& [n, v] : b.arrays)
-    if (n == name)
-      return v;
-  throw std::runtime_error("render: the block " + b.name + " has no array " + name);
-}
 double abs_percentile(std::vector<double> v, double q) {
   for (double& x : v)
     x = std::abs(x);
