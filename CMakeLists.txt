@@ -70,6 +70,7 @@ include(GoogleTest)
 
 add_subdirectory(msdm)
 add_subdirectory(reports)
+add_subdirectory(runner)
 add_subdirectory(bench)
 if(MSDM_WITH_FEM)
   add_subdirectory(fem_reference)

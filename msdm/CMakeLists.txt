@@ -38,13 +38,6 @@ target_link_libraries(msdm_core
   PRIVATE msdm_build_flags)
 
 # Run drivers that write run folders (used by `msdm run` and by the validation harness).
-add_library(msdm_runner tools/run_pressed_sand.cpp tools/run_g65.cpp tools/run_thesis_code.cpp
-            tools/terminal_progress.cpp tools/run_log.cpp)
-target_include_directories(msdm_runner PUBLIC tools)
-target_link_libraries(msdm_runner
-  PUBLIC msdm_core msdm_reports nlohmann_json::nlohmann_json
-  PRIVATE MPI::MPI_CXX msdm_build_flags)
-
 add_executable(msdm tools/msdm_main.cpp)
 target_link_libraries(msdm PRIVATE msdm_runner CLI11::CLI11 MPI::MPI_CXX msdm_build_flags)
 

@@ -68,8 +68,8 @@ ProblemSetup setup_from_case(const PressedSandCase& c) {
 }
 
 PressedSandCase static_counterpart(const G65Case& g, double force_N) {
-  if (g.preset != "physical")
-    throw InputError({g.file, 0}, "preset", "\"" + g.preset + "\"",
+  if (g.preset != Preset::physical)
+    throw InputError({g.file, 0}, "preset", std::string("\"") + to_string(g.preset) + "\"",
                      "a rubber-wheel snapshot needs the physical preset");
   if ((g.nx - g.grain_n) % 2 != 0)
     throw InputError({g.file, 0}, "specimen.nx", std::to_string(g.nx),

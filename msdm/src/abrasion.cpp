@@ -106,7 +106,7 @@ AbrasionSim::AbrasionSim(const G65Case& c) : c_(c), lat_(build_g65_lattice(c)), 
   } else {
     dt_ = c.dt_safety * limit_.dt_critical_s * c.dt_factor;
   }
-  if (c.preset == "physical")
+  if (c.preset == Preset::physical)
     hertz_ = hertz_line_contact(c.load_N, c.wheel_width_m, c.wheel_radius_m, c.rubber_E_Pa);
   const double l0 = c.lattice.l0_m;
   surface_y_ = (c.ny - 1) * l0;
@@ -134,7 +134,7 @@ double AbrasionSim::wave_speed_m_s() const {
 
 double AbrasionSim::grain_load_N(double x_m) const {
   const double l0 = c_.lattice.l0_m;
-  if (c_.preset == "thesis") {
+  if (c_.preset == Preset::thesis) {
     const double a = double(std::lround(29.0 * std::sqrt(c_.relative_load)));
     const double s = x_m / l0 / a;
     if (s * s >= 1.0)
@@ -384,7 +384,7 @@ AbrasionTotals AbrasionSim::totals() const {
                   : t.failed_matrix_bonds) += 1;
     }
   const double l0 = c_.lattice.l0_m, tt = c_.lattice.t_m;
-  const double site_volume = c_.preset == "thesis" ? 1.0 : l0 * l0 * tt * 1e9; // mm^3
+  const double site_volume = c_.preset == Preset::thesis ? 1.0 : l0 * l0 * tt * 1e9; // mm^3
   t.volume_loss_mm3 = double(t.worn_sites) * site_volume;
   return t;
 }

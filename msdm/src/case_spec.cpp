@@ -207,9 +207,11 @@ std::string read_problem_kind(const std::string& path) {
   return root.choice("problem", "", {"pressed_sand", "g65"});
 }
 
-CaseFile read_case(const std::string& path) {
+namespace {
+CaseFile read_case_impl(const std::string& path, const std::shared_ptr<toml::table>& resolved) {
   const toml::table root_table = parse_toml_file(path);
   TomlReader root(root_table, path, "", 1);
+  root.record_into(resolved);
   CaseFile out;
   out.problem = root.choice("problem", "", {"pressed_sand", "g65"});
   if (out.problem == "g65")
@@ -220,6 +222,21 @@ CaseFile read_case(const std::string& path) {
   js << toml::json_formatter{root_table};
   out.pressed_sand.toml_json = js.str();
   return out;
+}
+} // namespace
+
+CaseFile read_case(const std::string& path) {
+  return read_case_impl(path, nullptr);
+}
+
+std::string resolved_case_toml(const std::string& path) {
+  auto resolved = std::make_shared<toml::table>();
+  const CaseFile f = read_case_impl(path, resolved);
+  resolved->insert_or_assign("materials",
+                             fs::absolute(f.pressed_sand.materials_file).string());
+  std::ostringstream os;
+  os << toml::toml_formatter{*resolved};
+  return os.str() + "\n";
 }
 
 } // namespace msdm

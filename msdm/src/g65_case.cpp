@@ -8,6 +8,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fmt/format.h>
 #include <functional>
 #include <map>
@@ -319,7 +320,7 @@ void read_replica_output(const TomlReader& root, G65Case& c) {
 // thesis units for the thesis preset), and the checks that need several keys at once.
 void finalize(G65Case& c, const MaterialTable& table, const TomlReader& where,
               const std::string& material) {
-  if (c.preset == "thesis_code") {
+  if (c.preset == Preset::thesis_code) {
     // The replica derives its own input line from the tensile data (SI), as section 2 says.
     c.specimen = lookup_material(table, where, "material", material);
     const double ad = double(round_half_away(29.0 * std::sqrt(c.relative_load)));
@@ -328,7 +329,7 @@ void finalize(G65Case& c, const MaterialTable& table, const TomlReader& where,
                        fmt::format("{:g}", c.relative_load),
                        "the program refuses: \"this is an error, Please reduce the value of Cd\" "
                        "(2 round(29 sqrt(L)) > 109)");
-  } else if (c.preset == "thesis") {
+  } else if (c.preset == Preset::thesis) {
     c.specimen = thesis_units(lookup_material(table, where, "material", material));
     const int half = int(std::lround(29.0 * std::sqrt(c.relative_load)));
     if (half > (c.nx - 1) / 2)
@@ -400,15 +401,34 @@ const char* to_string(DepthLimit d) {
   return "?";
 }
 
+const char* to_string(Preset p) {
+  switch (p) {
+  case Preset::physical:
+    return "physical";
+  case Preset::thesis:
+    return "thesis";
+  case Preset::thesis_code:
+    return "thesis_code";
+  }
+  return "?";
+}
+
 const char* to_string(SpecimenBoundary b) {
   return b == SpecimenBoundary::absorbing ? "absorbing" : "fixed";
+}
+
+std::vector<std::string> g65_sweep_key_names() {
+  std::vector<std::string> names;
+  for (const SweepKey& k : sweep_keys())
+    names.push_back(k.name);
+  return names;
 }
 
 std::string canonical_case_text(const G65Case& c) {
   // Reminders that a new field needs a place below (sizes on this platform, x86-64 libstdc++).
   static_assert(sizeof(Material) == 136, "Material changed: update material_text()");
   static_assert(sizeof(LatticeSpec) == 56, "LatticeSpec changed: update canonical_case_text()");
-  static_assert(sizeof(G65Case) == 856, "G65Case changed: update canonical_case_text()");
+  static_assert(sizeof(G65Case) == 832, "G65Case changed: update canonical_case_text()");
   const LatticeSpec& l = c.lattice;
   const ThesisCodeSwitches& q = c.thesis_code;
   std::string switches;
@@ -419,7 +439,7 @@ std::string canonical_case_text(const G65Case& c) {
       "reinforcement={}|sites={}x{}|grain={}|grains={}|fraction={:a}|particle_sites={}|"
       "microstructure_seed={}|wheel={:a},{:a},{:a},{:a},{:a},{:a},{:a}|depth={}|wear={},{},{}|"
       "dt={:a},{:a},{:a}|seed={}|max_steps={}|thesis_code={}{:a},{}|boundary={},{}",
-      c.preset, int(l.stencil), int(l.plane), l.l0_m, l.t_m, l.mass_scale, int(l.law.plasticity),
+      to_string(c.preset), int(l.stencil), int(l.plane), l.l0_m, l.t_m, l.mass_scale, int(l.law.plasticity),
       int(l.law.yield), int(l.law.fracture), l.interface_strength_Pa, int(l.surface), c.refine,
       material_text(c.specimen), material_text(c.sand),
       c.reinforcement_fraction > 0.0 ? material_text(c.reinforcement) : std::string("none"), c.nx,
@@ -457,28 +477,35 @@ void apply_override(toml::table& root, const std::string& path, const CaseOverri
 }
 } // namespace
 
-G65File read_g65_case(const std::string& path, const std::vector<CaseOverride>& overrides) {
+namespace {
+G65File read_g65_impl(const std::string& path, const std::vector<CaseOverride>& overrides,
+                      const std::shared_ptr<toml::table>& resolved) {
   toml::table root_table = parse_toml_file(path);
   for (const CaseOverride& o : overrides)
     apply_override(root_table, path, o);
   TomlReader root(root_table, path, "", 1);
+  root.record_into(resolved);
   root.choice("problem", "", {"g65"});
   G65File f;
   G65Case& c = f.base;
   c.file = path;
-  c.preset = root.choice("preset", "physical", {"physical", "thesis", "thesis_code"});
+  const std::string preset =
+      root.choice("preset", "physical", {"physical", "thesis", "thesis_code"});
+  c.preset = preset == "thesis"        ? Preset::thesis
+             : preset == "thesis_code" ? Preset::thesis_code
+                                       : Preset::physical;
   c.title = root.string("title", "rubber-wheel abrasion");
   c.materials_file = resolve_materials_file(root, path);
   const MaterialTable table = read_materials(c.materials_file);
 
   std::string material;
-  if (c.preset == "thesis")
+  if (c.preset == Preset::thesis)
     read_thesis(root, c, material);
-  else if (c.preset == "thesis_code")
+  else if (c.preset == Preset::thesis_code)
     read_thesis_code(root, c, material);
   else
     read_physical(root, c, material);
-  if (c.preset == "thesis_code")
+  if (c.preset == Preset::thesis_code)
     read_replica_output(root, c);
   else
     read_common(root, c);
@@ -512,10 +539,10 @@ G65File read_g65_case(const std::string& path, const std::vector<CaseOverride>& 
       list += (list.empty() ? "" : ", ") + std::string(a);
     if (!key)
       sw.fail(name.c_str(), "(unknown key)", "not a sweepable key; allowed: " + list);
-    if ((c.preset != "physical" && !key->thesis) || (c.preset == "physical" && !key->physical) ||
-        (c.preset == "thesis_code" && std::string(key->name) != "material" &&
+    if ((c.preset != Preset::physical && !key->thesis) || (c.preset == Preset::physical && !key->physical) ||
+        (c.preset == Preset::thesis_code && std::string(key->name) != "material" &&
          std::string(key->name) != "relative_load"))
-      sw.fail(name.c_str(), "(given)", "not used by preset = \"" + c.preset + "\"");
+      sw.fail(name.c_str(), "(given)", fmt::format("not used by preset = \"{}\"", to_string(c.preset)));
     axes.push_back({key, sw.array_items(key->name)});
   }
   f.relative_to = sw.string("relative_to", "max");
@@ -568,6 +595,29 @@ G65File read_g65_case(const std::string& path, const std::vector<CaseOverride>& 
       sw.fail("relative_to", "\"" + f.relative_to + "\"", "\"max\" or the name of a run");
   }
   return f;
+}
+} // namespace
+
+G65File read_g65_case(const std::string& path, const std::vector<CaseOverride>& overrides) {
+  return read_g65_impl(path, overrides, nullptr);
+}
+
+std::string resolved_g65_case_toml(const std::string& path) {
+  auto resolved = std::make_shared<toml::table>();
+  const G65File f = read_g65_impl(path, {}, resolved);
+  // Written so that the text runs from any folder: the materials table by its absolute path,
+  // the sweep as given (its arrays are read item by item, not as one value).
+  resolved->insert_or_assign("materials", std::filesystem::absolute(f.base.materials_file).string());
+  const toml::table given = parse_toml_file(path);
+  if (const toml::table* sweep = given["sweep"].as_table()) {
+    for (const auto& [k, v] : *sweep)
+      (*resolved)["sweep"].as_table()->insert_or_assign(k, v);
+  } else {
+    resolved->erase("sweep"); // only its default relative_to was recorded
+  }
+  std::ostringstream os;
+  os << toml::toml_formatter{*resolved};
+  return os.str() + "\n";
 }
 
 } // namespace msdm

@@ -83,6 +83,22 @@ std::string show(const toml::node& n) {
 }
 } // namespace
 
+template <class T> void TomlReader::record(const char* key, T value) const {
+  if (!resolved_)
+    return;
+  toml::table* t = resolved_.get();
+  std::string rest = prefix_;
+  while (!rest.empty()) {
+    const std::size_t dot = rest.find('.');
+    const std::string part = rest.substr(0, dot);
+    rest = dot == std::string::npos ? std::string() : rest.substr(dot + 1);
+    if (!t->contains(part))
+      t->insert(part, toml::table{});
+    t = (*t)[part].as_table();
+  }
+  t->insert_or_assign(key, value);
+}
+
 double TomlReader::number(const char* key, const Range& r) const {
   const toml::node* n = table_.get(key);
   if (!n)
@@ -96,11 +112,15 @@ double TomlReader::number(const char* key, const Range& r) const {
     fail(key, show(*n), "must be a number; " + r.describe());
   if (!std::isfinite(v) || !r.contains(v))
     fail(key, show(*n), r.describe());
+  record(key, v);
   return v;
 }
 
 double TomlReader::number(const char* key, double fallback, const Range& r) const {
-  return has(key) ? number(key, r) : fallback;
+  if (has(key))
+    return number(key, r);
+  record(key, fallback);
+  return fallback;
 }
 
 long TomlReader::integer(const char* key, long lo, long hi, const std::string& why) const {
@@ -112,21 +132,28 @@ long TomlReader::integer(const char* key, long lo, long hi, const std::string& w
   auto i = n->value_exact<int64_t>();
   if (!i || *i < lo || *i > hi)
     fail(key, show(*n), range);
+  record(key, *i);
   return long(*i);
 }
 
 long TomlReader::integer(const char* key, long fallback, long lo, long hi,
                          const std::string& why) const {
-  return has(key) ? integer(key, lo, hi, why) : fallback;
+  if (has(key))
+    return integer(key, lo, hi, why);
+  record(key, int64_t(fallback));
+  return fallback;
 }
 
 bool TomlReader::boolean(const char* key, bool fallback) const {
   const toml::node* n = table_.get(key);
-  if (!n)
+  if (!n) {
+    record(key, fallback);
     return fallback;
+  }
   auto b = n->value_exact<bool>();
   if (!b)
     fail(key, show(*n), "must be true or false");
+  record(key, *b);
   return *b;
 }
 
@@ -137,11 +164,15 @@ std::string TomlReader::string(const char* key) const {
   auto s = n->value_exact<std::string>();
   if (!s)
     fail(key, show(*n), "must be a string");
+  record(key, *s);
   return *s;
 }
 
 std::string TomlReader::string(const char* key, const std::string& fallback) const {
-  return has(key) ? string(key) : fallback;
+  if (has(key))
+    return string(key);
+  record(key, fallback);
+  return fallback;
 }
 
 std::string TomlReader::choice(const char* key, const std::string& fallback,
@@ -162,12 +193,16 @@ TomlReader TomlReader::table(const char* key, bool required) const {
   if (!n) {
     if (required)
       fail(key, "(missing)", "required section");
-    return TomlReader(empty, file_, dotted(key), line_);
+    TomlReader r(empty, file_, dotted(key), line_);
+    r.resolved_ = resolved_;
+    return r;
   }
   const toml::table* t = n->as_table();
   if (!t)
     fail(key, show(*n), "must be a table ([" + dotted(key) + "])");
-  return TomlReader(*t, file_, dotted(key), int(n->source().begin.line));
+  TomlReader r(*t, file_, dotted(key), int(n->source().begin.line));
+  r.resolved_ = resolved_;
+  return r;
 }
 
 std::vector<TomlReader::ArrayItem> TomlReader::array_items(const char* key) const {

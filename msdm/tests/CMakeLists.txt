@@ -13,6 +13,7 @@ endfunction()
 msdm_test(msdm_unit_tests unit 1
   test_bond_law.cpp
   test_case_errors.cpp
+  test_case_dump.cpp
   test_cell_list.cpp
   test_bond_kernels.cpp
 )
@@ -51,3 +52,9 @@ set_tests_properties(msdm_cli_bad_input_exit_code msdm_cli_run_pressed_sand
   PROPERTIES LABELS unit)
 set_tests_properties(msdm_cli_g65 PROPERTIES LABELS unit PROCESSORS 2)
 set_tests_properties(msdm_cli_thesis_code PROPERTIES LABELS verification PROCESSORS 2)
+
+# docs/outputs.md's generated tables match the writers' declarations.
+add_test(NAME msdm_docs_schema
+  COMMAND ${CMAKE_COMMAND} -DMSDM=$<TARGET_FILE:msdm> -DSRC=${PROJECT_SOURCE_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/docs_schema.cmake)
+set_tests_properties(msdm_docs_schema PROPERTIES LABELS unit)

@@ -2,6 +2,7 @@
 //   msdm run CASE --out DIR     solve a case and write its run folder
 //   msdm check CASE             validate a case file and print what it resolves to
 //   msdm calibrate MATERIAL     effective elastic constants of the lattice, measured vs analytic
+//   msdm schema FILE            the columns of an output file, as a Markdown table
 // Exit codes: 0 success, 1 the run failed (e.g. no convergence), 2 bad input.
 
 #include "msdm/abrasion.hpp"
@@ -13,8 +14,9 @@
 #include "msdm/pressed_sand.hpp"
 #include "msdm/version.hpp"
 #include "msdm_reports/output_folder.hpp"
-#include "run_g65.hpp"
-#include "run_pressed_sand.hpp"
+#include "msdm_runner/run_g65.hpp"
+#include "msdm_runner/run_pressed_sand.hpp"
+#include "msdm_runner/sweep_table.hpp"
 
 #include <CLI/CLI.hpp>
 #include <cstdlib>
@@ -131,6 +133,10 @@ int main(int argc, char** argv) {
 
   auto* check = app.add_subcommand("check", "validate a case file without running it");
   check->add_option("case", case_file, "case file (TOML)")->required();
+  bool dump = false;
+  check->add_flag("--dump", dump,
+                  "print the resolved case as TOML, every default filled in (msdm run accepts "
+                  "it unchanged)");
   std::string max_memory;
   for (CLI::App* sc : {run, check})
     sc->add_option("--max-memory", max_memory,
@@ -147,6 +153,13 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"stress", "strain"}));
   cal->add_option("--materials", materials, "materials table");
 
+  std::string schema_file;
+  auto* schema = app.add_subcommand(
+      "schema", "print an output file's columns (name, unit, meaning) as a Markdown table");
+  schema->add_option("file", schema_file, "the output file")
+      ->required()
+      ->check(CLI::IsMember({"sweep.csv"}));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -159,6 +172,10 @@ int main(int argc, char** argv) {
   try {
     if (*cal)
       return calibrate(material, stencil, plane, materials);
+    if (*schema) {
+      fmt::print("{}", runner::sweep_columns_markdown());
+      return 0;
+    }
     const std::size_t memory_limit = max_memory.empty() ? 0 : parse_memory_size(max_memory);
     // A folder of an earlier run is not written over silently: old frames or files would sit
     // beside the new results. Every rank looks before any writes (barrier).
@@ -180,27 +197,35 @@ int main(int argc, char** argv) {
       const std::size_t here = (gf.runs.size() + std::size_t(mpi.size) - 1) / std::size_t(mpi.size);
       check_memory(largest, *check || !gf.has_sweep ? 1 : int(std::min<std::size_t>(jobs, here)),
                    memory_limit, case_file);
+      if (*check && dump) {
+        fmt::print("{}", resolved_g65_case_toml(case_file));
+        return 0;
+      }
       if (*check) {
         const AbrasionSim sim(gf.runs.front().c);
         fmt::print("{}: valid g65 case ({} preset), {} run(s), {} sites, dt {:.4g} (limit {:.4g}), "
                    "~{} steps per pass\n",
-                   case_file, gf.base.preset, gf.runs.size(), sim.lattice().size(), sim.dt_s(),
-                   sim.stable_step().dt_critical_s, sim.steps_per_pass_estimate());
+                   case_file, to_string(gf.base.preset), gf.runs.size(), sim.lattice().size(),
+                   sim.dt_s(), sim.stable_step().dt_critical_s, sim.steps_per_pass_estimate());
         return 0;
       }
-      tools::G65RunOptions opt{out, quiet, resume, overwrite, jobs, mpi.rank, mpi.size};
-      return tools::run_g65(gf, opt);
+      runner::G65RunOptions opt{out, quiet, resume, overwrite, jobs, mpi.rank, mpi.size};
+      return runner::run_g65(gf, opt);
     }
     const CaseFile cf = read_case(case_file);
     check_memory(estimate_memory(cf.pressed_sand), 1, memory_limit, case_file);
+    if (*check && dump) {
+      fmt::print("{}", resolved_case_toml(case_file));
+      return 0;
+    }
     if (*check) {
       const PressedSandProblem prob = build_pressed_sand(cf.pressed_sand);
       fmt::print("{}: valid {} case, {} sites, stable dt {:.4g} s\n", case_file, cf.problem,
                  prob.lattice.size(), prob.limit.dt_critical_s);
       return 0;
     }
-    tools::RunOptions opt{out, quiet, overwrite};
-    return tools::run_pressed_sand(cf.pressed_sand, opt);
+    runner::RunOptions opt{out, quiet, overwrite};
+    return runner::run_pressed_sand(cf.pressed_sand, opt);
   } catch (const InputError& e) {
     fmt::print(stderr, "msdm: error: {}\n", e.what());
     return 2;

@@ -5,9 +5,9 @@
 #include "msdm_reports/atomic_file.hpp"
 #include "msdm_reports/charts.hpp"
 #include "msdm_reports/field_report.hpp"
+#include "msdm_runner/run_g65.hpp"
 #include "msdm_validation/rank_stats.hpp"
 #include "msdm_validation/wear_suite.hpp"
-#include "run_g65.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -230,7 +230,7 @@ std::vector<LadderRow> run_ladder(const LadderSpec& spec, const LadderOptions& o
     files.push_back(read_g65_case(g.case_file, o));
     std::set<double> loads;
     for (const SweepRun& r : files.back().runs)
-      loads.insert(r.c.preset == "physical" ? r.c.load_N : r.c.relative_load);
+      loads.insert(r.c.preset == Preset::physical ? r.c.load_N : r.c.relative_load);
     load_columns = std::max(load_columns, loads.size());
   }
   for (std::size_t k = 0; k < spec.rungs.size(); ++k) {
@@ -241,25 +241,25 @@ std::vector<LadderRow> run_ladder(const LadderSpec& spec, const LadderOptions& o
     if (!opt.quiet)
       fmt::print("ladder rung {}/{}: {} ({} runs)\n", k + 1, spec.rungs.size(), g.name,
                  f.runs.size());
-    tools::G65RunOptions ro;
+    runner::G65RunOptions ro;
     ro.out = dir;
     ro.quiet = true;
     ro.resume = opt.resume;
     ro.jobs = opt.jobs;
-    if (const int code = tools::run_g65(f, ro); code != 0)
+    if (const int code = runner::run_g65(f, ro); code != 0)
       throw std::runtime_error(fmt::format("ladder rung {} stopped (exit {})", g.name, code));
-    const std::vector<SweepRow> sweep = read_sweep_csv((dir / "sweep.csv").string());
+    const std::vector<SweepRow> sweep = runner::read_sweep_table(dir / "sweep.csv");
 
     LadderRow row;
     row.rung = g.name;
     row.why = g.why;
-    row.preset = f.base.preset;
-    row.across = row.preset == "physical" ? "load_N" : "relative_load";
+    row.preset = to_string(f.base.preset);
+    row.across = f.base.preset == Preset::physical ? "load_N" : "relative_load";
     std::map<std::string, std::map<double, double>> w;
     for (const SweepRow& r : sweep) {
-      if (r.at("status") != "done")
-        throw std::runtime_error("ladder run " + r.at("run") + " did not finish");
-      w[r.at("material")][std::stod(r.at(row.across))] = std::stod(r.at("volume_loss"));
+      if (!r.finished())
+        throw std::runtime_error("ladder run " + r.text("run") + " did not finish");
+      w[r.text("material")][r.number(row.across)] = r.number("volume_loss");
     }
     for (const std::string& m : spec.materials)
       if (w.count(m))

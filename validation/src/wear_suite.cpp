@@ -3,8 +3,8 @@
 #include "msdm/g65_case.hpp"
 #include "msdm/input_error.hpp"
 #include "msdm/toml_reader.hpp"
+#include "msdm_runner/run_g65.hpp"
 #include "msdm_validation/rank_stats.hpp"
-#include "run_g65.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -74,55 +74,16 @@ WearSuiteSpec read_wear_suite(const std::string& path) {
   return s;
 }
 
-std::vector<SweepRow> read_sweep_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in)
-    throw std::runtime_error("cannot read " + path);
-  auto split = [](const std::string& line) {
-    std::vector<std::string> out;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ','))
-      out.push_back(cell);
-    if (!line.empty() && line.back() == ',')
-      out.emplace_back();
-    return out;
-  };
-  std::string line;
-  std::getline(in, line);
-  const std::vector<std::string> head = split(line);
-  std::vector<SweepRow> rows;
-  while (std::getline(in, line)) {
-    const std::vector<std::string> cells = split(line);
-    SweepRow r;
-    for (std::size_t i = 0; i < head.size() && i < cells.size(); ++i)
-      r[head[i]] = cells[i];
-    rows.push_back(r);
-  }
-  return rows;
-}
-
-namespace {
-
-double num(const SweepRow& r, const std::string& key) {
-  auto it = r.find(key);
-  if (it == r.end() || it->second.empty())
-    throw std::runtime_error("sweep.csv has no value for " + key);
-  return std::stod(it->second);
-}
-
-} // namespace
-
 std::map<std::string, MeanSeries>
 mean_series(const WearClaimSpec& c, const std::vector<SweepRow>& rows, const std::string& column) {
   std::map<std::string, std::map<double, std::vector<double>>> pts;
   for (const SweepRow& r : rows) {
-    const std::string m = r.at(c.series);
+    const std::string m = r.text(c.series);
     if (std::find(c.materials.begin(), c.materials.end(), m) == c.materials.end())
       continue;
-    if (r.at("status") != "done")
-      throw std::runtime_error("run " + r.at("run") + " did not finish");
-    pts[m][num(r, c.across)].push_back(num(r, column));
+    if (!r.finished())
+      throw std::runtime_error("run " + r.text("run") + " did not finish");
+    pts[m][r.number(c.across)].push_back(r.number(column));
   }
   std::map<std::string, MeanSeries> out;
   for (const std::string& m : c.materials) {
@@ -251,8 +212,8 @@ ClaimOutcome judge(const WearClaimSpec& c, const std::vector<SweepRow>& rows,
     for (const std::string& m : c.materials) {
       double h = 0;
       for (const SweepRow& r : rows)
-        if (r.at("material") == m)
-          h = num(r, "hardness_HRC");
+        if (r.text("material") == m)
+          h = r.number("hardness_HRC");
       hrc.push_back(h);
       const Series& se = s.at(m);
       double sum = 0;
@@ -335,10 +296,10 @@ ClaimOutcome judge(const WearClaimSpec& c, const std::vector<SweepRow>& rows,
 bool archard_rows(const std::vector<SweepRow>& rows, std::vector<SweepRow>& out) {
   out = rows;
   for (SweepRow& r : out) {
-    const double h = num(r, "hardness_HRC");
+    const double h = r.number("hardness_HRC");
     if (h <= 0)
       return false;
-    r["volume_loss"] = fmt::format("{:.17g}", num(r, "load_N") / h);
+    r.set_number("volume_loss", r.number("load_N") / h);
   }
   return true;
 }
@@ -495,7 +456,7 @@ WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions
           "rubber E {:g} Pa, dt_safety {:g}, sand {}",
           c.load_sharing, c.lattice.mass_scale, c.wheel_radius_m, c.wheel_width_m, c.rubber_E_Pa,
           c.dt_safety, c.sand.name));
-      calibration_done = f.base.preset == "physical";
+      calibration_done = f.base.preset == Preset::physical;
     }
     std::vector<Variant> vs{{"base", sw.name, 0, 1.0}};
     if (robust_sweeps.count(sw.name)) {
@@ -505,16 +466,16 @@ WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions
                     spec.robustness_dt_factor});
     }
     for (const Variant& v : vs) {
-      tools::G65RunOptions ro;
+      runner::G65RunOptions ro;
       ro.out = fs::path(opt.out) / "sweeps" / v.folder;
       ro.quiet = opt.quiet;
       ro.resume = opt.resume;
       ro.jobs = opt.jobs;
-      const int rc = tools::run_g65(sweep_variant(f, v.seed, v.dt), ro);
+      const int rc = runner::run_g65(sweep_variant(f, v.seed, v.dt), ro);
       if (rc != 0)
         throw std::runtime_error(
             fmt::format("sweep {} ({}) stopped with exit code {}", sw.name, v.label, rc));
-      data[v.folder] = read_sweep_csv((ro.out / "sweep.csv").string());
+      data[v.folder] = runner::read_sweep_table(ro.out / "sweep.csv");
     }
     variants[sw.name] = vs;
   }

@@ -100,7 +100,7 @@ TEST(WearChecks, AllZeroWearIsUntestable) {
 
 TEST(WearChecks, UnfinishedRunIsAnError) {
   auto rows = table({"A", "B"}, {1, 2}, [](std::size_t, double L) { return L; });
-  rows[1]["status"] = "not run";
+  rows[1].set_text("status", "not run");
   WearClaimSpec rank{"r", "s", "ranking", "load_N", {"A", "B"}};
   EXPECT_THROW(check_claim(rank, rows, "volume_loss"), std::runtime_error);
 }
@@ -135,7 +135,7 @@ TEST(WearChecks, MeansOverSeedsSeriesColumnAndMonotone) {
   // Two loads only: a line always fits, so linearity is not shown.
   std::vector<SweepRow> two;
   for (const SweepRow& r : rows)
-    if (r.at("load_N") != "3")
+    if (r.text("load_N") != "3")
       two.push_back(r);
   EXPECT_FALSE(check_claim(linear, two, "volume_loss").holds);
   // The spread is shown: sd of {5, 6, 7} is 1.
@@ -148,8 +148,8 @@ TEST(WearChecks, MeansOverSeedsSeriesColumnAndMonotone) {
   EXPECT_NE(o.detail.find("mean+-sd of 3"), std::string::npos) << o.detail;
   // One mean out of step: the trend still rises, a monotone claim does not hold.
   for (SweepRow& r : rows)
-    if (r["fraction_asked"] == "0.2" && r["load_N"] == "2")
-      r["volume_loss"] = fmt::format("{:.17g}", std::stod(r["volume_loss"]) + 8.0); // 20 > 18
+    if (r.text("fraction_asked") == "0.2" && r.text("load_N") == "2")
+      r.set_number("volume_loss", r.number("volume_loss") + 8.0); // 20 > 18
   o = check_claim(rises, rows, "volume_loss");
   EXPECT_FALSE(o.holds) << o.detail;
   rises.monotone = false;

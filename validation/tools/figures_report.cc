@@ -8,9 +8,9 @@
 #include "msdm_reports/charts.hpp"
 #include "msdm_reports/field_report.hpp"
 #include "msdm_reports/output_folder.hpp"
+#include "msdm_runner/run_g65.hpp"
 #include "msdm_validation/strain_suite.hpp"
 #include "msdm_validation/wear_suite.hpp"
-#include "run_g65.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -165,17 +165,17 @@ std::vector<SweepRow> run_sweep(const FigureSweep& sw, const FigureOptions& opt)
     seeds.push_back(0); // the case's own seed(s)
   std::vector<SweepRow> rows;
   for (long s : seeds) {
-    tools::G65RunOptions ro;
+    runner::G65RunOptions ro;
     ro.out = opt.out / "sweeps" / (s > 0 ? fmt::format("{}_seed{}", sw.name, s) : sw.name);
     ro.quiet = opt.quiet;
     ro.resume = opt.resume;
     ro.jobs = opt.jobs;
     say(opt, fmt::format("sweep {} (seed {}): {} runs", sw.name,
                          s > 0 ? std::to_string(s) : "of the case", f.runs.size()));
-    const int rc = tools::run_g65(s > 0 ? sweep_variant(f, s, 1.0) : f, ro);
+    const int rc = runner::run_g65(s > 0 ? sweep_variant(f, s, 1.0) : f, ro);
     if (rc != 0)
       throw std::runtime_error(fmt::format("sweep {} stopped with exit code {}", sw.name, rc));
-    for (SweepRow& r : read_sweep_csv((ro.out / "sweep.csv").string()))
+    for (SweepRow& r : runner::read_sweep_table(ro.out / "sweep.csv"))
       rows.push_back(std::move(r));
   }
   return rows;
@@ -330,13 +330,13 @@ void pass_movie(const FigureSpec& f, bool draw, FigureResult& res, const fs::pat
   if (c.movie_pass <= 0)
     throw std::runtime_error("figure " + f.id + ": the case writes no movie (output.movie_pass)");
   const std::string folder = "movie_fig" + f.id;
-  tools::G65RunOptions ro;
+  runner::G65RunOptions ro;
   ro.out = out / folder;
   ro.quiet = opt.quiet;
   ro.resume = opt.resume;
   ro.jobs = opt.jobs;
   if (!(opt.resume && fs::exists(ro.out / "summary.json"))) {
-    const int rc = tools::run_g65(file, ro);
+    const int rc = runner::run_g65(file, ro);
     if (rc != 0)
       throw std::runtime_error(fmt::format("figure {}: run stopped with exit code {}", f.id, rc));
   }

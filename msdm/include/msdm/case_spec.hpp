@@ -59,6 +59,10 @@ struct CaseFile {
 
 CaseFile read_case(const std::string& path);
 
+// A pressed-sand case as TOML with every value the reader used, given or default (msdm check
+// --dump); the materials table by its absolute path.
+std::string resolved_case_toml(const std::string& path);
+
 // The 'problem' key of a case file ("pressed_sand" or "g65"), validated.
 std::string read_problem_kind(const std::string& path);
 

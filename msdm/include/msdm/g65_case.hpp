@@ -42,9 +42,13 @@ const char* to_string(DepthLimit d);
 enum class SpecimenBoundary : std::uint8_t { fixed, absorbing };
 const char* to_string(SpecimenBoundary b);
 
+// The case's set-up (see the top of this file); parsed once where the case is read.
+enum class Preset : std::uint8_t { physical, thesis, thesis_code };
+const char* to_string(Preset p);
+
 struct G65Case {
   std::string file, title, materials_file;
-  std::string preset = "physical"; // "physical", "thesis" or "thesis_code"
+  Preset preset = Preset::physical;
   ThesisCodeSwitches thesis_code;  // preset "thesis_code": the replica's switches
   LatticeSpec lattice;
   int refine = 1;
@@ -127,7 +131,15 @@ struct CaseOverride {
   std::string key, value_toml;
 };
 
+// The keys a [sweep] table may take, in the order the reader knows them.
+std::vector<std::string> g65_sweep_key_names();
+
 // Reads and validates a g65 case file (problem = "g65"), expanding its sweep.
 G65File read_g65_case(const std::string& path, const std::vector<CaseOverride>& overrides = {});
+
+// The case as TOML with every value the reader used, given or default (msdm check --dump): the
+// materials table by its absolute path, the sweep as given. read_g65_case of the text resolves
+// to the same runs (the same canonical_case_text).
+std::string resolved_g65_case_toml(const std::string& path);
 
 } // namespace msdm

@@ -8,6 +8,7 @@
 #include "msdm/input_error.hpp"
 
 #include <initializer_list>
+#include <memory>
 #include <string>
 #include <toml++/toml.h>
 #include <vector>
@@ -39,6 +40,11 @@ struct Range {
 class TomlReader {
 public:
   TomlReader(const toml::table& table, std::string file, std::string prefix, int line);
+
+  // Every value a getter returns (given or the default) is also written into 'resolved' at its
+  // dotted key, so the case can be printed back with every default filled in (msdm check
+  // --dump). Sections opened with table() record too; sweep items (item_reader) do not.
+  void record_into(std::shared_ptr<toml::table> resolved) { resolved_ = std::move(resolved); }
 
   // Declares the keys this section accepts; throws on any other.
   void allow(std::initializer_list<const char*> keys) const;
@@ -72,9 +78,12 @@ public:
                          const std::string& allowed) const;
 
 private:
+  template <class T> void record(const char* key, T value) const;
+
   const toml::table& table_;
   std::string file_, prefix_;
   int line_;
+  std::shared_ptr<toml::table> resolved_;
 };
 
 // Parses a TOML file; syntax errors become InputError with the parser's line.

@@ -6,6 +6,7 @@
 // (robustness), and against an Archard baseline (wear ~ load x distance / hardness).
 
 #include "msdm/g65_case.hpp"
+#include "msdm_runner/sweep_table.hpp"
 #include "msdm_validation/claim_verdicts.hpp"
 #include "msdm_validation/verdict.hpp"
 
@@ -50,9 +51,8 @@ struct WearSuiteOptions {
   bool quiet = false;
 };
 
-// One row of a sweep.csv: column -> text.
-using SweepRow = std::map<std::string, std::string>;
-std::vector<SweepRow> read_sweep_csv(const std::string& path);
+// One row of a sweep.csv (its columns: runner/src/sweep_table.cpp).
+using runner::SweepRow;
 
 struct ClaimOutcome {
   std::string id, check, sweep, variant; // variant: "base", "seed 2", "dt/2", ...

@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-namespace msdm::tools {
+namespace msdm::runner {
 
 struct G65RunOptions {
   std::filesystem::path out;
@@ -20,4 +20,4 @@ struct G65RunOptions {
 // SIGTERM): finished runs stay, unfinished ones leave a checkpoint for --resume.
 int run_g65(const G65File& f, const G65RunOptions& opt);
 
-} // namespace msdm::tools
+} // namespace msdm::runner

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace msdm::tools {
+namespace msdm::runner {
 
 namespace fs = std::filesystem;
 
@@ -77,7 +77,7 @@ RunLog::RunLog(fs::path file, const G65Case& c, const std::string& run_name, boo
   }
   text_ = fmt::format("msdm run {}\ncase: {}\nrun: {}\nresolved inputs: resolved_case.txt\n"
                       "started: {}\n{} preset, {} on {}, {} grains, load {:g} N, speed {:g} m/s\n",
-                      MSDM_VERSION, c.file, run_name, utc_now(), c.preset, c.sand.name,
+                      MSDM_VERSION, c.file, run_name, utc_now(), to_string(c.preset), c.sand.name,
                       c.specimen.name, c.grains, c.load_N, c.speed_m_s);
 }
 
@@ -103,4 +103,4 @@ void RunLog::write() const {
   reports::write_text_atomically(file_, text_);
 }
 
-} // namespace msdm::tools
+} // namespace msdm::runner

@@ -3,7 +3,7 @@
 
 #include <string>
 
-namespace msdm::tools {
+namespace msdm::runner {
 
 class TerminalProgress {
 public:
@@ -18,4 +18,4 @@ private:
   bool dirty_ = false;
 };
 
-} // namespace msdm::tools
+} // namespace msdm::runner

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-namespace msdm::tools {
+namespace msdm::runner {
 
 struct ReplicaRun {
   double seconds = 0.0;
@@ -16,4 +16,4 @@ struct ReplicaRun {
 
 ReplicaRun run_thesis_code(const SweepRun& run, const std::filesystem::path& dir);
 
-} // namespace msdm::tools
+} // namespace msdm::runner

@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-namespace msdm::tools {
+namespace msdm::runner {
 
 struct RunOptions {
   std::filesystem::path out;
@@ -16,4 +16,4 @@ struct RunOptions {
 // Returns the process exit code (0, or 1 when the solver did not converge).
 int run_pressed_sand(const PressedSandCase& c, const RunOptions& opt);
 
-} // namespace msdm::tools
+} // namespace msdm::runner

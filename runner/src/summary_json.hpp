@@ -9,7 +9,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-namespace msdm::tools {
+namespace msdm::runner {
 
 using json = nlohmann::json;
 using Clock = std::chrono::steady_clock;
@@ -46,4 +46,4 @@ inline json bond_class_json(const BondParams& p) {
           {"k_c_N_m", p.k_c_N_m},     {"f_interface_N", finite(p.f_interface_N)}};
 }
 
-} // namespace msdm::tools
+} // namespace msdm::runner

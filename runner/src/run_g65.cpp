@@ -1,4 +1,5 @@
-#include "run_g65.hpp"
+#include "msdm_runner/run_g65.hpp"
+#include "msdm_runner/sweep_table.hpp"
 
 #include "msdm/wear_rate.hpp"
 
@@ -27,7 +28,7 @@
 #include <sstream>
 #include <thread>
 
-namespace msdm::tools {
+namespace msdm::runner {
 
 namespace fs = std::filesystem;
 
@@ -47,7 +48,7 @@ std::string read_file(const fs::path& p) {
 
 json calibration_json(const G65Case& c) {
   // The one global calibration set (docs/g65.md), printed in every run and report.
-  if (c.preset == "thesis")
+  if (c.preset == Preset::thesis)
     return {{"preset", "thesis"},
             {"units", "normalized: l0 = t = 1, stresses / 100 GPa, site mass 0.07547 rho[g/cm3]"},
             {"grain_load", "1.2 sqrt(L)/5 x sqrt(1 - X^2/a^2) x 4/9, a = round(29 sqrt(L))"},
@@ -185,7 +186,7 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
   fs::create_directories(dir);
   remove_stale_temporaries(dir);
   reports::write_text_atomically(dir / kCaseRecord, case_record(run.c));
-  if (run.c.preset == "thesis_code") { // seconds per run: no checkpoints, no progress bar
+  if (run.c.preset == Preset::thesis_code) { // seconds per run: no checkpoints, no progress bar
     const ReplicaRun r = run_thesis_code(run, dir);
     return {true, r.seconds, r.summary["wear"]["worn_sites"].get<std::size_t>()};
   }
@@ -275,7 +276,7 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
   const double v_over_c = c.speed_m_s / sim.wave_speed_m_s();
   // The steady-state wear rate over the passes (msdm/include/msdm/wear_rate.hpp): each pass
   // slides the distance the wheel carried its grain.
-  const bool thesis_units = c.preset == "thesis";
+  const bool thesis_units = c.preset == Preset::thesis;
   const double site_volume =
       thesis_units ? 1.0 : c.lattice.l0_m * c.lattice.l0_m * c.lattice.t_m * 1e9; // mm^3
   std::vector<double> loss, distance;
@@ -298,7 +299,7 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
       {"tool", "msdm run"},
       {"version", MSDM_VERSION},
       {"problem", "g65"},
-      {"preset", c.preset},
+      {"preset", to_string(c.preset)},
       {"case_file", c.file},
       {"materials_file", c.materials_file},
       {"run", run.name},
@@ -341,7 +342,7 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
         {"worn_isolated_sites", t.worn_isolated_sites},
         {"above_surface_sites", t.above_surface_sites},
         {"volume_loss_mm3", t.volume_loss_mm3},
-        {"volume_unit", c.preset == "thesis" ? "sites (l0^2 t = 1)" : "mm^3"},
+        {"volume_unit", c.preset == Preset::thesis ? "sites (l0^2 t = 1)" : "mm^3"},
         {"mean_sand_damage_pct", t.mean_sand_damage_pct},
         {"failed_bonds",
          {{"matrix", t.failed_matrix_bonds},
@@ -385,81 +386,12 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
   return out;
 }
 
-// A diagnostic that a run kind does not compute (null in its summary) is an empty cell.
-std::string optional_number(const json& v) {
-  return v.is_number() ? fmt::format("{:.6g}", v.get<double>()) : std::string();
-}
-
-// One row per run, built from the runs' summaries (so resumed and MPI-split sweeps agree).
-void write_sweep_table(const G65File& f, const fs::path& out) {
-  std::vector<json> rows;
-  double reference = 0.0;
-  for (const SweepRun& r : f.runs) {
-    const fs::path p = out / "runs" / r.name / "summary.json";
-    rows.push_back(fs::exists(p) ? json::parse(read_file(p)) : json());
-    if (rows.back().is_null())
-      continue;
-    const double w = rows.back()["wear"]["volume_loss_mm3"].get<double>();
-    if (f.relative_to == "max")
-      reference = std::max(reference, w);
-    else if (r.name == f.relative_to)
-      reference = w;
-  }
-  std::string csv = "run";
-  for (const std::string& k : f.sweep_keys)
-    csv += "," + k;
-  csv += ",material,hardness_HRC,load_N,relative_load,speed_m_s,seed,dt_factor,dt_s,spacing_m,"
-         "worn_sites,worn_isolated_sites,above_surface_sites,volume_loss,relative_loss,"
-         "mean_sand_damage_pct,steps,ke_ie_ratio,speed_over_wave_speed,seconds,reinforcement,"
-         "fraction_asked,fraction_achieved,particle_sites,interface_strength_Pa,failed_matrix,"
-         "failed_particle,failed_interface,wear_rate,wear_rate_ci95_half,wear_rate_stationary,"
-         "status\n";
-  for (std::size_t i = 0; i < f.runs.size(); ++i) {
-    const SweepRun& r = f.runs[i];
-    const G65Case& c = r.c;
-    csv += r.name;
-    for (const auto& [k, v] : r.values)
-      csv += "," + v;
-    csv += fmt::format(",{},{:g},{:g},{:g},{:g},{},{:g}", c.specimen.name, c.specimen.hardness_HRC,
-                       c.load_N, c.relative_load, c.speed_m_s, c.seed, c.dt_factor);
-    const json& s = rows[i];
-    if (s.is_null()) {
-      csv += ",,,,,,,,,,,,,,,,,,,,,,,,not run\n";
-      continue;
-    }
-    const double w = s["wear"]["volume_loss_mm3"].get<double>();
-    csv += fmt::format(
-        ",{:.9g},{:.9g},{},{},{},{:.9g},{:.9g},{:.6g},{},{},{},{:.3f}",
-        s["time"]["dt_s"].get<double>(), s["lattice"]["spacing_m"].get<double>(),
-        s["wear"]["worn_sites"].get<std::size_t>(),
-        s["wear"]["worn_isolated_sites"].get<std::size_t>(),
-        s["wear"]["above_surface_sites"].get<std::size_t>(), w,
-        reference > 0.0 ? w / reference : 0.0, s["wear"]["mean_sand_damage_pct"].get<double>(),
-        s["time"]["steps"].get<std::size_t>(), optional_number(s["diagnostics"]["ke_ie_ratio"]),
-        optional_number(s["diagnostics"]["speed_over_wave_speed"]),
-        s["timings_s"]["total"].get<double>());
-    const json& ms = s["microstructure"];
-    const json& fb = s["wear"]["failed_bonds"];
-    csv += fmt::format(",{},{:g},{:.6g},{},{:g},{},{},{}", ms["reinforcement"].get<std::string>(),
-                       ms["fraction_asked"].get<double>(), ms["fraction_achieved"].get<double>(),
-                       ms["particle_sites"].get<int>(), ms["interface_strength_Pa"].get<double>(),
-                       fb["matrix"].get<std::size_t>(), fb["particle"].get<std::size_t>(),
-                       fb["interface"].get<std::size_t>());
-    // Summaries written before the rate existed have none: empty cells.
-    const json& wr = s.contains("wear_rate") ? s["wear_rate"] : json();
-    csv += fmt::format(",{},{},{},done\n", wr.is_null() ? "" : optional_number(wr["rate"]),
-                       wr.is_null() ? "" : optional_number(wr["ci95_half"]),
-                       wr.is_null() ? "" : (wr["stationary"].get<bool>() ? "1" : "0"));
-  }
-  reports::write_text_atomically(out / "sweep.csv", csv);
-}
-
 } // namespace
 
 int run_g65(const G65File& f, const G65RunOptions& opt) {
   // Everything that can reject the input happens before any folder is touched.
   for (const SweepRun& r : f.runs)
-    if (r.c.preset != "thesis_code") // the replica's inputs are checked when the case is read
+    if (r.c.preset != Preset::thesis_code) // the replica's inputs are checked when the case is read
       AbrasionSim probe(r.c);
   // Then the output folder: refused before any run if it cannot be one, locked while we write
   // (MPI: rank 0 holds the lock for all ranks).
@@ -500,7 +432,7 @@ int run_g65(const G65File& f, const G65RunOptions& opt) {
       return 130;
     }
     const json s = json::parse(read_file(opt.out / "summary.json"));
-    if (r.c.preset == "thesis_code") {
+    if (r.c.preset == Preset::thesis_code) {
       const json& tc = s["thesis_code"];
       fmt::print("thesis-code replica on {} at relative load {:g} (switches {}): ed {}, kk {}, "
                  "{} sand steps, {} metal sub-steps, {} particles, ended by {}; isolated sites "
@@ -517,7 +449,7 @@ int run_g65(const G65File& f, const G65RunOptions& opt) {
     }
     fmt::print("g65 ({} preset): {} on {}, {} grains: worn {} sites ({:.6g} {}), thesis count {}, "
                "sand damage {:.1f} %\n",
-               r.c.preset, r.c.sand.name, r.c.specimen.name, r.c.grains, o.worn_sites,
+               to_string(r.c.preset), r.c.sand.name, r.c.specimen.name, r.c.grains, o.worn_sites,
                s["wear"]["volume_loss_mm3"].get<double>(),
                s["wear"]["volume_unit"].get<std::string>(),
                s["wear"]["worn_isolated_sites"].get<std::size_t>(),
@@ -603,4 +535,4 @@ int run_g65(const G65File& f, const G65RunOptions& opt) {
   return 0;
 }
 
-} // namespace msdm::tools
+} // namespace msdm::runner

@@ -1,4 +1,4 @@
-#include "run_pressed_sand.hpp"
+#include "msdm_runner/run_pressed_sand.hpp"
 
 #include "msdm/calibration.hpp"
 #include "msdm/parallel.hpp"
@@ -15,7 +15,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-namespace msdm::tools {
+namespace msdm::runner {
 
 int run_pressed_sand(const PressedSandCase& c, const RunOptions& opt) {
   const auto t_start = Clock::now();
@@ -117,4 +117,4 @@ int run_pressed_sand(const PressedSandCase& c, const RunOptions& opt) {
   return 0;
 }
 
-} // namespace msdm::tools
+} // namespace msdm::runner

@@ -13,7 +13,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
-namespace msdm::tools {
+namespace msdm::runner {
 
 namespace fs = std::filesystem;
 using R = ThesisCodeReplica;
@@ -254,4 +254,4 @@ ReplicaRun run_thesis_code(const SweepRun& run, const fs::path& dir) {
   return out;
 }
 
-} // namespace msdm::tools
+} // namespace msdm::runner

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <unistd.h>
 
-namespace msdm::tools {
+namespace msdm::runner {
 
 TerminalProgress::TerminalProgress(bool quiet) : active_(!quiet && ::isatty(STDERR_FILENO)) {}
 TerminalProgress::~TerminalProgress() {
@@ -24,4 +24,4 @@ void TerminalProgress::done() {
   dirty_ = false;
 }
 
-} // namespace msdm::tools
+} // namespace msdm::runner

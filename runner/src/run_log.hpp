@@ -15,7 +15,7 @@
 #include <filesystem>
 #include <string>
 
-namespace msdm::tools {
+namespace msdm::runner {
 
 inline constexpr const char* kHistoryFile = "history.csv";
 inline constexpr const char* kLogFile = "log.txt";
@@ -52,4 +52,4 @@ private:
   std::chrono::steady_clock::time_point last_;
 };
 
-} // namespace msdm::tools
+} // namespace msdm::runner

@@ -1,0 +1,10 @@
+# Runs: a case file in, a run folder out. Sits between the engine (msdm_core) with its writers
+# (msdm_reports) and the tools; the only code that writes or reads a run folder and sweep.csv.
+add_library(msdm_runner src/run_pressed_sand.cpp src/run_g65.cpp src/run_thesis_code.cpp
+            src/terminal_progress.cpp src/run_log.cpp src/sweep_table.cpp)
+target_include_directories(msdm_runner PUBLIC include PRIVATE src)
+target_link_libraries(msdm_runner
+  PUBLIC msdm_core msdm_reports nlohmann_json::nlohmann_json
+  PRIVATE MPI::MPI_CXX msdm_build_flags)
+
+add_subdirectory(tests)

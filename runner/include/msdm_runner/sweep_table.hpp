@@ -1,0 +1,63 @@
+#pragma once
+// sweep.csv: one row per run of a rubber-wheel sweep. Its columns are declared once, in
+// sweep_table.cpp (name, unit, meaning, and how the writer fills the cell); the writer and the
+// reader both use that list, so a renamed or misspelt column fails where it is named, not
+// inside a long suite. Every sweep key (G65 sweep_keys()) has its own column, none twice.
+
+#include "msdm/g65_case.hpp"
+
+#include <filesystem>
+#include <initializer_list>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace msdm::runner {
+
+struct SweepColumn {
+  std::string_view name;
+  std::string_view unit; // "" for a count, a name or a ratio
+  std::string_view meaning;
+};
+
+// In file order; "run" first, "status" last.
+const std::vector<SweepColumn>& sweep_columns();
+// The columns as a Markdown table (column, unit, meaning): docs/outputs.md holds it, generated
+// by `msdm schema sweep.csv` and checked by a test.
+std::string sweep_columns_markdown();
+bool is_sweep_column(std::string_view name);
+// The column a sweep key's value lands in (reinforcement_fraction -> fraction_asked, ...).
+std::string_view sweep_column_of_key(std::string_view sweep_key);
+
+// One row read back from a sweep.csv.
+class SweepRow {
+public:
+  SweepRow(std::string file, std::vector<std::string> cells);
+  // A row from named cells (the others empty), for tests and for tables built in memory.
+  SweepRow(std::initializer_list<std::pair<std::string_view, std::string>> named);
+  // A column that is not declared is a programming error (std::logic_error, naming it).
+  const std::string& text(std::string_view column) const;
+  // Throws std::runtime_error naming the file, the run and the column for an empty cell or one
+  // that is not a number.
+  double number(std::string_view column) const;
+  bool finished() const { return text("status") == "done"; }
+  // Archard's rows put the law's prediction in place of the model's volume loss.
+  void set_number(std::string_view column, double value);
+  void set_text(std::string_view column, std::string value);
+
+private:
+  std::string file_;
+  std::vector<std::string> cells_; // by declared column index
+};
+
+// Throws std::runtime_error when the file cannot be read or its header is not the declared one
+// (a sweep.csv of another version of the toolkit).
+std::vector<SweepRow> read_sweep_table(const std::filesystem::path& file);
+
+// Writes out/sweep.csv from the runs' own summaries (out/runs/<name>/summary.json), so a resumed
+// or MPI-split sweep writes the same table as a straight one. Runs without a summary are rows
+// with status "not run".
+void write_sweep_table(const G65File& f, const std::filesystem::path& out);
+
+} // namespace msdm::runner

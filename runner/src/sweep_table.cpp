@@ -1,0 +1,313 @@
+#include "msdm_runner/sweep_table.hpp"
+
+#include "msdm_reports/atomic_file.hpp"
+
+#include <algorithm>
+#include <fmt/format.h>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+namespace msdm::runner {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+namespace {
+
+// What the writer knows about one row: the run's resolved case and, once the run finished,
+// its summary.json (null before).
+struct RowSource {
+  const SweepRun& run;
+  const json& summary;
+  double reference_mm3; // the loss relative_loss divides by (0: none)
+};
+
+using Cell = std::function<std::string(const RowSource&)>;
+
+struct ColumnDef {
+  SweepColumn column;
+  Cell cell;
+};
+
+// A cell from the summary is empty for a run that has not finished.
+Cell from_summary(std::function<std::string(const json&)> get) {
+  return [get](const RowSource& r) { return r.summary.is_null() ? std::string() : get(r.summary); };
+}
+
+// A diagnostic that a run kind does not compute (null in its summary) is an empty cell.
+std::string optional_number(const json& v) {
+  return v.is_number() ? fmt::format("{:.6g}", v.get<double>()) : std::string();
+}
+
+std::string count(const json& v) {
+  return std::to_string(v.get<std::size_t>());
+}
+
+// Summaries written before the rate existed have none: empty cells.
+const json& wear_rate_of(const json& s) {
+  static const json none;
+  return s.contains("wear_rate") ? s["wear_rate"] : none;
+}
+
+// The declaration: name, unit, meaning, cell. Order is file order.
+const std::vector<ColumnDef>& column_defs() {
+  static const std::vector<ColumnDef> defs = {
+      {{"run", "", "the run's folder under runs/: its swept key-value pairs"},
+       [](const RowSource& r) { return r.run.name; }},
+      {{"material", "", "the specimen's material (materials.toml key)"},
+       [](const RowSource& r) { return r.run.c.specimen.name; }},
+      {{"hardness_HRC", "HRC", "the specimen's hardness (Table 5-1; 0 when not given)"},
+       [](const RowSource& r) { return fmt::format("{:g}", r.run.c.specimen.hardness_HRC); }},
+      {{"load_N", "N", "normal load of the wheel"},
+       [](const RowSource& r) { return fmt::format("{:g}", r.run.c.load_N); }},
+      {{"relative_load", "", "the thesis preset's load L"},
+       [](const RowSource& r) { return fmt::format("{:g}", r.run.c.relative_load); }},
+      {{"speed_m_s", "m/s", "sliding speed of the wheel rim"},
+       [](const RowSource& r) { return fmt::format("{:g}", r.run.c.speed_m_s); }},
+      {{"seed", "", "the run's random seed"},
+       [](const RowSource& r) { return std::to_string(r.run.c.seed); }},
+      {{"dt_factor", "", "factor on the chosen time step"},
+       [](const RowSource& r) { return fmt::format("{:g}", r.run.c.dt_factor); }},
+      {{"dt_s", "s", "the time step used"}, from_summary([](const json& s) {
+         return fmt::format("{:.9g}", s["time"]["dt_s"].get<double>());
+       })},
+      {{"spacing_m", "m", "lattice spacing"}, from_summary([](const json& s) {
+         return fmt::format("{:.9g}", s["lattice"]["spacing_m"].get<double>());
+       })},
+      {{"worn_sites", "", "sites lost (cluster count; the replica's ed)"},
+       from_summary([](const json& s) { return count(s["wear"]["worn_sites"]); })},
+      {{"worn_isolated_sites", "", "the thesis's isolated-site count"},
+       from_summary([](const json& s) { return count(s["wear"]["worn_isolated_sites"]); })},
+      {{"above_surface_sites", "", "sites removed above the surface (the replica's kk)"},
+       from_summary([](const json& s) { return count(s["wear"]["above_surface_sites"]); })},
+      {{"volume_loss", "mm^3", "volume lost (sites in the thesis preset)"},
+       from_summary([](const json& s) {
+         return fmt::format("{:.9g}", s["wear"]["volume_loss_mm3"].get<double>());
+       })},
+      {{"relative_loss", "", "volume loss over the sweep's largest (or sweep.relative_to's run)"},
+       [](const RowSource& r) {
+         if (r.summary.is_null())
+           return std::string();
+         const double w = r.summary["wear"]["volume_loss_mm3"].get<double>();
+         return fmt::format("{:.9g}", r.reference_mm3 > 0.0 ? w / r.reference_mm3 : 0.0);
+       }},
+      {{"mean_sand_damage_pct", "%", "mean damage of the sand grains"},
+       from_summary([](const json& s) {
+         return fmt::format("{:.6g}", s["wear"]["mean_sand_damage_pct"].get<double>());
+       })},
+      {{"steps", "", "time steps over all passes"},
+       from_summary([](const json& s) { return count(s["time"]["steps"]); })},
+      {{"ke_ie_ratio", "", "specimen kinetic over internal energy (empty: not computed)"},
+       from_summary(
+           [](const json& s) { return optional_number(s["diagnostics"]["ke_ie_ratio"]); })},
+      {{"speed_over_wave_speed", "", "sliding speed over the specimen's wave speed"},
+       from_summary([](const json& s) {
+         return optional_number(s["diagnostics"]["speed_over_wave_speed"]);
+       })},
+      {{"seconds", "s", "wall time of the run"}, from_summary([](const json& s) {
+         return fmt::format("{:.3f}", s["timings_s"]["total"].get<double>());
+       })},
+      {{"reinforcement", "", "the particles' material (empty: a plain specimen)"},
+       from_summary(
+           [](const json& s) { return s["microstructure"]["reinforcement"].get<std::string>(); })},
+      {{"fraction_asked", "", "particle area fraction asked for"}, from_summary([](const json& s) {
+         return fmt::format("{:g}", s["microstructure"]["fraction_asked"].get<double>());
+       })},
+      {{"fraction_achieved", "", "particle area fraction placed"}, from_summary([](const json& s) {
+         return fmt::format("{:.6g}", s["microstructure"]["fraction_achieved"].get<double>());
+       })},
+      {{"particle_sites", "", "particle edge in sites"}, from_summary([](const json& s) {
+         return std::to_string(s["microstructure"]["particle_sites"].get<int>());
+       })},
+      {{"interface_strength_Pa", "Pa", "matrix-particle interface strength (-1: none)"},
+       from_summary([](const json& s) {
+         return fmt::format("{:g}", s["microstructure"]["interface_strength_Pa"].get<double>());
+       })},
+      {{"failed_matrix", "", "failed matrix bonds in the specimen"},
+       from_summary([](const json& s) { return count(s["wear"]["failed_bonds"]["matrix"]); })},
+      {{"failed_particle", "", "failed particle bonds"},
+       from_summary([](const json& s) { return count(s["wear"]["failed_bonds"]["particle"]); })},
+      {{"failed_interface", "", "failed matrix-particle bonds"},
+       from_summary([](const json& s) { return count(s["wear"]["failed_bonds"]["interface"]); })},
+      {{"wear_rate", "mm^3/m",
+        "steady-state wear rate (sites per length unit in the thesis preset)"},
+       from_summary([](const json& s) {
+         const json& w = wear_rate_of(s);
+         return w.is_null() ? std::string() : optional_number(w["rate"]);
+       })},
+      {{"wear_rate_ci95_half", "mm^3/m", "half-width of its 95 % interval (empty: too few passes)"},
+       from_summary([](const json& s) {
+         const json& w = wear_rate_of(s);
+         return w.is_null() ? std::string() : optional_number(w["ci95_half"]);
+       })},
+      {{"wear_rate_stationary", "", "1 when the rate is stationary after the run-in"},
+       from_summary([](const json& s) {
+         const json& w = wear_rate_of(s);
+         return w.is_null() ? std::string() : std::string(w["stationary"].get<bool>() ? "1" : "0");
+       })},
+      {{"mass_scale", "", "the global factor on every site mass"},
+       [](const RowSource& r) { return fmt::format("{:g}", r.run.c.lattice.mass_scale); }},
+      {{"boundary", "", "the specimen's sides and bottom: fixed or absorbing"},
+       [](const RowSource& r) { return std::string(to_string(r.run.c.boundary)); }},
+      {{"refine", "", "lattice refinement (spacing divided by it)"},
+       [](const RowSource& r) { return std::to_string(r.run.c.refine); }},
+      {{"status", "", "done, or not run"},
+       [](const RowSource& r) { return std::string(r.summary.is_null() ? "not run" : "done"); }},
+  };
+  return defs;
+}
+
+std::size_t column_index(std::string_view name) {
+  const std::vector<ColumnDef>& defs = column_defs();
+  for (std::size_t k = 0; k < defs.size(); ++k)
+    if (defs[k].column.name == name)
+      return k;
+  throw std::logic_error(fmt::format("sweep.csv has no column '{}'", name));
+}
+
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ','))
+    out.push_back(cell);
+  if (!line.empty() && line.back() == ',')
+    out.emplace_back();
+  return out;
+}
+
+std::string header_line() {
+  std::string h;
+  for (const ColumnDef& d : column_defs())
+    h.append(h.empty() ? "" : ",").append(d.column.name);
+  return h;
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+} // namespace
+
+const std::vector<SweepColumn>& sweep_columns() {
+  static const std::vector<SweepColumn> cols = [] {
+    std::vector<SweepColumn> c;
+    for (const ColumnDef& d : column_defs())
+      c.push_back(d.column);
+    return c;
+  }();
+  return cols;
+}
+
+std::string sweep_columns_markdown() {
+  std::string md = "| column | unit | meaning |\n|---|---|---|\n";
+  for (const SweepColumn& c : sweep_columns())
+    md += fmt::format("| `{}` | {} | {} |\n", c.name, c.unit.empty() ? "-" : c.unit, c.meaning);
+  return md;
+}
+
+bool is_sweep_column(std::string_view name) {
+  const auto& c = sweep_columns();
+  return std::any_of(c.begin(), c.end(), [&](const SweepColumn& s) { return s.name == name; });
+}
+
+std::string_view sweep_column_of_key(std::string_view key) {
+  if (key == "reinforcement_fraction")
+    return "fraction_asked";
+  if (key == "reinforcement_sites")
+    return "particle_sites";
+  if (!is_sweep_column(key))
+    throw std::logic_error(fmt::format("sweep key '{}' has no sweep.csv column", key));
+  return key;
+}
+
+SweepRow::SweepRow(std::string file, std::vector<std::string> cells)
+    : file_(std::move(file)), cells_(std::move(cells)) {}
+
+SweepRow::SweepRow(std::initializer_list<std::pair<std::string_view, std::string>> named)
+    : file_("(a table in memory)"), cells_(column_defs().size()) {
+  for (const auto& [name, value] : named)
+    cells_[column_index(name)] = value;
+}
+
+const std::string& SweepRow::text(std::string_view column) const {
+  return cells_.at(column_index(column));
+}
+
+double SweepRow::number(std::string_view column) const {
+  const std::string& t = text(column);
+  std::size_t used = 0;
+  double v = std::numeric_limits<double>::quiet_NaN();
+  try {
+    v = std::stod(t, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (t.empty() || used != t.size())
+    throw std::runtime_error(fmt::format("{}: run {}: column {} holds '{}', not a number", file_,
+                                         text("run"), column, t));
+  return v;
+}
+
+void SweepRow::set_number(std::string_view column, double value) {
+  cells_.at(column_index(column)) = fmt::format("{:.17g}", value);
+}
+
+void SweepRow::set_text(std::string_view column, std::string value) {
+  cells_.at(column_index(column)) = std::move(value);
+}
+
+std::vector<SweepRow> read_sweep_table(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in)
+    throw std::runtime_error("cannot read " + file.string());
+  std::string line;
+  std::getline(in, line);
+  if (line != header_line())
+    throw std::runtime_error(fmt::format("{}: the header is not this version's sweep.csv "
+                                         "(expected '{}')",
+                                         file.string(), header_line()));
+  const std::size_t n = column_defs().size();
+  std::vector<SweepRow> rows;
+  for (std::size_t row = 2; std::getline(in, line); ++row) {
+    std::vector<std::string> cells = split_csv_line(line);
+    if (cells.size() != n)
+      throw std::runtime_error(
+          fmt::format("{}:{}: {} cells, the header has {}", file.string(), row, cells.size(), n));
+    rows.emplace_back(file.string(), std::move(cells));
+  }
+  return rows;
+}
+
+void write_sweep_table(const G65File& f, const fs::path& out) {
+  std::vector<json> summaries;
+  double reference = 0.0;
+  for (const SweepRun& r : f.runs) {
+    const fs::path p = out / "runs" / r.name / "summary.json";
+    summaries.push_back(fs::exists(p) ? json::parse(read_text(p)) : json());
+    if (summaries.back().is_null())
+      continue;
+    const double w = summaries.back()["wear"]["volume_loss_mm3"].get<double>();
+    if (f.relative_to == "max")
+      reference = std::max(reference, w);
+    else if (r.name == f.relative_to)
+      reference = w;
+  }
+  std::string csv = header_line() + "\n";
+  for (std::size_t i = 0; i < f.runs.size(); ++i) {
+    const RowSource src{f.runs[i], summaries[i], reference};
+    for (std::size_t k = 0; k < column_defs().size(); ++k)
+      csv.append(k == 0 ? "" : ",").append(column_defs()[k].cell(src));
+    csv += "\n";
+  }
+  reports::write_text_atomically(out / "sweep.csv", csv);
+}
+
+} // namespace msdm::runner

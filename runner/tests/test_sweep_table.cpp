@@ -1,0 +1,151 @@
+// sweep.csv: the declared columns are what the writer writes and the reader reads, once each.
+#include "msdm_runner/sweep_table.hpp"
+
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+namespace msdm::runner {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / fmt::format("msdm_sweep_table_{}", name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+void write(const fs::path& p, const std::string& text) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p) << text;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A two-run load sweep; the first run finished with the summary below, the second did not run.
+G65File two_load_sweep(const fs::path& dir) {
+  write(dir / "case.toml", fmt::format(R"(problem = "g65"
+materials = "{}/cases/materials.toml"
+[lattice]
+spacing_m = 100e-6
+[specimen]
+material = "D2"
+nx = 41
+ny = 21
+[sand]
+material = "silica_sand"
+grain_sites = 3
+grains = 2
+[sweep]
+load_N = [50.0, 100.0]
+mass_scale = [1000.0]
+)",
+                                       MSDM_SOURCE_DIR));
+  return read_g65_case((dir / "case.toml").string());
+}
+
+nlohmann::json finished_summary() {
+  return {{"time", {{"dt_s", 1.25e-8}, {"steps", 4000}}},
+          {"lattice", {{"spacing_m", 1e-4}}},
+          {"wear",
+           {{"worn_sites", 12},
+            {"worn_isolated_sites", 7},
+            {"above_surface_sites", 0},
+            {"volume_loss_mm3", 0.012},
+            {"mean_sand_damage_pct", 44.5},
+            {"failed_bonds", {{"matrix", 30}, {"particle", 0}, {"interface", 0}}}}},
+          {"diagnostics", {{"ke_ie_ratio", 0.25}, {"speed_over_wave_speed", nullptr}}},
+          {"timings_s", {{"total", 1.5}}},
+          {"microstructure",
+           {{"reinforcement", ""},
+            {"fraction_asked", 0.0},
+            {"fraction_achieved", 0.0},
+            {"particle_sites", 2},
+            {"interface_strength_Pa", -1.0}}},
+          {"wear_rate", {{"rate", 0.5}, {"ci95_half", nullptr}, {"stationary", false}}}};
+}
+
+TEST(SweepTable, ColumnsAreUniqueAndEverySweepKeyHasOne) {
+  std::set<std::string_view> names;
+  for (const SweepColumn& c : sweep_columns()) {
+    EXPECT_TRUE(names.insert(c.name).second) << "column " << c.name << " twice";
+    EXPECT_FALSE(c.meaning.empty()) << c.name;
+  }
+  for (const std::string& key : g65_sweep_key_names())
+    EXPECT_TRUE(is_sweep_column(sweep_column_of_key(key))) << key;
+  EXPECT_EQ(sweep_columns().front().name, "run");
+  EXPECT_EQ(sweep_columns().back().name, "status");
+}
+
+TEST(SweepTable, WrittenAndReadBackCellByCell) {
+  const fs::path dir = fresh_dir("round_trip");
+  const G65File f = two_load_sweep(dir);
+  ASSERT_EQ(f.runs.size(), 2u);
+  write(dir / "out" / "runs" / f.runs[0].name / "summary.json", finished_summary().dump());
+  write_sweep_table(f, dir / "out");
+
+  const std::string text = read(dir / "out" / "sweep.csv");
+  const std::string header = text.substr(0, text.find('\n'));
+  std::string expected;
+  for (const SweepColumn& c : sweep_columns())
+    expected += (expected.empty() ? "" : ",") + std::string(c.name);
+  EXPECT_EQ(header, expected);
+
+  const std::vector<SweepRow> rows = read_sweep_table(dir / "out" / "sweep.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  const SweepRow& done = rows[0];
+  EXPECT_EQ(done.text("run"), f.runs[0].name);
+  EXPECT_EQ(done.text("material"), "D2");
+  EXPECT_DOUBLE_EQ(done.number("load_N"), 50.0);
+  EXPECT_DOUBLE_EQ(done.number("mass_scale"), 1000.0);
+  EXPECT_EQ(done.text("boundary"), "fixed");
+  EXPECT_DOUBLE_EQ(done.number("refine"), 1.0);
+  EXPECT_DOUBLE_EQ(done.number("dt_s"), 1.25e-8);
+  EXPECT_DOUBLE_EQ(done.number("worn_sites"), 12.0);
+  EXPECT_DOUBLE_EQ(done.number("volume_loss"), 0.012);
+  EXPECT_DOUBLE_EQ(done.number("relative_loss"), 1.0); // the sweep's largest
+  EXPECT_DOUBLE_EQ(done.number("ke_ie_ratio"), 0.25);
+  EXPECT_EQ(done.text("speed_over_wave_speed"), ""); // null: not computed
+  EXPECT_EQ(done.text("wear_rate_ci95_half"), "");
+  EXPECT_EQ(done.text("wear_rate_stationary"), "0");
+  EXPECT_DOUBLE_EQ(done.number("interface_strength_Pa"), -1.0);
+  EXPECT_TRUE(done.finished());
+
+  const SweepRow& not_run = rows[1];
+  EXPECT_FALSE(not_run.finished());
+  EXPECT_EQ(not_run.text("status"), "not run");
+  EXPECT_DOUBLE_EQ(not_run.number("load_N"), 100.0); // from the case, known before the run
+  EXPECT_EQ(not_run.text("volume_loss"), "");
+  try {
+    (void)not_run.number("volume_loss");
+    ADD_FAILURE() << "an empty cell read as a number";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("sweep.csv"), std::string::npos) << what;
+    EXPECT_NE(what.find(f.runs[1].name), std::string::npos) << what;
+    EXPECT_NE(what.find("volume_loss"), std::string::npos) << what;
+  }
+  // A column nobody declared is a programming error, found where it is asked for.
+  EXPECT_THROW((void)done.text("volume_loss_mm3"), std::logic_error);
+}
+
+TEST(SweepTable, AnotherHeaderIsRefused) {
+  const fs::path dir = fresh_dir("old_header");
+  write(dir / "sweep.csv", "run,load_N,material,load_N,status\nx,1,D2,1,done\n");
+  EXPECT_THROW(read_sweep_table(dir / "sweep.csv"), std::runtime_error);
+  EXPECT_THROW(read_sweep_table(dir / "missing.csv"), std::runtime_error);
+}
+
+} // namespace
+} // namespace msdm::runner
