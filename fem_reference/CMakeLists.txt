@@ -3,7 +3,8 @@
 # plain target_link_libraries signature, which cannot be mixed with keywords, so its include
 # directories, definitions and library are attached here directly.
 add_library(msdm_fem src/contact_problem.cc src/case_setup.cc)
-target_include_directories(msdm_fem PUBLIC include)
+target_include_directories(msdm_fem PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(msdm_fem SYSTEM PUBLIC ${DEAL_II_INCLUDE_DIRS})
 target_compile_definitions(msdm_fem PUBLIC ${DEAL_II_USER_DEFINITIONS})
 target_link_libraries(msdm_fem PUBLIC ${DEAL_II_TARGET_RELEASE} msdm_core PRIVATE msdm_build_flags)

@@ -21,8 +21,13 @@ add_library(msdm_core
   src/thesis_code.cpp
   src/memory_budget.cpp
   src/wear_rate.cpp
+  src/data_dir.cpp
 )
-target_include_directories(msdm_core PUBLIC include)
+target_include_directories(msdm_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# The build tree's tools find the shipped inputs in the source tree (msdm/data_dir.hpp).
+set_source_files_properties(src/data_dir.cpp PROPERTIES
+  COMPILE_DEFINITIONS MSDM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The version every tool prints (--version) and every summary.json records, with the commit the
 # build was configured from ("unknown" outside a git checkout), as 0.1.0+<commit>.
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}

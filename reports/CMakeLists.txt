@@ -10,7 +10,8 @@ add_library(msdm_reports
   src/output_folder.cpp
   src/display_check.cpp
 )
-target_include_directories(msdm_reports PUBLIC include)
+target_include_directories(msdm_reports PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(msdm_reports
   PUBLIC msdm_core
   PRIVATE ${MSDM_VTK_TARGETS} X11::X11 fmt::fmt msdm_build_flags)

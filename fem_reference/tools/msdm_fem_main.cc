@@ -9,6 +9,7 @@
 // Exit codes: 0 success, 1 a solve failed, 2 bad input (nothing written).
 
 #include "msdm/abrasion.hpp"
+#include "msdm/data_dir.hpp"
 #include "msdm/input_error.hpp"
 #include "msdm/pressed_sand.hpp"
 #include "msdm/version.hpp"
@@ -221,6 +222,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
+  case_file = msdm::shipped_file(case_file); // cases/... from any folder (msdm/data_dir.hpp)
 
   try {
     if (msdm::read_problem_kind(case_file) == "g65") {

@@ -58,3 +58,10 @@ add_test(NAME msdm_docs_schema
   COMMAND ${CMAKE_COMMAND} -DMSDM=$<TARGET_FILE:msdm> -DSRC=${PROJECT_SOURCE_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/docs_schema.cmake)
 set_tests_properties(msdm_docs_schema PROPERTIES LABELS unit)
+
+# cmake --install, find_package(msdm) downstream, installed tools from an empty folder.
+add_test(NAME msdm_install_downstream
+  COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSRC=${PROJECT_SOURCE_DIR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/install_downstream
+          -P ${PROJECT_SOURCE_DIR}/cmake/install_downstream.cmake)
+set_tests_properties(msdm_install_downstream PROPERTIES LABELS unit PROCESSORS 2)

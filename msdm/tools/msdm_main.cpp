@@ -8,6 +8,7 @@
 #include "msdm/abrasion.hpp"
 #include "msdm/calibration.hpp"
 #include "msdm/case_spec.hpp"
+#include "msdm/data_dir.hpp"
 #include "msdm/input_error.hpp"
 #include "msdm/memory_budget.hpp"
 #include "msdm/parallel.hpp"
@@ -33,8 +34,8 @@ int calibrate(const std::string& material, const std::string& stencil, const std
               const std::string& materials_file) {
   if (!std::filesystem::exists(materials_file))
     throw InputError({}, "--materials", "\"" + materials_file + "\"",
-                     "materials table not found (run from the repository root or pass "
-                     "--materials cases/materials.toml)");
+                     "materials table not found, from here or in the data folder '" + data_dir() +
+                         "' (pass --materials PATH)");
   const MaterialTable table = read_materials(materials_file);
   auto it = table.by_name.find(material);
   if (it == table.by_name.end()) {
@@ -168,6 +169,9 @@ int main(int argc, char** argv) {
   }
   if (threads > 0)
     set_threads(threads);
+  // cases/... and the materials table from any folder (msdm/data_dir.hpp).
+  case_file = shipped_file(case_file);
+  materials = shipped_file(materials);
 
   try {
     if (*cal)

@@ -8,6 +8,7 @@
 
 #include "figures_report.hpp"
 #include "gate_junit.hpp"
+#include "msdm/data_dir.hpp"
 #include "msdm/g65_case.hpp"
 #include "msdm/input_error.hpp"
 #include "msdm/version.hpp"
@@ -379,6 +380,10 @@ int main(int argc, char** argv) {
   // suite's gates refer to metrics of comparisons that one case does not compute).
   if (*compare && compare->count("--gates") == 0)
     gates_file.clear();
+  // The shipped inputs are found from any folder (msdm/data_dir.hpp).
+  for (std::string* f :
+       {&suite_file, &gates_file, &case_file, &wear_file, &wear_gates, &ladder_file, &figures_file})
+    *f = shipped_file(*f);
   const auto t0 = std::chrono::steady_clock::now();
   try {
     if (*summary) {
