@@ -13,10 +13,11 @@ ElasticPlasticMaterial fem_material(const PressedSandCase& c, const Material& m)
   if (c.fem.constants == "lattice") {
     const ElasticConstants k = measure_constants(c.lattice, m);
     if (!(k.C44_Pa > 1e-9 * k.C11_Pa))
-      throw InputError({c.file, 0}, "fem.constants", "\"lattice\"",
-                       fmt::format("the {} lattice has no shear stiffness (C44 = {:.3g} Pa), so "
-                                   "no continuum has its constants; use \"material\"",
-                                   to_string(c.lattice.stencil), k.C44_Pa));
+      throw NoContinuumForLattice(
+          {c.file, 0}, "fem.constants", "\"lattice\"",
+          fmt::format("the {} lattice has no shear stiffness (C44 = {:.3g} Pa), so "
+                      "no continuum has its constants; use \"material\"",
+                      to_string(c.lattice.stencil), k.C44_Pa));
     return ElasticPlasticMaterial::cubic(k.C11_Pa, k.C12_Pa, k.C44_Pa);
   }
   if (m.brittle)

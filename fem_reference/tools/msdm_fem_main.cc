@@ -13,6 +13,7 @@
 #include "msdm/input_error.hpp"
 #include "msdm/pressed_sand.hpp"
 #include "msdm/version.hpp"
+#include "msdm/wheel_load.hpp"
 #include "msdm_fem/case_setup.hpp"
 #include "msdm_reports/atomic_file.hpp"
 #include "msdm_reports/output_folder.hpp"
@@ -231,10 +232,10 @@ int main(int argc, char** argv) {
       msdm::PressedSandCase base = msdm::fem::static_counterpart(g, 0.0);
       o.apply(base.fem);
       msdm::fem::setup_from_case(base); // refuses impossible combinations before any output
-      g.grains = 1;
-      const msdm::AbrasionSim sim(g);
+      msdm::check_g65_time_step(g);     // what msdm run would refuse, refused here too
+      const msdm::HertzLineContact hertz = msdm::wheel_contact(g);
       const msdm::reports::OutputFolder claim(out, writer); // checked and locked before a solve
-      const double a = sim.hertz().half_width_m;
+      const double a = hertz.half_width_m;
       if (writer)
         fmt::print("msdm-fem: {} snapshots of {} (contact half-width a = {:.4g} mm)\n",
                    positions.size(), case_file, 1e3 * a);
@@ -244,16 +245,15 @@ int main(int argc, char** argv) {
       bool all_converged = true;
       for (const double s : positions) {
         msdm::PressedSandCase c = base;
-        c.force_N = sim.grain_load_N(s * a);
+        c.force_N = msdm::grain_load_N(g, hertz, s * a);
         const std::string name = fmt::format("x{:+.3f}a", s);
-        const SolvedCase r =
-            solve_and_write(c, comm, out / name,
-                            {{"snapshot",
-                              {{"g65_case", case_file},
-                               {"x_over_a", s},
-                               {"x_m", s * a},
-                               {"contact_half_width_m", a},
-                               {"wheel_pressure_Pa", sim.hertz().pressure_Pa(s * a)}}}});
+        const SolvedCase r = solve_and_write(c, comm, out / name,
+                                             {{"snapshot",
+                                               {{"g65_case", case_file},
+                                                {"x_over_a", s},
+                                                {"x_m", s * a},
+                                                {"contact_half_width_m", a},
+                                                {"wheel_pressure_Pa", hertz.pressure_Pa(s * a)}}}});
         all_converged = all_converged && r.rep.converged;
         list.push_back({{"folder", name},
                         {"x_over_a", s},
@@ -276,7 +276,7 @@ int main(int argc, char** argv) {
         const nlohmann::json summary = {
             {"tool", "msdm-fem"},        {"version", MSDM_VERSION},
             {"case_file", case_file},    {"inputs", nlohmann::json::parse(*g.toml_json)},
-            {"contact_half_width_m", a}, {"peak_pressure_Pa", sim.hertz().p_max_Pa},
+            {"contact_half_width_m", a}, {"peak_pressure_Pa", hertz.p_max_Pa},
             {"snapshots", list}};
         msdm::reports::write_text_atomically(out / "summary.json", summary.dump(2) + "\n");
         fmt::print("  wrote {}/{{summary.json, snapshots.csv, x.../}}\n", out.string());

@@ -5,6 +5,7 @@
 #include "msdm/parallel.hpp"
 #include "msdm/relaxation.hpp"
 #include "msdm/wear.hpp"
+#include "msdm/wheel_load.hpp"
 
 #include <algorithm>
 #include <array>
@@ -97,6 +98,14 @@ Lattice build_g65_lattice(const G65Case& c) {
   return lat;
 }
 
+void check_g65_time_step(const G65Case& c) {
+  const Lattice lat = build_g65_lattice(c);
+  const StableStep limit = estimate_stable_step(lat, true);
+  check_stable_step(limit, lat, {c.materials_file, 0});
+  if (c.dt_s > 0.0)
+    check_time_step(c.dt_s, limit, c.dt_location, "run.dt_s");
+}
+
 AbrasionSim::AbrasionSim(const G65Case& c) : c_(c), lat_(build_g65_lattice(c)), ff_(lat_) {
   limit_ = estimate_stable_step(lat_, true);
   check_stable_step(limit_, lat_, {c.materials_file, 0});
@@ -106,8 +115,7 @@ AbrasionSim::AbrasionSim(const G65Case& c) : c_(c), lat_(build_g65_lattice(c)), 
   } else {
     dt_ = c.dt_safety * limit_.dt_critical_s * c.dt_factor;
   }
-  if (c.preset == Preset::physical)
-    hertz_ = hertz_line_contact(c.load_N, c.wheel_width_m, c.wheel_radius_m, c.rubber_E_Pa);
+  hertz_ = wheel_contact(c);
   const double l0 = c.lattice.l0_m;
   surface_y_ = (c.ny - 1) * l0;
   // The pass ends when the wheel has carried the grain's leading column to the specimen's
@@ -133,15 +141,7 @@ double AbrasionSim::wave_speed_m_s() const {
 }
 
 double AbrasionSim::grain_load_N(double x_m) const {
-  const double l0 = c_.lattice.l0_m;
-  if (c_.preset == Preset::thesis) {
-    const double a = double(std::lround(29.0 * std::sqrt(c_.relative_load)));
-    const double s = x_m / l0 / a;
-    if (s * s >= 1.0)
-      return 0.0;
-    return 1.2 * std::sqrt(c_.relative_load) / 5.0 * std::sqrt(1.0 - s * s) * (4.0 / 9.0);
-  }
-  return hertz_.pressure_Pa(x_m) * (c_.grain_n * l0) * c_.lattice.t_m * c_.load_sharing;
+  return msdm::grain_load_N(c_, hertz_, x_m);
 }
 
 void AbrasionSim::update_driven_row() {

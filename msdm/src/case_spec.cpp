@@ -232,8 +232,7 @@ CaseFile read_case(const std::string& path) {
 std::string resolved_case_toml(const std::string& path) {
   auto resolved = std::make_shared<toml::table>();
   const CaseFile f = read_case_impl(path, resolved);
-  resolved->insert_or_assign("materials",
-                             fs::absolute(f.pressed_sand.materials_file).string());
+  resolved->insert_or_assign("materials", fs::absolute(f.pressed_sand.materials_file).string());
   std::ostringstream os;
   os << toml::toml_formatter{*resolved};
   return os.str() + "\n";

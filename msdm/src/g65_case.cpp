@@ -439,9 +439,9 @@ std::string canonical_case_text(const G65Case& c) {
       "reinforcement={}|sites={}x{}|grain={}|grains={}|fraction={:a}|particle_sites={}|"
       "microstructure_seed={}|wheel={:a},{:a},{:a},{:a},{:a},{:a},{:a}|depth={}|wear={},{},{}|"
       "dt={:a},{:a},{:a}|seed={}|max_steps={}|thesis_code={}{:a},{}|boundary={},{}",
-      to_string(c.preset), int(l.stencil), int(l.plane), l.l0_m, l.t_m, l.mass_scale, int(l.law.plasticity),
-      int(l.law.yield), int(l.law.fracture), l.interface_strength_Pa, int(l.surface), c.refine,
-      material_text(c.specimen), material_text(c.sand),
+      to_string(c.preset), int(l.stencil), int(l.plane), l.l0_m, l.t_m, l.mass_scale,
+      int(l.law.plasticity), int(l.law.yield), int(l.law.fracture), l.interface_strength_Pa,
+      int(l.surface), c.refine, material_text(c.specimen), material_text(c.sand),
       c.reinforcement_fraction > 0.0 ? material_text(c.reinforcement) : std::string("none"), c.nx,
       c.ny, c.grain_n, c.grains, c.reinforcement_fraction, c.reinforcement_sites,
       microstructure_seed(c), c.wheel_radius_m, c.wheel_width_m, c.rubber_E_Pa, c.load_N,
@@ -539,10 +539,12 @@ G65File read_g65_impl(const std::string& path, const std::vector<CaseOverride>& 
       list += (list.empty() ? "" : ", ") + std::string(a);
     if (!key)
       sw.fail(name.c_str(), "(unknown key)", "not a sweepable key; allowed: " + list);
-    if ((c.preset != Preset::physical && !key->thesis) || (c.preset == Preset::physical && !key->physical) ||
+    if ((c.preset != Preset::physical && !key->thesis) ||
+        (c.preset == Preset::physical && !key->physical) ||
         (c.preset == Preset::thesis_code && std::string(key->name) != "material" &&
          std::string(key->name) != "relative_load"))
-      sw.fail(name.c_str(), "(given)", fmt::format("not used by preset = \"{}\"", to_string(c.preset)));
+      sw.fail(name.c_str(), "(given)",
+              fmt::format("not used by preset = \"{}\"", to_string(c.preset)));
     axes.push_back({key, sw.array_items(key->name)});
   }
   f.relative_to = sw.string("relative_to", "max");
@@ -607,7 +609,8 @@ std::string resolved_g65_case_toml(const std::string& path) {
   const G65File f = read_g65_impl(path, {}, resolved);
   // Written so that the text runs from any folder: the materials table by its absolute path,
   // the sweep as given (its arrays are read item by item, not as one value).
-  resolved->insert_or_assign("materials", std::filesystem::absolute(f.base.materials_file).string());
+  resolved->insert_or_assign("materials",
+                             std::filesystem::absolute(f.base.materials_file).string());
   const toml::table given = parse_toml_file(path);
   if (const toml::table* sweep = given["sweep"].as_table()) {
     for (const auto& [k, v] : *sweep)

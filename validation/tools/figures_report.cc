@@ -9,6 +9,7 @@
 #include "msdm_reports/field_report.hpp"
 #include "msdm_reports/output_folder.hpp"
 #include "msdm_runner/run_g65.hpp"
+#include "msdm_validation/strain_blocks.hpp"
 #include "msdm_validation/strain_suite.hpp"
 #include "msdm_validation/wear_suite.hpp"
 
@@ -241,20 +242,11 @@ void strain_maps(const FigureSpec& f, bool draw, FigureResult& res, const fs::pa
   const Progress show = [](const std::string& w) { fmt::print("  {}\n", w); };
   const Comparison c =
       run_comparison("fig" + f.id, f.case_file, "material", opt.quiet ? nullptr : show);
-  reports::FieldBlock b;
-  b.name = "fig" + f.id;
-  b.nx = c.msdm.nx;
-  b.ny = c.msdm.ny;
-  std::vector<double> diff(c.fem.size());
+  const reports::FieldBlock b = strain_block("fig" + f.id, c.msdm, c.fem, c.whole, c.window);
   std::string csv = "x_m,y_m,tr_eps_msdm,tr_eps_fem\n";
-  for (std::size_t k = 0; k < c.msdm.at.size(); ++k) {
-    b.X.push_back(c.msdm.at[k].x);
-    b.Y.push_back(c.msdm.at[k].y);
-    diff[k] = c.msdm.tr_eps[k] - c.fem[k];
+  for (std::size_t k = 0; k < c.msdm.at.size(); ++k)
     csv += fmt::format("{:.9g},{:.9g},{:.9g},{:.9g}\n", c.msdm.at[k].x, c.msdm.at[k].y,
                        c.msdm.tr_eps[k], c.fem[k]);
-  }
-  b.arrays = {{"tr_eps_msdm", c.msdm.tr_eps}, {"tr_eps_fem", c.fem}, {"difference", diff}};
   res.csv = "fig" + f.id + ".csv";
   reports::write_text_atomically(out / res.csv, csv);
   // The thesis compared patterns by eye; the suite's goal gate on the contact window is

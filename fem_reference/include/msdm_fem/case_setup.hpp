@@ -10,8 +10,15 @@
 
 namespace msdm::fem {
 
-// Throws msdm::InputError for combinations the FEM cannot solve (e.g. lattice constants of
-// the von Neumann stencil, which has no shear stiffness).
+// fem.constants = "lattice" on a lattice with no shear stiffness (the von Neumann stencil): no
+// continuum has its constants. A suite skips that comparison (with a note) on this type.
+class NoContinuumForLattice : public InputError {
+public:
+  using InputError::InputError;
+};
+
+// Throws msdm::InputError for combinations the FEM cannot solve (NoContinuumForLattice for the
+// lattice constants of a lattice without shear stiffness).
 ProblemSetup setup_from_case(const PressedSandCase& c);
 
 // The static counterpart of a rubber-wheel (g65, physical preset) case: its specimen as the

@@ -76,6 +76,10 @@ struct AbrasionCallbacks {
 // parked (inactive) until its pass.
 Lattice build_g65_lattice(const G65Case& c);
 
+// Refuses (InputError) a case whose lattice has no stable explicit step or whose run.dt_s
+// exceeds it, as a run would: for tools that take a g65 case without running it (msdm-fem).
+void check_g65_time_step(const G65Case& c);
+
 class AbrasionSim {
 public:
   static constexpr std::size_t kSpecimen = 0;

@@ -49,7 +49,7 @@ const char* to_string(Preset p);
 struct G65Case {
   std::string file, title, materials_file;
   Preset preset = Preset::physical;
-  ThesisCodeSwitches thesis_code;  // preset "thesis_code": the replica's switches
+  ThesisCodeSwitches thesis_code; // preset "thesis_code": the replica's switches
   LatticeSpec lattice;
   int refine = 1;
   Material specimen, sand;

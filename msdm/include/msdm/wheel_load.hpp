@@ -1,0 +1,19 @@
+#pragma once
+// The wheel's load on one grain of a rubber-wheel case, in closed form: what the abrasion run
+// applies and what the FEM's snapshots press with (msdm-fem), from the case alone.
+
+#include "msdm/g65_case.hpp"
+#include "msdm/wheel.hpp"
+
+namespace msdm {
+
+// The Hertz line contact of the case's wheel (physical preset; zero for the thesis presets,
+// whose load profile is in relative units).
+HertzLineContact wheel_contact(const G65Case& c);
+
+// The load on a grain whose centre is x_m from the contact centre: the Hertz pressure over the
+// grain's width and the slice's thickness, times the load-sharing factor (physical preset); the
+// thesis code's profile 1.2 sqrt(L)/5 sqrt(1 - s^2) 4/9 over round(29 sqrt(L)) sites (thesis).
+double grain_load_N(const G65Case& c, const HertzLineContact& h, double x_m);
+
+} // namespace msdm

@@ -1,0 +1,25 @@
+#include "msdm/wheel_load.hpp"
+
+#include <cmath>
+
+namespace msdm {
+
+HertzLineContact wheel_contact(const G65Case& c) {
+  if (c.preset != Preset::physical)
+    return {};
+  return hertz_line_contact(c.load_N, c.wheel_width_m, c.wheel_radius_m, c.rubber_E_Pa);
+}
+
+double grain_load_N(const G65Case& c, const HertzLineContact& h, double x_m) {
+  const double l0 = c.lattice.l0_m;
+  if (c.preset == Preset::thesis) {
+    const double a = double(std::lround(29.0 * std::sqrt(c.relative_load)));
+    const double s = x_m / l0 / a;
+    if (s * s >= 1.0)
+      return 0.0;
+    return 1.2 * std::sqrt(c.relative_load) / 5.0 * std::sqrt(1.0 - s * s) * (4.0 / 9.0);
+  }
+  return h.pressure_Pa(x_m) * (c.grain_n * l0) * c.lattice.t_m * c.load_sharing;
+}
+
+} // namespace msdm

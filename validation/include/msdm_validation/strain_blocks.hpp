@@ -1,0 +1,18 @@
+#pragma once
+// One comparison's fields as a block of the report's VTK multiblock and of its maps: the MSDM
+// and FEM volumetric strains on the same sites, their difference, the contact window, and the
+// metrics as field data. The strain suite's report and the figures build it here, once.
+
+#include "msdm_reports/field_report.hpp"
+#include "msdm_validation/strain_suite.hpp"
+
+#include <string>
+#include <vector>
+
+namespace msdm::validation {
+
+reports::FieldBlock strain_block(const std::string& name, const SiteField& msdm_field,
+                                 const std::vector<double>& fem, const FieldMetrics& whole,
+                                 const FieldMetrics& window);
+
+} // namespace msdm::validation

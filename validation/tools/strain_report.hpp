@@ -1,0 +1,25 @@
+#pragma once
+// The strain suite's report (msdm-validate suite and compare): summary.md (tables, gates,
+// figures), summary.json (every metric), report.vtm (ParaView: the fields of every comparison),
+// junit.xml and the PNG maps. Returns the exit code: 1 when a regression gate failed (or the
+// display is broken), 0 otherwise.
+
+#include "msdm_validation/strain_suite.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace msdm::validation {
+
+struct StrainReport {
+  std::vector<Comparison> comparisons;
+  bool has_convergence = false;
+  ConvergenceStudy convergence;
+  std::vector<std::string> notes; // comparisons that could not be made, and why
+};
+
+int write_strain_report(const StrainReport& rep, const std::filesystem::path& out,
+                        const std::string& gates_file, bool figures, double seconds);
+
+} // namespace msdm::validation
