@@ -23,6 +23,7 @@ add_library(msdm_core
   src/wear_rate.cpp
   src/data_dir.cpp
   src/wheel_load.cpp
+  src/tool_exit.cpp
 )
 target_include_directories(msdm_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

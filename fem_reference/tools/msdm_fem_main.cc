@@ -12,6 +12,7 @@
 #include "msdm/data_dir.hpp"
 #include "msdm/input_error.hpp"
 #include "msdm/pressed_sand.hpp"
+#include "msdm/tool_exit.hpp"
 #include "msdm/version.hpp"
 #include "msdm/wheel_load.hpp"
 #include "msdm_fem/case_setup.hpp"
@@ -225,89 +226,87 @@ int main(int argc, char** argv) {
   }
   case_file = msdm::shipped_file(case_file); // cases/... from any folder (msdm/data_dir.hpp)
 
-  try {
-    if (msdm::read_problem_kind(case_file) == "g65") {
-      const std::vector<double> positions = parse_positions(positions_text);
-      msdm::G65Case g = msdm::read_g65_case(case_file).runs.front().c;
-      msdm::PressedSandCase base = msdm::fem::static_counterpart(g, 0.0);
-      o.apply(base.fem);
-      msdm::fem::setup_from_case(base); // refuses impossible combinations before any output
-      msdm::check_g65_time_step(g);     // what msdm run would refuse, refused here too
-      const msdm::HertzLineContact hertz = msdm::wheel_contact(g);
-      const msdm::reports::OutputFolder claim(out, writer); // checked and locked before a solve
-      const double a = hertz.half_width_m;
-      if (writer)
-        fmt::print("msdm-fem: {} snapshots of {} (contact half-width a = {:.4g} mm)\n",
-                   positions.size(), case_file, 1e3 * a);
-      nlohmann::json list = nlohmann::json::array();
-      std::string table = "x_over_a,x_m,force_N,contact_force_N,min_tr_eps,max_tr_eps,"
-                          "max_equivalent_plastic_strain,newton_iterations,dofs,converged\n";
-      bool all_converged = true;
-      for (const double s : positions) {
-        msdm::PressedSandCase c = base;
-        c.force_N = msdm::grain_load_N(g, hertz, s * a);
-        const std::string name = fmt::format("x{:+.3f}a", s);
-        const SolvedCase r = solve_and_write(c, comm, out / name,
-                                             {{"snapshot",
-                                               {{"g65_case", case_file},
-                                                {"x_over_a", s},
-                                                {"x_m", s * a},
-                                                {"contact_half_width_m", a},
-                                                {"wheel_pressure_Pa", hertz.pressure_Pa(s * a)}}}});
-        all_converged = all_converged && r.rep.converged;
-        list.push_back({{"folder", name},
-                        {"x_over_a", s},
-                        {"x_m", s * a},
-                        {"force_N", c.force_N},
-                        {"contact_force_N", r.rep.contact_force_N},
-                        {"min_tr_eps_at_sites", r.min_tr_eps},
-                        {"max_tr_eps_at_sites", r.max_tr_eps},
-                        {"converged", r.rep.converged}});
-        table += fmt::format("{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{},{},{}\n", s,
-                             s * a, c.force_N, r.rep.contact_force_N, r.min_tr_eps, r.max_tr_eps,
-                             r.rep.max_plastic_strain, r.rep.newton_iterations, r.rep.n_dofs,
-                             r.rep.converged ? 1 : 0);
-        if (writer)
-          fmt::print("  x = {:+.3f} a: grain load {:.4g} N, {}; min tr(eps) {:.4g}\n", s, c.force_N,
-                     solver_line(c, r.rep), r.min_tr_eps);
-      }
-      if (writer) {
-        msdm::reports::write_text_atomically(out / "snapshots.csv", table);
-        const nlohmann::json summary = {
-            {"tool", "msdm-fem"},        {"version", MSDM_VERSION},
-            {"case_file", case_file},    {"inputs", nlohmann::json::parse(*g.toml_json)},
-            {"contact_half_width_m", a}, {"peak_pressure_Pa", hertz.p_max_Pa},
-            {"snapshots", list}};
-        msdm::reports::write_text_atomically(out / "summary.json", summary.dump(2) + "\n");
-        fmt::print("  wrote {}/{{summary.json, snapshots.csv, x.../}}\n", out.string());
-      }
-      return all_converged ? 0 : 1;
-    }
+  return msdm::run_tool(
+      "msdm-fem",
+      [&]() -> int {
+        if (msdm::read_problem_kind(case_file) == "g65") {
+          const std::vector<double> positions = parse_positions(positions_text);
+          msdm::G65Case g = msdm::read_g65_case(case_file).runs.front().c;
+          msdm::PressedSandCase base = msdm::fem::static_counterpart(g, 0.0);
+          o.apply(base.fem);
+          msdm::fem::setup_from_case(base); // refuses impossible combinations before any output
+          msdm::check_g65_time_step(g);     // what msdm run would refuse, refused here too
+          const msdm::HertzLineContact hertz = msdm::wheel_contact(g);
+          const msdm::reports::OutputFolder claim(out, writer); // checked and locked before a solve
+          const double a = hertz.half_width_m;
+          if (writer)
+            fmt::print("msdm-fem: {} snapshots of {} (contact half-width a = {:.4g} mm)\n",
+                       positions.size(), case_file, 1e3 * a);
+          nlohmann::json list = nlohmann::json::array();
+          std::string table = "x_over_a,x_m,force_N,contact_force_N,min_tr_eps,max_tr_eps,"
+                              "max_equivalent_plastic_strain,newton_iterations,dofs,converged\n";
+          bool all_converged = true;
+          for (const double s : positions) {
+            msdm::PressedSandCase c = base;
+            c.force_N = msdm::grain_load_N(g, hertz, s * a);
+            const std::string name = fmt::format("x{:+.3f}a", s);
+            const SolvedCase r =
+                solve_and_write(c, comm, out / name,
+                                {{"snapshot",
+                                  {{"g65_case", case_file},
+                                   {"x_over_a", s},
+                                   {"x_m", s * a},
+                                   {"contact_half_width_m", a},
+                                   {"wheel_pressure_Pa", hertz.pressure_Pa(s * a)}}}});
+            all_converged = all_converged && r.rep.converged;
+            list.push_back({{"folder", name},
+                            {"x_over_a", s},
+                            {"x_m", s * a},
+                            {"force_N", c.force_N},
+                            {"contact_force_N", r.rep.contact_force_N},
+                            {"min_tr_eps_at_sites", r.min_tr_eps},
+                            {"max_tr_eps_at_sites", r.max_tr_eps},
+                            {"converged", r.rep.converged}});
+            table += fmt::format("{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{},{},{}\n", s,
+                                 s * a, c.force_N, r.rep.contact_force_N, r.min_tr_eps,
+                                 r.max_tr_eps, r.rep.max_plastic_strain, r.rep.newton_iterations,
+                                 r.rep.n_dofs, r.rep.converged ? 1 : 0);
+            if (writer)
+              fmt::print("  x = {:+.3f} a: grain load {:.4g} N, {}; min tr(eps) {:.4g}\n", s,
+                         c.force_N, solver_line(c, r.rep), r.min_tr_eps);
+          }
+          if (writer) {
+            msdm::reports::write_text_atomically(out / "snapshots.csv", table);
+            const nlohmann::json summary = {
+                {"tool", "msdm-fem"},        {"version", MSDM_VERSION},
+                {"case_file", case_file},    {"inputs", nlohmann::json::parse(*g.toml_json)},
+                {"contact_half_width_m", a}, {"peak_pressure_Pa", hertz.p_max_Pa},
+                {"snapshots", list}};
+            msdm::reports::write_text_atomically(out / "summary.json", summary.dump(2) + "\n");
+            fmt::print("  wrote {}/{{summary.json, snapshots.csv, x.../}}\n", out.string());
+          }
+          return all_converged ? 0 : 1;
+        }
 
-    msdm::CaseFile cf = msdm::read_case(case_file);
-    msdm::PressedSandCase& c = cf.pressed_sand;
-    o.apply(c.fem);
-    msdm::fem::setup_from_case(c); // refuses impossible combinations before any output
-    // The case must be one `msdm run` accepts too (one set of [solver] rules, and a material
-    // without a finite stable step refused by key rather than failing inside deal.II).
-    (void)msdm::build_pressed_sand(c);
-    const msdm::reports::OutputFolder claim(out, writer); // checked and locked before a solve
-    const SolvedCase r =
-        solve_and_write(c, comm, out, {{"inputs", nlohmann::json::parse(c.toml_json)}});
-    if (writer) {
-      fmt::print("msdm-fem: {}\n", solver_line(c, r.rep));
-      fmt::print("  contact force {:.6g} N of {:.6g} N ({} of {} contact nodes active), reaction "
-                 "{:.6g} N\n  wrote {}/{{summary.json, sites.csv, contact.csv, fem.vtu}}\n",
-                 r.rep.contact_force_N, c.force_N, r.rep.active_contacts, r.rep.candidate_contacts,
-                 r.rep.reaction_N, out.string());
-    }
-    return r.rep.converged ? 0 : 1;
-  } catch (const msdm::InputError& e) {
-    if (writer)
-      fmt::print(stderr, "msdm-fem: error: {}\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "msdm-fem: failed: {}\n", e.what());
-    return 1;
-  }
+        msdm::CaseFile cf = msdm::read_case(case_file);
+        msdm::PressedSandCase& c = cf.pressed_sand;
+        o.apply(c.fem);
+        msdm::fem::setup_from_case(c); // refuses impossible combinations before any output
+        // The case must be one `msdm run` accepts too (one set of [solver] rules, and a material
+        // without a finite stable step refused by key rather than failing inside deal.II).
+        (void)msdm::build_pressed_sand(c);
+        const msdm::reports::OutputFolder claim(out, writer); // checked and locked before a solve
+        const SolvedCase r =
+            solve_and_write(c, comm, out, {{"inputs", nlohmann::json::parse(c.toml_json)}});
+        if (writer) {
+          fmt::print("msdm-fem: {}\n", solver_line(c, r.rep));
+          fmt::print(
+              "  contact force {:.6g} N of {:.6g} N ({} of {} contact nodes active), reaction "
+              "{:.6g} N\n  wrote {}/{{summary.json, sites.csv, contact.csv, fem.vtu}}\n",
+              r.rep.contact_force_N, c.force_N, r.rep.active_contacts, r.rep.candidate_contacts,
+              r.rep.reaction_N, out.string());
+        }
+        return r.rep.converged ? 0 : 1;
+      },
+      writer);
 }

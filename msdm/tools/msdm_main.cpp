@@ -13,11 +13,12 @@
 #include "msdm/memory_budget.hpp"
 #include "msdm/parallel.hpp"
 #include "msdm/pressed_sand.hpp"
+#include "msdm/tool_exit.hpp"
 #include "msdm/version.hpp"
 #include "msdm_reports/output_folder.hpp"
+#include "msdm_runner/output_schema.hpp"
 #include "msdm_runner/run_g65.hpp"
 #include "msdm_runner/run_pressed_sand.hpp"
-#include "msdm_runner/sweep_table.hpp"
 
 #include <CLI/CLI.hpp>
 #include <cstdlib>
@@ -159,7 +160,7 @@ int main(int argc, char** argv) {
       "schema", "print an output file's columns (name, unit, meaning) as a Markdown table");
   schema->add_option("file", schema_file, "the output file")
       ->required()
-      ->check(CLI::IsMember({"sweep.csv"}));
+      ->check(CLI::IsMember(runner::schema_files()));
 
   try {
     app.parse(argc, argv);
@@ -173,11 +174,11 @@ int main(int argc, char** argv) {
   case_file = shipped_file(case_file);
   materials = shipped_file(materials);
 
-  try {
+  return run_tool("msdm", [&]() -> int {
     if (*cal)
       return calibrate(material, stencil, plane, materials);
     if (*schema) {
-      fmt::print("{}", runner::sweep_columns_markdown());
+      fmt::print("{}", runner::schema_markdown(schema_file));
       return 0;
     }
     const std::size_t memory_limit = max_memory.empty() ? 0 : parse_memory_size(max_memory);
@@ -230,11 +231,5 @@ int main(int argc, char** argv) {
     }
     runner::RunOptions opt{out, quiet, overwrite};
     return runner::run_pressed_sand(cf.pressed_sand, opt);
-  } catch (const InputError& e) {
-    fmt::print(stderr, "msdm: error: {}\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "msdm: failed: {}\n", e.what());
-    return 1;
-  }
+  });
 }

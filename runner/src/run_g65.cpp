@@ -11,6 +11,7 @@
 #include "msdm_reports/lattice_vtu.hpp"
 #include "msdm_reports/output_folder.hpp"
 #include "run_log.hpp"
+#include "run_tables.hpp"
 #include "run_thesis_code.hpp"
 #include "summary_json.hpp"
 #include "terminal_progress.hpp"
@@ -65,18 +66,6 @@ json calibration_json(const G65Case& c) {
           {"depth_limit", to_string(c.depth_limit)},
           {"boundary", to_string(c.boundary)},
           {"sand", material_json(c.sand)}};
-}
-
-std::string passes_csv(const std::vector<PassResult>& passes) {
-  std::string s = "pass,steps,worn_sites,worn_isolated_sites,above_surface_sites,sand_lost_sites,"
-                  "sand_damage_pct,ke_ie_ratio,broken_bonds,max_contacts\n";
-  for (std::size_t k = 0; k < passes.size(); ++k) {
-    const PassResult& p = passes[k];
-    s += fmt::format("{},{},{},{},{},{},{:.6g},{:.6g},{},{}\n", k + 1, p.steps, p.worn_sites,
-                     p.worn_isolated_sites, p.above_surface_sites, p.sand_lost_sites,
-                     p.sand_damage_pct, p.ke_ie_ratio(), p.broken_bonds, p.max_contacts);
-  }
-  return s;
 }
 
 // The resolved case a run folder was written for, one canonical field per line: a finished run
@@ -286,6 +275,27 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
   }
   const WearRate rate = steady_wear_rate(loss, distance);
   auto finite_or_null = [](double v) { return std::isfinite(v) ? json(v) : json(); };
+  // The grains convergence check (issue 14): the rate a run of N grains would give is the
+  // estimator on the first N passes (same seed, same passes), at N = 6, 12, 18, 24, 36, 48, 60,
+  // 72, 96, 120, then every 48, and the whole run last.
+  json by_passes = json::array();
+  for (std::size_t n = 6; n < loss.size(); n = n < 24    ? n + 6
+                                               : n < 72  ? n + 12
+                                               : n < 120 ? n + 24
+                                                         : n + 48) {
+    const WearRate r = steady_wear_rate({loss.begin(), loss.begin() + long(n)},
+                                        {distance.begin(), distance.begin() + long(n)});
+    by_passes.push_back({{"passes", n},
+                         {"rate", r.rate_mm3_per_m},
+                         {"ci95_half", finite_or_null(r.ci95_half_mm3_per_m)},
+                         {"run_in_passes", r.run_in_passes},
+                         {"stationary", r.stationary}});
+  }
+  by_passes.push_back({{"passes", rate.passes},
+                       {"rate", rate.rate_mm3_per_m},
+                       {"ci95_half", finite_or_null(rate.ci95_half_mm3_per_m)},
+                       {"run_in_passes", rate.run_in_passes},
+                       {"stationary", rate.stationary}});
   const json rate_json = {
       {"rate", rate.rate_mm3_per_m},
       {"ci95_half", finite_or_null(rate.ci95_half_mm3_per_m)},
@@ -294,7 +304,8 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
       {"run_in_passes", rate.run_in_passes},
       {"batches", rate.batches},
       {"stationary", rate.stationary},
-      {"method", "MSER run-in, batch means (floor(sqrt(n)) batches), Student t 95 %"}};
+      {"method", "MSER run-in, batch means (floor(sqrt(n)) batches), Student t 95 %"},
+      {"by_passes", by_passes}};
   json summary = {
       {"tool", "msdm run"},
       {"version", MSDM_VERSION},

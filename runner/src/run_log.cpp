@@ -1,4 +1,5 @@
 #include "run_log.hpp"
+#include "run_tables.hpp"
 
 #include "msdm/version.hpp"
 #include "msdm_reports/atomic_file.hpp"
@@ -33,9 +34,9 @@ double seconds_between(std::chrono::steady_clock::time_point a,
 }
 } // namespace
 
-const char* HistoryFile::header() {
-  return "pass,step_in_pass,step,time_s,kinetic_J,internal_J,ke_ie,worn_sites,sand_lost_sites,"
-         "broken_bonds\n";
+const std::string& HistoryFile::header() {
+  static const std::string h = csv_header(history_columns());
+  return h;
 }
 
 HistoryFile::HistoryFile(fs::path file, bool resume, std::size_t resumed_step)
@@ -56,14 +57,11 @@ HistoryFile::HistoryFile(fs::path file, bool resume, std::size_t resumed_step)
 }
 
 void HistoryFile::add(const HistoryRow& h) {
-  const double ratio = h.internal_J > 0.0 ? h.kinetic_J / h.internal_J : 0.0;
-  rows_ += fmt::format("{},{},{},{:.9g},{:.9g},{:.9g},{:.6g},{},{},{}\n", h.pass, h.step_in_pass,
-                       h.step, h.time_s, h.kinetic_J, h.internal_J, ratio, h.worn_sites,
-                       h.sand_lost_sites, h.broken_bonds);
+  rows_ += csv_line(history_columns(), h);
 }
 
 void HistoryFile::write() const {
-  reports::write_text_atomically(file_, std::string(header()) + rows_);
+  reports::write_text_atomically(file_, header() + rows_);
 }
 
 RunLog::RunLog(fs::path file, const G65Case& c, const std::string& run_name, bool resume,

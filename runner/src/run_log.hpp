@@ -27,7 +27,7 @@ public:
   HistoryFile(std::filesystem::path file, bool resume, std::size_t resumed_step);
   void add(const HistoryRow& row);
   void write() const;
-  static const char* header();
+  static const std::string& header();
 
 private:
   std::filesystem::path file_;

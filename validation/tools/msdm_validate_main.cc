@@ -10,6 +10,7 @@
 #include "msdm/data_dir.hpp"
 #include "msdm/g65_case.hpp"
 #include "msdm/input_error.hpp"
+#include "msdm/tool_exit.hpp"
 #include "msdm/version.hpp"
 #include "msdm_fem/case_setup.hpp"
 #include "msdm_reports/output_folder.hpp"
@@ -126,7 +127,7 @@ int main(int argc, char** argv) {
        {&suite_file, &gates_file, &case_file, &wear_file, &wear_gates, &ladder_file, &figures_file})
     *f = shipped_file(*f);
   const auto t0 = std::chrono::steady_clock::now();
-  try {
+  return run_tool("msdm-validate", [&]() -> int {
     if (*summary) {
       fmt::print("{}", wear_verdict_table(report_folder));
       return 0;
@@ -209,11 +210,5 @@ int main(int argc, char** argv) {
     const double secs =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return write_strain_report(rep, out, gates_file, !no_figures, secs);
-  } catch (const InputError& e) {
-    fmt::print(stderr, "msdm-validate: error: {}\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "msdm-validate: failed: {}\n", e.what());
-    return 1;
-  }
+  });
 }

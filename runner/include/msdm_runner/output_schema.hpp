@@ -1,0 +1,16 @@
+#pragma once
+// The run folders' CSV files whose columns are declared in code (sweep.csv, passes.csv,
+// history.csv): `msdm schema FILE` prints one as a Markdown table, docs/outputs.md holds them
+// between schema marks, and the msdm_docs_schema test compares the two.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace msdm::runner {
+
+const std::vector<std::string>& schema_files();
+// Throws std::invalid_argument for a file not in schema_files().
+std::string schema_markdown(std::string_view file);
+
+} // namespace msdm::runner

@@ -1,0 +1,25 @@
+#include "msdm_runner/output_schema.hpp"
+
+#include "msdm_runner/sweep_table.hpp"
+#include "run_tables.hpp"
+
+#include <stdexcept>
+
+namespace msdm::runner {
+
+const std::vector<std::string>& schema_files() {
+  static const std::vector<std::string> files = {"sweep.csv", "passes.csv", "history.csv"};
+  return files;
+}
+
+std::string schema_markdown(std::string_view file) {
+  if (file == "sweep.csv")
+    return sweep_columns_markdown();
+  if (file == "passes.csv")
+    return csv_markdown(passes_columns());
+  if (file == "history.csv")
+    return csv_markdown(history_columns());
+  throw std::invalid_argument("no declared columns for " + std::string(file));
+}
+
+} // namespace msdm::runner

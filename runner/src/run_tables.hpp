@@ -1,0 +1,22 @@
+#pragma once
+// The per-run CSV files of a rubber-wheel run, declared once (csv_table.hpp):
+// passes.csv (one row per grain pass) and history.csv (one row per wear check).
+
+#include "csv_table.hpp"
+#include "msdm/abrasion.hpp"
+
+#include <vector>
+
+namespace msdm::runner {
+
+struct PassRow {
+  int pass = 0; // 1-based
+  const PassResult* p = nullptr;
+};
+
+const std::vector<CsvColumn<PassRow>>& passes_columns();
+const std::vector<CsvColumn<HistoryRow>>& history_columns();
+
+std::string passes_csv(const std::vector<PassResult>& passes);
+
+} // namespace msdm::runner
