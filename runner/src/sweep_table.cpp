@@ -1,6 +1,7 @@
 #include "msdm_runner/sweep_table.hpp"
 
 #include "msdm_reports/atomic_file.hpp"
+#include "msdm_runner/run_g65.hpp"
 
 #include <algorithm>
 #include <fmt/format.h>
@@ -284,6 +285,18 @@ std::vector<SweepRow> read_sweep_table(const fs::path& file) {
     rows.emplace_back(file.string(), std::move(cells));
   }
   return rows;
+}
+
+std::vector<SweepRow> run_sweep(const G65File& f, const fs::path& out, const SuiteRunOptions& o,
+                                const std::string& what) {
+  G65RunOptions ro;
+  ro.out = out;
+  ro.quiet = o.quiet;
+  ro.resume = o.resume;
+  ro.jobs = o.jobs;
+  if (const int rc = run_g65(f, ro); rc != 0)
+    throw std::runtime_error(fmt::format("{} stopped with exit code {}", what, rc));
+  return read_sweep_table(out / "sweep.csv");
 }
 
 void write_sweep_table(const G65File& f, const fs::path& out) {

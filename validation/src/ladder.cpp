@@ -241,14 +241,8 @@ std::vector<LadderRow> run_ladder(const LadderSpec& spec, const LadderOptions& o
     if (!opt.quiet)
       fmt::print("ladder rung {}/{}: {} ({} runs)\n", k + 1, spec.rungs.size(), g.name,
                  f.runs.size());
-    runner::G65RunOptions ro;
-    ro.out = dir;
-    ro.quiet = true;
-    ro.resume = opt.resume;
-    ro.jobs = opt.jobs;
-    if (const int code = runner::run_g65(f, ro); code != 0)
-      throw std::runtime_error(fmt::format("ladder rung {} stopped (exit {})", g.name, code));
-    const std::vector<SweepRow> sweep = runner::read_sweep_table(dir / "sweep.csv");
+    const std::vector<SweepRow> sweep = runner::run_sweep(f, dir, {true, opt.resume, opt.jobs},
+                                                          fmt::format("ladder rung {}", g.name));
 
     LadderRow row;
     row.rung = g.name;

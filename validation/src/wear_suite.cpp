@@ -466,16 +466,9 @@ WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions
                     spec.robustness_dt_factor});
     }
     for (const Variant& v : vs) {
-      runner::G65RunOptions ro;
-      ro.out = fs::path(opt.out) / "sweeps" / v.folder;
-      ro.quiet = opt.quiet;
-      ro.resume = opt.resume;
-      ro.jobs = opt.jobs;
-      const int rc = runner::run_g65(sweep_variant(f, v.seed, v.dt), ro);
-      if (rc != 0)
-        throw std::runtime_error(
-            fmt::format("sweep {} ({}) stopped with exit code {}", sw.name, v.label, rc));
-      data[v.folder] = runner::read_sweep_table(ro.out / "sweep.csv");
+      data[v.folder] = runner::run_sweep(
+          sweep_variant(f, v.seed, v.dt), fs::path(opt.out) / "sweeps" / v.folder,
+          {opt.quiet, opt.resume, opt.jobs}, fmt::format("sweep {} ({})", sw.name, v.label));
     }
     variants[sw.name] = vs;
   }

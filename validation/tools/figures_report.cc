@@ -166,17 +166,12 @@ std::vector<SweepRow> run_sweep(const FigureSweep& sw, const FigureOptions& opt)
     seeds.push_back(0); // the case's own seed(s)
   std::vector<SweepRow> rows;
   for (long s : seeds) {
-    runner::G65RunOptions ro;
-    ro.out = opt.out / "sweeps" / (s > 0 ? fmt::format("{}_seed{}", sw.name, s) : sw.name);
-    ro.quiet = opt.quiet;
-    ro.resume = opt.resume;
-    ro.jobs = opt.jobs;
     say(opt, fmt::format("sweep {} (seed {}): {} runs", sw.name,
                          s > 0 ? std::to_string(s) : "of the case", f.runs.size()));
-    const int rc = runner::run_g65(s > 0 ? sweep_variant(f, s, 1.0) : f, ro);
-    if (rc != 0)
-      throw std::runtime_error(fmt::format("sweep {} stopped with exit code {}", sw.name, rc));
-    for (SweepRow& r : runner::read_sweep_table(ro.out / "sweep.csv"))
+    for (SweepRow& r : runner::run_sweep(
+             s > 0 ? sweep_variant(f, s, 1.0) : f,
+             opt.out / "sweeps" / (s > 0 ? fmt::format("{}_seed{}", sw.name, s) : sw.name),
+             {opt.quiet, opt.resume, opt.jobs}, "sweep " + sw.name))
       rows.push_back(std::move(r));
   }
   return rows;

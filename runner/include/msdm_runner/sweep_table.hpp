@@ -55,6 +55,18 @@ private:
 // (a sweep.csv of another version of the toolkit).
 std::vector<SweepRow> read_sweep_table(const std::filesystem::path& file);
 
+// How a suite (wear suite, figures, ladder) runs its sweeps.
+struct SuiteRunOptions {
+  bool quiet = false;
+  bool resume = false; // reuse finished runs in the folder
+  int jobs = 1;        // runs at once
+};
+
+// Runs the sweep of a g65 case into 'out' (run_g65) and returns its sweep.csv rows. Throws
+// std::runtime_error naming 'what' and the exit code when the sweep stops (130: interrupted).
+std::vector<SweepRow> run_sweep(const G65File& f, const std::filesystem::path& out,
+                                const SuiteRunOptions& o, const std::string& what);
+
 // Writes out/sweep.csv from the runs' own summaries (out/runs/<name>/summary.json), so a resumed
 // or MPI-split sweep writes the same table as a straight one. Runs without a summary are rows
 // with status "not run".
