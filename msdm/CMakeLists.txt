@@ -44,8 +44,4 @@ target_link_libraries(msdm_core
   PUBLIC tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX Eigen3::Eigen fmt::fmt GSL::gsl
   PRIVATE msdm_build_flags)
 
-# Run drivers that write run folders (used by `msdm run` and by the validation harness).
-add_executable(msdm tools/msdm_main.cpp)
-target_link_libraries(msdm PRIVATE msdm_runner CLI11::CLI11 MPI::MPI_CXX msdm_build_flags)
-
 add_subdirectory(tests)

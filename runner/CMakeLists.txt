@@ -10,4 +10,10 @@ target_link_libraries(msdm_runner
   PUBLIC msdm_core msdm_reports nlohmann_json::nlohmann_json
   PRIVATE MPI::MPI_CXX msdm_build_flags)
 
+# The msdm tool: run, check, calibrate, schema; a thin main over this library.
+add_executable(msdm tools/msdm_main.cpp)
+target_link_libraries(msdm PRIVATE msdm_runner CLI11::CLI11 MPI::MPI_CXX msdm_build_flags)
+# Built as build/msdm/msdm, the path every command in the docs uses.
+set_target_properties(msdm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/msdm)
+
 add_subdirectory(tests)

@@ -1,17 +1,16 @@
 # The layers (docs/architecture.md): a folder's code includes only its own headers and those of
 # the layers below it. Run with -DSRC=<repository root>; fails naming the file and the include.
-#   msdm_core (msdm/src, msdm/include)   <- the engine: nothing but itself
+#   msdm_core (msdm/)                    <- the engine: nothing but itself
 #   msdm_reports (reports/)              <- writers: the engine
 #   msdm_fem (fem_reference/)            <- the FEM reference: the engine and the writers
 #   msdm_runner (runner/)                <- run folders, sweep.csv: the engine and the writers
 #   msdm_validation (validation/)        <- the harness: everything above
-#   the msdm tool (msdm/tools/)          <- runner, writers, engine
+#   the msdm tool (runner/tools/)        <- runner, writers, engine
 set(layers
-  "msdm/src|msdm/include|msdm/tests:msdm,support"
+  "msdm:msdm,support"
   "reports:msdm,msdm_reports"
   "fem_reference:msdm,msdm_reports,msdm_fem"
   "runner:msdm,msdm_reports,msdm_runner"
-  "msdm/tools:msdm,msdm_reports,msdm_runner"
   "bench:msdm,support")
 set(bad "")
 set(checked 0)
