@@ -11,7 +11,7 @@ target_link_libraries(msdm_runner
   PRIVATE MPI::MPI_CXX msdm_build_flags)
 
 # The msdm tool: run, check, calibrate, schema; a thin main over this library.
-add_executable(msdm tools/msdm_main.cpp)
+add_executable(msdm tools/msdm_main.cpp tools/msdm_commands.cpp)
 target_link_libraries(msdm PRIVATE msdm_runner CLI11::CLI11 MPI::MPI_CXX msdm_build_flags)
 # Built as build/msdm/msdm, the path every command in the docs uses.
 set_target_properties(msdm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/msdm)
