@@ -3,7 +3,7 @@
 # report there (summary.json or .md; a sweep's sweep.csv, the ladder's ladder.md, figures.md). The copy keeps the repository's relative paths
 # (cases/, validation/) with rubber-wheel cases cut down (one grain, 31 x 15 sites but for the
 # thesis preset, whose contact width needs its specimen, loads, speeds, seeds and dt factors
-# swept over their first two values), the ladder as its CI version (the replica's set-up cannot be
+# swept over their first two values), the ladder as its CI version on its first two rungs (the replica's set-up cannot be
 # reduced) and the wear gates cut to one goal (their recorded values do not apply to reduced
 # runs; the gates are tested by the suites' own tests). `make` targets are not run here: `make test` is this test
 # suite, `make demo` is `msdm-validate suite` plus `msdm-validate wear` (both run below), the
@@ -17,11 +17,24 @@ file(MAKE_DIRECTORY ${W}/validation)
 file(COPY ${SRC}/cases DESTINATION ${W})
 file(GLOB tomls ${SRC}/validation/*.toml)
 file(COPY ${tomls} DESTINATION ${W}/validation)
-# ladder.toml becomes the CI ladder, which reduces its base, the full ladder, kept under
-# another name.
+# ladder.toml becomes the CI ladder's reduction of its first two rungs (the replica as printed
+# and with Q1 global, the cheapest): the command is what is tested here; every rung of the CI
+# ladder runs in the validation_ladder test. The full ladder is kept under another name as the
+# base.
 file(COPY_FILE ${SRC}/validation/ladder.toml ${W}/validation/ladder_full.toml)
 file(READ ${SRC}/validation/ladder_ci.toml text)
 string(REPLACE "base = \"ladder.toml\"" "base = \"ladder_full.toml\"" text "${text}")
+string(APPEND text "
+[[rung]]
+name = \"replica, literal\"
+case = \"../cases/g65/thesis_code_ch3.toml\"
+why = \"The thesis's program as printed.\"
+
+[[rung]]
+name = \"Q1 global\"
+set = { \"thesis_code.Q1\" = \"global\" }
+why = \"Every particle touches the specimen.\"
+")
 file(WRITE ${W}/validation/ladder.toml "${text}")
 # The wear gates' recorded values do not apply to reduced runs: keep only each file's first
 # gate, a goal (unmet goals do not fail), so the gate machinery still runs. The strain suite's
