@@ -22,8 +22,8 @@ std::vector<fs::path> case_files() {
 }
 
 fs::path write_dump(const fs::path& original, const std::string& text, int k) {
-  const fs::path p = fs::temp_directory_path() /
-                     fmt::format("msdm_dump_{}_{}.toml", original.stem().string(), k);
+  const fs::path p =
+      fs::temp_directory_path() / fmt::format("msdm_dump_{}_{}.toml", original.stem().string(), k);
   std::ofstream(p) << text;
   return p;
 }
