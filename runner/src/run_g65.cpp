@@ -10,6 +10,7 @@
 #include "msdm_reports/frame_vtu.hpp"
 #include "msdm_reports/lattice_vtu.hpp"
 #include "msdm_reports/output_folder.hpp"
+#include "read_text.hpp"
 #include "run_log.hpp"
 #include "run_tables.hpp"
 #include "run_thesis_code.hpp"
@@ -38,13 +39,6 @@ namespace {
 std::atomic<bool> g_stop{false};
 extern "C" void on_signal(int) {
   g_stop.store(true);
-}
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
 }
 
 json calibration_json(const G65Case& c) {
@@ -100,7 +94,7 @@ std::string reuse_mismatch(const fs::path& dir, const G65Case& c) {
   if (!fs::is_regular_file(rec))
     return (dir / found).string() + " has no " + kCaseRecord +
            " beside it (written by an older msdm): which case wrote it is unknown";
-  const std::string old_text = read_file(rec);
+  const std::string old_text = read_text(rec);
   const std::string new_text = case_record(c);
   if (old_text == new_text)
     return {};
@@ -186,7 +180,7 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
     if (!fs::is_regular_file(ckpt)) // a FIFO would block the read forever
       throw InputError({ckpt.string(), 0}, "--resume", "\"" + ckpt.string() + "\"",
                        "a checkpoint must be a regular file (delete it to start the run afresh)");
-    sim.restore_checkpoint(read_file(ckpt), ckpt.string());
+    sim.restore_checkpoint(read_text(ckpt), ckpt.string());
   } else if (fs::exists(ckpt))
     fs::remove(ckpt); // a fresh run: an old checkpoint must not be picked up later
 
@@ -279,23 +273,20 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
   // estimator on the first N passes (same seed, same passes), at N = 6, 12, 18, 24, 36, 48, 60,
   // 72, 96, 120, then every 48, and the whole run last.
   json by_passes = json::array();
+  auto entry = [&](const WearRate& r) {
+    return json{{"passes", r.passes},
+                {"rate", r.rate_mm3_per_m},
+                {"ci95_half", finite_or_null(r.ci95_half_mm3_per_m)},
+                {"run_in_passes", r.run_in_passes},
+                {"stationary", r.stationary}};
+  };
   for (std::size_t n = 6; n < loss.size(); n = n < 24    ? n + 6
                                                : n < 72  ? n + 12
                                                : n < 120 ? n + 24
-                                                         : n + 48) {
-    const WearRate r = steady_wear_rate({loss.begin(), loss.begin() + long(n)},
-                                        {distance.begin(), distance.begin() + long(n)});
-    by_passes.push_back({{"passes", n},
-                         {"rate", r.rate_mm3_per_m},
-                         {"ci95_half", finite_or_null(r.ci95_half_mm3_per_m)},
-                         {"run_in_passes", r.run_in_passes},
-                         {"stationary", r.stationary}});
-  }
-  by_passes.push_back({{"passes", rate.passes},
-                       {"rate", rate.rate_mm3_per_m},
-                       {"ci95_half", finite_or_null(rate.ci95_half_mm3_per_m)},
-                       {"run_in_passes", rate.run_in_passes},
-                       {"stationary", rate.stationary}});
+                                                         : n + 48)
+    by_passes.push_back(entry(steady_wear_rate({loss.begin(), loss.begin() + long(n)},
+                                               {distance.begin(), distance.begin() + long(n)})));
+  by_passes.push_back(entry(rate));
   const json rate_json = {
       {"rate", rate.rate_mm3_per_m},
       {"ci95_half", finite_or_null(rate.ci95_half_mm3_per_m)},
@@ -442,7 +433,7 @@ int run_g65(const G65File& f, const G65RunOptions& opt) {
                  (opt.out / "checkpoint.bin").string());
       return 130;
     }
-    const json s = json::parse(read_file(opt.out / "summary.json"));
+    const json s = json::parse(read_text(opt.out / "summary.json"));
     if (r.c.preset == Preset::thesis_code) {
       const json& tc = s["thesis_code"];
       fmt::print("thesis-code replica on {} at relative load {:g} (switches {}): ed {}, kk {}, "

@@ -1,4 +1,5 @@
 #include "run_log.hpp"
+#include "read_text.hpp"
 #include "run_tables.hpp"
 
 #include "msdm/version.hpp"
@@ -14,12 +15,6 @@ namespace msdm::runner {
 namespace fs = std::filesystem;
 
 namespace {
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 std::string utc_now() {
   const std::time_t t = std::time(nullptr);
   std::tm tm{};

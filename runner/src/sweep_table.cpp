@@ -2,6 +2,7 @@
 
 #include "msdm_reports/atomic_file.hpp"
 #include "msdm_runner/run_g65.hpp"
+#include "read_text.hpp"
 
 #include <algorithm>
 #include <fmt/format.h>
@@ -186,13 +187,6 @@ std::string header_line() {
   for (const ColumnDef& d : column_defs())
     h.append(h.empty() ? "" : ",").append(d.column.name);
   return h;
-}
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 } // namespace
