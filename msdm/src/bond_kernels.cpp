@@ -2,10 +2,32 @@
 
 #include "msdm/parallel.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <type_traits>
 
 namespace msdm {
+
+namespace {
+
+// The sites of a body whose bond in 'slot' (+x, +y, +x+y, -x+y) can have its partner inside the
+// body, the partner at site + off; outside the range the slot's bond is absent and its coef
+// stays 0. Empty (lo == hi) when the slot has no such site.
+struct SlotRange {
+  std::size_t lo = 0, hi = 0, off = 0;
+};
+
+SlotRange slot_range(const Body& b, int slot, int nown) {
+  const std::size_t first = b.first_site, last = b.first_site + b.size();
+  const std::size_t nx = std::size_t(b.nx);
+  const std::size_t off[4] = {1, nx, nx + 1, nx - 1};
+  const std::size_t lo[4] = {first, first, first, first + 1};
+  if (slot >= nown || last < off[slot] || last - off[slot] <= lo[slot] || (slot == 3 && nx < 2))
+    return {};
+  return {lo[slot], last - off[slot], off[slot]};
+}
+
+} // namespace
 
 BondClassTable::BondClassTable(const Lattice& lat) {
   for (const BondParams& p : lat.bond_classes) {
@@ -26,24 +48,39 @@ BondClassTable::BondClassTable(const Lattice& lat) {
     eps_f_half.push_back(p.unlike ? p.eps_f * half : kNever);
     f_interface.push_back(p.unlike ? p.f_interface_N : kNever);
     unlike.push_back(p.unlike ? 1 : 0);
-    any_unlike = any_unlike || p.unlike;
   }
-  // The class of each (body, slot) when all its present bonds share one.
   const std::size_t n = lat.size();
   for (const Body& b : lat.bodies)
     for (int slot = 0; slot < 4; ++slot) {
-      int cls = -1;
-      bool one = true;
-      if (slot < lat.nown())
-        for (std::size_t s = b.first_site; s < b.first_site + b.size(); ++s) {
-          const std::size_t k = std::size_t(slot) * n + s;
-          if (!(lat.bond_flags[k] & kBondPresent))
-            continue;
-          if (cls < 0)
-            cls = lat.bond_class[k];
-          one = one && cls == lat.bond_class[k];
+      std::vector<ClassRun> cut;
+      const SlotRange r = slot_range(b, slot, lat.nown());
+      for (std::size_t s = r.lo; s < r.hi; ++s) {
+        const std::size_t k = std::size_t(slot) * n + s;
+        const bool present = (lat.bond_flags[k] & kBondPresent) != 0;
+        const int c = lat.bond_class[k];
+        if (!cut.empty() && (!present || cut.back().cls == c)) {
+          cut.back().end = s + 1;
+          continue;
         }
-      uniform_class.push_back(one ? cls : -1);
+        cut.push_back({s, s + 1, present ? c : -1, present && unlike[std::size_t(c)] != 0});
+      }
+      // Absent bonds at the start joined no class: give them the next run's.
+      if (cut.size() > 1 && cut.front().cls < 0) {
+        cut[1].begin = cut.front().begin;
+        cut.erase(cut.begin());
+      }
+      // Fold short stretches into mixed runs, merging neighbouring mixed runs.
+      std::vector<ClassRun> merged;
+      for (ClassRun run : cut) {
+        if (run.end - run.begin < kMinUniformRun)
+          run.cls = -1;
+        if (!merged.empty() && merged.back().cls < 0 && run.cls < 0) {
+          merged.back().end = run.end;
+          merged.back().unlike = merged.back().unlike || run.unlike;
+        } else
+          merged.push_back(run);
+      }
+      runs.push_back(std::move(merged));
     }
 }
 
@@ -125,20 +162,18 @@ std::size_t update_bonds_reference(Lattice& lat) {
 
 namespace {
 
-// Pass 1 for one slot of one body over sites [begin, end), neighbour at p + off.
-// Default law (return mapping, total-strain fracture, like bonds): branch-free form of
-// update_bond(). With dgamma = 0 the updates add exact zeros, so the values are the same bits
-// as update_bond's branches produce.
+// The bond loop proper works on one block of at most kBondBlock bonds whose byte-wide flags and
+// classes have been widened to 64 bits: a loop that touches a uint8 array is vectorised with 32
+// (AVX2) or 64 (AVX-512) lanes, eight registers per double, and spills (issue 18). With only
+// doubles and 64-bit integers in it the loop runs four (or eight) bonds per vector.
+inline constexpr std::size_t kBondBlock = 256;
 
-// Uniform: every bond of the range has class 'uc', so its parameters are loop constants
-// instead of gathers.
-// Thesis: the thesis code's update (Plasticity::thesis) instead of the return mapping.
 template <bool Symmetric, bool Uniform, bool Thesis, bool Unlike>
-std::size_t
-slot_chunk_default(std::size_t begin, std::size_t end, std::size_t off, const double* __restrict x,
-                   const double* __restrict y, double* __restrict rest, double* __restrict alpha,
-                   double* __restrict coef, std::uint8_t* __restrict flags,
-                   const std::uint8_t* __restrict cls, const BondClassTable& t, int uc) {
+void bond_block(std::size_t begin, std::size_t end, std::size_t off, const double* __restrict x,
+                const double* __restrict y, double* __restrict rest, double* __restrict alpha,
+                double* __restrict coef, const std::int64_t* __restrict live_b,
+                const std::int64_t* __restrict cls_b, std::int64_t* __restrict breaks_b,
+                const BondClassTable& t, int uc) {
   const double* __restrict ke_t = t.k_e.data();
   const double* __restrict H_t = t.H.data();
   const double* __restrict fy0_t = t.f_y0.data();
@@ -155,14 +190,14 @@ slot_chunk_default(std::size_t begin, std::size_t end, std::size_t off, const do
   const double ke_u = ke_t[u], H_u = H_t[u], fy0_u = fy0_t[u], L_u = L_t[u], efL_u = efL_t[u],
                inv_u = inv_t[u], th_u = th_t[u], kc_u = kc_t[u], ecf_u = ecf_t[u], efh_u = efh_t[u],
                fi_u = fi_t[u];
-  std::size_t broken = 0;
-#pragma omp simd reduction(+ : broken)
+#pragma omp simd
   for (std::size_t p = begin; p < end; ++p) {
+    const std::size_t i = p - begin;
     const std::size_t q = p + off;
     const double dx = x[q] - x[p];
     const double dy = y[q] - y[p];
     const double l = std::sqrt(dx * dx + dy * dy);
-    const int c = Uniform ? 0 : cls[p];
+    const std::int64_t c = Uniform ? 0 : cls_b[i];
     const double ke = Uniform ? ke_u : ke_t[c];
     const double H = Uniform ? H_u : H_t[c];
     const double fy0 = Uniform ? fy0_u : fy0_t[c];
@@ -171,7 +206,7 @@ slot_chunk_default(std::size_t begin, std::size_t end, std::size_t off, const do
     const double inv = Uniform ? inv_u : inv_t[c];
     const double th = Uniform ? th_u : th_t[c];
     const double r0 = rest[p], a0 = alpha[p];
-    const bool live = flags[p] == kBondLive;
+    const bool live = live_b[i] != 0;
     double f = ke * (l - r0);
     const double sign = f > 0.0 ? 1.0 : -1.0;
     const double abs_f = f * sign;
@@ -179,14 +214,14 @@ slot_chunk_default(std::size_t begin, std::size_t end, std::size_t off, const do
     if constexpr (Thesis) {
       const double u_y = fy0 / ke + th * a0;
       const double uu = abs_f / ke;
-      const bool over = (Symmetric | (f > 0.0)) & (uu > u_y);
+      const bool over = live & (Symmetric | (f > 0.0)) & (uu > u_y);
       const double excess = over ? uu - u_y : 0.0;
       r1 = r0 + sign * excess;
       a1 = a0 + excess;
       f = over ? ke * (l - r1) : f;
     } else {
       const double f_y = fy0 + H * a0;
-      const bool over = (Symmetric | (f > 0.0)) & (abs_f > f_y);
+      const bool over = live & (Symmetric | (f > 0.0)) & (abs_f > f_y);
       const double dgamma = over ? (abs_f - f_y) * inv : 0.0;
       r1 = r0 + sign * dgamma;
       a1 = a0 + dgamma;
@@ -205,23 +240,59 @@ slot_chunk_default(std::size_t begin, std::size_t end, std::size_t off, const do
       const double dl_m = (l - L) - dl_c;
       breaks = breaks | (dl_c >= ecf) | (dl_m >= efh) | (f >= fi);
     }
-    rest[p] = live ? r1 : r0;
-    alpha[p] = live ? a1 : a0;
-    // Arithmetic, not a select: GCC turns 'c ? f | broken : f' into a conditional byte store,
-    // which AVX2 cannot mask, and then leaves the whole loop scalar.
-    flags[p] = std::uint8_t(flags[p] | std::uint8_t(std::uint8_t(live & breaks) * kBondBroken));
+    // A bond that is not live takes no plastic step, so r1 = r0 + (+-0) and a1 = a0 + 0 are r0
+    // and a0 to the bit (both are positive or +0): the stores need no select, which GCC would
+    // make a masked store (slow on AMD cores) or a branch.
+    rest[p] = r1;
+    alpha[p] = a1;
     // Divide unconditionally: a division under a condition may trap, so GCC would not
     // if-convert (and vectorize) the loop.
     const double f_over_l = f / l;
     coef[p] = (live & !breaks) ? f_over_l : 0.0;
-    broken += (live & breaks) ? 1 : 0;
+    breaks_b[i] = std::int64_t(live & breaks);
+  }
+}
+
+// Pass 1 for one slot of one body over sites [begin, end), neighbour at p + off.
+// Default law (return mapping, total-strain fracture, like bonds): branch-free form of
+// update_bond(). With dgamma = 0 the updates add exact zeros, so the values are the same bits
+// as update_bond's branches produce.
+// Uniform: every bond of the range has class 'uc', so its parameters are loop constants
+// instead of gathers.
+// Thesis: the thesis code's update (Plasticity::thesis) instead of the return mapping.
+template <bool Symmetric, bool Uniform, bool Thesis, bool Unlike>
+std::size_t
+slot_chunk_default(std::size_t begin, std::size_t end, std::size_t off, const double* __restrict x,
+                   const double* __restrict y, double* __restrict rest, double* __restrict alpha,
+                   double* __restrict coef, std::uint8_t* __restrict flags,
+                   const std::uint8_t* __restrict cls, const BondClassTable& t, int uc) {
+  std::int64_t live_b[kBondBlock], cls_b[kBondBlock], breaks_b[kBondBlock];
+  std::size_t broken = 0;
+  for (std::size_t b = begin; b < end; b += kBondBlock) {
+    const std::size_t e = end - b < kBondBlock ? end : b + kBondBlock;
+    for (std::size_t p = b; p < e; ++p) {
+      live_b[p - b] = flags[p] == kBondLive;
+      if constexpr (!Uniform)
+        cls_b[p - b] = cls[p];
+    }
+    bond_block<Symmetric, Uniform, Thesis, Unlike>(b, e, off, x, y, rest, alpha, coef, live_b,
+                                                   cls_b, breaks_b, t, uc);
+    for (std::size_t p = b; p < e; ++p) {
+      // Arithmetic, not a select: GCC turns 'c ? f | broken : f' into a conditional byte
+      // store, which AVX2 cannot mask, and then leaves the loop scalar.
+      flags[p] = std::uint8_t(flags[p] | std::uint8_t(breaks_b[p - b] * kBondBroken));
+      broken += std::size_t(breaks_b[p - b]);
+    }
   }
   return broken;
 }
 
-template <bool Symmetric, bool Uniform, bool Thesis, bool Unlike>
-std::size_t slot_pass_default(Lattice& lat, const BondClassTable& t, int slot, std::size_t begin,
-                              std::size_t end, std::size_t off, int uc) {
+// Pass 1 for one slot of one body with the default law: each chunk of the slot's range is cut
+// at its class runs, and each piece runs the kernel for its kind (one class or mixed, with or
+// without unlike bonds). The pieces write disjoint bonds, so the cuts do not change any value.
+template <bool Symmetric, bool Thesis>
+std::size_t slot_pass_default(Lattice& lat, const BondClassTable& t, int slot,
+                              const std::vector<ClassRun>& runs, const SlotRange& r) {
   const std::size_t n = lat.size();
   const std::size_t o = std::size_t(slot) * n;
   double* rest = lat.rest_m.data() + o;
@@ -231,9 +302,25 @@ std::size_t slot_pass_default(Lattice& lat, const BondClassTable& t, int slot, s
   const std::uint8_t* cls = lat.bond_class.data() + o;
   const double* x = lat.x.data();
   const double* y = lat.y.data();
-  return chunked_count(begin, end, [&](std::size_t b, std::size_t e) {
-    return slot_chunk_default<Symmetric, Uniform, Thesis, Unlike>(b, e, off, x, y, rest, alpha,
-                                                                  coef, flags, cls, t, uc);
+  return chunked_count(r.lo, r.hi, [&](std::size_t b, std::size_t e) {
+    std::size_t count = 0;
+    auto it = std::upper_bound(runs.begin(), runs.end(), b,
+                               [](std::size_t p, const ClassRun& run) { return p < run.end; });
+    for (; it != runs.end() && it->begin < e; ++it) {
+      const std::size_t pb = std::max(b, it->begin), pe = std::min(e, it->end);
+      auto piece = [&](auto uniform, auto unlike) {
+        constexpr bool U = decltype(uniform)::value, Un = decltype(unlike)::value;
+        return slot_chunk_default<Symmetric, U, Thesis, Un>(pb, pe, r.off, x, y, rest, alpha, coef,
+                                                            flags, cls, t, it->cls);
+      };
+      using T = std::true_type;
+      using F = std::false_type;
+      if (it->cls >= 0)
+        count += it->unlike ? piece(T{}, T{}) : piece(T{}, F{});
+      else
+        count += it->unlike ? piece(F{}, T{}) : piece(F{}, F{});
+    }
+    return count;
   });
 }
 
@@ -310,42 +397,21 @@ std::size_t update_bonds_fast(Lattice& lat, const BondClassTable& table) {
   const bool symmetric = lat.spec.law.yield == YieldMode::symmetric;
   std::size_t broken = 0;
   for (std::size_t bi = 0; bi < lat.bodies.size(); ++bi) {
-    const Body& b = lat.bodies[bi];
-    const std::size_t first = b.first_site, last = b.first_site + b.size();
-    const std::size_t nx = std::size_t(b.nx);
-    // Offsets of the owned slots (+x, +y, +x+y, -x+y) and the site ranges whose partner
-    // stays inside the body; outside them the slot's bond is absent and its coef stays 0.
-    const std::size_t off[4] = {1, nx, nx + 1, nx - 1};
-    const std::size_t lo[4] = {first, first, first, first + 1};
-    const std::size_t cut[4] = {1, nx, nx + 1, nx - 1};
     for (int slot = 0; slot < nown; ++slot) {
-      if (last < cut[slot] || last - cut[slot] <= lo[slot] || (slot == 3 && nx < 2))
+      const SlotRange r = slot_range(lat.bodies[bi], slot, nown);
+      if (r.lo == r.hi)
         continue;
-      const std::size_t hi = last - cut[slot];
-      const int uc = table.uniform_class[bi * 4 + slot];
-      if (default_law) {
-        // A slot range of one like class needs no unlike test; otherwise the table says.
-        const bool unlike = uc >= 0 ? table.unlike[std::size_t(uc)] != 0 : table.any_unlike;
-        auto run = [&](auto sym, auto uni) {
-          constexpr bool S = decltype(sym)::value, U = decltype(uni)::value;
-          if (unlike)
-            return thesis ? slot_pass_default<S, U, true, true>(lat, table, slot, lo[slot], hi,
-                                                                off[slot], uc)
-                          : slot_pass_default<S, U, false, true>(lat, table, slot, lo[slot], hi,
-                                                                 off[slot], uc);
-          return thesis ? slot_pass_default<S, U, true, false>(lat, table, slot, lo[slot], hi,
-                                                               off[slot], uc)
-                        : slot_pass_default<S, U, false, false>(lat, table, slot, lo[slot], hi,
-                                                                off[slot], uc);
-        };
-        using T = std::true_type;
-        using F = std::false_type;
-        if (uc >= 0)
-          broken += symmetric ? run(T{}, T{}) : run(F{}, T{});
-        else
-          broken += symmetric ? run(T{}, F{}) : run(F{}, F{});
-      } else
-        broken += slot_pass_general(lat, slot, lo[slot], hi, off[slot]);
+      if (!default_law) {
+        broken += slot_pass_general(lat, slot, r.lo, r.hi, r.off);
+        continue;
+      }
+      const std::vector<ClassRun>& runs = table.runs[bi * 4 + std::size_t(slot)];
+      if (thesis)
+        broken += symmetric ? slot_pass_default<true, true>(lat, table, slot, runs, r)
+                            : slot_pass_default<false, true>(lat, table, slot, runs, r);
+      else
+        broken += symmetric ? slot_pass_default<true, false>(lat, table, slot, runs, r)
+                            : slot_pass_default<false, false>(lat, table, slot, runs, r);
     }
   }
   // Pass 2: interior sites by grid offsets, the first and last nx + 1 sites of each body

@@ -65,24 +65,42 @@ ForceField::ForceField(const Lattice& lat, BondKernel kernel, double skin_fracti
   contact_ = contact_bodies >= 2;
   if (contact_)
     for (std::size_t s = 0; s < lat.size(); ++s)
-      if (lat.bodies[lat.body[s]].contact)
+      if (lat.bodies[lat.body[s]].contact) {
+        if (contact_runs_.empty() || contact_runs_.back().last != s)
+          contact_runs_.push_back({s, s, contact_sites_.size()});
+        ++contact_runs_.back().last;
         contact_sites_.push_back(std::uint32_t(s));
+      }
 }
+
+namespace {
+
+// Sites of [0, n) that moved more than sqrt(limit2) from (x0, y0): contiguous arrays, so the
+// scan vectorises.
+std::size_t count_moved(std::size_t n, const double* __restrict x, const double* __restrict y,
+                        const double* __restrict x0, const double* __restrict y0, double limit2) {
+  std::size_t c = 0;
+#pragma omp simd reduction(+ : c)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double dx = x[i] - x0[i], dy = y[i] - y0[i];
+    c += dx * dx + dy * dy > limit2 ? 1 : 0;
+  }
+  return c;
+}
+
+} // namespace
 
 bool ForceField::contact_list_stale(const Lattice& lat) const {
   if (!list_valid_)
     return true;
   const double limit2 = 0.25 * skin_m_ * skin_m_;
-  const std::size_t moved =
-      chunked_count(0, contact_sites_.size(), [&](std::size_t b, std::size_t e) {
-        std::size_t c = 0;
-        for (std::size_t k = b; k < e; ++k) {
-          const std::size_t s = contact_sites_[k];
-          const double dx = lat.x[s] - built_x_[k], dy = lat.y[s] - built_y_[k];
-          c += dx * dx + dy * dy > limit2 ? 1 : 0;
-        }
-        return c;
-      });
+  std::size_t moved = 0;
+  for (const SiteRun& r : contact_runs_)
+    moved += chunked_count(r.first, r.last, [&](std::size_t b, std::size_t e) {
+      const std::size_t k = r.k0 + (b - r.first);
+      return count_moved(e - b, lat.x.data() + b, lat.y.data() + b, built_x_.data() + k,
+                         built_y_.data() + k, limit2);
+    });
   return moved > 0;
 }
 

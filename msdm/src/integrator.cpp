@@ -4,6 +4,7 @@
 #include "msdm/parallel.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -50,41 +51,58 @@ StableStep estimate_stable_step(const Lattice& lat, bool with_contact) {
 }
 
 namespace {
-// Branch-free so that it vectorizes; a fixed degree of freedom keeps its velocity and
-// position bits exactly (the selects pick the old values).
-void kick_drift_chunk(std::size_t begin, std::size_t end, double dt, double* __restrict x,
+
+// a where 'mask' is all ones, b where it is zero. A bit blend, not a select: GCC turns
+// 'free ? new : old' stored back to old's place into a masked store, which is slow on AMD
+// cores (issue 18).
+inline double pick(std::uint64_t mask, double a, double b) {
+  return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & mask) |
+                               (std::bit_cast<std::uint64_t>(b) & ~mask));
+}
+
+// One block of sites whose byte-wide fix flags were widened to 64-bit masks (all ones: the
+// degree of freedom is free), so that the loop holds no byte array and runs four or eight
+// sites per vector (see bond_kernels.cpp). A fixed degree of freedom keeps its velocity and
+// position bits exactly. Damped: the layer's decay factor on the new velocity.
+template <bool Damped>
+void kick_drift_block(std::size_t begin, std::size_t end, double dt, double* __restrict x,
                       double* __restrict y, double* __restrict vx, double* __restrict vy,
                       const double* __restrict fx, const double* __restrict fy,
-                      const double* __restrict m, const std::uint8_t* __restrict fix) {
+                      const double* __restrict m, const std::uint64_t* __restrict free_x,
+                      const std::uint64_t* __restrict free_y, const double* __restrict keep) {
 #pragma omp simd
   for (std::size_t p = begin; p < end; ++p) {
+    const std::size_t i = p - begin;
     const double inv_m = 1.0 / m[p];
-    const double vx1 = vx[p] + dt * fx[p] * inv_m;
-    const double vy1 = vy[p] + dt * fy[p] * inv_m;
-    const bool free_x = !(fix[p] & kFixX), free_y = !(fix[p] & kFixY);
-    vx[p] = free_x ? vx1 : vx[p];
-    vy[p] = free_y ? vy1 : vy[p];
-    x[p] = free_x ? x[p] + dt * vx1 : x[p];
-    y[p] = free_y ? y[p] + dt * vy1 : y[p];
+    double vx1 = vx[p] + dt * fx[p] * inv_m;
+    double vy1 = vy[p] + dt * fy[p] * inv_m;
+    if constexpr (Damped) {
+      vx1 *= keep[p];
+      vy1 *= keep[p];
+    }
+    x[p] = pick(free_x[i], x[p] + dt * vx1, x[p]);
+    y[p] = pick(free_y[i], y[p] + dt * vy1, y[p]);
+    vx[p] = pick(free_x[i], vx1, vx[p]);
+    vy[p] = pick(free_y[i], vy1, vy[p]);
   }
 }
 
-// The same with the damping's decay factor on the new velocity.
-void damped_kick_drift_chunk(std::size_t begin, std::size_t end, double dt, double* __restrict x,
-                             double* __restrict y, double* __restrict vx, double* __restrict vy,
-                             const double* __restrict fx, const double* __restrict fy,
-                             const double* __restrict m, const std::uint8_t* __restrict fix,
-                             const double* __restrict keep) {
-#pragma omp simd
-  for (std::size_t p = begin; p < end; ++p) {
-    const double inv_m = 1.0 / m[p];
-    const double vx1 = (vx[p] + dt * fx[p] * inv_m) * keep[p];
-    const double vy1 = (vy[p] + dt * fy[p] * inv_m) * keep[p];
-    const bool free_x = !(fix[p] & kFixX), free_y = !(fix[p] & kFixY);
-    vx[p] = free_x ? vx1 : vx[p];
-    vy[p] = free_y ? vy1 : vy[p];
-    x[p] = free_x ? x[p] + dt * vx1 : x[p];
-    y[p] = free_y ? y[p] + dt * vy1 : y[p];
+inline constexpr std::size_t kSiteBlock = 256;
+
+template <bool Damped>
+void kick_drift_chunk(std::size_t begin, std::size_t end, double dt, double* __restrict x,
+                      double* __restrict y, double* __restrict vx, double* __restrict vy,
+                      const double* __restrict fx, const double* __restrict fy,
+                      const double* __restrict m, const std::uint8_t* __restrict fix,
+                      const double* __restrict keep) {
+  std::uint64_t free_x[kSiteBlock], free_y[kSiteBlock];
+  for (std::size_t b = begin; b < end; b += kSiteBlock) {
+    const std::size_t e = end - b < kSiteBlock ? end : b + kSiteBlock;
+    for (std::size_t p = b; p < e; ++p) {
+      free_x[p - b] = (fix[p] & kFixX) ? 0 : ~std::uint64_t(0);
+      free_y[p - b] = (fix[p] & kFixY) ? 0 : ~std::uint64_t(0);
+    }
+    kick_drift_block<Damped>(b, e, dt, x, y, vx, vy, fx, fy, m, free_x, free_y, keep);
   }
 }
 } // namespace
@@ -93,8 +111,9 @@ ForceStats SymplecticEuler::step(Lattice& lat, ForceField& ff,
                                  const std::vector<PointLoad>& loads) {
   if (lat.damping_1_s.empty()) {
     chunked_for(0, lat.size(), [&](std::size_t b, std::size_t e) {
-      kick_drift_chunk(b, e, dt_, lat.x.data(), lat.y.data(), lat.vx.data(), lat.vy.data(),
-                       lat.fx.data(), lat.fy.data(), lat.mass.data(), lat.fix.data());
+      kick_drift_chunk<false>(b, e, dt_, lat.x.data(), lat.y.data(), lat.vx.data(), lat.vy.data(),
+                              lat.fx.data(), lat.fy.data(), lat.mass.data(), lat.fix.data(),
+                              nullptr);
     });
   } else {
     if (keep_.size() != lat.size()) {
@@ -103,9 +122,9 @@ ForceStats SymplecticEuler::step(Lattice& lat, ForceField& ff,
         keep_[p] = std::exp(-lat.damping_1_s[p] * dt_);
     }
     chunked_for(0, lat.size(), [&](std::size_t b, std::size_t e) {
-      damped_kick_drift_chunk(b, e, dt_, lat.x.data(), lat.y.data(), lat.vx.data(), lat.vy.data(),
-                              lat.fx.data(), lat.fy.data(), lat.mass.data(), lat.fix.data(),
-                              keep_.data());
+      kick_drift_chunk<true>(b, e, dt_, lat.x.data(), lat.y.data(), lat.vx.data(), lat.vy.data(),
+                             lat.fx.data(), lat.fy.data(), lat.mass.data(), lat.fix.data(),
+                             keep_.data());
     });
   }
   return ff.evaluate(lat, loads);

@@ -3,6 +3,7 @@
 // bond-law option: same forces and same bond states, to the bit.
 
 #include "msdm/forces.hpp"
+#include "msdm/parallel.hpp"
 #include "support/test_materials.hpp"
 
 #include <gtest/gtest.h>
@@ -34,6 +35,10 @@ struct KernelCase {
   BondLawOptions law;
   Phases phases;
   SurfaceRule surface = SurfaceRule::uniform;
+  // Columns of the first body (0: the default); a wide body spans several of the kernel's
+  // chunks, so class runs are cut at chunk boundaries too.
+  int nx = 0;
+  int threads = 1;
 };
 
 class BondKernels : public ::testing::TestWithParam<KernelCase> {};
@@ -51,7 +56,8 @@ TEST_P(BondKernels, FastMatchesReferenceBitForBit) {
   if (ceramic_phase)
     spec.interface_strength_Pa = 150e6;
   BodyLayout a, b, c;
-  const int anx = kc.phases == Phases::particles ? 70 : 23, any = 11;
+  const int anx = kc.nx > 0 ? kc.nx : kc.phases == Phases::particles ? 70 : 23, any = 11;
+  set_threads(kc.threads);
   a.body = {"a", anx, any, 0, 0.0, 0.0, true};
   a.phase.resize(std::size_t(anx * any));
   std::mt19937 rng(3);
@@ -102,6 +108,55 @@ TEST_P(BondKernels, FastMatchesReferenceBitForBit) {
     yielded += al > 0.0;
   EXPECT_GT(broken_total, 0u); // the comparison covered fracture
   EXPECT_GT(yielded, 0u);      // and plasticity
+  set_threads(1);
+}
+
+// The class runs of every (body, slot) cover the slot's sites in order without gaps, and a
+// run with a class holds only bonds of that class (or absent ones) and is not shorter than
+// kMinUniformRun.
+TEST(BondClassRuns, CoverEachSlotAndHoldOneClass) {
+  for (const SurfaceRule surface : {SurfaceRule::uniform, SurfaceRule::node_based}) {
+    LatticeSpec spec;
+    spec.stencil = Stencil::moore;
+    spec.l0_m = 1e-5;
+    spec.t_m = 1e-5;
+    spec.surface = surface;
+    spec.interface_strength_Pa = 150e6;
+    BodyLayout a;
+    const int nx = 60, ny = 9;
+    a.body = {"a", nx, ny, 0, 0.0, 0.0, true};
+    a.phase.assign(std::size_t(nx * ny), 0);
+    for (int i = 20; i < 23; ++i) // a short particle inside a long matrix row
+      a.phase[std::size_t(4 * nx + i)] = 1;
+    const Lattice lat = build_lattice(spec, {metal("m1", 200e9, 400e6), testing::ceramic()}, {a});
+    const BondClassTable table(lat);
+    ASSERT_EQ(table.runs.size(), 4u);
+    std::size_t uniform_sites = 0, mixed_sites = 0;
+    for (int slot = 0; slot < 4; ++slot) {
+      const std::vector<ClassRun>& runs = table.runs[std::size_t(slot)];
+      ASSERT_FALSE(runs.empty()) << "slot " << slot;
+      for (std::size_t r = 0; r < runs.size(); ++r) {
+        if (r > 0) {
+          EXPECT_EQ(runs[r].begin, runs[r - 1].end) << "slot " << slot << " run " << r;
+        }
+        EXPECT_LT(runs[r].begin, runs[r].end);
+        if (runs[r].cls < 0) {
+          mixed_sites += runs[r].end - runs[r].begin;
+          continue;
+        }
+        EXPECT_GE(runs[r].end - runs[r].begin, kMinUniformRun);
+        uniform_sites += runs[r].end - runs[r].begin;
+        for (std::size_t p = runs[r].begin; p < runs[r].end; ++p) {
+          const std::size_t k = lat.bond(p, slot);
+          if (lat.bond_flags[k] & kBondPresent) {
+            EXPECT_EQ(int(lat.bond_class[k]), runs[r].cls) << "slot " << slot << " site " << p;
+          }
+        }
+      }
+    }
+    // Most of the plate is matrix with one class per slot, so most bonds are in uniform runs.
+    EXPECT_GT(uniform_sites, 4 * mixed_sites) << to_string(surface);
+  }
 }
 
 BondLawOptions law(Plasticity p, YieldMode y, FractureCriterion f) {
@@ -110,35 +165,38 @@ BondLawOptions law(Plasticity p, YieldMode y, FractureCriterion f) {
 
 INSTANTIATE_TEST_SUITE_P(
     AllOptions, BondKernels,
-    ::testing::Values(KernelCase{Stencil::moore, {}, Phases::one},
-                      KernelCase{Stencil::moore, {}, Phases::two_metals},
-                      KernelCase{Stencil::moore, {}, Phases::metal_and_ceramic},
-                      KernelCase{Stencil::moore, {}, Phases::particles},
-                      KernelCase{Stencil::moore,
-                                 law(Plasticity::thesis, YieldMode::tension_only,
-                                     FractureCriterion::total_strain),
-                                 Phases::particles},
-                      KernelCase{Stencil::moore, {}, Phases::one, SurfaceRule::node_based},
-                      KernelCase{
-                          Stencil::moore, {}, Phases::metal_and_ceramic, SurfaceRule::node_based},
-                      KernelCase{Stencil::von_neumann, {}, Phases::one},
-                      KernelCase{Stencil::von_neumann, {}, Phases::metal_and_ceramic},
-                      KernelCase{Stencil::moore,
-                                 law(Plasticity::return_mapping, YieldMode::symmetric,
-                                     FractureCriterion::total_strain),
-                                 Phases::metal_and_ceramic},
-                      KernelCase{Stencil::moore,
-                                 law(Plasticity::thesis, YieldMode::tension_only,
-                                     FractureCriterion::total_strain),
-                                 Phases::one},
-                      KernelCase{Stencil::moore,
-                                 law(Plasticity::thesis, YieldMode::tension_only,
-                                     FractureCriterion::total_strain),
-                                 Phases::metal_and_ceramic},
-                      KernelCase{Stencil::von_neumann,
-                                 law(Plasticity::return_mapping, YieldMode::tension_only,
-                                     FractureCriterion::plastic_strain),
-                                 Phases::two_metals}));
+    ::testing::Values(
+        KernelCase{Stencil::moore, {}, Phases::one},
+        KernelCase{Stencil::moore, {}, Phases::two_metals},
+        KernelCase{Stencil::moore, {}, Phases::metal_and_ceramic},
+        KernelCase{Stencil::moore, {}, Phases::particles},
+        KernelCase{
+            Stencil::moore,
+            law(Plasticity::thesis, YieldMode::tension_only, FractureCriterion::total_strain),
+            Phases::particles},
+        KernelCase{Stencil::moore, {}, Phases::one, SurfaceRule::node_based},
+        KernelCase{Stencil::moore, {}, Phases::metal_and_ceramic, SurfaceRule::node_based},
+        KernelCase{Stencil::von_neumann, {}, Phases::one},
+        KernelCase{Stencil::von_neumann, {}, Phases::metal_and_ceramic},
+        KernelCase{
+            Stencil::moore,
+            law(Plasticity::return_mapping, YieldMode::symmetric, FractureCriterion::total_strain),
+            Phases::metal_and_ceramic},
+        KernelCase{
+            Stencil::moore,
+            law(Plasticity::thesis, YieldMode::tension_only, FractureCriterion::total_strain),
+            Phases::one},
+        KernelCase{
+            Stencil::moore,
+            law(Plasticity::thesis, YieldMode::tension_only, FractureCriterion::total_strain),
+            Phases::metal_and_ceramic},
+        KernelCase{Stencil::von_neumann,
+                   law(Plasticity::return_mapping, YieldMode::tension_only,
+                       FractureCriterion::plastic_strain),
+                   Phases::two_metals},
+        KernelCase{Stencil::moore, {}, Phases::particles, SurfaceRule::uniform, 230},
+        KernelCase{Stencil::moore, {}, Phases::particles, SurfaceRule::node_based, 230, 2},
+        KernelCase{Stencil::moore, {}, Phases::one, SurfaceRule::node_based, 230, 2}));
 
 } // namespace
 } // namespace msdm

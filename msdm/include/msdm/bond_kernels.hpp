@@ -17,16 +17,31 @@ namespace msdm {
 
 enum class BondKernel { fast, reference };
 
+// A stretch of consecutive sites of one (body, slot) range whose present bonds all have class
+// 'cls' (absent bonds match any class), or, with cls = -1, a mixed stretch whose parameters the
+// kernel gathers per bond. 'unlike': some bond of the stretch is an unlike-site bond.
+struct ClassRun {
+  std::size_t begin = 0, end = 0;
+  int cls = -1;
+  bool unlike = false;
+};
+
 // Bond-class parameters as arrays, indexed by class, for the vectorized kernel.
 struct BondClassTable {
   std::vector<double> k_e, H, f_y0, L, eps_f_L, inv_ke_plus_H, thesis_hardening;
   // Unlike classes' fracture test (placeholders for like classes).
   std::vector<std::uint8_t> unlike;
   std::vector<double> k_c, eps_cf_half, eps_f_half, f_interface;
-  std::vector<int> uniform_class; // per (body, slot): the single class of its bonds, or -1
-  bool any_unlike = false;
+  // Per (body, slot), index body * 4 + slot: the slot's site range cut into class runs, in
+  // order (empty when the slot has no bonds). Bond classes never change after the lattice is
+  // built, so the runs hold for the whole run.
+  std::vector<std::vector<ClassRun>> runs;
   explicit BondClassTable(const Lattice& lat);
 };
+
+// Uniform stretches shorter than this are folded into mixed runs: a run costs a call and a
+// vector epilogue, which short stretches do not repay.
+inline constexpr std::size_t kMinUniformRun = 16;
 
 // Return the number of bonds that broke in this update.
 std::size_t update_bonds_reference(Lattice& lat);

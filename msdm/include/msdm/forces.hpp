@@ -77,6 +77,11 @@ private:
   double skin_m_ = 0.0;
   CellList cells_;
   std::vector<std::uint32_t> contact_sites_; // sites of contact-capable bodies
+  // contact_sites_ as runs of consecutive sites: [first, last) starts at contact_sites_[k0].
+  struct SiteRun {
+    std::size_t first, last, k0;
+  };
+  std::vector<SiteRun> contact_runs_;
   // The pair list: sites with candidates, and their candidates (CSR, sorted by index).
   bool list_valid_ = false;
   std::size_t builds_ = 0;
