@@ -69,3 +69,13 @@ if [ -n "$obj" ] && command -v objdump >/dev/null; then
   n=$(objdump -d --no-show-raw-insn "$obj" | grep -c 'vsqrtpd' || true)
   echo "bond kernels: $n packed sqrt instructions in $(basename "$obj") ($([ "$n" -gt 0 ] && echo vectorised || echo 'NOT vectorised'))"
 fi
+# Masked stores (vmaskmovpd): GCC makes them of 'c ? new : old' stored back in place; on AMD
+# cores they cost several times a plain store, and they took a quarter of the bond loop (issue
+# 18). The bond and integrator loops are written so that there should be none.
+for name in bond_kernels integrator; do
+  o=$(find "$build/msdm" -name "$name.cpp.o" | head -1)
+  if [ -n "$o" ] && command -v objdump >/dev/null; then
+    m=$(objdump -d --no-show-raw-insn "$o" | grep -c 'vmaskmov\|vpmaskmov' || true)
+    echo "$name: $m masked stores (expected 0)"
+  fi
+done
