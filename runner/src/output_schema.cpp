@@ -1,5 +1,6 @@
 #include "msdm_runner/output_schema.hpp"
 
+#include "msdm_runner/summary_schema.hpp"
 #include "msdm_runner/sweep_table.hpp"
 #include "run_tables.hpp"
 
@@ -8,7 +9,8 @@
 namespace msdm::runner {
 
 const std::vector<std::string>& schema_files() {
-  static const std::vector<std::string> files = {"sweep.csv", "passes.csv", "history.csv"};
+  static const std::vector<std::string> files = {"sweep.csv", "passes.csv", "history.csv",
+                                                 "summary.json"};
   return files;
 }
 
@@ -19,6 +21,8 @@ std::string schema_markdown(std::string_view file) {
     return csv_markdown(passes_columns());
   if (file == "history.csv")
     return csv_markdown(history_columns());
+  if (file == "summary.json")
+    return g65_summary_markdown();
   throw std::invalid_argument("no declared columns for " + std::string(file));
 }
 

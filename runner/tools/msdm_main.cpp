@@ -2,7 +2,7 @@
 //   msdm run CASE --out DIR     solve a case and write its run folder
 //   msdm check CASE             validate a case file and print what it resolves to
 //   msdm calibrate MATERIAL     effective elastic constants of the lattice, measured vs analytic
-//   msdm schema FILE            the columns of an output file, as a Markdown table
+//   msdm schema FILE            the columns (or keys) of an output file, as a Markdown table
 // Exit codes: 0 success, 1 the run failed (e.g. no convergence), 2 bad input.
 
 #include "msdm/data_dir.hpp"
@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
 
   std::string schema_file;
   auto* schema = app.add_subcommand(
-      "schema", "print an output file's columns (name, unit, meaning) as a Markdown table");
+      "schema", "print an output file's columns or keys (name, unit, meaning) as a Markdown table");
   schema->add_option("file", schema_file, "the output file")
       ->required()
       ->check(CLI::IsMember(runner::schema_files()));

@@ -1,0 +1,107 @@
+// summary.json of a rubber-wheel run holds exactly the declared keys
+// (runner/src/summary_schema.cpp) with their declared types, for both presets; and the check finds
+// what is wrong with a file that is not as declared.
+#include "msdm_runner/run_g65.hpp"
+#include "msdm_runner/summary_schema.hpp"
+
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sstream>
+
+namespace msdm::runner {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Runs 'case_text' (materials path filled in) in a fresh folder and returns its summary.json.
+nlohmann::json run_summary(const std::string& name, const std::string& case_text) {
+  const fs::path dir = fs::temp_directory_path() / fmt::format("msdm_summary_schema_{}", name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "case.toml") << fmt::format(
+      fmt::runtime(case_text), fmt::arg("materials", MSDM_SOURCE_DIR "/cases/materials.toml"));
+  G65RunOptions opt;
+  opt.out = dir / "run";
+  opt.quiet = true;
+  EXPECT_EQ(run_g65(read_g65_case((dir / "case.toml").string()), opt), 0);
+  std::ifstream in(opt.out / "summary.json");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return nlohmann::json::parse(s.str());
+}
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string s;
+  for (const std::string& line : v)
+    s += line + "\n";
+  return s;
+}
+
+const char* kPhysicalCase = R"(problem = "g65"
+materials = "{materials}"
+[lattice]
+spacing_m = 100e-6
+[specimen]
+material = "Al6061"
+nx = 31
+ny = 15
+reinforcement = "SiC"
+reinforcement_fraction = 0.1
+reinforcement_sites = 2
+[sand]
+material = "silica_sand"
+grain_sites = 3
+grains = 2
+[wheel]
+load_N = 80.0
+)";
+
+const char* kThesisCase = R"(problem = "g65"
+preset = "thesis"
+materials = "{materials}"
+[specimen]
+material = "HR_steel"
+nx = 60
+ny = 20
+[wheel]
+relative_load = 0.25
+)";
+
+TEST(SummarySchema, PhysicalRunWritesTheDeclaredKeys) {
+  const nlohmann::json s = run_summary("physical", kPhysicalCase);
+  EXPECT_EQ(joined(check_summary_keys(s, Preset::physical)), "");
+}
+
+TEST(SummarySchema, ThesisPresetRunWritesTheDeclaredKeys) {
+  const nlohmann::json s = run_summary("thesis", kThesisCase);
+  EXPECT_EQ(joined(check_summary_keys(s, Preset::thesis)), "");
+}
+
+TEST(SummarySchema, FindsUndeclaredMissingAndMistypedKeys) {
+  nlohmann::json s = run_summary("physical_edit", kPhysicalCase);
+  ASSERT_TRUE(check_summary_keys(s, Preset::physical).empty());
+  nlohmann::json extra = s, missing = s, mistyped = s, in_array = s;
+  extra["wheel"]["slip"] = 0.1;
+  missing["wear"].erase("worn_sites");
+  mistyped["time"]["steps"] = "many";
+  in_array["passes"][1]["grain_id"] = 2;
+  auto first = [](const nlohmann::json& j, Preset p) {
+    const std::vector<std::string> v = check_summary_keys(j, p);
+    return v.empty() ? std::string() : v.front();
+  };
+  EXPECT_EQ(first(extra, Preset::physical), "wheel.slip: not declared");
+  EXPECT_EQ(first(missing, Preset::physical), "wear.worn_sites: declared but not written");
+  EXPECT_EQ(first(mistyped, Preset::physical), "time.steps: is string, declared integer");
+  EXPECT_EQ(first(in_array, Preset::physical), "passes[].grain_id: not declared");
+  // A physical run's calibration read as a thesis-preset one.
+  const std::string wrong = joined(check_summary_keys(s, Preset::thesis));
+  EXPECT_NE(wrong.find("calibration.load_sharing: declared for physical runs only"),
+            std::string::npos)
+      << wrong;
+  EXPECT_NE(wrong.find("calibration.units: declared but not written"), std::string::npos) << wrong;
+}
+
+} // namespace
+} // namespace msdm::runner
