@@ -469,6 +469,15 @@ WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions
       data[v.folder] = runner::run_sweep(
           sweep_variant(f, v.seed, v.dt), fs::path(opt.out) / "sweeps" / v.folder,
           {opt.quiet, opt.resume, opt.jobs}, fmt::format("sweep {} ({})", sw.name, v.label));
+      SweepTiming t{v.folder};
+      for (const SweepRow& r : data[v.folder])
+        if (r.finished()) {
+          ++t.runs;
+          t.run_seconds += r.number("seconds");
+          t.steps += r.number("steps");
+          t.grain_passes += f.base.grains;
+        }
+      res.timings.push_back(t);
     }
     variants[sw.name] = vs;
   }

@@ -95,6 +95,33 @@ int write_wear_report(const WearSuiteSpec& spec, const WearSuiteResult& res,
   }
   js["claims"] = claims;
   js["metrics"] = res.metrics;
+  // The cost by sweep (issues 14 and 18 ask for time per run and per grain pass).
+  md += "\n## Run time by sweep\n\nThe runs' own wall times (one thread each; with several "
+        "workers they overlap), summed per sweep.\n\n| sweep | runs | run seconds | s per run | "
+        "grain passes | s per pass | us per step |\n|---|---|---|---|---|---|---|\n";
+  nlohmann::json tj = nlohmann::json::array();
+  SweepTiming all{"all"};
+  auto timing_row = [&](const SweepTiming& t) {
+    auto per = [](double a, double b) { return b > 0 ? fmt::format("{:.3g}", a / b) : "-"; };
+    md +=
+        fmt::format("| {} | {} | {:.1f} | {} | {} | {} | {} |\n", t.folder, t.runs, t.run_seconds,
+                    per(t.run_seconds, t.runs), t.grain_passes,
+                    per(t.run_seconds, double(t.grain_passes)), per(1e6 * t.run_seconds, t.steps));
+    tj.push_back({{"sweep", t.folder},
+                  {"runs", t.runs},
+                  {"run_seconds", t.run_seconds},
+                  {"grain_passes", t.grain_passes},
+                  {"steps", t.steps}});
+  };
+  for (const SweepTiming& t : res.timings) {
+    timing_row(t);
+    all.runs += t.runs;
+    all.run_seconds += t.run_seconds;
+    all.steps += t.steps;
+    all.grain_passes += t.grain_passes;
+  }
+  timing_row(all);
+  js["timings"] = tj;
   nlohmann::json gj = nlohmann::json::array();
   if (!gates.empty()) {
     md += "\n## Gates (" + gates_file +

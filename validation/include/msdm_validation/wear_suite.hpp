@@ -102,7 +102,18 @@ G65File sweep_variant(G65File f, long seed, double dt_factor);
 ClaimOutcome check_claim(const WearClaimSpec& claim, const std::vector<SweepRow>& rows,
                          const std::string& wear_column);
 
+// What one sweep of the suite cost: the runs' own wall times (summary.json timings, so a
+// resumed suite reports the time the runs took when they ran).
+struct SweepTiming {
+  std::string folder; // under sweeps/
+  int runs = 0;
+  double run_seconds = 0.0; // sum over the runs
+  double steps = 0.0;       // time steps over the runs
+  long grain_passes = 0;    // runs x grains
+};
+
 struct WearSuiteResult {
+  std::vector<SweepTiming> timings;           // in the order the sweeps ran
   std::vector<ClaimOutcome> outcomes;         // base, then robustness variants
   std::vector<ClaimOutcome> archard;          // the same claims, Archard's predictions
   std::map<std::string, double> metrics;      // wear.<claim>.<metric> for the gates
