@@ -5,6 +5,7 @@ add_library(msdm_reports
   src/site_csv.cpp
   src/field_report.cpp
   src/frame_vtu.cpp
+  src/vtu_schema.cpp
   src/charts.cpp
   src/verdict_grid.cpp
   src/output_folder.cpp

@@ -1,6 +1,7 @@
 #include "msdm_reports/frame_vtu.hpp"
 
 #include "msdm_reports/atomic_file.hpp"
+#include "msdm_reports/vtu_schema.hpp"
 #include "write_grid.hpp"
 
 #include <cmath>
@@ -27,20 +28,21 @@ void write_frame_vtu(const std::filesystem::path& path, const Lattice& lat) {
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(n);
-  auto make = [](auto arr, const char* name, int comps, vtkIdType count) {
+  // An array as declared in vtu_schema.cpp (name and components).
+  auto make = [](auto arr, const char* name, vtkIdType count) {
     arr->SetName(name);
-    arr->SetNumberOfComponents(comps);
+    arr->SetNumberOfComponents(declared_array(frame_vtu_arrays(), name).components);
     arr->SetNumberOfTuples(count);
     return arr;
   };
   // The site's index in the lattice, the same in every frame and in final.vtu: worn sites drop
   // out of later frames, so a point's position in a frame is not an identity (ParaView and OVITO
   // track particles by such an id).
-  auto site_id = make(vtkSmartPointer<vtkIntArray>::New(), "site_id", 1, n);
-  auto body = make(vtkSmartPointer<vtkIntArray>::New(), "body", 1, n);
-  auto phase = make(vtkSmartPointer<vtkIntArray>::New(), "phase", 1, n);
-  auto vel = make(vtkSmartPointer<vtkDoubleArray>::New(), "velocity_m_s", 3, n);
-  auto speed = make(vtkSmartPointer<vtkDoubleArray>::New(), "speed_m_s", 1, n);
+  auto site_id = make(vtkSmartPointer<vtkIntArray>::New(), "site_id", n);
+  auto body = make(vtkSmartPointer<vtkIntArray>::New(), "body", n);
+  auto phase = make(vtkSmartPointer<vtkIntArray>::New(), "phase", n);
+  auto vel = make(vtkSmartPointer<vtkDoubleArray>::New(), "velocity_m_s", n);
+  auto speed = make(vtkSmartPointer<vtkDoubleArray>::New(), "speed_m_s", n);
   for (std::size_t s = 0; s < lat.size(); ++s) {
     if (id[s] < 0)
       continue;
@@ -79,9 +81,9 @@ void write_frame_vtu(const std::filesystem::path& path, const Lattice& lat) {
       plastic.push_back(lat.alpha_m[b] / lat.bond_classes[lat.bond_class[b]].L_m);
     }
   const vtkIdType nb = vtkIdType(failed.size());
-  auto fa = make(vtkSmartPointer<vtkIntArray>::New(), "bond_failed", 1, nb);
-  auto cu = make(vtkSmartPointer<vtkIntArray>::New(), "bond_cut", 1, nb);
-  auto pl = make(vtkSmartPointer<vtkDoubleArray>::New(), "bond_plastic_strain", 1, nb);
+  auto fa = make(vtkSmartPointer<vtkIntArray>::New(), "bond_failed", nb);
+  auto cu = make(vtkSmartPointer<vtkIntArray>::New(), "bond_cut", nb);
+  auto pl = make(vtkSmartPointer<vtkDoubleArray>::New(), "bond_plastic_strain", nb);
   for (vtkIdType k = 0; k < nb; ++k) {
     fa->SetValue(k, failed[std::size_t(k)]);
     cu->SetValue(k, cut[std::size_t(k)]);

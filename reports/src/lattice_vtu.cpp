@@ -1,6 +1,7 @@
 #include "msdm_reports/lattice_vtu.hpp"
 
 #include "msdm_reports/atomic_file.hpp"
+#include "msdm_reports/vtu_schema.hpp"
 #include "write_grid.hpp"
 
 #include <cmath>
@@ -22,10 +23,11 @@
 namespace msdm::reports {
 
 namespace {
-template <class A> vtkSmartPointer<A> named(const char* name, int components, vtkIdType n) {
+// An array as declared in vtu_schema.cpp (name and components), n tuples.
+template <class A> vtkSmartPointer<A> named(const char* name, vtkIdType n) {
   auto a = vtkSmartPointer<A>::New();
   a->SetName(name);
-  a->SetNumberOfComponents(components);
+  a->SetNumberOfComponents(declared_array(lattice_vtu_arrays(), name).components);
   a->SetNumberOfTuples(n);
   return a;
 }
@@ -38,14 +40,14 @@ void write_lattice_vtu(const std::filesystem::path& path, const Lattice& lat,
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(n);
-  auto disp = named<vtkDoubleArray>("displacement", 3, n);
-  auto tr = named<vtkDoubleArray>("tr_eps", 1, n);
-  auto det = named<vtkDoubleArray>("det_F_minus_1", 1, n);
-  auto phase = named<vtkIntArray>("phase", 1, n);
-  auto body = named<vtkIntArray>("body", 1, n);
-  auto fixed = named<vtkIntArray>("fixed", 1, n);
-  auto active = named<vtkIntArray>("active", 1, n);
-  auto site_id = named<vtkIntArray>("site_id", 1, n); // as in the movie frames
+  auto disp = named<vtkDoubleArray>("displacement", n);
+  auto tr = named<vtkDoubleArray>("tr_eps", n);
+  auto det = named<vtkDoubleArray>("det_F_minus_1", n);
+  auto phase = named<vtkIntArray>("phase", n);
+  auto body = named<vtkIntArray>("body", n);
+  auto fixed = named<vtkIntArray>("fixed", n);
+  auto active = named<vtkIntArray>("active", n);
+  auto site_id = named<vtkIntArray>("site_id", n); // as in the movie frames
   for (vtkIdType s = 0; s < n; ++s) {
     site_id->SetValue(s, int(s));
     points->SetPoint(s, lat.X[s], lat.Y[s], 0.0);
@@ -65,7 +67,7 @@ void write_lattice_vtu(const std::filesystem::path& path, const Lattice& lat,
     grid->GetPointData()->AddArray(a);
   // Phase index -> material name, so that 'phase' and 'bond_kind' read as materials.
   auto names = vtkSmartPointer<vtkStringArray>::New();
-  names->SetName("phase_names");
+  names->SetName(declared_array(lattice_vtu_arrays(), "phase_names").name.data());
   for (const Material& m : lat.phases)
     names->InsertNextValue(m.name);
   grid->GetFieldData()->AddArray(names);
@@ -97,13 +99,13 @@ void write_lattice_vtu(const std::filesystem::path& path, const Lattice& lat,
     grid->InsertNextCell(VTK_LINE, 2, ids);
   }
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  auto kind = named<vtkUnsignedCharArray>("kind", 1, nq + nb);
-  auto cell_eps = named<vtkDoubleArray>("cell_volumetric_strain", 1, nq + nb);
-  auto cut = named<vtkIntArray>("bond_cut", 1, nq + nb);
-  auto plastic = named<vtkDoubleArray>("bond_plastic_strain", 1, nq + nb);
-  auto force = named<vtkDoubleArray>("bond_force_N", 1, nq + nb);
-  auto failed = named<vtkIntArray>("bond_failed", 1, nq + nb);
-  auto bkind = named<vtkIntArray>("bond_kind", 1, nq + nb);
+  auto kind = named<vtkUnsignedCharArray>("kind", nq + nb);
+  auto cell_eps = named<vtkDoubleArray>("cell_volumetric_strain", nq + nb);
+  auto cut = named<vtkIntArray>("bond_cut", nq + nb);
+  auto plastic = named<vtkDoubleArray>("bond_plastic_strain", nq + nb);
+  auto force = named<vtkDoubleArray>("bond_force_N", nq + nb);
+  auto failed = named<vtkIntArray>("bond_failed", nq + nb);
+  auto bkind = named<vtkIntArray>("bond_kind", nq + nb);
   for (vtkIdType c = 0; c < nq; ++c) {
     kind->SetValue(c, 0);
     cell_eps->SetValue(c, cells.area_change[c]);

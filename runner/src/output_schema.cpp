@@ -1,5 +1,6 @@
 #include "msdm_runner/output_schema.hpp"
 
+#include "msdm_reports/vtu_schema.hpp"
 #include "msdm_runner/summary_schema.hpp"
 #include "msdm_runner/sweep_table.hpp"
 #include "run_tables.hpp"
@@ -9,8 +10,8 @@
 namespace msdm::runner {
 
 const std::vector<std::string>& schema_files() {
-  static const std::vector<std::string> files = {"sweep.csv", "passes.csv", "history.csv",
-                                                 "summary.json"};
+  static const std::vector<std::string> files = {"sweep.csv",    "passes.csv",  "history.csv",
+                                                 "summary.json", "lattice.vtu", "frame.vtu"};
   return files;
 }
 
@@ -23,6 +24,10 @@ std::string schema_markdown(std::string_view file) {
     return csv_markdown(history_columns());
   if (file == "summary.json")
     return g65_summary_markdown();
+  if (file == "lattice.vtu")
+    return reports::vtu_markdown(reports::lattice_vtu_arrays());
+  if (file == "frame.vtu")
+    return reports::vtu_markdown(reports::frame_vtu_arrays());
   throw std::invalid_argument("no declared columns for " + std::string(file));
 }
 

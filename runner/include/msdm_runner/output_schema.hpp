@@ -1,7 +1,8 @@
 #pragma once
 // The run folders' files whose columns or keys are declared in code (sweep.csv, passes.csv,
-// history.csv, a rubber-wheel run's summary.json): `msdm schema FILE` prints one as a Markdown
-// table, docs/outputs.md holds them between schema marks, and the msdm_docs_schema test
+// history.csv, a rubber-wheel run's summary.json, the VTK files' arrays: lattice.vtu for
+// lattice.vtu and final.vtu, frame.vtu for the movie frames): `msdm schema FILE` prints one as a
+// Markdown table, docs/outputs.md holds them between schema marks, and the msdm_docs_schema test
 // compares the two.
 
 #include <string>
