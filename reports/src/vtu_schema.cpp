@@ -7,10 +7,11 @@ namespace msdm::reports {
 
 namespace {
 constexpr std::string_view kFloat = "float64", kInt = "int32", kByte = "uint8", kText = "string";
-std::string_view where_text(VtuData w) {
-  return w == VtuData::point ? "point" : w == VtuData::cell ? "cell" : "field";
-}
 } // namespace
+
+std::string_view to_string(VtuData where) {
+  return where == VtuData::point ? "point" : where == VtuData::cell ? "cell" : "field";
+}
 
 const std::vector<VtuArray>& lattice_vtu_arrays() {
   using enum VtuData;
@@ -71,7 +72,7 @@ std::string vtu_markdown(const std::vector<VtuArray>& arrays) {
   std::string md = "| array | data | components | type | unit | meaning |\n"
                    "|---|---|---|---|---|---|\n";
   for (const VtuArray& a : arrays)
-    md += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", a.name, where_text(a.where),
+    md += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", a.name, to_string(a.where),
                       a.components, a.type, a.unit, a.meaning);
   return md;
 }

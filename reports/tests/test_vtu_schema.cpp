@@ -47,27 +47,23 @@ std::set<std::string> file_arrays(const std::filesystem::path& file) {
   reader->Update();
   vtkUnstructuredGrid* g = reader->GetOutput();
   std::set<std::string> out;
-  auto add = [&](vtkFieldData* data, const char* where) {
+  auto add = [&](vtkFieldData* data, std::string_view where) {
     for (int k = 0; k < data->GetNumberOfArrays(); ++k) {
       vtkAbstractArray* a = data->GetAbstractArray(k);
       out.insert(fmt::format("{} {} {} {}", where, a->GetName(), a->GetNumberOfComponents(),
                              vtk_type(a->GetDataType())));
     }
   };
-  add(g->GetPointData(), "point");
-  add(g->GetCellData(), "cell");
-  add(g->GetFieldData(), "field");
+  add(g->GetPointData(), to_string(VtuData::point));
+  add(g->GetCellData(), to_string(VtuData::cell));
+  add(g->GetFieldData(), to_string(VtuData::field));
   return out;
 }
 
 std::set<std::string> declared(const std::vector<VtuArray>& arrays) {
   std::set<std::string> out;
   for (const VtuArray& a : arrays)
-    out.insert(fmt::format("{} {} {} {}",
-                           a.where == VtuData::point  ? "point"
-                           : a.where == VtuData::cell ? "cell"
-                                                      : "field",
-                           a.name, a.components, a.type));
+    out.insert(fmt::format("{} {} {} {}", to_string(a.where), a.name, a.components, a.type));
   return out;
 }
 

@@ -12,6 +12,8 @@
 namespace msdm::reports {
 
 enum class VtuData { point, cell, field };
+// "point", "cell" or "field".
+std::string_view to_string(VtuData where);
 
 struct VtuArray {
   std::string_view name;
