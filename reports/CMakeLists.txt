@@ -2,7 +2,6 @@
 add_library(msdm_reports
   src/atomic_file.cpp
   src/lattice_vtu.cpp
-  src/site_csv.cpp
   src/field_report.cpp
   src/frame_vtu.cpp
   src/vtu_schema.cpp

@@ -4,14 +4,22 @@
 #include "msdm_runner/summary_schema.hpp"
 #include "msdm_runner/sweep_table.hpp"
 #include "run_tables.hpp"
+#include "sites_table.hpp"
 
 #include <stdexcept>
 
 namespace msdm::runner {
 
 const std::vector<std::string>& schema_files() {
-  static const std::vector<std::string> files = {"sweep.csv",    "passes.csv",  "history.csv",
-                                                 "summary.json", "lattice.vtu", "frame.vtu"};
+  static const std::vector<std::string> files = {"sweep.csv",
+                                                 "passes.csv",
+                                                 "history.csv",
+                                                 "summary.json",
+                                                 "lattice.vtu",
+                                                 "frame.vtu",
+                                                 "sites.csv",
+                                                 "pressed_sand/summary.json",
+                                                 "thesis_code/summary.json"};
   return files;
 }
 
@@ -22,6 +30,12 @@ std::string schema_markdown(std::string_view file) {
     return csv_markdown(passes_columns());
   if (file == "history.csv")
     return csv_markdown(history_columns());
+  if (file == "thesis_code/summary.json")
+    return summary_markdown(thesis_code_summary_keys());
+  if (file == "pressed_sand/summary.json")
+    return summary_markdown(pressed_sand_summary_keys());
+  if (file == "sites.csv")
+    return csv_markdown(sites_columns());
   if (file == "summary.json")
     return g65_summary_markdown();
   if (file == "lattice.vtu")

@@ -7,7 +7,7 @@
 #include "msdm_reports/atomic_file.hpp"
 #include "msdm_reports/lattice_vtu.hpp"
 #include "msdm_reports/output_folder.hpp"
-#include "msdm_reports/site_csv.hpp"
+#include "sites_table.hpp"
 #include "summary_json.hpp"
 #include "terminal_progress.hpp"
 
@@ -38,7 +38,7 @@ int run_pressed_sand(const PressedSandCase& c, const RunOptions& opt) {
   const auto t_out0 = Clock::now();
   std::filesystem::create_directories(opt.out);
   const Lattice& lat = prob.lattice;
-  reports::write_site_csv(opt.out / "sites.csv", lat, res.site_strain);
+  write_sites_csv(opt.out / "sites.csv", lat, res.site_strain);
   reports::write_lattice_vtu(opt.out / "lattice.vtu", lat, res.site_strain, res.cell_strain);
   const double t_out = seconds_since(t_out0);
 

@@ -1,8 +1,10 @@
 #include "msdm_runner/summary_schema.hpp"
 
+#include <algorithm>
 #include <fmt/format.h>
 #include <map>
 #include <set>
+#include <tuple>
 
 namespace msdm::runner {
 
@@ -13,8 +15,8 @@ using json = nlohmann::json;
 // The value types a key may hold.
 constexpr std::string_view kString = "string", kNumber = "number", kInteger = "integer",
                            kBoolean = "boolean", kNumberOrNull = "number or null",
-                           kIntegers = "integers", kStrings = "strings", kObject = "object",
-                           kObjects = "array of objects";
+                           kIntegers = "integers", kNumbers = "numbers", kStrings = "strings",
+                           kObject = "object", kObjects = "array of objects";
 
 bool has_type(const json& v, std::string_view type) {
   auto all = [&](auto pred) {
@@ -37,6 +39,8 @@ bool has_type(const json& v, std::string_view type) {
     return v.is_number() || v.is_null();
   if (type == kIntegers)
     return all([](const json& e) { return e.is_number_integer(); });
+  if (type == kNumbers)
+    return all([](const json& e) { return e.is_number(); });
   if (type == kStrings)
     return all([](const json& e) { return e.is_string(); });
   if (type == kObject)
@@ -215,17 +219,243 @@ const std::vector<JsonKey>& g65_summary_keys() {
   return keys;
 }
 
+namespace {
+// constants_json()'s keys under 'prefix'.
+void add_constants(std::vector<JsonKey>& keys, const std::string& prefix,
+                   std::string_view meaning) {
+  keys.push_back({prefix, kObject, "", meaning, KeyScope::every});
+  for (const auto& [name, unit, what] :
+       std::vector<std::tuple<const char*, std::string_view, std::string_view>>{
+           {"C11_Pa", "Pa", "stiffness C11"},
+           {"C12_Pa", "Pa", "stiffness C12"},
+           {"C44_Pa", "Pa", "shear stiffness C44"},
+           {"E_Pa", "Pa", "in-plane Young's modulus"},
+           {"nu", "", "in-plane Poisson ratio"},
+           {"isotropy_ratio", "", "2 C44 / (C11 - C12); 1 for an isotropic lattice"}})
+    keys.push_back({prefix + "." + name, kNumber, unit, what, KeyScope::every});
+}
+
+std::vector<JsonKey> declare_pressed_sand() {
+  std::vector<JsonKey> k = {
+      {"tool", kString, "", "`msdm run`"},
+      {"version", kString, "", "msdm version and commit"},
+      {"problem", kString, "", "`pressed_sand`"},
+      {"case_file", kString, "", "the case file as given"},
+      {"materials_file", kString, "", "the materials table the case read"},
+      {"inputs", kObject, "", "the case file as read, as JSON", KeyScope::open},
+      {"threads", kInteger, "", "OpenMP threads the run used"},
+      {"lattice", kObject, "", "the resolved lattice"},
+      {"lattice.stencil", kString, "", "`moore` or `von_neumann`"},
+      {"lattice.plane", kString, "", "`strain` or `stress`"},
+      {"lattice.surface", kString, "", "free-surface rule: `uniform` or `node_based`"},
+      {"lattice.spacing_m", kNumber, "m", "site spacing l0"},
+      {"lattice.thickness_m", kNumber, "m", "out-of-plane thickness t"},
+      {"lattice.refine", kInteger, "", "refinement (spacing divided by it)"},
+      {"lattice.block_sites", kIntegers, "", "[nx, ny] of the block"},
+      {"lattice.grain_sites", kInteger, "", "grain edge in sites"},
+      {"lattice.sites", kInteger, "", "sites in the lattice (block and grain)"},
+      {"lattice.bytes_per_site", kNumber, "B", "memory per site"},
+      {"lattice.bond_classes", kObjects, "", "one entry per bond class"},
+      {"lattice.bond_classes[].unlike", kBoolean, "", "a bond between two phases"},
+      {"lattice.bond_classes[].L_m", kNumber, "m", "rest length"},
+      {"lattice.bond_classes[].k_e_N_m", kNumber, "N/m", "elastic stiffness"},
+      {"lattice.bond_classes[].k_p_N_m", kNumber, "N/m", "loading tangent past yield"},
+      {"lattice.bond_classes[].H_N_m", kNumber, "N/m",
+       "isotropic hardening modulus per unit plastic stretch"},
+      {"lattice.bond_classes[].f_y0_N", kNumberOrNull, "N", "initial yield force (null: none)"},
+      {"lattice.bond_classes[].eps_f", kNumberOrNull, "",
+       "failure strain (unlike bonds: the matrix half's; null: never)"},
+      {"lattice.bond_classes[].eps_cf", kNumberOrNull, "",
+       "unlike bonds: the particle half's failure strain (null: never)"},
+      {"lattice.bond_classes[].k_c_N_m", kNumber, "N/m",
+       "stiffness of the particle half (unlike bonds)"},
+      {"lattice.bond_classes[].f_interface_N", kNumberOrNull, "N",
+       "interface cohesive strength (null: none)"},
+      {"materials", kObject, "", "the two materials"},
+      {"materials.block", kObject, "", "the block's material"},
+  };
+  add_material(k, "materials.block");
+  k.push_back({"materials.grain", kObject, "", "the grain's material", KeyScope::every});
+  add_material(k, "materials.grain");
+  k.push_back({"effective_constants_block", kObject, "",
+               "the block's elastic constants (docs/decisions.md)", KeyScope::every});
+  add_constants(k, "effective_constants_block.analytic", "from the bond constants, in closed form");
+  add_constants(k, "effective_constants_block.measured",
+                "measured on a lattice patch under small homogeneous strains");
+  const std::vector<JsonKey> rest = {
+      {"load", kObject, "", "the load on the grain"},
+      {"load.force_N", kNumber, "N", "force pressing the grain down"},
+      {"load.grain_guided", kBoolean, "", "the grain moves vertically only"},
+      {"solver", kObject, "", "the static solve"},
+      {"solver.method", kString, "", "the solver, in words"},
+      {"solver.tolerance", kNumber, "", "target residual over the load"},
+      {"solver.dt_s", kNumber, "s", "pseudo time step"},
+      {"solver.dt_critical_s", kNumber, "s", "stable limit 2 / omega_max"},
+      {"solver.iterations", kInteger, "", "relaxation iterations"},
+      {"solver.residual_N", kNumber, "N", "final out-of-balance force"},
+      {"solver.relative_residual", kNumber, "", "final residual over the load"},
+      {"solver.converged", kBoolean, "", "whether the tolerance was reached"},
+      {"solver.failure", kString, "", "why it stopped early (empty when it did not)"},
+      {"solver.contacts", kInteger, "", "grain-block contacts at the end"},
+      {"solver.broken_bonds", kInteger, "", "bonds that failed"},
+      {"results", kObject, "", "the static state"},
+      {"results.reaction_N", kNumber, "N", "support reaction (equals the load when converged)"},
+      {"results.min_tr_eps", kNumber, "", "smallest tr(eps) in the block"},
+      {"results.min_tr_eps_at_m", kNumbers, "m", "[X, Y] (reference position) where it is"},
+      {"results.max_tr_eps", kNumber, "", "largest tr(eps) in the block"},
+      {"results.yielded_bonds", kInteger, "", "bonds past their yield force"},
+      {"timings_s", kObject, "", "wall times"},
+      {"timings_s.build", kNumber, "s", "building the lattice"},
+      {"timings_s.solve", kNumber, "s", "the relaxation"},
+      {"timings_s.output", kNumber, "s", "writing sites.csv and lattice.vtu"},
+      {"files", kStrings, "", "the files the run wrote into its folder"},
+  };
+  k.insert(k.end(), rest.begin(), rest.end());
+  return k;
+}
+} // namespace
+
+namespace {
+// The replica writes a rubber-wheel summary's frame (the keys a reader of sweep.csv needs, taken
+// from the g65 declaration by path) and its own block: the program's inputs and counts.
+std::vector<JsonKey> declare_thesis_code() {
+  static const std::vector<std::string> shared = {"tool",
+                                                  "version",
+                                                  "problem",
+                                                  "case_file",
+                                                  "materials_file",
+                                                  "run",
+                                                  "swept",
+                                                  "inputs",
+                                                  "threads",
+                                                  "specimen",
+                                                  "lattice",
+                                                  "lattice.stencil",
+                                                  "lattice.specimen_sites",
+                                                  "lattice.grain_sites",
+                                                  "wheel",
+                                                  "wheel.relative_load",
+                                                  "time",
+                                                  "time.steps",
+                                                  "diagnostics",
+                                                  "wear",
+                                                  "wear.worn_sites",
+                                                  "wear.worn_isolated_sites",
+                                                  "wear.above_surface_sites",
+                                                  "wear.mean_sand_damage_pct",
+                                                  "wear.failed_bonds",
+                                                  "wear.failed_bonds.matrix",
+                                                  "wear.failed_bonds.particle",
+                                                  "wear.failed_bonds.interface",
+                                                  "microstructure",
+                                                  "microstructure.reinforcement",
+                                                  "microstructure.fraction_asked",
+                                                  "microstructure.fraction_achieved",
+                                                  "microstructure.particle_sites",
+                                                  "microstructure.interface_strength_Pa",
+                                                  "microstructure.seed",
+                                                  "seed",
+                                                  "timings_s",
+                                                  "timings_s.total",
+                                                  "files"};
+  std::vector<JsonKey> k;
+  for (const JsonKey& g : g65_summary_keys())
+    if (std::find(shared.begin(), shared.end(), g.path) != shared.end() ||
+        g.path.rfind("specimen.", 0) == 0)
+      k.push_back(g);
+  const std::vector<JsonKey> own = {
+      {"preset", kString, "", "`thesis_code`"},
+      {"calibration", kObject, "", "the program's units"},
+      {"calibration.preset", kString, "", "`thesis_code`"},
+      {"calibration.units", kString, "", "the program's units, in words"},
+      {"calibration.input_line", kString, "", "the program's input line"},
+      {"calibration.note", kString, "", "what the replica is"},
+      {"thesis_code", kObject, "", "the program's inputs, switches and counts (thesis_code.md)"},
+      {"thesis_code.input_line", kString, "", "Eem Epm Km Kmf Ro as the program reads them"},
+      {"thesis_code.Eem", kNumber, "100 GPa", "metal bond stiffness, elastic (E / 100 GPa)"},
+      {"thesis_code.Epm", kNumber, "100 GPa", "metal bond stiffness past yield"},
+      {"thesis_code.Km", kNumber, "bond lengths", "bond length at yield, 1 + sigma_y / E"},
+      {"thesis_code.Kmf", kNumber, "bond lengths", "bond length at fracture, 1 + eps_f"},
+      {"thesis_code.Ro", kNumber, "g/cm^3", "density"},
+      {"thesis_code.relative_load", kNumber, "", "the wheel load over the reference load"},
+      {"thesis_code.ad", kNumber, "columns", "contact half-width round(29 sqrt(Fnn))"},
+      {"thesis_code.qq", kNumber, "column", "entry column round(O + ad)"},
+      {"thesis_code.qq1", kNumber, "column", "exit column round(O - ad)"},
+      {"thesis_code.peak_load", kNumber, "program units",
+       "Fm, the grain load at the contact centre"},
+      {"thesis_code.switches", kObject, "", "each slip switch's value (thesis_code.md section 12)"},
+      {"thesis_code.switches.Q1", kString, "", "switch Q1"},
+      {"thesis_code.switches.Q2", kString, "", "switch Q2"},
+      {"thesis_code.switches.Q3", kString, "", "switch Q3"},
+      {"thesis_code.switches.Q4", kString, "", "switch Q4"},
+      {"thesis_code.switches.Q5", kString, "", "switch Q5"},
+      {"thesis_code.switches.Q6", kString, "", "switch Q6"},
+      {"thesis_code.switches.Q7", kString, "", "switch Q7"},
+      {"thesis_code.switches.Q8", kString, "", "switch Q8"},
+      {"thesis_code.switches.Q9", kString, "", "switch Q9"},
+      {"thesis_code.switches.Q10", kString, "", "switch Q10"},
+      {"thesis_code.switches.Q11", kString, "", "switch Q11"},
+      {"thesis_code.switches.Q12", kString, "", "switch Q12"},
+      {"thesis_code.switches.Q6_threshold", kNumber, "", "Q6's threshold (Q6 = threshold)"},
+      {"thesis_code.switches.particles", kInteger, "", "grains the program releases"},
+      {"thesis_code.switches.all_literal", kBoolean, "", "every switch at its literal value"},
+      {"thesis_code.ed", kInteger, "sites", "the program's wear count (section 9)"},
+      {"thesis_code.kk", kInteger, "sites", "sites deleted for rising above the surface"},
+      {"thesis_code.sand_steps", kInteger, "", "completed sand steps"},
+      {"thesis_code.metal_substeps", kInteger, "", "metal sub-steps taken (section 13)"},
+      {"thesis_code.particles_released", kInteger, "", "grains released by the end"},
+      {"thesis_code.t", kNumber, "program units", "the program's time at the end"},
+      {"thesis_code.end", kString, "", "how the run ended: E1, E2 or step limit"},
+      {"thesis_code.isolated_sites_whole_specimen", kInteger, "sites",
+       "sites with all four bonds broken, anywhere (ed with Q5 = whole)"},
+      {"thesis_code.cluster_sites", kInteger, "sites",
+       "live sites cut off from the fixed boundary by broken bonds"},
+      {"lattice.spacing_m", kNumber, "l0", "1: the program's unit length"},
+      {"lattice.grains", kInteger, "", "grains the program releases"},
+      {"wheel.speed_m_s", kNumber, "l0 per time unit", "the program's grain speed"},
+      {"time.dt_s", kNumber, "time unit", "the program's step, 1/400"},
+      {"diagnostics.ke_ie_ratio", kNumberOrNull, "", "null: the replica computes no energies"},
+      {"diagnostics.speed_over_wave_speed", kNumberOrNull, "", "null, as ke_ie_ratio"},
+      {"wear.count", kString, "", "how worn sites are counted (the program's ed, switch Q5)"},
+      {"wear.cluster_sites", kInteger, "sites", "as thesis_code.cluster_sites"},
+      {"wear.volume_loss_mm3", kNumber, "sites", "ed, under the column the sweeps read"},
+      {"wear.volume_unit", kString, "", "sites (the program's ed)"},
+  };
+  k.insert(k.end(), own.begin(), own.end());
+  return k;
+}
+} // namespace
+
+const std::vector<JsonKey>& thesis_code_summary_keys() {
+  static const std::vector<JsonKey> keys = declare_thesis_code();
+  return keys;
+}
+
+const std::vector<JsonKey>& pressed_sand_summary_keys() {
+  static const std::vector<JsonKey> keys = declare_pressed_sand();
+  return keys;
+}
+
 std::string g65_summary_markdown() {
+  return summary_markdown(g65_summary_keys());
+}
+
+std::string summary_markdown(const std::vector<JsonKey>& keys) {
   std::string md = "| key | type | unit | written by | meaning |\n|---|---|---|---|---|\n";
-  for (const JsonKey& k : g65_summary_keys())
+  for (const JsonKey& k : keys)
     md += fmt::format("| `{}` | {} | {} | {} | {} |\n", k.path, k.type,
                       k.unit.empty() ? "-" : k.unit, scope_text(k.scope), k.meaning);
   return md;
 }
 
 std::vector<std::string> check_summary_keys(const nlohmann::json& summary, Preset preset) {
+  return check_summary_keys(summary, g65_summary_keys(), preset);
+}
+
+std::vector<std::string> check_summary_keys(const nlohmann::json& summary,
+                                            const std::vector<JsonKey>& keys, Preset preset) {
   std::map<std::string, const JsonKey*> declared;
-  for (const JsonKey& k : g65_summary_keys())
+  for (const JsonKey& k : keys)
     declared[k.path] = &k;
   const KeyScope other = preset == Preset::thesis ? KeyScope::physical : KeyScope::thesis;
   std::vector<std::string> problems;
@@ -261,7 +491,7 @@ std::vector<std::string> check_summary_keys(const nlohmann::json& summary, Prese
     }
   };
   visit(visit, summary, "");
-  for (const JsonKey& k : g65_summary_keys()) {
+  for (const JsonKey& k : keys) {
     if (seen.count(k.path) || k.scope == other)
       continue;
     bool under_empty = false;

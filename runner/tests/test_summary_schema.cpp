@@ -1,7 +1,9 @@
 // summary.json of a rubber-wheel run holds exactly the declared keys
 // (runner/src/summary_schema.cpp) with their declared types, for both presets; and the check finds
 // what is wrong with a file that is not as declared.
+#include "msdm/case_spec.hpp"
 #include "msdm_runner/run_g65.hpp"
+#include "msdm_runner/run_pressed_sand.hpp"
 #include "msdm_runner/summary_schema.hpp"
 
 #include <filesystem>
@@ -72,6 +74,37 @@ relative_load = 0.25
 TEST(SummarySchema, PhysicalRunWritesTheDeclaredKeys) {
   const nlohmann::json s = run_summary("physical", kPhysicalCase);
   EXPECT_EQ(joined(check_summary_keys(s, Preset::physical)), "");
+}
+
+// The shipped pressed-sand case: its summary.json against pressed_sand_summary_keys().
+TEST(SummarySchema, PressedSandRunWritesTheDeclaredKeys) {
+  const fs::path out = fs::temp_directory_path() / "msdm_summary_schema_pressed_sand";
+  fs::remove_all(out);
+  RunOptions opt;
+  opt.out = out;
+  opt.quiet = true;
+  ASSERT_EQ(
+      run_pressed_sand(read_case(MSDM_SOURCE_DIR "/cases/pressed_sand.toml").pressed_sand, opt), 0);
+  std::ifstream in(out / "summary.json");
+  std::ostringstream text;
+  text << in.rdbuf();
+  const nlohmann::json s = nlohmann::json::parse(text.str());
+  EXPECT_EQ(joined(check_summary_keys(s, pressed_sand_summary_keys(), Preset::physical)), "");
+  // And it is not a rubber-wheel summary: the g65 declaration finds what differs.
+  EXPECT_NE(joined(check_summary_keys(s, Preset::physical)), "");
+}
+
+// The thesis-code replica (one literal run at relative load 1) against its own declaration.
+TEST(SummarySchema, ThesisCodeReplicaWritesTheDeclaredKeys) {
+  const nlohmann::json s = run_summary("thesis_code", R"(problem = "g65"
+preset = "thesis_code"
+materials = "{materials}"
+[specimen]
+material = "Cu110"
+[wheel]
+relative_load = 1.0
+)");
+  EXPECT_EQ(joined(check_summary_keys(s, thesis_code_summary_keys(), Preset::thesis_code)), "");
 }
 
 TEST(SummarySchema, ThesisPresetRunWritesTheDeclaredKeys) {

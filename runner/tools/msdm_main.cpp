@@ -78,7 +78,11 @@ int main(int argc, char** argv) {
   std::string schema_file;
   auto* schema = app.add_subcommand(
       "schema", "print an output file's columns or keys (name, unit, meaning) as a Markdown table");
-  schema->add_option("file", schema_file, "the output file")
+  schema
+      ->add_option("file", schema_file,
+                   "the output file (summary.json: a rubber-wheel run's; "
+                   "pressed_sand/summary.json: a pressed-sand run's; "
+                   "thesis_code/summary.json: a thesis-code replica run's)")
       ->required()
       ->check(CLI::IsMember(runner::schema_files()));
 

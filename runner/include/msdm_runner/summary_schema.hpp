@@ -24,14 +24,22 @@ struct JsonKey {
 };
 
 const std::vector<JsonKey>& g65_summary_keys();
+// A pressed-sand run's summary.json (every key written by every run).
+const std::vector<JsonKey>& pressed_sand_summary_keys();
+// A thesis-code replica run's summary.json (preset "thesis_code").
+const std::vector<JsonKey>& thesis_code_summary_keys();
 
-// The Markdown table of g65_summary_keys().
+// The Markdown table of a declaration, and of g65_summary_keys().
+std::string summary_markdown(const std::vector<JsonKey>& keys);
 std::string g65_summary_markdown();
 
 // The paths in a summary (objects by key, arrays of objects as [] over all their elements;
 // below an open key nothing), and what is wrong with them against the declaration for a run of
 // 'preset': an undeclared key, a declared one missing, or a value of another type. Empty when
 // the file is as declared.
+std::vector<std::string> check_summary_keys(const nlohmann::json& summary,
+                                            const std::vector<JsonKey>& keys, Preset preset);
+// Against g65_summary_keys().
 std::vector<std::string> check_summary_keys(const nlohmann::json& summary, Preset preset);
 
 } // namespace msdm::runner
