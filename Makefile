@@ -7,7 +7,7 @@ OUT   ?= $(BUILD)/runs/validation
 XVFB  := $(shell command -v xvfb-run >/dev/null 2>&1 && [ -z "$$DISPLAY" ] && echo "xvfb-run -a")
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DMSDM_WERROR=ON -DMSDM_NATIVE=ON
 
-.PHONY: deps configure build test test-all demo figures robustness bench format clean
+.PHONY: deps configure build test test-all demo figures robustness wear-final bench format clean
 
 deps:
 	@scripts/install-deps.sh
@@ -45,6 +45,10 @@ figures: build
 robustness: build
 	$(BUILD)/validation/msdm-validate wear --suite validation/wear_suite_robust.toml \
 	  --gates validation/wear_gates_robust.toml --out $(OUT)/robustness
+
+wear-final: build
+	$(BUILD)/validation/msdm-validate wear --suite validation/wear_suite_final.toml \
+	  --gates validation/wear_gates_final.toml --out $(OUT)/wear_final --jobs 2 --resume
 
 bench: build
 	bench/run_engine_bench.sh $(BUILD)

@@ -22,9 +22,10 @@ namespace fs = std::filesystem;
 WearSuiteSpec read_wear_suite(const std::string& path) {
   const toml::table root_table = parse_toml_file(path);
   TomlReader root(root_table, path, "", 1);
-  root.allow({"sweep", "claim", "robustness"});
+  root.allow({"sweep", "claim", "robustness", "measure"});
   WearSuiteSpec s;
   s.file = path;
+  s.measure = root.choice("measure", "volume_loss", {"volume_loss", "wear_rate"});
   const fs::path dir = fs::path(path).parent_path();
   auto tables = [&](const char* key) { return array_of_tables(root_table, root, key); };
   std::set<std::string> sweep_names;
@@ -70,7 +71,8 @@ WearSuiteSpec read_wear_suite(const std::string& path) {
   if (rb.has("seeds"))
     for (const TomlReader::ArrayItem& item : rb.array_items("seeds"))
       s.robustness_seeds.push_back(rb.item_reader(item).integer("seeds", 0, 1L << 62));
-  s.robustness_dt_factor = rb.number("dt_factor", 0.5, Range::open(0.0, 1.0));
+  s.robustness_dt_factor =
+      rb.number("dt_factor", 0.5, Range::open_closed(0.0, 1.0, "1 leaves the dt variant out"));
   return s;
 }
 
@@ -306,13 +308,44 @@ bool archard_rows(const std::vector<SweepRow>& rows, std::vector<SweepRow>& out)
 
 } // namespace
 
+namespace {
+// Per series and point (in mean_series's order): the standard uncertainty of the point's mean
+// from its runs' own 95 % half-widths; infinite where a run has none.
+std::map<std::string, std::vector<double>> within_run_u(const WearClaimSpec& c,
+                                                        const std::vector<SweepRow>& rows,
+                                                        const std::string& ci_column) {
+  std::map<std::string, std::map<double, std::vector<double>>> pts;
+  for (const SweepRow& r : rows) {
+    const std::string m = r.text(c.series);
+    if (std::find(c.materials.begin(), c.materials.end(), m) == c.materials.end())
+      continue;
+    const double u = r.text(ci_column).empty() ? INFINITY : r.number(ci_column) / 1.96;
+    pts[m][r.number(c.across)].push_back(u);
+  }
+  std::map<std::string, std::vector<double>> out;
+  for (const auto& [m, by_x] : pts)
+    for (const auto& [x, us] : by_x) {
+      double ss = 0.0;
+      for (double u : us)
+        ss += u * u;
+      out[m].push_back(std::sqrt(ss) / double(us.size()));
+    }
+  return out;
+}
+} // namespace
+
 std::map<std::string, std::vector<Uncertain>>
 uncertain_series(const WearClaimSpec& c,
                  const std::vector<const std::vector<SweepRow>*>& replicates,
-                 const std::vector<SweepRow>* dt_variant, const std::string& column) {
+                 const std::vector<SweepRow>* dt_variant, const std::string& column,
+                 const std::string& ci_column) {
   std::vector<std::map<std::string, MeanSeries>> reps;
-  for (const std::vector<SweepRow>* r : replicates)
+  std::vector<std::map<std::string, std::vector<double>>> within;
+  for (const std::vector<SweepRow>* r : replicates) {
     reps.push_back(mean_series(c, *r, column));
+    if (!ci_column.empty())
+      within.push_back(within_run_u(c, *r, ci_column));
+  }
   std::map<std::string, MeanSeries> dt;
   if (dt_variant)
     dt = mean_series(c, *dt_variant, column);
@@ -334,6 +367,15 @@ uncertain_series(const WearClaimSpec& c,
         p.u_stat = base.sd[i] / std::sqrt(double(base.n[i]));
       else
         p.u_stat = INFINITY;
+      if (!within.empty()) {
+        // The within-run uncertainty of the mean over replicates; the replicates' scatter
+        // (when there are several) can only add to what one run's interval says.
+        double uw = 0.0;
+        for (const auto& w : within)
+          uw += w.at(m).at(i) * w.at(m).at(i);
+        uw = std::sqrt(uw) / R;
+        p.u_stat = reps.size() > 1 || base.n[i] > 1 ? std::max(p.u_stat, uw) : uw;
+      }
       if (dt_variant)
         p.u_num = std::abs(dt.at(m).y.at(i) - base.y[i]);
       u.push_back(p);
@@ -462,8 +504,9 @@ WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions
     if (robust_sweeps.count(sw.name)) {
       for (long s : spec.robustness_seeds)
         vs.push_back({fmt::format("seed {}", s), fmt::format("{}_seed{}", sw.name, s), s, 1.0});
-      vs.push_back({fmt::format("dt x {:g}", spec.robustness_dt_factor), sw.name + "_dt", 0,
-                    spec.robustness_dt_factor});
+      if (spec.robustness_dt_factor < 1.0)
+        vs.push_back({fmt::format("dt x {:g}", spec.robustness_dt_factor), sw.name + "_dt", 0,
+                      spec.robustness_dt_factor});
     }
     for (const Variant& v : vs) {
       data[v.folder] = runner::run_sweep(
@@ -489,12 +532,14 @@ WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions
     for (const Variant& v : vs) {
       if (v.label != "base" && !c.robustness)
         continue;
-      ClaimOutcome o = check_claim(c, data.at(v.folder), "volume_loss");
+      ClaimOutcome o = check_claim(c, data.at(v.folder), spec.measure);
       o.variant = v.label;
       if (v.label == "base") {
         // With uncertainty: the base and the seed variants are replicates, dt the numerics.
-        const std::string column =
-            c.check == "sand_hardness" ? "mean_sand_damage_pct" : std::string("volume_loss");
+        const bool sand = c.check == "sand_hardness";
+        const std::string column = sand ? "mean_sand_damage_pct" : spec.measure;
+        const std::string ci_column =
+            !sand && spec.measure == "wear_rate" ? "wear_rate_ci95_half" : "";
         std::vector<const std::vector<SweepRow>*> reps{&data.at(v.folder)};
         const std::vector<SweepRow>* dt_rows = nullptr;
         if (c.robustness)
@@ -509,9 +554,23 @@ WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions
           o.p_claim = NAN;
           o.detail_u = "nothing wore";
         } else {
-          const auto us = uncertain_series(c, reps, dt_rows, column);
+          const auto us = uncertain_series(c, reps, dt_rows, column, ci_column);
           judge_with_uncertainty(c, us, mean_series(c, data.at(v.folder), column).begin()->second.x,
                                  o);
+          if (!ci_column.empty()) {
+            // A rate from passes that never settled is a number with a caveat: say how many.
+            int runs = 0, unsettled = 0;
+            for (const auto* rows : reps)
+              for (const SweepRow& r : *rows)
+                if (std::find(c.materials.begin(), c.materials.end(), r.text(c.series)) !=
+                    c.materials.end()) {
+                  ++runs;
+                  unsettled += r.text("wear_rate_stationary") == "0";
+                }
+            o.detail_u +=
+                fmt::format("; {} of {} runs not stationary after the run-in", unsettled, runs);
+            o.metrics["runs_not_stationary"] = unsettled;
+          }
         }
         res.metrics[key + ".verdict_u_holds"] = o.verdict_u == Verdict::holds ? 1.0 : 0.0;
         if (std::isfinite(o.p_claim))

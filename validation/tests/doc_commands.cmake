@@ -57,7 +57,7 @@ endforeach()
 
 # Reduce the rubber-wheel cases (not cases/g65/ci/, already small, nor the replica's, nor the
 # strain suite's wheel snapshot: its inputs are not reduced).
-file(GLOB g65_cases ${W}/cases/g65/*.toml)
+file(GLOB g65_cases ${W}/cases/g65/*.toml ${W}/cases/g65/final/*.toml)
 foreach(f IN LISTS g65_cases)
   if(f MATCHES "/snapshot_[^/]*$")
     continue()

@@ -1,11 +1,14 @@
 // Rank statistics against hand-computed values, and the wear claims on synthetic sweep tables
 // (a claim must hold where the data say so and fail where they do not).
 
+#include "msdm/input_error.hpp"
 #include "msdm_validation/rank_stats.hpp"
 #include "msdm_validation/wear_suite.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fmt/format.h>
+#include <fstream>
 #include <gtest/gtest.h>
 
 namespace msdm::validation {
@@ -154,6 +157,88 @@ TEST(WearChecks, MeansOverSeedsSeriesColumnAndMonotone) {
   EXPECT_FALSE(o.holds) << o.detail;
   rises.monotone = false;
   EXPECT_TRUE(check_claim(rises, rows, "volume_loss").holds);
+}
+
+// Steady-state rates judged with each run's own interval (measure = "wear_rate"): one run per
+// point is enough for a finite u_stat, replicates' scatter can only add to it, and a run without
+// an interval leaves its point unresolved.
+std::vector<SweepRow> rate_table(const std::vector<double>& rate_A,
+                                 const std::vector<double>& rate_B, const std::string& ci95_half) {
+  std::vector<SweepRow> rows;
+  const std::vector<double> loads{50, 100};
+  for (std::size_t i = 0; i < loads.size(); ++i)
+    for (const auto& [m, r] : {std::pair{"A", rate_A[i]}, std::pair{"B", rate_B[i]}})
+      rows.push_back({{"run", fmt::format("{}_{}", m, loads[i])},
+                      {"material", m},
+                      {"load_N", fmt::format("{}", loads[i])},
+                      {"wear_rate", fmt::format("{:.17g}", r)},
+                      {"wear_rate_ci95_half", ci95_half},
+                      {"wear_rate_stationary", "1"},
+                      {"status", "done"}});
+  return rows;
+}
+
+TEST(WearChecks, RatesCarryTheirRunsIntervals) {
+  const WearClaimSpec rank{"r", "s", "ranking", "load_N", {"A", "B"}};
+  const auto narrow = rate_table({2.0, 2.2}, {1.0, 1.1}, "0.196");
+  const auto s = uncertain_series(rank, {&narrow}, nullptr, "wear_rate", "wear_rate_ci95_half");
+  ASSERT_EQ(s.at("A").size(), 2u);
+  EXPECT_NEAR(s.at("A")[0].value, 2.0, 1e-15);
+  EXPECT_NEAR(s.at("A")[0].u_stat, 0.1, 1e-12); // 0.196 / 1.96
+  EXPECT_EQ(s.at("A")[0].u_num, 0.0);
+  // Without the interval column a single run has no scatter estimate.
+  EXPECT_TRUE(
+      std::isinf(uncertain_series(rank, {&narrow}, nullptr, "wear_rate").at("A")[0].u_stat));
+
+  ClaimOutcome o;
+  judge_with_uncertainty(rank, s, {50, 100}, o);
+  EXPECT_EQ(o.verdict_u, Verdict::holds) << o.detail_u;
+  // The same means inside wide intervals: unresolved, not "holds" and not "does not hold".
+  const auto wide = rate_table({2.0, 2.2}, {1.0, 1.1}, "3.0");
+  judge_with_uncertainty(
+      rank, uncertain_series(rank, {&wide}, nullptr, "wear_rate", "wear_rate_ci95_half"), {50, 100},
+      o);
+  EXPECT_EQ(o.verdict_u, Verdict::unresolved) << o.detail_u;
+  // The claimed order reversed beyond the intervals: does not hold.
+  const auto reversed = rate_table({1.0, 1.1}, {2.0, 2.2}, "0.196");
+  judge_with_uncertainty(
+      rank, uncertain_series(rank, {&reversed}, nullptr, "wear_rate", "wear_rate_ci95_half"),
+      {50, 100}, o);
+  EXPECT_EQ(o.verdict_u, Verdict::does_not_hold) << o.detail_u;
+  // A run too short for an interval: its point's u_stat is infinite.
+  const auto none = rate_table({2.0, 2.2}, {1.0, 1.1}, "");
+  EXPECT_TRUE(
+      std::isinf(uncertain_series(rank, {&none}, nullptr, "wear_rate", "wear_rate_ci95_half")
+                     .at("B")[1]
+                     .u_stat));
+
+  // Two replicates: the mean, and the larger of the replicates' standard error (here
+  // |2.0 - 3.0| / 2 = 0.5) and the runs' own uncertainty of the mean (0.1 / sqrt(2)).
+  const auto other = rate_table({3.0, 2.2}, {1.0, 1.1}, "0.196");
+  const auto two =
+      uncertain_series(rank, {&narrow, &other}, nullptr, "wear_rate", "wear_rate_ci95_half");
+  EXPECT_NEAR(two.at("A")[0].value, 2.5, 1e-15);
+  EXPECT_NEAR(two.at("A")[0].u_stat, 0.5, 1e-12);
+  EXPECT_NEAR(two.at("A")[1].u_stat, 0.1 / std::sqrt(2.0), 1e-12); // replicates agree exactly
+}
+
+// The shipped final-numerics suite reads as wear_rate; an unknown measure is refused by name.
+TEST(WearChecks, SuiteMeasureIsReadAndChecked) {
+  const std::string src = MSDM_SOURCE_DIR;
+  EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_final.toml").measure, "wear_rate");
+  EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_ci.toml").measure, "volume_loss");
+  const std::filesystem::path bad =
+      std::filesystem::temp_directory_path() / "msdm_suite_bad_measure.toml";
+  std::ofstream(bad) << "measure = \"wear_depth\"\n[[sweep]]\nname = \"s\"\ncase = \"" << src
+                     << "/cases/g65/ch5_loads.toml\"\n";
+  try {
+    read_wear_suite(bad.string());
+    ADD_FAILURE() << "an unknown measure was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("measure"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("wear_rate"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(bad);
 }
 
 } // namespace

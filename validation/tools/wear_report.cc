@@ -32,10 +32,15 @@ int write_wear_report(const WearSuiteSpec& spec, const WearSuiteResult& res,
     gates = evaluate_gates(read_gates(gates_file), res.metrics);
 
   std::string md = "# MSDM wear against the thesis's findings\n\n";
-  md += "Claims: cases/experiments/findings.csv. Checks: docs/g65.md. Each claim is evaluated on "
-        "the volume loss of its sweep (sand damage for sand_hardness); robustness re-runs the "
-        "sweep with other seeds and a smaller dt; Archard is wear ~ load / hardness (HRC of "
-        "Table 5-1).\n\nCalibration (one global set, docs/g65.md):\n\n";
+  md += fmt::format(
+      "Claims: cases/experiments/findings.csv. Checks: docs/g65.md. Each claim is evaluated on "
+      "{} of its sweep (sand damage for sand_hardness); robustness re-runs the sweep with other "
+      "seeds and a smaller dt; Archard is wear ~ load / hardness (HRC of Table 5-1).\n\n"
+      "Calibration (one global set, docs/g65.md):\n\n",
+      spec.measure == "wear_rate"
+          ? "the steady-state wear rate (mm^3/m, after the run-in; each run's 95 % interval is "
+            "its statistical uncertainty)"
+          : "the volume loss");
   for (const std::string& l : res.calibration_lines)
     md += "- " + l + "\n";
   md += "Two verdicts per claim: on the point values as before, and with uncertainty (replicates: "
@@ -47,6 +52,7 @@ int write_wear_report(const WearSuiteSpec& spec, const WearSuiteResult& res,
                     "detail,detail_with_uncertainty\n";
   nlohmann::json js = {{"tool", "msdm-validate wear"},
                        {"suite", spec.file},
+                       {"measure", spec.measure},
                        {"calibration", res.calibration_lines},
                        {"seconds", seconds}};
   nlohmann::json claims = nlohmann::json::array();
