@@ -1,6 +1,23 @@
 # docs/outputs.md's column tables are the writers' own declarations: each
-# "<!-- schema: FILE -->" block must equal `msdm schema FILE`. Run with -DMSDM=... -DSRC=...
+# "<!-- schema: FILE -->" block must equal `msdm schema FILE` (or, for a report file of
+# msdm-validate, `msdm-validate schema FILE`), and every file either tool declares has its block.
+# Run with -DMSDM=... -DVALIDATE=... -DSRC=...
+cmake_policy(SET CMP0057 NEW) # if(... IN_LIST ...)
 file(READ ${SRC}/docs/outputs.md doc)
+
+# The files a tool declares: the choices its `schema --help` offers.
+function(declared_files tool out_var)
+  execute_process(COMMAND ${tool} schema --help OUTPUT_VARIABLE help RESULT_VARIABLE rc)
+  string(REGEX MATCH "TEXT:{([^}]+)}" choices "${help}")
+  if(NOT rc EQUAL 0 OR NOT CMAKE_MATCH_1)
+    message(FATAL_ERROR "${tool} schema --help lists no files:\n${help}")
+  endif()
+  string(REPLACE "," ";" files "${CMAKE_MATCH_1}")
+  set(${out_var} ${files} PARENT_SCOPE)
+endfunction()
+declared_files(${MSDM} msdm_files)
+declared_files(${VALIDATE} validate_files)
+
 string(REGEX MATCHALL "<!-- schema: [^ ]+ -->" marks "${doc}")
 if(NOT marks)
   message(FATAL_ERROR "docs/outputs.md has no <!-- schema: FILE --> block")
@@ -16,25 +33,22 @@ foreach(mark IN LISTS marks)
     message(FATAL_ERROR "docs/outputs.md: the block for ${name} has no <!-- /schema --> end")
   endif()
   string(SUBSTRING "${rest}" 0 ${end} in_doc)
-  execute_process(COMMAND ${MSDM} schema ${name} OUTPUT_VARIABLE printed RESULT_VARIABLE rc)
+  set(tool ${MSDM})
+  if(name IN_LIST validate_files)
+    set(tool ${VALIDATE})
+  endif()
+  execute_process(COMMAND ${tool} schema ${name} OUTPUT_VARIABLE printed RESULT_VARIABLE rc)
   if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "msdm schema ${name} exited ${rc}")
+    message(FATAL_ERROR "${tool} schema ${name} exited ${rc}")
   endif()
   if(NOT in_doc STREQUAL printed)
     message(FATAL_ERROR "docs/outputs.md's table for ${name} is not what the writer declares; "
-                        "regenerate it with `msdm schema ${name}`:\n${printed}")
+                        "regenerate it with `schema ${name}`:\n${printed}")
   endif()
   message(STATUS "${name}: docs/outputs.md matches the writer's declaration")
 endforeach()
 
-# Every file `msdm schema` knows has its block here (the list is the one its --help offers).
-execute_process(COMMAND ${MSDM} schema --help OUTPUT_VARIABLE help RESULT_VARIABLE rc)
-string(REGEX MATCH "TEXT:{([^}]+)}" choices "${help}")
-if(NOT rc EQUAL 0 OR NOT CMAKE_MATCH_1)
-  message(FATAL_ERROR "msdm schema --help lists no files:\n${help}")
-endif()
-string(REPLACE "," ";" files "${CMAKE_MATCH_1}")
-foreach(f IN LISTS files)
+foreach(f IN LISTS msdm_files validate_files)
   string(FIND "${doc}" "<!-- schema: ${f} -->" at)
   if(at EQUAL -1)
     message(FATAL_ERROR "docs/outputs.md has no <!-- schema: ${f} --> block")

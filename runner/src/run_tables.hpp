@@ -2,8 +2,8 @@
 // The per-run CSV files of a rubber-wheel run, declared once (csv_table.hpp):
 // passes.csv (one row per grain pass) and history.csv (one row per wear check).
 
-#include "csv_table.hpp"
 #include "msdm/abrasion.hpp"
+#include "msdm_runner/csv_table.hpp"
 
 #include <vector>
 

@@ -3,9 +3,9 @@
 // (csv_table.hpp): the writer makes the header and the lines from the list, `msdm schema
 // sites.csv` prints it for docs/outputs.md.
 
-#include "csv_table.hpp"
 #include "msdm/lattice.hpp"
 #include "msdm/strain.hpp"
+#include "msdm_runner/csv_table.hpp"
 
 #include <filesystem>
 #include <vector>

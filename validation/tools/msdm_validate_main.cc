@@ -105,6 +105,12 @@ int main(int argc, char** argv) {
                  "results table is this)");
   summary->add_option("report", report_folder, "wear report folder (msdm-validate wear --out)")
       ->required();
+  std::string schema_file;
+  auto* schema = app.add_subcommand(
+      "schema", "print a report file's columns (name, unit, meaning) as a Markdown table");
+  schema->add_option("file", schema_file, "the report file (claims.csv: msdm-validate wear's)")
+      ->required()
+      ->check(CLI::IsMember({"claims.csv"}));
   for (auto* sc : {suite, compare}) {
     sc->add_option("--out", out, "report folder (created if missing)")->required();
     sc->add_option("--gates", gates_file,
@@ -128,6 +134,10 @@ int main(int argc, char** argv) {
     *f = shipped_file(*f);
   const auto t0 = std::chrono::steady_clock::now();
   return run_tool("msdm-validate", [&]() -> int {
+    if (*schema) {
+      fmt::print("{}", runner::csv_markdown(claims_columns()));
+      return 0;
+    }
     if (*summary) {
       fmt::print("{}", wear_verdict_table(report_folder));
       return 0;

@@ -24,6 +24,36 @@ std::string csv_cell(std::string s) {
 }
 } // namespace
 
+const std::vector<runner::CsvColumn<ClaimCsvRow>>& claims_columns() {
+  using R = ClaimCsvRow;
+  static const std::vector<runner::CsvColumn<R>> cols = {
+      {"claim", "", "findings.csv row", [](const R& r) { return r.o.id; }},
+      {"check", "", "ranking, linear, rises, falls, flat, interior_max, sand_hardness, converges",
+       [](const R& r) { return r.o.check; }},
+      {"sweep", "", "the suite's sweep the claim is checked on",
+       [](const R& r) { return r.o.sweep; }},
+      {"variant", "", "base, a robustness variant (seed s, dt x f) or Archard",
+       [](const R& r) { return r.archard ? std::string("Archard") : r.o.variant; }},
+      {"holds", "", "1 when the verdict on the point values is holds",
+       [](const R& r) { return std::string(r.o.holds ? "1" : "0"); }},
+      {"verdict", "", "on the point values: holds, does not hold or untestable",
+       [](const R& r) { return verdict(r.o); }},
+      {"verdict_with_uncertainty", "",
+       "base rows: holds, does not hold, unresolved or untestable, with uncertainty (else empty)",
+       [](const R& r) { return r.base() ? verdict_name(r.o.verdict_u) : std::string(); }},
+      {"p_claim", "", "base rows: the probability of the claim under the uncertainty (empty: none)",
+       [](const R& r) {
+         return r.base() && std::isfinite(r.o.p_claim) ? fmt::format("{:.3f}", r.o.p_claim)
+                                                       : std::string();
+       }},
+      {"detail", "", "the numbers behind the verdict (commas written as ;)",
+       [](const R& r) { return csv_cell(r.o.detail); }},
+      {"detail_with_uncertainty", "", "base rows: the numbers behind the uncertainty verdict",
+       [](const R& r) { return csv_cell(r.base() ? r.o.detail_u : std::string()); }},
+  };
+  return cols;
+}
+
 int write_wear_report(const WearSuiteSpec& spec, const WearSuiteResult& res,
                       const std::filesystem::path& out, const std::string& gates_file,
                       double seconds) {
@@ -48,8 +78,7 @@ int write_wear_report(const WearSuiteSpec& spec, const WearSuiteResult& res,
         "at 95 %, otherwise unresolved; docs/validation.md, \"Verdicts\").\n";
   md += "\n| claim | check | sweep | variant | MSDM | with uncertainty | P(claim) | numbers | "
         "with uncertainty: numbers |\n|---|---|---|---|---|---|---|---|---|\n";
-  std::string csv = "claim,check,sweep,variant,holds,verdict,verdict_with_uncertainty,p_claim,"
-                    "detail,detail_with_uncertainty\n";
+  std::string csv = runner::csv_header(claims_columns());
   nlohmann::json js = {{"tool", "msdm-validate wear"},
                        {"suite", spec.file},
                        {"measure", spec.measure},
@@ -62,9 +91,7 @@ int write_wear_report(const WearSuiteSpec& spec, const WearSuiteResult& res,
     const std::string p = base && std::isfinite(o.p_claim) ? fmt::format("{:.3f}", o.p_claim) : "";
     md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", o.id, o.check, o.sweep,
                       o.variant, verdict(o), vu, p, o.detail, base ? o.detail_u : "");
-    csv += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", o.id, o.check, o.sweep, o.variant,
-                       o.holds ? 1 : 0, verdict(o), vu, p, csv_cell(o.detail),
-                       csv_cell(base ? o.detail_u : ""));
+    csv += runner::csv_line(claims_columns(), ClaimCsvRow{o, false});
     nlohmann::json j = {{"claim", o.id},        {"check", o.check},    {"sweep", o.sweep},
                         {"variant", o.variant}, {"holds", o.holds},    {"verdict", verdict(o)},
                         {"detail", o.detail},   {"metrics", o.metrics}};
@@ -81,8 +108,7 @@ int write_wear_report(const WearSuiteSpec& spec, const WearSuiteResult& res,
         "|\n|---|---|---|---|---|\n";
   for (const ClaimOutcome& o : res.archard) {
     md += fmt::format("| {} | {} | {} | {} | {} |\n", o.id, o.check, o.sweep, verdict(o), o.detail);
-    csv += fmt::format("{},{},{},Archard,{},{},{}\n", o.id, o.check, o.sweep, o.holds ? 1 : 0,
-                       verdict(o), csv_cell(o.detail));
+    csv += runner::csv_line(claims_columns(), ClaimCsvRow{o, true});
   }
   md += "\n## MSDM against Archard\n\n";
   for (const ClaimOutcome& a : res.archard) {

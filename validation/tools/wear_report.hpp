@@ -2,12 +2,23 @@
 // The wear suite's report: summary.md (calibration, one row per claim with the MSDM verdict,
 // its robustness and Archard's), claims.csv, summary.json, junit.xml. Returns the exit code.
 
+#include "msdm_runner/csv_table.hpp"
 #include "msdm_validation/wear_suite.hpp"
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace msdm::validation {
+
+// claims.csv, declared once: one row per claim and variant, then Archard's rows (variant
+// "Archard"), every row with every column. `msdm-validate schema claims.csv` prints it.
+struct ClaimCsvRow {
+  const ClaimOutcome& o;
+  bool archard = false;
+  bool base() const { return !archard && o.variant == "base"; }
+};
+const std::vector<runner::CsvColumn<ClaimCsvRow>>& claims_columns();
 
 int write_wear_report(const WearSuiteSpec& spec, const WearSuiteResult& res,
                       const std::filesystem::path& out, const std::string& gates_file,
