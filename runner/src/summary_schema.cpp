@@ -220,6 +220,30 @@ const std::vector<JsonKey>& g65_summary_keys() {
 }
 
 namespace {
+// The rubber-wheel declaration's keys at these paths (space-separated; "specimen.*" takes every
+// key under specimen), in its order: the other summaries share these keys and their meanings.
+std::vector<JsonKey> g65_keys_at(std::string_view paths) {
+  std::vector<std::string> wanted;
+  std::size_t at = 0;
+  while (at < paths.size()) {
+    const std::size_t end = std::min(paths.find(' ', at), paths.size());
+    if (end > at)
+      wanted.emplace_back(paths.substr(at, end - at));
+    at = end + 1;
+  }
+  std::vector<JsonKey> out;
+  for (const JsonKey& k : g65_summary_keys())
+    for (const std::string& w : wanted)
+      if (k.path == w ||
+          (w.size() > 2 && w.ends_with(".*") && k.path.rfind(w.substr(0, w.size() - 1), 0) == 0)) {
+        out.push_back(k);
+        break;
+      }
+  return out;
+}
+} // namespace
+
+namespace {
 // constants_json()'s keys under 'prefix'.
 void add_constants(std::vector<JsonKey>& keys, const std::string& prefix,
                    std::string_view meaning) {
@@ -236,20 +260,11 @@ void add_constants(std::vector<JsonKey>& keys, const std::string& prefix,
 }
 
 std::vector<JsonKey> declare_pressed_sand() {
-  std::vector<JsonKey> k = {
-      {"tool", kString, "", "`msdm run`"},
-      {"version", kString, "", "msdm version and commit"},
-      {"problem", kString, "", "`pressed_sand`"},
-      {"case_file", kString, "", "the case file as given"},
-      {"materials_file", kString, "", "the materials table the case read"},
-      {"inputs", kObject, "", "the case file as read, as JSON", KeyScope::open},
-      {"threads", kInteger, "", "OpenMP threads the run used"},
-      {"lattice", kObject, "", "the resolved lattice"},
-      {"lattice.stencil", kString, "", "`moore` or `von_neumann`"},
-      {"lattice.plane", kString, "", "`strain` or `stress`"},
-      {"lattice.surface", kString, "", "free-surface rule: `uniform` or `node_based`"},
-      {"lattice.spacing_m", kNumber, "m", "site spacing l0"},
-      {"lattice.thickness_m", kNumber, "m", "out-of-plane thickness t"},
+  std::vector<JsonKey> k = g65_keys_at("tool version case_file materials_file inputs threads "
+                                       "lattice lattice.stencil lattice.plane lattice.surface "
+                                       "lattice.spacing_m lattice.thickness_m");
+  k.insert(k.begin() + 2, {"problem", kString, "", "`pressed_sand`", KeyScope::every});
+  const std::vector<JsonKey> own = {
       {"lattice.refine", kInteger, "", "refinement (spacing divided by it)"},
       {"lattice.block_sites", kIntegers, "", "[nx, ny] of the block"},
       {"lattice.grain_sites", kInteger, "", "grain edge in sites"},
@@ -274,6 +289,7 @@ std::vector<JsonKey> declare_pressed_sand() {
       {"materials", kObject, "", "the two materials"},
       {"materials.block", kObject, "", "the block's material"},
   };
+  k.insert(k.end(), own.begin(), own.end());
   add_material(k, "materials.block");
   k.push_back({"materials.grain", kObject, "", "the grain's material", KeyScope::every});
   add_material(k, "materials.grain");
@@ -319,50 +335,14 @@ namespace {
 // The replica writes a rubber-wheel summary's frame (the keys a reader of sweep.csv needs, taken
 // from the g65 declaration by path) and its own block: the program's inputs and counts.
 std::vector<JsonKey> declare_thesis_code() {
-  static const std::vector<std::string> shared = {"tool",
-                                                  "version",
-                                                  "problem",
-                                                  "case_file",
-                                                  "materials_file",
-                                                  "run",
-                                                  "swept",
-                                                  "inputs",
-                                                  "threads",
-                                                  "specimen",
-                                                  "lattice",
-                                                  "lattice.stencil",
-                                                  "lattice.specimen_sites",
-                                                  "lattice.grain_sites",
-                                                  "wheel",
-                                                  "wheel.relative_load",
-                                                  "time",
-                                                  "time.steps",
-                                                  "diagnostics",
-                                                  "wear",
-                                                  "wear.worn_sites",
-                                                  "wear.worn_isolated_sites",
-                                                  "wear.above_surface_sites",
-                                                  "wear.mean_sand_damage_pct",
-                                                  "wear.failed_bonds",
-                                                  "wear.failed_bonds.matrix",
-                                                  "wear.failed_bonds.particle",
-                                                  "wear.failed_bonds.interface",
-                                                  "microstructure",
-                                                  "microstructure.reinforcement",
-                                                  "microstructure.fraction_asked",
-                                                  "microstructure.fraction_achieved",
-                                                  "microstructure.particle_sites",
-                                                  "microstructure.interface_strength_Pa",
-                                                  "microstructure.seed",
-                                                  "seed",
-                                                  "timings_s",
-                                                  "timings_s.total",
-                                                  "files"};
-  std::vector<JsonKey> k;
-  for (const JsonKey& g : g65_summary_keys())
-    if (std::find(shared.begin(), shared.end(), g.path) != shared.end() ||
-        g.path.rfind("specimen.", 0) == 0)
-      k.push_back(g);
+  std::vector<JsonKey> k = g65_keys_at(
+      "tool version problem case_file materials_file run swept inputs threads specimen "
+      "specimen.* lattice lattice.stencil lattice.specimen_sites lattice.grain_sites wheel "
+      "wheel.relative_load time time.steps diagnostics wear wear.worn_sites "
+      "wear.worn_isolated_sites wear.above_surface_sites wear.mean_sand_damage_pct "
+      "wear.failed_bonds wear.failed_bonds.matrix wear.failed_bonds.particle "
+      "wear.failed_bonds.interface microstructure microstructure.* seed timings_s "
+      "timings_s.total files");
   const std::vector<JsonKey> own = {
       {"preset", kString, "", "`thesis_code`"},
       {"calibration", kObject, "", "the program's units"},
