@@ -12,11 +12,7 @@ namespace {
 
 using json = nlohmann::json;
 
-// The value types a key may hold.
-constexpr std::string_view kString = "string", kNumber = "number", kInteger = "integer",
-                           kBoolean = "boolean", kNumberOrNull = "number or null",
-                           kIntegers = "integers", kNumbers = "numbers", kStrings = "strings",
-                           kObject = "object", kObjects = "array of objects";
+using namespace json_types;
 
 bool has_type(const json& v, std::string_view type) {
   auto all = [&](auto pred) {

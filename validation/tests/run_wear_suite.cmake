@@ -39,6 +39,22 @@ endforeach()
 if(archard_rows EQUAL 0)
   message(FATAL_ERROR "claims.csv has no Archard rows")
 endif()
+# summary.json holds exactly the declared keys (msdm-validate schema wear/summary.json), and the
+# check finds a key that is not declared.
+execute_process(COMMAND ${TOOL} schema wear/summary.json --check ${OUT}/summary.json
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "wear report summary.json is not as declared:\n${out}${err}")
+endif()
+file(READ ${OUT}/summary.json js)
+string(JSON js SET "${js}" undeclared_key "1")
+file(WRITE ${OUT}/edited_summary.json "${js}")
+execute_process(COMMAND ${TOOL} schema wear/summary.json --check ${OUT}/edited_summary.json
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+file(REMOVE ${OUT}/edited_summary.json)
+if(NOT rc EQUAL 1 OR NOT out MATCHES "undeclared_key: not declared")
+  message(FATAL_ERROR "the summary check missed an undeclared key (exit ${rc}):\n${out}${err}")
+endif()
 file(READ ${OUT}/summary.md md)
 foreach(claim ch5_rank ch5_d2_max ch5_sand_hardness ch3_rank load_sharing)
   string(FIND "${md}" "${claim}" at)

@@ -27,6 +27,8 @@
 #include <deal.II/base/mpi.h>
 #include <filesystem>
 #include <fmt/format.h>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <thread>
 #include <unistd.h>
 
@@ -108,9 +110,15 @@ int main(int argc, char** argv) {
   std::string schema_file;
   auto* schema = app.add_subcommand(
       "schema", "print a report file's columns (name, unit, meaning) as a Markdown table");
-  schema->add_option("file", schema_file, "the report file (claims.csv: msdm-validate wear's)")
+  fs::path schema_check;
+  schema
+      ->add_option("file", schema_file,
+                   "the report file (msdm-validate wear's claims.csv or wear/summary.json)")
       ->required()
-      ->check(CLI::IsMember({"claims.csv"}));
+      ->check(CLI::IsMember({"claims.csv", "wear/summary.json"}));
+  schema->add_option("--check", schema_check,
+                     "wear/summary.json: hold this written file against the declaration instead "
+                     "(exit 1 and one line per key that differs)");
   for (auto* sc : {suite, compare}) {
     sc->add_option("--out", out, "report folder (created if missing)")->required();
     sc->add_option("--gates", gates_file,
@@ -135,8 +143,33 @@ int main(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   return run_tool("msdm-validate", [&]() -> int {
     if (*schema) {
-      fmt::print("{}", runner::csv_markdown(claims_columns()));
-      return 0;
+      if (schema_file == "claims.csv" && schema_check.empty()) {
+        fmt::print("{}", runner::csv_markdown(claims_columns()));
+        return 0;
+      }
+      if (schema_file == "claims.csv")
+        throw InputError({"(command line)", 0}, "--check", schema_check.string(),
+                         "only for wear/summary.json");
+      if (schema_check.empty()) {
+        fmt::print("{}", runner::summary_markdown(wear_summary_keys()));
+        return 0;
+      }
+      std::ifstream in(schema_check);
+      nlohmann::json js;
+      try {
+        in >> js;
+      } catch (const std::exception& e) {
+        throw InputError({schema_check.string(), 0}, "--check", schema_check.string(),
+                         std::string("a JSON file (") + e.what() + ")");
+      }
+      const std::vector<std::string> problems =
+          runner::check_summary_keys(js, wear_summary_keys(), Preset::physical);
+      for (const std::string& p : problems)
+        fmt::print("{}: {}\n", schema_check.string(), p);
+      if (problems.empty())
+        fmt::print("{}: as declared ({} keys)\n", schema_check.string(),
+                   wear_summary_keys().size());
+      return problems.empty() ? 0 : 1;
     }
     if (*summary) {
       fmt::print("{}", wear_verdict_table(report_folder));

@@ -54,6 +54,47 @@ const std::vector<runner::CsvColumn<ClaimCsvRow>>& claims_columns() {
   return cols;
 }
 
+const std::vector<runner::JsonKey>& wear_summary_keys() {
+  using namespace runner::json_types;
+  using S = runner::KeyScope;
+  static const std::vector<runner::JsonKey> keys = {
+      {"tool", kString, "", "`msdm-validate wear`"},
+      {"suite", kString, "", "the suite file"},
+      {"measure", kString, "", "what the claims judge: `volume_loss` or `wear_rate`"},
+      {"calibration", kStrings, "", "the global calibration, one line per preset"},
+      {"seconds", kNumber, "s", "wall time of the suite"},
+      {"claims", kObjects, "", "one entry per claim and variant, as claims.csv's MSDM rows"},
+      {"claims[].claim", kString, "", "findings.csv row"},
+      {"claims[].check", kString, "", "the check"},
+      {"claims[].sweep", kString, "", "the sweep it is checked on"},
+      {"claims[].variant", kString, "", "base or a robustness variant"},
+      {"claims[].holds", kBoolean, "", "the verdict on the point values is holds"},
+      {"claims[].verdict", kString, "", "holds, does not hold or untestable"},
+      {"claims[].detail", kString, "", "the numbers behind the verdict"},
+      {"claims[].metrics", kObject, "", "the claim's metrics by name", S::open},
+      {"claims[].verdict_with_uncertainty", kString, "",
+       "base entries: holds, does not hold, unresolved or untestable"},
+      {"claims[].p_claim", kNumberOrNull, "", "base entries: P(claim) (null: no model)"},
+      {"claims[].detail_with_uncertainty", kString, "", "base entries: the numbers behind it"},
+      {"metrics", kObject, "", "wear.<sweep>.<claim>.<metric> and archard.* for the gates",
+       S::open},
+      {"timings", kObjects, "", "the run time by sweep, as the report's table"},
+      {"timings[].sweep", kString, "", "the sweep's folder under sweeps/"},
+      {"timings[].runs", kInteger, "", "finished runs"},
+      {"timings[].run_seconds", kNumber, "s", "the runs' own wall times, summed"},
+      {"timings[].grain_passes", kInteger, "", "runs x grains"},
+      {"timings[].steps", kNumber, "", "time steps over the runs"},
+      {"gates", kObjects, "", "one entry per gate (empty without a gates file)"},
+      {"gates[].name", kString, "", "the gate"},
+      {"gates[].kind", kString, "", "goal or regression"},
+      {"gates[].status", kString, "", "pass, FAIL, goal not met or missing"},
+      {"gates[].value", kNumberOrNull, "", "the measured metric (null: missing)"},
+      {"gates[].message", kString, "", "the measurement against the gate, in words"},
+      {"gates[].why", kString, "", "why the gate exists"},
+  };
+  return keys;
+}
+
 int write_wear_report(const WearSuiteSpec& spec, const WearSuiteResult& res,
                       const std::filesystem::path& out, const std::string& gates_file,
                       double seconds) {

@@ -3,6 +3,7 @@
 // its robustness and Archard's), claims.csv, summary.json, junit.xml. Returns the exit code.
 
 #include "msdm_runner/csv_table.hpp"
+#include "msdm_runner/summary_schema.hpp"
 #include "msdm_validation/wear_suite.hpp"
 
 #include <filesystem>
@@ -19,6 +20,10 @@ struct ClaimCsvRow {
   bool base() const { return !archard && o.variant == "base"; }
 };
 const std::vector<runner::CsvColumn<ClaimCsvRow>>& claims_columns();
+
+// summary.json of a wear report, declared once (`msdm-validate schema wear/summary.json`; a
+// written file is checked against it with `msdm-validate schema wear/summary.json --check FILE`).
+const std::vector<runner::JsonKey>& wear_summary_keys();
 
 int write_wear_report(const WearSuiteSpec& spec, const WearSuiteResult& res,
                       const std::filesystem::path& out, const std::string& gates_file,

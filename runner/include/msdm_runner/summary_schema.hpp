@@ -13,6 +13,15 @@
 
 namespace msdm::runner {
 
+// The value types a key may hold (JsonKey::type).
+namespace json_types {
+inline constexpr std::string_view kString = "string", kNumber = "number", kInteger = "integer",
+                                  kBoolean = "boolean", kNumberOrNull = "number or null",
+                                  kIntegers = "integers", kNumbers = "numbers",
+                                  kStrings = "strings", kObject = "object",
+                                  kObjects = "array of objects";
+} // namespace json_types
+
 // every: each run writes the key; physical / thesis: only runs of that preset; open: an object
 // whose keys vary with the case (the case file echoed, the swept keys), its own keys unchecked.
 enum class KeyScope { every, physical, thesis, open };
