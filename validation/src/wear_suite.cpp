@@ -310,7 +310,9 @@ bool archard_rows(const std::vector<SweepRow>& rows, std::vector<SweepRow>& out)
 
 namespace {
 // Per series and point (in mean_series's order): the standard uncertainty of the point's mean
-// from its runs' own 95 % half-widths; infinite where a run has none.
+// from its runs' own 95 % half-widths; infinite where a run has none. half / 1.96 overstates a
+// run's standard error by t(0.975, batches - 1) / 1.96 (the interval is Student's t): on the
+// safe side, and sweep.csv does not carry the batch count to undo it.
 std::map<std::string, std::vector<double>> within_run_u(const WearClaimSpec& c,
                                                         const std::vector<SweepRow>& rows,
                                                         const std::string& ci_column) {
