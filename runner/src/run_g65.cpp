@@ -290,6 +290,7 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
   const json rate_json = {
       {"rate", rate.rate_mm3_per_m},
       {"ci95_half", finite_or_null(rate.ci95_half_mm3_per_m)},
+      {"u_stat", finite_or_null(rate.u_stat_mm3_per_m)},
       {"unit", thesis_units ? "sites per length unit" : "mm^3/m"},
       {"passes", rate.passes},
       {"run_in_passes", rate.run_in_passes},

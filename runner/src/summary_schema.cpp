@@ -170,6 +170,8 @@ std::vector<JsonKey> declare() {
        "volume worn per sliding distance"},
       {"wear_rate.ci95_half", kNumberOrNull, "mm^3/m (thesis: sites/length)",
        "half-width of its 95 % interval (null: too few batches)"},
+      {"wear_rate.u_stat", kNumberOrNull, "mm^3/m (thesis: sites/length)",
+       "its standard uncertainty: the batch rates' standard error (null: too few batches)"},
       {"wear_rate.unit", kString, "", "the rate's unit, in words"},
       {"wear_rate.passes", kInteger, "", "passes the estimate used"},
       {"wear_rate.run_in_passes", kInteger, "", "passes dropped as run-in (MSER)"},

@@ -1,5 +1,6 @@
 #include "msdm_runner/sweep_table.hpp"
 
+#include "msdm/wear_rate.hpp"
 #include "msdm_reports/atomic_file.hpp"
 #include "msdm_runner/run_g65.hpp"
 #include "read_text.hpp"
@@ -145,6 +146,22 @@ const std::vector<ColumnDef>& column_defs() {
        from_summary([](const json& s) {
          const json& w = wear_rate_of(s);
          return w.is_null() ? std::string() : optional_number(w["ci95_half"]);
+       })},
+      {{"wear_rate_u_stat", "mm^3/m",
+        "its standard uncertainty, the batch rates' standard error (empty: too few passes)"},
+       from_summary([](const json& s) {
+         const json& w = wear_rate_of(s);
+         if (w.is_null())
+           return std::string();
+         if (w.contains("u_stat"))
+           return optional_number(w["u_stat"]);
+         // A summary written before u_stat was: the half-width is t(0.975, B - 1) u_stat.
+         const json& half = w["ci95_half"];
+         const long batches = w.value("batches", 0L);
+         return half.is_number() && batches >= 2
+                    ? fmt::format("{:.6g}",
+                                  half.get<double>() / t_quantile_975(double(batches - 1)))
+                    : std::string();
        })},
       {{"wear_rate_stationary", "", "1 when the rate is stationary after the run-in"},
        from_summary([](const json& s) {

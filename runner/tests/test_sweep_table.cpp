@@ -73,7 +73,8 @@ nlohmann::json finished_summary() {
             {"fraction_achieved", 0.0},
             {"particle_sites", 2},
             {"interface_strength_Pa", -1.0}}},
-          {"wear_rate", {{"rate", 0.5}, {"ci95_half", nullptr}, {"stationary", false}}}};
+          {"wear_rate",
+           {{"rate", 0.5}, {"ci95_half", nullptr}, {"u_stat", nullptr}, {"stationary", false}}}};
 }
 
 TEST(SweepTable, ColumnsAreUniqueAndEverySweepKeyHasOne) {
@@ -118,6 +119,7 @@ TEST(SweepTable, WrittenAndReadBackCellByCell) {
   EXPECT_DOUBLE_EQ(done.number("ke_ie_ratio"), 0.25);
   EXPECT_EQ(done.text("speed_over_wave_speed"), ""); // null: not computed
   EXPECT_EQ(done.text("wear_rate_ci95_half"), "");
+  EXPECT_EQ(done.text("wear_rate_u_stat"), "");
   EXPECT_EQ(done.text("wear_rate_stationary"), "0");
   EXPECT_DOUBLE_EQ(done.number("interface_strength_Pa"), -1.0);
   EXPECT_TRUE(done.finished());
@@ -138,6 +140,25 @@ TEST(SweepTable, WrittenAndReadBackCellByCell) {
   }
   // A column nobody declared is a programming error, found where it is asked for.
   EXPECT_THROW((void)done.text("volume_loss_mm3"), std::logic_error);
+}
+
+// The rate's standard uncertainty: summary.json's u_stat, or for a summary written before it
+// was, the 95 % half-width over t(0.975, batches - 1) (here t(4) = 2.776445).
+TEST(SweepTable, RateUncertaintyFromTheSummaryOrItsInterval) {
+  const fs::path dir = fresh_dir("rate_u");
+  const G65File f = two_load_sweep(dir);
+  nlohmann::json with = finished_summary();
+  with["wear_rate"] = {
+      {"rate", 0.5}, {"ci95_half", 0.1}, {"u_stat", 0.03}, {"batches", 5}, {"stationary", true}};
+  nlohmann::json before = with;
+  before["wear_rate"].erase("u_stat");
+  write(dir / "out" / "runs" / f.runs[0].name / "summary.json", with.dump());
+  write(dir / "out" / "runs" / f.runs[1].name / "summary.json", before.dump());
+  write_sweep_table(f, dir / "out");
+  const std::vector<SweepRow> rows = read_sweep_table(dir / "out" / "sweep.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_DOUBLE_EQ(rows[0].number("wear_rate_u_stat"), 0.03);
+  EXPECT_NEAR(rows[1].number("wear_rate_u_stat"), 0.1 / 2.776445, 1e-6);
 }
 
 TEST(SweepTable, AnotherHeaderIsRefused) {

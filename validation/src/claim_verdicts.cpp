@@ -6,6 +6,7 @@
 #include <gsl/gsl_rng.h>
 #include <memory>
 #include <stdexcept>
+#include <string>
 
 namespace msdm::validation {
 
@@ -28,6 +29,24 @@ Rng make_rng(std::uint64_t seed) {
 double draw(gsl_rng* r, const Uncertain& v) {
   const double u = v.u();
   return u > 0.0 ? v.value + gsl_ran_gaussian(r, u) : v.value;
+}
+
+// The least-squares slope is sum c_i y_i with c_i = (x_i - mean x) / sxx: linear in y, so its
+// variance (and covariances with other linear statistics) follow from the y's exactly.
+std::vector<double> slope_weights(const std::vector<double>& x, const char* who) {
+  const double n = double(x.size());
+  double xm = 0.0;
+  for (double v : x)
+    xm += v / n;
+  double sxx = 0.0;
+  for (double v : x)
+    sxx += (v - xm) * (v - xm);
+  if (!(sxx > 0.0))
+    throw std::invalid_argument(std::string(who) + ": all x are equal");
+  std::vector<double> c;
+  for (double v : x)
+    c.push_back((v - xm) / sxx);
+  return c;
 }
 
 } // namespace
@@ -75,25 +94,56 @@ ClaimVerdict trend_verdict(const std::vector<double>& x, const std::vector<Uncer
                            int sign) {
   if (x.size() != y.size() || x.size() < 2 || (sign != 1 && sign != -1))
     throw std::invalid_argument("trend_verdict: needs matching x and y (n >= 2), sign +-1");
-  const double n = double(x.size());
-  double xm = 0.0;
-  for (double v : x)
-    xm += v / n;
-  double sxx = 0.0;
-  for (double v : x)
-    sxx += (v - xm) * (v - xm);
-  if (!(sxx > 0.0))
-    throw std::invalid_argument("trend_verdict: all x are equal");
-  // slope = sum c_i y_i with c_i = (x_i - xm) / sxx, so var(slope) = sum c_i^2 u_i^2.
+  const std::vector<double> c = slope_weights(x, "trend_verdict");
   double slope = 0.0, var = 0.0;
   for (std::size_t i = 0; i < x.size(); ++i) {
-    const double c = (x[i] - xm) / sxx;
-    slope += c * y[i].value;
-    var += c * c * y[i].u() * y[i].u();
+    slope += c[i] * y[i].value;
+    var += c[i] * c[i] * y[i].u() * y[i].u();
   }
   ClaimVerdict out;
   out.p_claim = probability_positive(sign * slope, std::sqrt(var));
   out.p_opposite = 1.0 - out.p_claim; // the other sign, or exactly flat without uncertainty
+  out.verdict = verdict_from(out.p_claim, out.p_opposite);
+  return out;
+}
+
+ClaimVerdict flat_verdict(const std::vector<double>& x, const std::vector<Uncertain>& y,
+                          double tolerance) {
+  if (x.size() != y.size() || x.size() < 2)
+    throw std::invalid_argument("flat_verdict: needs matching x and y (n >= 2)");
+  if (!(tolerance >= 0.0))
+    throw std::invalid_argument("flat_verdict: the tolerance must be >= 0");
+  const std::vector<double> c = slope_weights(x, "flat_verdict");
+  const double n = double(x.size());
+  const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
+  const double range = *hi - *lo;
+  // mean = sum y_i / n: var(slope) = sum c_i^2 u_i^2, var(mean) = sum u_i^2 / n^2,
+  // cov = sum c_i u_i^2 / n.
+  double slope = 0.0, mean = 0.0, var_s = 0.0, var_m = 0.0, cov = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double u2 = y[i].u() * y[i].u();
+    slope += c[i] * y[i].value;
+    mean += y[i].value / n;
+    var_s += c[i] * c[i] * u2;
+    var_m += u2 / (n * n);
+    cov += c[i] * u2 / n;
+  }
+  ClaimVerdict out;
+  if (!(mean > 0.0)) {
+    out.verdict = Verdict::unresolved;
+    return out;
+  }
+  const double change = slope * range / mean;
+  // d change / d slope = range / mean, d change / d mean = -change / mean.
+  const double gs = range / mean, gm = -change / mean;
+  const double var = gs * gs * var_s + gm * gm * var_m + 2.0 * gs * gm * cov;
+  const double sd = std::sqrt(std::max(var, 0.0));
+  if (sd > 0.0)
+    out.p_claim = gsl_cdf_ugaussian_P((tolerance - change) / sd) -
+                  gsl_cdf_ugaussian_P((-tolerance - change) / sd);
+  else
+    out.p_claim = std::abs(change) <= tolerance ? 1.0 : 0.0;
+  out.p_opposite = 1.0 - out.p_claim;
   out.verdict = verdict_from(out.p_claim, out.p_opposite);
   return out;
 }

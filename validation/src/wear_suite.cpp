@@ -310,18 +310,16 @@ bool archard_rows(const std::vector<SweepRow>& rows, std::vector<SweepRow>& out)
 
 namespace {
 // Per series and point (in mean_series's order): the standard uncertainty of the point's mean
-// from its runs' own 95 % half-widths; infinite where a run has none. half / 1.96 overstates a
-// run's standard error by t(0.975, batches - 1) / 1.96 (the interval is Student's t): on the
-// safe side, and sweep.csv does not carry the batch count to undo it.
+// from its runs' own standard uncertainties (u_column); infinite where a run has none.
 std::map<std::string, std::vector<double>> within_run_u(const WearClaimSpec& c,
                                                         const std::vector<SweepRow>& rows,
-                                                        const std::string& ci_column) {
+                                                        const std::string& u_column) {
   std::map<std::string, std::map<double, std::vector<double>>> pts;
   for (const SweepRow& r : rows) {
     const std::string m = r.text(c.series);
     if (std::find(c.materials.begin(), c.materials.end(), m) == c.materials.end())
       continue;
-    const double u = r.text(ci_column).empty() ? INFINITY : r.number(ci_column) / 1.96;
+    const double u = r.text(u_column).empty() ? INFINITY : r.number(u_column);
     pts[m][r.number(c.across)].push_back(u);
   }
   std::map<std::string, std::vector<double>> out;
@@ -340,13 +338,13 @@ std::map<std::string, std::vector<Uncertain>>
 uncertain_series(const WearClaimSpec& c,
                  const std::vector<const std::vector<SweepRow>*>& replicates,
                  const std::vector<SweepRow>* dt_variant, const std::string& column,
-                 const std::string& ci_column) {
+                 const std::string& u_column) {
   std::vector<std::map<std::string, MeanSeries>> reps;
   std::vector<std::map<std::string, std::vector<double>>> within;
   for (const std::vector<SweepRow>* r : replicates) {
     reps.push_back(mean_series(c, *r, column));
-    if (!ci_column.empty())
-      within.push_back(within_run_u(c, *r, ci_column));
+    if (!u_column.empty())
+      within.push_back(within_run_u(c, *r, u_column));
   }
   std::map<std::string, MeanSeries> dt;
   if (dt_variant)
@@ -402,8 +400,8 @@ void judge_with_uncertainty(const WearClaimSpec& c,
   for (const auto& [m, v] : s)
     for (const Uncertain& p : v)
       finite = finite && std::isfinite(p.u());
-  const bool modelled =
-      c.check == "ranking" || c.check == "rises" || c.check == "falls" || c.check == "interior_max";
+  const bool modelled = c.check == "ranking" || c.check == "rises" || c.check == "falls" ||
+                        c.check == "flat" || c.check == "interior_max";
   if (!modelled) {
     o.verdict_u = o.verdict;
     o.p_claim = NAN;
@@ -452,8 +450,9 @@ void judge_with_uncertainty(const WearClaimSpec& c,
   double p_all = 1.0, p_opp = 0.0;
   std::string detail;
   for (const std::string& m : c.materials) {
-    const ClaimVerdict v = c.check == "interior_max"
-                               ? interior_maximum_verdict(s.at(m))
+    const ClaimVerdict v = c.check == "interior_max" ? interior_maximum_verdict(s.at(m))
+                           : c.check == "flat"
+                               ? flat_verdict(xs, s.at(m), c.tolerance)
                                : trend_verdict(xs, s.at(m), c.check == "rises" ? 1 : -1);
     p_all *= v.p_claim;
     p_opp = std::max(p_opp, v.p_opposite);
@@ -540,8 +539,7 @@ WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions
         // With uncertainty: the base and the seed variants are replicates, dt the numerics.
         const bool sand = c.check == "sand_hardness";
         const std::string column = sand ? "mean_sand_damage_pct" : spec.measure;
-        const std::string ci_column =
-            !sand && spec.measure == "wear_rate" ? "wear_rate_ci95_half" : "";
+        const std::string u_column = !sand && spec.measure == "wear_rate" ? "wear_rate_u_stat" : "";
         std::vector<const std::vector<SweepRow>*> reps{&data.at(v.folder)};
         const std::vector<SweepRow>* dt_rows = nullptr;
         if (c.robustness)
@@ -556,10 +554,10 @@ WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions
           o.p_claim = NAN;
           o.detail_u = "nothing wore";
         } else {
-          const auto us = uncertain_series(c, reps, dt_rows, column, ci_column);
+          const auto us = uncertain_series(c, reps, dt_rows, column, u_column);
           judge_with_uncertainty(c, us, mean_series(c, data.at(v.folder), column).begin()->second.x,
                                  o);
-          if (!ci_column.empty()) {
+          if (!u_column.empty()) {
             // A rate from passes that never settled is a number with a caveat: say how many.
             int runs = 0, unsettled = 0;
             for (const auto* rows : reps)

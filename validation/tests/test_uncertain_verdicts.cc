@@ -2,8 +2,8 @@
 // and noise (coverage of its 95 % interval, run-in detection, a drifting series flagged), and
 // the three-outcome verdicts on constructed cases.
 
-#include "msdm_validation/claim_verdicts.hpp"
 #include "msdm/wear_rate.hpp"
+#include "msdm_validation/claim_verdicts.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -140,6 +140,53 @@ TEST(ClaimVerdicts, TrendFromTheSlopesUncertainty) {
   // The slope's standard uncertainty is u / sqrt(sxx), sxx = 625 x 17.5 = 10937.5: the slope
   // 0.002 is 0.4183 of it -> p = Phi(0.4183).
   EXPECT_NEAR(trend_verdict(load, series(0.05, 0.5), +1).p_claim, 0.66215, 1e-4);
+}
+
+TEST(ClaimVerdicts, FlatWithinItsToleranceAtNinetyFivePercent) {
+  const std::vector<double> speed{1, 5};
+  // Change over the range 0.02 / 1.01, far inside 10 %: holds; 0.5 / 1.25 = 40 %: does not.
+  EXPECT_EQ(flat_verdict(speed, {{1.0, 0, 0.01}, {1.02, 0, 0.01}}, 0.1).verdict, Verdict::holds);
+  EXPECT_EQ(flat_verdict(speed, {{1.0, 0, 0.01}, {1.5, 0, 0.01}}, 0.1).verdict,
+            Verdict::does_not_hold);
+  EXPECT_EQ(flat_verdict(speed, {{1.0, 0, 0.3}, {1.0, 0, 0.3}}, 0.1).verdict, Verdict::unresolved);
+  // Exactly level, each end +-0.05: the change's sd is range x sd(slope) / mean = 4 x 0.05 x
+  // sqrt(2) / 4 = 0.0707, so P(|change| <= 0.1) = 2 Phi(sqrt 2) - 1 = erf(1).
+  EXPECT_NEAR(flat_verdict(speed, {{1.0, 0, 0.05}, {1.0, 0, 0.05}}, 0.1).p_claim, std::erf(1.0),
+              1e-9);
+  // The numerical uncertainty counts the same as the statistical one.
+  EXPECT_NEAR(flat_verdict(speed, {{1.0, 0.05, 0}, {1.0, 0.05, 0}}, 0.1).p_claim, std::erf(1.0),
+              1e-9);
+  // Nothing wore: no relative change to judge.
+  const ClaimVerdict none = flat_verdict(speed, {{0, 0, 0}, {0, 0, 0}}, 0.1);
+  EXPECT_EQ(none.verdict, Verdict::unresolved);
+  EXPECT_EQ(none.p_claim, 0.0);
+  EXPECT_THROW(flat_verdict({1, 1}, {{1, 0, 0}, {1, 0, 0}}, 0.1), std::invalid_argument);
+  EXPECT_THROW(flat_verdict(speed, {{1, 0, 0}, {1, 0, 0}}, -0.1), std::invalid_argument);
+}
+
+TEST(ClaimVerdicts, FlatsDeltaMethodAgreesWithSamplingTheRatio) {
+  // A rising series with small uncertainties: the delta method's P(|change| <= tol) against a
+  // Monte Carlo of the ratio slope x range / mean over draws of the three values.
+  const std::vector<double> speed{1, 3, 5};
+  const std::vector<Uncertain> y{{1.0, 0, 0.02}, {1.07, 0, 0.03}, {1.2, 0, 0.02}};
+  const double tol = 0.2;
+  gsl_rng* r = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(r, 7);
+  int inside = 0;
+  const int draws = 200000;
+  for (int d = 0; d < draws; ++d) {
+    double v[3];
+    for (int i = 0; i < 3; ++i)
+      v[i] = y[std::size_t(i)].value + gsl_ran_gaussian(r, y[std::size_t(i)].u_stat);
+    const double slope = (v[2] - v[0]) / 4.0; // least squares on 1, 3, 5
+    const double mean = (v[0] + v[1] + v[2]) / 3.0;
+    inside += std::abs(slope * 4.0 / mean) <= tol ? 1 : 0;
+  }
+  gsl_rng_free(r);
+  const double p = flat_verdict(speed, y, tol).p_claim;
+  EXPECT_GT(p, 0.3); // the case is not degenerate
+  EXPECT_LT(p, 0.9);
+  EXPECT_NEAR(p, double(inside) / draws, 0.01);
 }
 
 TEST(ClaimVerdicts, InteriorMaximum) {

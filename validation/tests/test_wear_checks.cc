@@ -159,11 +159,11 @@ TEST(WearChecks, MeansOverSeedsSeriesColumnAndMonotone) {
   EXPECT_TRUE(check_claim(rises, rows, "volume_loss").holds);
 }
 
-// Steady-state rates judged with each run's own interval (measure = "wear_rate"): one run per
-// point is enough for a finite u_stat, replicates' scatter can only add to it, and a run without
-// an interval leaves its point unresolved.
+// Steady-state rates judged with each run's own standard uncertainty (measure = "wear_rate",
+// column wear_rate_u_stat): one run per point is enough for a finite u_stat, replicates' scatter
+// can only add to it, and a run without an interval leaves its point unresolved.
 std::vector<SweepRow> rate_table(const std::vector<double>& rate_A,
-                                 const std::vector<double>& rate_B, const std::string& ci95_half) {
+                                 const std::vector<double>& rate_B, const std::string& u_stat) {
   std::vector<SweepRow> rows;
   const std::vector<double> loads{50, 100};
   for (std::size_t i = 0; i < loads.size(); ++i)
@@ -172,7 +172,7 @@ std::vector<SweepRow> rate_table(const std::vector<double>& rate_A,
                       {"material", m},
                       {"load_N", fmt::format("{}", loads[i])},
                       {"wear_rate", fmt::format("{:.17g}", r)},
-                      {"wear_rate_ci95_half", ci95_half},
+                      {"wear_rate_u_stat", u_stat},
                       {"wear_rate_stationary", "1"},
                       {"status", "done"}});
   return rows;
@@ -180,11 +180,11 @@ std::vector<SweepRow> rate_table(const std::vector<double>& rate_A,
 
 TEST(WearChecks, RatesCarryTheirRunsIntervals) {
   const WearClaimSpec rank{"r", "s", "ranking", "load_N", {"A", "B"}};
-  const auto narrow = rate_table({2.0, 2.2}, {1.0, 1.1}, "0.196");
-  const auto s = uncertain_series(rank, {&narrow}, nullptr, "wear_rate", "wear_rate_ci95_half");
+  const auto narrow = rate_table({2.0, 2.2}, {1.0, 1.1}, "0.1");
+  const auto s = uncertain_series(rank, {&narrow}, nullptr, "wear_rate", "wear_rate_u_stat");
   ASSERT_EQ(s.at("A").size(), 2u);
   EXPECT_NEAR(s.at("A")[0].value, 2.0, 1e-15);
-  EXPECT_NEAR(s.at("A")[0].u_stat, 0.1, 1e-12); // 0.196 / 1.96
+  EXPECT_NEAR(s.at("A")[0].u_stat, 0.1, 1e-12);
   EXPECT_EQ(s.at("A")[0].u_num, 0.0);
   // Without the interval column a single run has no scatter estimate.
   EXPECT_TRUE(
@@ -194,29 +194,27 @@ TEST(WearChecks, RatesCarryTheirRunsIntervals) {
   judge_with_uncertainty(rank, s, {50, 100}, o);
   EXPECT_EQ(o.verdict_u, Verdict::holds) << o.detail_u;
   // The same means inside wide intervals: unresolved, not "holds" and not "does not hold".
-  const auto wide = rate_table({2.0, 2.2}, {1.0, 1.1}, "3.0");
-  judge_with_uncertainty(
-      rank, uncertain_series(rank, {&wide}, nullptr, "wear_rate", "wear_rate_ci95_half"), {50, 100},
-      o);
+  const auto wide = rate_table({2.0, 2.2}, {1.0, 1.1}, "1.53");
+  judge_with_uncertainty(rank,
+                         uncertain_series(rank, {&wide}, nullptr, "wear_rate", "wear_rate_u_stat"),
+                         {50, 100}, o);
   EXPECT_EQ(o.verdict_u, Verdict::unresolved) << o.detail_u;
   // The claimed order reversed beyond the intervals: does not hold.
-  const auto reversed = rate_table({1.0, 1.1}, {2.0, 2.2}, "0.196");
+  const auto reversed = rate_table({1.0, 1.1}, {2.0, 2.2}, "0.1");
   judge_with_uncertainty(
-      rank, uncertain_series(rank, {&reversed}, nullptr, "wear_rate", "wear_rate_ci95_half"),
+      rank, uncertain_series(rank, {&reversed}, nullptr, "wear_rate", "wear_rate_u_stat"),
       {50, 100}, o);
   EXPECT_EQ(o.verdict_u, Verdict::does_not_hold) << o.detail_u;
   // A run too short for an interval: its point's u_stat is infinite.
   const auto none = rate_table({2.0, 2.2}, {1.0, 1.1}, "");
-  EXPECT_TRUE(
-      std::isinf(uncertain_series(rank, {&none}, nullptr, "wear_rate", "wear_rate_ci95_half")
-                     .at("B")[1]
-                     .u_stat));
+  EXPECT_TRUE(std::isinf(
+      uncertain_series(rank, {&none}, nullptr, "wear_rate", "wear_rate_u_stat").at("B")[1].u_stat));
 
   // Two replicates: the mean, and the larger of the replicates' standard error (here
   // |2.0 - 3.0| / 2 = 0.5) and the runs' own uncertainty of the mean (0.1 / sqrt(2)).
-  const auto other = rate_table({3.0, 2.2}, {1.0, 1.1}, "0.196");
+  const auto other = rate_table({3.0, 2.2}, {1.0, 1.1}, "0.1");
   const auto two =
-      uncertain_series(rank, {&narrow, &other}, nullptr, "wear_rate", "wear_rate_ci95_half");
+      uncertain_series(rank, {&narrow, &other}, nullptr, "wear_rate", "wear_rate_u_stat");
   EXPECT_NEAR(two.at("A")[0].value, 2.5, 1e-15);
   EXPECT_NEAR(two.at("A")[0].u_stat, 0.5, 1e-12);
   EXPECT_NEAR(two.at("A")[1].u_stat, 0.1 / std::sqrt(2.0), 1e-12); // replicates agree exactly

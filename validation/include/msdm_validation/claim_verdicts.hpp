@@ -45,6 +45,14 @@ ClaimVerdict ranking_verdict(const std::vector<Uncertain>& largest_first, std::u
 // uncertainty from the values' uncertainties (the slope is linear in y).
 ClaimVerdict trend_verdict(const std::vector<double>& x, const std::vector<Uncertain>& y, int sign);
 
+// The claim "y is flat in x": the fitted change over the range, slope (x_max - x_min) / mean(y),
+// is within +-tolerance. The change is taken as normal with the delta method's uncertainty (the
+// slope and the mean are both linear in y, so their variances and covariance are exact);
+// p_claim = P(|change| <= tolerance), p_opposite = 1 - p_claim. A series whose mean is not
+// positive has no relative change: both probabilities are 0 (unresolved).
+ClaimVerdict flat_verdict(const std::vector<double>& x, const std::vector<Uncertain>& y,
+                          double tolerance);
+
 // The claim "y has its maximum strictly inside the range": p_claim the bootstrap probability
 // that the largest value is not at either end; p_opposite that it is at an end.
 ClaimVerdict interior_maximum_verdict(const std::vector<Uncertain>& y, std::uint64_t seed = 1,

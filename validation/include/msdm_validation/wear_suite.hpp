@@ -87,16 +87,16 @@ mean_series(const WearClaimSpec& c, const std::vector<SweepRow>& rows, const std
 // (the base and its seed variants), u_stat the standard error over them (with one replicate:
 // over the sweep's own seeds at that point; infinite when there is a single run), u_num the
 // change the dt variant makes (0 without one: not estimated).
-// With ci_column (a run's own 95 % half-width, e.g. wear_rate_ci95_half), each run also carries
-// its within-run standard uncertainty half-width / 1.96; a point's u_stat is then the larger of
-// the scatter over replicates (when there are several) and the within-run uncertainty of the
-// mean, so one long run per point is enough for a finite u_stat. A run whose half-width is empty
-// (too few passes for an interval) makes its point's u_stat infinite.
+// With u_column (a run's own standard uncertainty, e.g. wear_rate_u_stat, the batch means'
+// standard error), a point's u_stat is the larger of the scatter over replicates (when there
+// are several) and the within-run uncertainty of the mean, so one long run per point is enough
+// for a finite u_stat. A run whose u_column is empty (too few passes for an interval) makes its
+// point's u_stat infinite.
 std::map<std::string, std::vector<Uncertain>>
 uncertain_series(const WearClaimSpec& c,
                  const std::vector<const std::vector<SweepRow>*>& replicates,
                  const std::vector<SweepRow>* dt_variant, const std::string& column,
-                 const std::string& ci_column = "");
+                 const std::string& u_column = "");
 
 // Judges a ranking (on the means over the swept values), a rise or fall, or an interior maximum
 // (every series) with uncertainty; other checks are left as judged without it (p_claim NaN).
