@@ -107,45 +107,103 @@ ClaimVerdict trend_verdict(const std::vector<double>& x, const std::vector<Uncer
   return out;
 }
 
-ClaimVerdict flat_verdict(const std::vector<double>& x, const std::vector<Uncertain>& y,
-                          double tolerance) {
-  if (x.size() != y.size() || x.size() < 2)
-    throw std::invalid_argument("flat_verdict: needs matching x and y (n >= 2)");
-  if (!(tolerance >= 0.0))
-    throw std::invalid_argument("flat_verdict: the tolerance must be >= 0");
-  const std::vector<double> c = slope_weights(x, "flat_verdict");
-  const double n = double(x.size());
-  const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
-  const double range = *hi - *lo;
-  // mean = sum y_i / n: var(slope) = sum c_i^2 u_i^2, var(mean) = sum u_i^2 / n^2,
-  // cov = sum c_i u_i^2 / n.
-  double slope = 0.0, mean = 0.0, var_s = 0.0, var_m = 0.0, cov = 0.0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
+namespace {
+
+// P(|sum a_i y_i / mean(y)| <= tolerance) with the ratio taken as normal, its variance by the
+// delta method: numerator and mean are linear in y, so their variances and covariance are exact
+// (var(num) = sum a_i^2 u_i^2, var(mean) = sum u_i^2 / n^2, cov = sum a_i u_i^2 / n). A mean
+// that is not positive has no relative size: both probabilities 0 (unresolved).
+ClaimVerdict relative_within(const std::vector<double>& a, const std::vector<Uncertain>& y,
+                             double tolerance) {
+  const double n = double(y.size());
+  double num = 0.0, mean = 0.0, var_n = 0.0, var_m = 0.0, cov = 0.0;
+  for (std::size_t i = 0; i < y.size(); ++i) {
     const double u2 = y[i].u() * y[i].u();
-    slope += c[i] * y[i].value;
+    num += a[i] * y[i].value;
     mean += y[i].value / n;
-    var_s += c[i] * c[i] * u2;
+    var_n += a[i] * a[i] * u2;
     var_m += u2 / (n * n);
-    cov += c[i] * u2 / n;
+    cov += a[i] * u2 / n;
   }
   ClaimVerdict out;
   if (!(mean > 0.0)) {
     out.verdict = Verdict::unresolved;
     return out;
   }
-  const double change = slope * range / mean;
-  // d change / d slope = range / mean, d change / d mean = -change / mean.
-  const double gs = range / mean, gm = -change / mean;
-  const double var = gs * gs * var_s + gm * gm * var_m + 2.0 * gs * gm * cov;
-  const double sd = std::sqrt(std::max(var, 0.0));
+  const double r = num / mean;
+  // d r / d num = 1 / mean, d r / d mean = -r / mean.
+  const double gn = 1.0 / mean, gm = -r / mean;
+  const double sd =
+      std::sqrt(std::max(gn * gn * var_n + gm * gm * var_m + 2.0 * gn * gm * cov, 0.0));
   if (sd > 0.0)
-    out.p_claim = gsl_cdf_ugaussian_P((tolerance - change) / sd) -
-                  gsl_cdf_ugaussian_P((-tolerance - change) / sd);
+    out.p_claim =
+        gsl_cdf_ugaussian_P((tolerance - r) / sd) - gsl_cdf_ugaussian_P((-tolerance - r) / sd);
   else
-    out.p_claim = std::abs(change) <= tolerance ? 1.0 : 0.0;
+    out.p_claim = std::abs(r) <= tolerance ? 1.0 : 0.0;
   out.p_opposite = 1.0 - out.p_claim;
   out.verdict = verdict_from(out.p_claim, out.p_opposite);
   return out;
+}
+
+void check_tolerance(double tolerance, const char* who) {
+  if (!(tolerance >= 0.0))
+    throw std::invalid_argument(std::string(who) + ": the tolerance must be >= 0");
+}
+
+} // namespace
+
+ClaimVerdict flat_verdict(const std::vector<double>& x, const std::vector<Uncertain>& y,
+                          double tolerance) {
+  if (x.size() != y.size() || x.size() < 2)
+    throw std::invalid_argument("flat_verdict: needs matching x and y (n >= 2)");
+  check_tolerance(tolerance, "flat_verdict");
+  // The fitted change over the range: slope x range = sum (c_i range) y_i.
+  std::vector<double> a = slope_weights(x, "flat_verdict");
+  const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
+  for (double& v : a)
+    v *= *hi - *lo;
+  return relative_within(a, y, tolerance);
+}
+
+ClaimVerdict linear_verdict(const std::vector<double>& x, const std::vector<Uncertain>& y,
+                            double tolerance) {
+  if (x.size() != y.size() || x.size() < 3)
+    throw std::invalid_argument("linear_verdict: needs matching x and y (n >= 3)");
+  check_tolerance(tolerance, "linear_verdict");
+  // With t = (x - mid) / (range / 2) in [-1, 1], the best quadratic's t^2 coefficient is its
+  // sag below (or bulge above) the chord at mid-range. Least squares' t^2 coefficient is the
+  // coefficient of the part of t^2 orthogonal to 1 and t over the points (Gram-Schmidt):
+  // p = t^2 - (sum t^3 / sum t'^2) t' - mean(t^2), t' = t - mean(t); coefficient sum p_i y_i /
+  // sum p_i^2.
+  const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
+  const double mid = 0.5 * (*lo + *hi), half = 0.5 * (*hi - *lo);
+  if (!(half > 0.0))
+    throw std::invalid_argument("linear_verdict: all x are equal");
+  const double n = double(x.size());
+  std::vector<double> t, tc;
+  double tm = 0.0, t2m = 0.0;
+  for (double v : x) {
+    t.push_back((v - mid) / half);
+    tm += t.back() / n;
+    t2m += t.back() * t.back() / n;
+  }
+  double stt = 0.0, st3 = 0.0;
+  for (double v : t) {
+    tc.push_back(v - tm);
+    stt += tc.back() * tc.back();
+    st3 += tc.back() * v * v;
+  }
+  std::vector<double> p;
+  double spp = 0.0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    p.push_back(t[i] * t[i] - st3 / stt * tc[i] - t2m);
+    spp += p.back() * p.back();
+  }
+  if (!(spp > 1e-12))
+    throw std::invalid_argument("linear_verdict: needs three distinct x");
+  for (double& v : p)
+    v /= spp;
+  return relative_within(p, y, tolerance);
 }
 
 ClaimVerdict interior_maximum_verdict(const std::vector<Uncertain>& y, std::uint64_t seed,

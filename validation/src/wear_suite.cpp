@@ -59,7 +59,9 @@ WearSuiteSpec read_wear_suite(const std::string& path) {
     c.series = r.choice("series", "material", {"material", "fraction_asked", "particle_sites"});
     for (const TomlReader::ArrayItem& item : r.array_items("materials"))
       c.materials.push_back(r.item_reader(item).string("materials"));
-    c.tolerance = r.number("tolerance", c.check == "flat" ? 0.1 : 0.0, Range::closed(0.0, 10.0));
+    // flat: the change over the range; linear: the curvature its uncertainty verdict allows.
+    c.tolerance = r.number("tolerance", c.check == "flat" || c.check == "linear" ? 0.1 : 0.0,
+                           Range::closed(0.0, 10.0));
     c.robustness = r.boolean("robustness", false);
     c.monotone = r.boolean("monotone", false);
     if (c.monotone && c.check != "rises" && c.check != "falls")
@@ -401,7 +403,7 @@ void judge_with_uncertainty(const WearClaimSpec& c,
     for (const Uncertain& p : v)
       finite = finite && std::isfinite(p.u());
   const bool modelled = c.check == "ranking" || c.check == "rises" || c.check == "falls" ||
-                        c.check == "flat" || c.check == "interior_max";
+                        c.check == "flat" || c.check == "linear" || c.check == "interior_max";
   if (!modelled) {
     o.verdict_u = o.verdict;
     o.p_claim = NAN;
@@ -440,7 +442,7 @@ void judge_with_uncertainty(const WearClaimSpec& c,
   }
   // Every series must show it: P(all) is the product (independent series), the claim is
   // refuted when one series shows the opposite at 95 %.
-  const std::size_t need = c.check == "interior_max" ? 3 : 2;
+  const std::size_t need = c.check == "interior_max" || c.check == "linear" ? 3 : 2;
   if (xs.size() < need) {
     o.verdict_u = Verdict::untestable;
     o.p_claim = NAN;
@@ -450,10 +452,16 @@ void judge_with_uncertainty(const WearClaimSpec& c,
   double p_all = 1.0, p_opp = 0.0;
   std::string detail;
   for (const std::string& m : c.materials) {
-    const ClaimVerdict v = c.check == "interior_max" ? interior_maximum_verdict(s.at(m))
-                           : c.check == "flat"
-                               ? flat_verdict(xs, s.at(m), c.tolerance)
-                               : trend_verdict(xs, s.at(m), c.check == "rises" ? 1 : -1);
+    const std::vector<Uncertain>& y = s.at(m);
+    ClaimVerdict v;
+    if (c.check == "interior_max")
+      v = interior_maximum_verdict(y);
+    else if (c.check == "flat")
+      v = flat_verdict(xs, y, c.tolerance);
+    else if (c.check == "linear")
+      v = linear_verdict(xs, y, c.tolerance);
+    else
+      v = trend_verdict(xs, y, c.check == "rises" ? 1 : -1);
     p_all *= v.p_claim;
     p_opp = std::max(p_opp, v.p_opposite);
     detail +=

@@ -189,6 +189,39 @@ TEST(ClaimVerdicts, FlatsDeltaMethodAgreesWithSamplingTheRatio) {
   EXPECT_NEAR(p, double(inside) / draws, 0.01);
 }
 
+TEST(ClaimVerdicts, LinearWhenTheCurvatureIsWithinItsTolerance) {
+  const std::vector<double> load{45, 65, 85, 105, 130};
+  auto series = [&](double sag, double u) {
+    // 1 + 0.01 (x - 45) plus a parabola that is 0 at both ends and 'sag' at mid-range.
+    std::vector<Uncertain> y;
+    for (double x : load) {
+      const double t = (x - 87.5) / 42.5;
+      y.push_back({1.0 + 0.01 * (x - 45) + sag * (1.0 - t * t), 0.0, u});
+    }
+    return y;
+  };
+  EXPECT_EQ(linear_verdict(load, series(0.0, 0.01), 0.1).verdict, Verdict::holds);
+  EXPECT_EQ(linear_verdict(load, series(0.8, 0.01), 0.1).verdict, Verdict::does_not_hold);
+  EXPECT_EQ(linear_verdict(load, series(0.0, 0.5), 0.1).verdict, Verdict::unresolved);
+  // Three points at -1, 0, 1 (in units of the half-range), all 1 +- 0.05: the t^2 coefficient
+  // is (y0 + y2) / 2 - y1, its sd sqrt(1.5) x 0.05, so P(|sag| <= 0.1) = 2 Phi(0.1 / that) - 1.
+  const std::vector<Uncertain> level{{1, 0, 0.05}, {1, 0, 0.05}, {1, 0, 0.05}};
+  EXPECT_NEAR(linear_verdict({1, 2, 3}, level, 0.1).p_claim,
+              2.0 * 0.5 * std::erfc(-0.1 / (std::sqrt(1.5) * 0.05) / std::sqrt(2.0)) - 1.0, 1e-9);
+  // The sag is exact: y = t^2 on five uneven points has coefficient 1 -> 1 / mean.
+  const std::vector<double> uneven{-1, -0.5, 0.1, 0.7, 1};
+  std::vector<Uncertain> square;
+  double mean = 0.0;
+  for (double t : uneven) {
+    square.push_back({2.0 + t + t * t, 0, 0});
+    mean += (2.0 + t + t * t) / 5.0;
+  }
+  EXPECT_EQ(linear_verdict(uneven, square, 1.0 / mean + 1e-9).verdict, Verdict::holds);
+  EXPECT_EQ(linear_verdict(uneven, square, 1.0 / mean - 1e-9).verdict, Verdict::does_not_hold);
+  EXPECT_THROW(linear_verdict({1, 2}, {{1, 0, 0}, {1, 0, 0}}, 0.1), std::invalid_argument);
+  EXPECT_THROW(linear_verdict({1, 1, 2}, level, 0.1), std::invalid_argument);
+}
+
 TEST(ClaimVerdicts, InteriorMaximum) {
   EXPECT_EQ(interior_maximum_verdict({{1, 0, 0.1}, {3, 0, 0.1}, {2, 0, 0.1}}).verdict,
             Verdict::holds);

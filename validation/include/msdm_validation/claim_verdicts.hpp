@@ -53,6 +53,12 @@ ClaimVerdict trend_verdict(const std::vector<double>& x, const std::vector<Uncer
 ClaimVerdict flat_verdict(const std::vector<double>& x, const std::vector<Uncertain>& y,
                           double tolerance);
 
+// The claim "y is linear in x": the best quadratic's departure from its chord at mid-range (its
+// x^2 coefficient times (range / 2)^2), relative to the mean, is within +-tolerance; it needs
+// three distinct x. Taken as normal with the delta method's uncertainty, as flat_verdict.
+ClaimVerdict linear_verdict(const std::vector<double>& x, const std::vector<Uncertain>& y,
+                            double tolerance);
+
 // The claim "y has its maximum strictly inside the range": p_claim the bootstrap probability
 // that the largest value is not at either end; p_opposite that it is at an end.
 ClaimVerdict interior_maximum_verdict(const std::vector<Uncertain>& y, std::uint64_t seed = 1,
