@@ -109,32 +109,31 @@ ClaimVerdict trend_verdict(const std::vector<double>& x, const std::vector<Uncer
 
 namespace {
 
-// P(|sum a_i y_i / mean(y)| <= tolerance) with the ratio taken as normal, its variance by the
-// delta method: numerator and mean are linear in y, so their variances and covariance are exact
-// (var(num) = sum a_i^2 u_i^2, var(mean) = sum u_i^2 / n^2, cov = sum a_i u_i^2 / n). A mean
-// that is not positive has no relative size: both probabilities 0 (unresolved).
-ClaimVerdict relative_within(const std::vector<double>& a, const std::vector<Uncertain>& y,
-                             double tolerance) {
-  const double n = double(y.size());
-  double num = 0.0, mean = 0.0, var_n = 0.0, var_m = 0.0, cov = 0.0;
+// P(|N / D| <= tolerance), N = sum a_i y_i and D = sum b_i y_i, with the ratio taken as normal
+// and its variance by the delta method: N and D are linear in y, so their variances and
+// covariance are exact (var N = sum a_i^2 u_i^2, var D = sum b_i^2 u_i^2, cov = sum a_i b_i
+// u_i^2). A D that is not positive has no relative size: both probabilities 0 (unresolved).
+ClaimVerdict ratio_within(const std::vector<double>& a, const std::vector<double>& b,
+                          const std::vector<Uncertain>& y, double tolerance) {
+  double num = 0.0, den = 0.0, var_n = 0.0, var_d = 0.0, cov = 0.0;
   for (std::size_t i = 0; i < y.size(); ++i) {
     const double u2 = y[i].u() * y[i].u();
     num += a[i] * y[i].value;
-    mean += y[i].value / n;
+    den += b[i] * y[i].value;
     var_n += a[i] * a[i] * u2;
-    var_m += u2 / (n * n);
-    cov += a[i] * u2 / n;
+    var_d += b[i] * b[i] * u2;
+    cov += a[i] * b[i] * u2;
   }
   ClaimVerdict out;
-  if (!(mean > 0.0)) {
+  if (!(den > 0.0)) {
     out.verdict = Verdict::unresolved;
     return out;
   }
-  const double r = num / mean;
-  // d r / d num = 1 / mean, d r / d mean = -r / mean.
-  const double gn = 1.0 / mean, gm = -r / mean;
+  const double r = num / den;
+  // d r / d N = 1 / D, d r / d D = -r / D.
+  const double gn = 1.0 / den, gd = -r / den;
   const double sd =
-      std::sqrt(std::max(gn * gn * var_n + gm * gm * var_m + 2.0 * gn * gm * cov, 0.0));
+      std::sqrt(std::max(gn * gn * var_n + gd * gd * var_d + 2.0 * gn * gd * cov, 0.0));
   if (sd > 0.0)
     out.p_claim =
         gsl_cdf_ugaussian_P((tolerance - r) / sd) - gsl_cdf_ugaussian_P((-tolerance - r) / sd);
@@ -143,6 +142,12 @@ ClaimVerdict relative_within(const std::vector<double>& a, const std::vector<Unc
   out.p_opposite = 1.0 - out.p_claim;
   out.verdict = verdict_from(out.p_claim, out.p_opposite);
   return out;
+}
+
+// The same relative to the mean of y.
+ClaimVerdict relative_within(const std::vector<double>& a, const std::vector<Uncertain>& y,
+                             double tolerance) {
+  return ratio_within(a, std::vector<double>(y.size(), 1.0 / double(y.size())), y, tolerance);
 }
 
 void check_tolerance(double tolerance, const char* who) {
@@ -204,6 +209,17 @@ ClaimVerdict linear_verdict(const std::vector<double>& x, const std::vector<Unce
   for (double& v : p)
     v /= spp;
   return relative_within(p, y, tolerance);
+}
+
+ClaimVerdict converges_verdict(const std::vector<Uncertain>& finest_first, double tolerance) {
+  if (finest_first.size() < 2)
+    throw std::invalid_argument("converges_verdict: needs the two finest values");
+  check_tolerance(tolerance, "converges_verdict");
+  std::vector<double> a(finest_first.size(), 0.0), b(finest_first.size(), 0.0);
+  a[0] = -1.0;
+  a[1] = 1.0;
+  b[0] = 1.0;
+  return ratio_within(a, b, finest_first, tolerance);
 }
 
 ClaimVerdict interior_maximum_verdict(const std::vector<Uncertain>& y, std::uint64_t seed,

@@ -393,23 +393,31 @@ std::string with_u(const std::vector<Uncertain>& v) {
     s += fmt::format("{}{:.4g}+-{:.2g}", s.empty() ? "" : " ", p.value, p.u());
   return "[" + s + "]";
 }
+
+// A material's mean over the swept values, u of a mean of independent points.
+Uncertain pooled_over_values(const std::vector<Uncertain>& v) {
+  Uncertain p;
+  double un = 0.0, us = 0.0;
+  for (const Uncertain& q : v) {
+    p.value += q.value / double(v.size());
+    un += q.u_num / double(v.size()); // numerical errors of one sign add up
+    us += q.u_stat * q.u_stat;
+  }
+  p.u_num = un;
+  p.u_stat = std::sqrt(us) / double(v.size());
+  return p;
+}
+
 } // namespace
 
 void judge_with_uncertainty(const WearClaimSpec& c,
                             const std::map<std::string, std::vector<Uncertain>>& s,
-                            const std::vector<double>& xs, ClaimOutcome& o) {
+                            const std::vector<double>& xs, ClaimOutcome& o,
+                            const std::vector<double>& hardness_HRC) {
   bool finite = true;
   for (const auto& [m, v] : s)
     for (const Uncertain& p : v)
       finite = finite && std::isfinite(p.u());
-  const bool modelled = c.check == "ranking" || c.check == "rises" || c.check == "falls" ||
-                        c.check == "flat" || c.check == "linear" || c.check == "interior_max";
-  if (!modelled) {
-    o.verdict_u = o.verdict;
-    o.p_claim = NAN;
-    o.detail_u = "judged without uncertainty (no uncertainty model for this check yet)";
-    return;
-  }
   if (!finite) {
     o.verdict_u = Verdict::unresolved;
     o.p_claim = NAN;
@@ -417,27 +425,56 @@ void judge_with_uncertainty(const WearClaimSpec& c,
     return;
   }
   if (c.check == "ranking") {
-    // The order of the means over the swept values, u of a mean of independent points.
     std::vector<Uncertain> pooled;
-    for (const std::string& m : c.materials) {
-      const std::vector<Uncertain>& v = s.at(m);
-      Uncertain p;
-      double un = 0.0, us = 0.0;
-      for (const Uncertain& q : v) {
-        p.value += q.value / double(v.size());
-        un += q.u_num / double(v.size()); // numerical errors of one sign add up
-        us += q.u_stat * q.u_stat;
-      }
-      p.u_num = un;
-      p.u_stat = std::sqrt(us) / double(v.size());
-      pooled.push_back(p);
-    }
+    for (const std::string& m : c.materials)
+      pooled.push_back(pooled_over_values(s.at(m)));
     const ClaimVerdict v = ranking_verdict(pooled);
     o.verdict_u = v.verdict;
     o.p_claim = v.p_claim;
     o.detail_u = fmt::format("means {} in the claimed order: P(order) {:.3f}, largest P(a "
                              "neighbour pair reversed) {:.3f}",
                              with_u(pooled), v.p_claim, v.p_opposite);
+    return;
+  }
+  if (c.check == "sand_hardness") {
+    if (hardness_HRC.size() != c.materials.size())
+      throw std::logic_error(
+          "judge_with_uncertainty: sand_hardness needs one hardness per material");
+    std::vector<std::size_t> order(c.materials.size());
+    for (std::size_t k = 0; k < order.size(); ++k)
+      order[k] = k;
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return hardness_HRC[a] > hardness_HRC[b]; });
+    bool tie = false;
+    for (std::size_t k = 0; k + 1 < order.size(); ++k)
+      tie = tie || hardness_HRC[order[k]] == hardness_HRC[order[k + 1]];
+    if (tie || xs.size() < 2) {
+      o.verdict_u = Verdict::untestable;
+      o.p_claim = NAN;
+      o.detail_u = tie ? "two materials of equal hardness: no order to claim"
+                       : fmt::format("{} values along {}: a rise needs 2", xs.size(), c.across);
+      return;
+    }
+    std::vector<Uncertain> hardest_first;
+    std::string names;
+    for (std::size_t k : order) {
+      hardest_first.push_back(pooled_over_values(s.at(c.materials[k])));
+      names += (names.empty() ? "" : " > ") + c.materials[k];
+    }
+    const ClaimVerdict rank = ranking_verdict(hardest_first);
+    double p_all = rank.p_claim, p_opp = rank.p_opposite;
+    std::string rises;
+    for (const std::string& m : c.materials) {
+      const ClaimVerdict v = trend_verdict(xs, s.at(m), +1);
+      p_all *= v.p_claim;
+      p_opp = std::max(p_opp, v.p_opposite);
+      rises += fmt::format("{}{} {:.3f}", rises.empty() ? "" : ", ", m, v.p_claim);
+    }
+    o.verdict_u = verdict_from(p_all, p_opp);
+    o.p_claim = p_all;
+    o.detail_u = fmt::format("mean sand damage {} in hardness order {}: P(order) {:.3f}; P(rises "
+                             "along {}): {}",
+                             with_u(hardest_first), names, rank.p_claim, c.across, rises);
     return;
   }
   // Every series must show it: P(all) is the product (independent series), the claim is
@@ -460,6 +497,8 @@ void judge_with_uncertainty(const WearClaimSpec& c,
       v = flat_verdict(xs, y, c.tolerance);
     else if (c.check == "linear")
       v = linear_verdict(xs, y, c.tolerance);
+    else if (c.check == "converges")
+      v = converges_verdict(y, c.tolerance);
     else
       v = trend_verdict(xs, y, c.check == "rises" ? 1 : -1);
     p_all *= v.p_claim;
@@ -563,8 +602,16 @@ WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions
           o.detail_u = "nothing wore";
         } else {
           const auto us = uncertain_series(c, reps, dt_rows, column, u_column);
+          std::vector<double> hardness;
+          if (sand)
+            for (const std::string& m : c.materials)
+              for (const SweepRow& r : data.at(v.folder))
+                if (r.text("material") == m) {
+                  hardness.push_back(r.number("hardness_HRC"));
+                  break;
+                }
           judge_with_uncertainty(c, us, mean_series(c, data.at(v.folder), column).begin()->second.x,
-                                 o);
+                                 o, hardness);
           if (!u_column.empty()) {
             // A rate from passes that never settled is a number with a caveat: say how many.
             int runs = 0, unsettled = 0;

@@ -222,6 +222,21 @@ TEST(ClaimVerdicts, LinearWhenTheCurvatureIsWithinItsTolerance) {
   EXPECT_THROW(linear_verdict({1, 1, 2}, level, 0.1), std::invalid_argument);
 }
 
+TEST(ClaimVerdicts, ConvergesWhenTheLastRefinementIsWithinTolerance) {
+  // dt factors 0.25, 0.5, 1 (finest first): the last halving changes 1.00 -> 1.03.
+  EXPECT_EQ(converges_verdict({{1.0, 0, 0.005}, {1.03, 0, 0.005}, {1.4, 0, 0.005}}, 0.1).verdict,
+            Verdict::holds);
+  EXPECT_EQ(converges_verdict({{1.0, 0, 0.005}, {1.3, 0, 0.005}, {1.4, 0, 0.005}}, 0.1).verdict,
+            Verdict::does_not_hold);
+  EXPECT_EQ(converges_verdict({{1.0, 0, 0.2}, {1.03, 0, 0.2}}, 0.1).verdict, Verdict::unresolved);
+  // Equal values, u on the second only: the change is (y1 - y0) / y0 with sd u / y0 -> P(|change|
+  // <= 0.1) = 2 Phi(0.1 / 0.05) - 1 = erf(sqrt 2).
+  EXPECT_NEAR(converges_verdict({{2.0, 0, 0}, {2.0, 0, 0.1}}, 0.1).p_claim,
+              std::erf(std::sqrt(2.0)), 1e-9);
+  EXPECT_EQ(converges_verdict({{0, 0, 0}, {0, 0, 0}}, 0.1).verdict, Verdict::unresolved);
+  EXPECT_THROW(converges_verdict({{1, 0, 0}}, 0.1), std::invalid_argument);
+}
+
 TEST(ClaimVerdicts, InteriorMaximum) {
   EXPECT_EQ(interior_maximum_verdict({{1, 0, 0.1}, {3, 0, 0.1}, {2, 0, 0.1}}).verdict,
             Verdict::holds);

@@ -220,6 +220,35 @@ TEST(WearChecks, RatesCarryTheirRunsIntervals) {
   EXPECT_NEAR(two.at("A")[1].u_stat, 0.1 / std::sqrt(2.0), 1e-12); // replicates agree exactly
 }
 
+// Sand damage with uncertainty: the materials' means must rank by hardness (harder, more damage)
+// and every series rise along the swept value, each at 95 %.
+TEST(WearChecks, SandHardnessJudgedWithUncertainty) {
+  WearClaimSpec sand{"s", "w", "sand_hardness", "load_N", {"soft", "hard"}};
+  auto series = [](double at_50, double at_100, double u) {
+    return std::vector<Uncertain>{{at_50, 0, u}, {at_100, 0, u}};
+  };
+  ClaimOutcome o;
+  judge_with_uncertainty(sand, {{"soft", series(10, 20, 1)}, {"hard", series(40, 60, 1)}},
+                         {50, 100}, o, {20, 60});
+  EXPECT_EQ(o.verdict_u, Verdict::holds) << o.detail_u;
+  // Hardness the other way round: the order is refuted.
+  judge_with_uncertainty(sand, {{"soft", series(10, 20, 1)}, {"hard", series(40, 60, 1)}},
+                         {50, 100}, o, {60, 20});
+  EXPECT_EQ(o.verdict_u, Verdict::does_not_hold) << o.detail_u;
+  // Ordered, but the hard series falls with load beyond its uncertainty: does not hold.
+  judge_with_uncertainty(sand, {{"soft", series(10, 20, 1)}, {"hard", series(60, 40, 1)}},
+                         {50, 100}, o, {20, 60});
+  EXPECT_EQ(o.verdict_u, Verdict::does_not_hold) << o.detail_u;
+  // Inside wide uncertainty: unresolved.
+  judge_with_uncertainty(sand, {{"soft", series(10, 12, 20)}, {"hard", series(14, 16, 20)}},
+                         {50, 100}, o, {20, 60});
+  EXPECT_EQ(o.verdict_u, Verdict::unresolved) << o.detail_u;
+  // Equal hardness: nothing to rank.
+  judge_with_uncertainty(sand, {{"soft", series(10, 20, 1)}, {"hard", series(40, 60, 1)}},
+                         {50, 100}, o, {30, 30});
+  EXPECT_EQ(o.verdict_u, Verdict::untestable) << o.detail_u;
+}
+
 // The shipped final-numerics suite reads as wear_rate; an unknown measure is refused by name.
 TEST(WearChecks, SuiteMeasureIsReadAndChecked) {
   const std::string src = MSDM_SOURCE_DIR;

@@ -59,6 +59,10 @@ ClaimVerdict flat_verdict(const std::vector<double>& x, const std::vector<Uncert
 ClaimVerdict linear_verdict(const std::vector<double>& x, const std::vector<Uncertain>& y,
                             double tolerance);
 
+// The claim "the last refinement changes y by at most tolerance": (y[1] - y[0]) / y[0] within
+// +-tolerance, finest first (e.g. dt factors ascending), normal by the same delta method.
+ClaimVerdict converges_verdict(const std::vector<Uncertain>& finest_first, double tolerance);
+
 // The claim "y has its maximum strictly inside the range": p_claim the bootstrap probability
 // that the largest value is not at either end; p_opposite that it is at an end.
 ClaimVerdict interior_maximum_verdict(const std::vector<Uncertain>& y, std::uint64_t seed = 1,

@@ -98,11 +98,15 @@ uncertain_series(const WearClaimSpec& c,
                  const std::vector<SweepRow>* dt_variant, const std::string& column,
                  const std::string& u_column = "");
 
-// Judges a ranking (on the means over the swept values), a rise or fall, or an interior maximum
-// (every series) with uncertainty; other checks are left as judged without it (p_claim NaN).
+// Judges every check with uncertainty (docs/validation.md, "Verdicts"): a ranking on the means
+// over the swept values; rises, falls, flat, linear, interior_max and converges on every series;
+// sand_hardness as the ranking of the materials' mean sand damage by hardness_HRC (one per
+// material, in c.materials' order; the harder, the more damage) and a rise along the swept value
+// for every material.
 void judge_with_uncertainty(const WearClaimSpec& c,
                             const std::map<std::string, std::vector<Uncertain>>& s,
-                            const std::vector<double>& xs, ClaimOutcome& o);
+                            const std::vector<double>& xs, ClaimOutcome& o,
+                            const std::vector<double>& hardness_HRC = {});
 
 // A variant of a sweep: every run's seed replaced by 'seed' (> 0; for a sweep over seeds,
 // shifted by 1000 seed so the runs keep distinct seeds) and dt multiplied by dt_factor.
