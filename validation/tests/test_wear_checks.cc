@@ -223,29 +223,32 @@ TEST(WearChecks, RatesCarryTheirRunsIntervals) {
 // Sand damage with uncertainty: the materials' means must rank by hardness (harder, more damage)
 // and every series rise along the swept value, each at 95 %.
 TEST(WearChecks, SandHardnessJudgedWithUncertainty) {
-  WearClaimSpec sand{"s", "w", "sand_hardness", "load_N", {"soft", "hard"}};
-  auto series = [](double at_50, double at_100, double u) {
-    return std::vector<Uncertain>{{at_50, 0, u}, {at_100, 0, u}};
+  const WearClaimSpec sand{"s", "w", "sand_hardness", "load_N", {"soft", "hard"}};
+  // Each material at 50 and 100 N with one uncertainty; hardness in {soft, hard} order.
+  auto judge = [&](std::vector<double> soft, std::vector<double> hard, double u,
+                   std::vector<double> hrc) {
+    std::map<std::string, std::vector<Uncertain>> s;
+    for (std::size_t i = 0; i < 2; ++i) {
+      s["soft"].push_back({soft[i], 0, u});
+      s["hard"].push_back({hard[i], 0, u});
+    }
+    ClaimOutcome o;
+    judge_with_uncertainty(sand, s, {50, 100}, o, hrc);
+    return o;
   };
-  ClaimOutcome o;
-  judge_with_uncertainty(sand, {{"soft", series(10, 20, 1)}, {"hard", series(40, 60, 1)}},
-                         {50, 100}, o, {20, 60});
+  ClaimOutcome o = judge({10, 20}, {40, 60}, 1, {20, 60});
   EXPECT_EQ(o.verdict_u, Verdict::holds) << o.detail_u;
   // Hardness the other way round: the order is refuted.
-  judge_with_uncertainty(sand, {{"soft", series(10, 20, 1)}, {"hard", series(40, 60, 1)}},
-                         {50, 100}, o, {60, 20});
+  o = judge({10, 20}, {40, 60}, 1, {60, 20});
   EXPECT_EQ(o.verdict_u, Verdict::does_not_hold) << o.detail_u;
   // Ordered, but the hard series falls with load beyond its uncertainty: does not hold.
-  judge_with_uncertainty(sand, {{"soft", series(10, 20, 1)}, {"hard", series(60, 40, 1)}},
-                         {50, 100}, o, {20, 60});
+  o = judge({10, 20}, {60, 40}, 1, {20, 60});
   EXPECT_EQ(o.verdict_u, Verdict::does_not_hold) << o.detail_u;
   // Inside wide uncertainty: unresolved.
-  judge_with_uncertainty(sand, {{"soft", series(10, 12, 20)}, {"hard", series(14, 16, 20)}},
-                         {50, 100}, o, {20, 60});
+  o = judge({10, 12}, {14, 16}, 20, {20, 60});
   EXPECT_EQ(o.verdict_u, Verdict::unresolved) << o.detail_u;
   // Equal hardness: nothing to rank.
-  judge_with_uncertainty(sand, {{"soft", series(10, 20, 1)}, {"hard", series(40, 60, 1)}},
-                         {50, 100}, o, {30, 30});
+  o = judge({10, 20}, {40, 60}, 1, {30, 30});
   EXPECT_EQ(o.verdict_u, Verdict::untestable) << o.detail_u;
 }
 
