@@ -22,10 +22,11 @@ namespace fs = std::filesystem;
 WearSuiteSpec read_wear_suite(const std::string& path) {
   const toml::table root_table = parse_toml_file(path);
   TomlReader root(root_table, path, "", 1);
-  root.allow({"sweep", "claim", "robustness", "measure"});
+  root.allow({"sweep", "claim", "robustness", "measure", "u_num_mass_scale"});
   WearSuiteSpec s;
   s.file = path;
   s.measure = root.choice("measure", "volume_loss", {"volume_loss", "wear_rate"});
+  s.u_num_mass_scale = root.number("u_num_mass_scale", 0.0, Range::closed(0.0, 1.0));
   const fs::path dir = fs::path(path).parent_path();
   auto tables = [&](const char* key) { return array_of_tables(root_table, root, key); };
   std::set<std::string> sweep_names;
@@ -340,7 +341,7 @@ std::map<std::string, std::vector<Uncertain>>
 uncertain_series(const WearClaimSpec& c,
                  const std::vector<const std::vector<SweepRow>*>& replicates,
                  const std::vector<SweepRow>* dt_variant, const std::string& column,
-                 const std::string& u_column) {
+                 const std::string& u_column, double u_num_relative) {
   std::vector<std::map<std::string, MeanSeries>> reps;
   std::vector<std::map<std::string, std::vector<double>>> within;
   for (const std::vector<SweepRow>* r : replicates) {
@@ -380,6 +381,7 @@ uncertain_series(const WearClaimSpec& c,
       }
       if (dt_variant)
         p.u_num = std::abs(dt.at(m).y.at(i) - base.y[i]);
+      p.u_num = std::hypot(p.u_num, u_num_relative * std::abs(p.value));
       u.push_back(p);
     }
   }
@@ -601,7 +603,8 @@ WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions
           o.p_claim = NAN;
           o.detail_u = "nothing wore";
         } else {
-          const auto us = uncertain_series(c, reps, dt_rows, column, u_column);
+          const auto us = uncertain_series(c, reps, dt_rows, column, u_column,
+                                           sand ? 0.0 : spec.u_num_mass_scale);
           std::vector<double> hardness;
           if (sand)
             for (const std::string& m : c.materials)

@@ -218,6 +218,16 @@ TEST(WearChecks, RatesCarryTheirRunsIntervals) {
   EXPECT_NEAR(two.at("A")[0].value, 2.5, 1e-15);
   EXPECT_NEAR(two.at("A")[0].u_stat, 0.5, 1e-12);
   EXPECT_NEAR(two.at("A")[1].u_stat, 0.1 / std::sqrt(2.0), 1e-12); // replicates agree exactly
+
+  // The mass scale's share of u_num is relative to the value, in quadrature with the dt
+  // variant's change (here 2.0 -> 2.3 at 50 N).
+  const auto ms = uncertain_series(rank, {&narrow}, nullptr, "wear_rate", "wear_rate_u_stat", 0.1);
+  EXPECT_NEAR(ms.at("A")[0].u_num, 0.2, 1e-12);
+  EXPECT_NEAR(ms.at("B")[1].u_num, 0.11, 1e-12);
+  const auto dt = rate_table({2.3, 2.2}, {1.0, 1.1}, "0.1");
+  EXPECT_NEAR(
+      uncertain_series(rank, {&narrow}, &dt, "wear_rate", "wear_rate_u_stat", 0.1).at("A")[0].u_num,
+      std::hypot(0.3, 0.2), 1e-12);
 }
 
 // Sand damage with uncertainty: the materials' means must rank by hardness (harder, more damage)
@@ -257,6 +267,8 @@ TEST(WearChecks, SuiteMeasureIsReadAndChecked) {
   const std::string src = MSDM_SOURCE_DIR;
   EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_final.toml").measure, "wear_rate");
   EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_ci.toml").measure, "volume_loss");
+  EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_final.toml").u_num_mass_scale, 0.15);
+  EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_ci.toml").u_num_mass_scale, 0.0);
   const std::filesystem::path bad =
       std::filesystem::temp_directory_path() / "msdm_suite_bad_measure.toml";
   std::ofstream(bad) << "measure = \"wear_depth\"\n[[sweep]]\nname = \"s\"\ncase = \"" << src
@@ -267,6 +279,16 @@ TEST(WearChecks, SuiteMeasureIsReadAndChecked) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("measure"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("wear_rate"), std::string::npos) << e.what();
+  }
+  // A mass-scale share outside [0, 1] is refused with the key, the value and the range.
+  std::ofstream(bad) << "u_num_mass_scale = 1.5\n[[sweep]]\nname = \"s\"\ncase = \"" << src
+                     << "/cases/g65/ch5_loads.toml\"\n";
+  try {
+    read_wear_suite(bad.string());
+    ADD_FAILURE() << "u_num_mass_scale = 1.5 was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("u_num_mass_scale"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("1.5"), std::string::npos) << e.what();
   }
   std::filesystem::remove(bad);
 }

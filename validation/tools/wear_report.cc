@@ -61,6 +61,8 @@ const std::vector<runner::JsonKey>& wear_summary_keys() {
       {"tool", kString, "", "`msdm-validate wear`"},
       {"suite", kString, "", "the suite file"},
       {"measure", kString, "", "what the claims judge: `volume_loss` or `wear_rate`"},
+      {"u_num_mass_scale", kNumber, "",
+       "the mass scale's share of u_num, relative to each wear value (0: not counted)"},
       {"calibration", kStrings, "", "the global calibration, one line per preset"},
       {"seconds", kNumber, "s", "wall time of the suite"},
       {"claims", kObjects, "", "one entry per claim and variant, as claims.csv's MSDM rows"},
@@ -109,20 +111,27 @@ int write_wear_report(const WearSuiteSpec& spec, const WearSuiteResult& res,
       "seeds and a smaller dt; Archard is wear ~ load / hardness (HRC of Table 5-1).\n\n"
       "Calibration (one global set, docs/g65.md):\n\n",
       spec.measure == "wear_rate"
-          ? "the steady-state wear rate (mm^3/m, after the run-in; each run's 95 % interval is "
-            "its statistical uncertainty)"
+          ? "the steady-state wear rate (mm^3/m, after the run-in; each run's batch-means "
+            "standard error is its statistical uncertainty)"
           : "the volume loss");
   for (const std::string& l : res.calibration_lines)
     md += "- " + l + "\n";
-  md += "Two verdicts per claim: on the point values as before, and with uncertainty (replicates: "
-        "the base sweep and its seed variants; numerics: the dt variant; holds or does not hold "
-        "at 95 %, otherwise unresolved; docs/validation.md, \"Verdicts\").\n";
+  md += fmt::format(
+      "Two verdicts per claim: on the point values as before, and with uncertainty (replicates: "
+      "the base sweep and its seed variants; numerics: the dt variant{}; holds or does not hold "
+      "at 95 %, otherwise unresolved; docs/validation.md, \"Verdicts\").\n",
+      spec.u_num_mass_scale > 0
+          ? fmt::format(" and the mass scale, {:g} % of each wear value (u_num_mass_scale, from "
+                        "the mass-scaling study in docs/g65.md)",
+                        100 * spec.u_num_mass_scale)
+          : "");
   md += "\n| claim | check | sweep | variant | MSDM | with uncertainty | P(claim) | numbers | "
         "with uncertainty: numbers |\n|---|---|---|---|---|---|---|---|---|\n";
   std::string csv = runner::csv_header(claims_columns());
   nlohmann::json js = {{"tool", "msdm-validate wear"},
                        {"suite", spec.file},
                        {"measure", spec.measure},
+                       {"u_num_mass_scale", spec.u_num_mass_scale},
                        {"calibration", res.calibration_lines},
                        {"seconds", seconds}};
   nlohmann::json claims = nlohmann::json::array();

@@ -41,9 +41,13 @@ struct WearSuiteSpec {
   std::vector<long> robustness_seeds;
   double robustness_dt_factor = 0.5; // 1: no dt variant (u_num then not estimated from dt)
   // What the claims judge: "volume_loss" (the volume worn over the run's passes) or "wear_rate"
-  // (the steady-state rate after the run-in, mm^3/m, with each run's 95 % interval as its
-  // statistical uncertainty; msdm/wear_rate.hpp). Sand damage for sand_hardness either way.
+  // (the steady-state rate after the run-in, mm^3/m, with each run's batch-means standard error
+  // as its statistical uncertainty; msdm/wear_rate.hpp). Sand damage for sand_hardness either
+  // way.
   std::string measure = "volume_loss";
+  // The mass scale's share of u_num, relative to each judged wear value (not sand damage):
+  // measured by the mass-scaling study (docs/g65.md), one global number; 0: not counted.
+  double u_num_mass_scale = 0.0;
 };
 
 WearSuiteSpec read_wear_suite(const std::string& path); // throws msdm::InputError
@@ -86,7 +90,8 @@ mean_series(const WearClaimSpec& c, const std::vector<SweepRow>& rows, const std
 // Each series' points with their uncertainty: the value is the mean over the replicate sweeps
 // (the base and its seed variants), u_stat the standard error over them (with one replicate:
 // over the sweep's own seeds at that point; infinite when there is a single run), u_num the
-// change the dt variant makes (0 without one: not estimated).
+// change the dt variant makes (0 without one: not estimated), combined as a root sum of squares
+// with u_num_relative x |value| (the mass scale's share, WearSuiteSpec::u_num_mass_scale).
 // With u_column (a run's own standard uncertainty, e.g. wear_rate_u_stat, the batch means'
 // standard error), a point's u_stat is the larger of the scatter over replicates (when there
 // are several) and the within-run uncertainty of the mean, so one long run per point is enough
@@ -96,7 +101,7 @@ std::map<std::string, std::vector<Uncertain>>
 uncertain_series(const WearClaimSpec& c,
                  const std::vector<const std::vector<SweepRow>*>& replicates,
                  const std::vector<SweepRow>* dt_variant, const std::string& column,
-                 const std::string& u_column = "");
+                 const std::string& u_column = "", double u_num_relative = 0.0);
 
 // Judges every check with uncertainty (docs/validation.md, "Verdicts"): a ranking on the means
 // over the swept values; rises, falls, flat, linear, interior_max and converges on every series;
