@@ -269,28 +269,24 @@ TEST(WearChecks, SuiteMeasureIsReadAndChecked) {
   EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_ci.toml").measure, "volume_loss");
   EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_final.toml").u_num_mass_scale, 0.15);
   EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_ci.toml").u_num_mass_scale, 0.0);
-  const std::filesystem::path bad =
-      std::filesystem::temp_directory_path() / "msdm_suite_bad_measure.toml";
-  std::ofstream(bad) << "measure = \"wear_depth\"\n[[sweep]]\nname = \"s\"\ncase = \"" << src
-                     << "/cases/g65/ch5_loads.toml\"\n";
-  try {
-    read_wear_suite(bad.string());
-    ADD_FAILURE() << "an unknown measure was accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("measure"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("wear_rate"), std::string::npos) << e.what();
-  }
-  // A mass-scale share outside [0, 1] is refused with the key, the value and the range.
-  std::ofstream(bad) << "u_num_mass_scale = 1.5\n[[sweep]]\nname = \"s\"\ncase = \"" << src
-                     << "/cases/g65/ch5_loads.toml\"\n";
-  try {
-    read_wear_suite(bad.string());
-    ADD_FAILURE() << "u_num_mass_scale = 1.5 was accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("u_num_mass_scale"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("1.5"), std::string::npos) << e.what();
-  }
-  std::filesystem::remove(bad);
+  // A suite whose first line is 'line' is refused with an error naming each of 'names'.
+  auto expect_refused = [&](const std::string& line, const std::vector<std::string>& names) {
+    const std::filesystem::path bad =
+        std::filesystem::temp_directory_path() / "msdm_suite_bad_key.toml";
+    std::ofstream(bad) << line << "\n[[sweep]]\nname = \"s\"\ncase = \"" << src
+                       << "/cases/g65/ch5_loads.toml\"\n";
+    try {
+      read_wear_suite(bad.string());
+      ADD_FAILURE() << line << " was accepted";
+    } catch (const InputError& e) {
+      for (const std::string& n : names)
+        EXPECT_NE(std::string(e.what()).find(n), std::string::npos) << e.what();
+    }
+    std::filesystem::remove(bad);
+  };
+  expect_refused("measure = \"wear_depth\"", {"measure", "wear_rate"});
+  // A mass-scale share outside [0, 1]: the key, the value and the range.
+  expect_refused("u_num_mass_scale = 1.5", {"u_num_mass_scale", "1.5"});
 }
 
 } // namespace
