@@ -39,6 +39,11 @@ bool has_type(const json& v, std::string_view type) {
     return all([](const json& e) { return e.is_number(); });
   if (type == kStrings)
     return all([](const json& e) { return e.is_string(); });
+  if (type == kNumberRows)
+    return all([](const json& row) {
+      return row.is_array() &&
+             std::all_of(row.begin(), row.end(), [](const json& e) { return e.is_number(); });
+    });
   if (type == kObject)
     return v.is_object();
   if (type == kObjects)

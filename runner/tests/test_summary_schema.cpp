@@ -136,5 +136,20 @@ TEST(SummarySchema, FindsUndeclaredMissingAndMistypedKeys) {
   EXPECT_NE(wrong.find("calibration.units: declared but not written"), std::string::npos) << wrong;
 }
 
+// A rows-of-numbers key (e.g. ladder.json's wear[material][load]) accepts only arrays of number
+// arrays.
+TEST(SummarySchema, RowsOfNumbersAreTyped) {
+  using namespace json_types;
+  const std::vector<JsonKey> keys = {{"wear", kNumberRows, "", "rows"}};
+  auto problems = [&](const char* text) {
+    return check_summary_keys(nlohmann::json::parse(text), keys, Preset::physical);
+  };
+  EXPECT_TRUE(problems(R"({"wear": [[0, 1.5], [2, 3]]})").empty());
+  EXPECT_TRUE(problems(R"({"wear": []})").empty());
+  EXPECT_EQ(joined(problems(R"({"wear": [[0, "x"]]})")),
+            "wear: is array, declared arrays of numbers\n");
+  EXPECT_FALSE(problems(R"({"wear": [1, 2]})").empty());
+}
+
 } // namespace
 } // namespace msdm::runner

@@ -275,6 +275,55 @@ std::vector<LadderRow> run_ladder(const LadderSpec& spec, const LadderOptions& o
   return rows;
 }
 
+const std::vector<runner::CsvColumn<LadderCsvRow>>& ladder_csv_columns() {
+  using R = LadderCsvRow;
+  static const std::vector<runner::CsvColumn<R>> cols = {
+      {"rung", "", "the rung's position, 0 first",
+       [](const R& r) { return std::to_string(r.index); }},
+      {"name", "", "the rung's name (quoted)",
+       [](const R& r) { return fmt::format("\"{}\"", r.row.rung); }},
+      {"preset", "", "the preset its sweep runs: thesis_code, thesis or physical",
+       [](const R& r) { return r.row.preset; }},
+      {"across", "", "the swept load key: relative_load or load_N",
+       [](const R& r) { return r.row.across; }},
+      {"claim", "", "rank load k (k-th load from the lowest), rank pooled, or linear",
+       [](const R& r) { return r.claim.column; }},
+      {"verdict", "", "holds, does not hold, unresolved or untestable",
+       [](const R& r) { return verdict_name(r.claim.verdict); }},
+      {"value", "", "Spearman rho (rankings) or the smallest R^2 (linear); empty: none",
+       [](const R& r) {
+         return r.claim.has_value ? fmt::format("{:.6g}", r.claim.value) : std::string();
+       }},
+  };
+  return cols;
+}
+
+const std::vector<runner::JsonKey>& ladder_json_keys() {
+  using namespace runner::json_types;
+  static const std::vector<runner::JsonKey> keys = {
+      {"ladder", kString, "", "the ladder file"},
+      {"seconds", kNumber, "s", "wall time of the ladder"},
+      {"files", kStrings, "", "the report's files"},
+      {"rungs", kObjects, "", "one entry per rung, in order"},
+      {"rungs[].rung", kInteger, "", "its position, 0 first"},
+      {"rungs[].name", kString, "", "its name"},
+      {"rungs[].why", kString, "", "what it changes from the rung above, in words"},
+      {"rungs[].preset", kString, "", "thesis_code, thesis or physical"},
+      {"rungs[].across", kString, "", "the swept load key"},
+      {"rungs[].loads", kNumbers, "as `across`", "the swept loads"},
+      {"rungs[].materials", kStrings, "", "the materials, in the claimed order"},
+      {"rungs[].wear", kNumberRows, "the sweep's volume_loss unit",
+       "[material][load] wear: the program's ed, worn sites or mm^3 by preset"},
+      {"rungs[].claims", kObjects, "", "one entry per claim, as ladder.csv"},
+      {"rungs[].claims[].claim", kString, "", "rank load k, rank pooled or linear"},
+      {"rungs[].claims[].verdict", kString, "", "holds, does not hold, unresolved or untestable"},
+      {"rungs[].claims[].value", kNumberOrNull, "",
+       "Spearman rho or the smallest R^2 (null: none)"},
+      {"rungs[].seconds", kNumber, "s", "wall time of the rung's sweep"},
+  };
+  return keys;
+}
+
 int write_ladder_report(const LadderSpec& spec, const std::vector<LadderRow>& rows,
                         const std::string& out, double seconds) {
   const fs::path dir(out);
@@ -295,7 +344,7 @@ int write_ladder_report(const LadderSpec& spec, const std::vector<LadderRow>& ro
   for (std::size_t i = 0; i < first.size(); ++i)
     md += "---|";
   md += "\n";
-  std::string csv = "rung,name,preset,across,claim,verdict,value\n";
+  std::string csv = runner::csv_header(ladder_csv_columns());
   json j = json::array();
   std::vector<std::string> row_labels, col_labels;
   std::vector<std::vector<int>> grid;
@@ -312,9 +361,7 @@ int write_ladder_report(const LadderSpec& spec, const std::vector<LadderRow>& ro
     for (const LadderClaim& c : r.claims) {
       const std::string v = c.has_value ? fmt::format("{:.2f}", c.value) : "-";
       md += fmt::format("{} ({}) | ", verdict_name(c.verdict), v);
-      csv +=
-          fmt::format("{},\"{}\",{},{},{},{},{}\n", k, r.rung, r.preset, r.across, c.column,
-                      verdict_name(c.verdict), c.has_value ? fmt::format("{:.6g}", c.value) : "");
+      csv += runner::csv_line(ladder_csv_columns(), LadderCsvRow{k, r, c});
       grid.back().push_back(int(c.verdict));
       text.back().push_back(v);
       jc.push_back({{"claim", c.column},

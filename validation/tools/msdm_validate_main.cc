@@ -28,6 +28,7 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <thread>
 #include <unistd.h>
@@ -113,11 +114,12 @@ int main(int argc, char** argv) {
   fs::path schema_check;
   schema
       ->add_option("file", schema_file,
-                   "the report file (msdm-validate wear's claims.csv or wear/summary.json)")
+                   "the report file: msdm-validate wear's claims.csv or wear/summary.json, "
+                   "msdm-validate ladder's ladder.csv or ladder.json")
       ->required()
-      ->check(CLI::IsMember({"claims.csv", "wear/summary.json"}));
+      ->check(CLI::IsMember({"claims.csv", "wear/summary.json", "ladder.csv", "ladder.json"}));
   schema->add_option("--check", schema_check,
-                     "wear/summary.json: hold this written file against the declaration instead "
+                     "a JSON file: hold this written file against the declaration instead "
                      "(exit 1 and one line per key that differs)");
   for (auto* sc : {suite, compare}) {
     sc->add_option("--out", out, "report folder (created if missing)")->required();
@@ -143,15 +145,21 @@ int main(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   return run_tool("msdm-validate", [&]() -> int {
     if (*schema) {
-      if (schema_file == "claims.csv" && schema_check.empty()) {
-        fmt::print("{}", runner::csv_markdown(claims_columns()));
+      const std::map<std::string, std::string> csv_tables = {
+          {"claims.csv", runner::csv_markdown(claims_columns())},
+          {"ladder.csv", runner::csv_markdown(ladder_csv_columns())}};
+      const std::map<std::string, const std::vector<runner::JsonKey>*> json_files = {
+          {"wear/summary.json", &wear_summary_keys()}, {"ladder.json", &ladder_json_keys()}};
+      if (csv_tables.count(schema_file)) {
+        if (!schema_check.empty())
+          throw InputError({"(command line)", 0}, "--check", schema_check.string(),
+                           "only for a JSON file (wear/summary.json, ladder.json)");
+        fmt::print("{}", csv_tables.at(schema_file));
         return 0;
       }
-      if (schema_file == "claims.csv")
-        throw InputError({"(command line)", 0}, "--check", schema_check.string(),
-                         "only for wear/summary.json");
+      const std::vector<runner::JsonKey>& keys = *json_files.at(schema_file);
       if (schema_check.empty()) {
-        fmt::print("{}", runner::summary_markdown(wear_summary_keys()));
+        fmt::print("{}", runner::summary_markdown(keys));
         return 0;
       }
       std::ifstream in(schema_check);
@@ -163,12 +171,11 @@ int main(int argc, char** argv) {
                          std::string("a JSON file (") + e.what() + ")");
       }
       const std::vector<std::string> problems =
-          runner::check_summary_keys(js, wear_summary_keys(), Preset::physical);
+          runner::check_summary_keys(js, keys, Preset::physical);
       for (const std::string& p : problems)
         fmt::print("{}: {}\n", schema_check.string(), p);
       if (problems.empty())
-        fmt::print("{}: as declared ({} keys)\n", schema_check.string(),
-                   wear_summary_keys().size());
+        fmt::print("{}: as declared ({} keys)\n", schema_check.string(), keys.size());
       return problems.empty() ? 0 : 1;
     }
     if (*summary) {

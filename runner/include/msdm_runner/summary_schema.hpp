@@ -18,8 +18,8 @@ namespace json_types {
 inline constexpr std::string_view kString = "string", kNumber = "number", kInteger = "integer",
                                   kBoolean = "boolean", kNumberOrNull = "number or null",
                                   kIntegers = "integers", kNumbers = "numbers",
-                                  kStrings = "strings", kObject = "object",
-                                  kObjects = "array of objects";
+                                  kStrings = "strings", kNumberRows = "arrays of numbers",
+                                  kObject = "object", kObjects = "array of objects";
 } // namespace json_types
 
 // every: each run writes the key; physical / thesis: only runs of that preset; open: an object

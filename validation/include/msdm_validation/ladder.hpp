@@ -6,6 +6,8 @@
 // load, the pooled ranking, linearity in load. The report shows which rung flips which verdict.
 
 #include "msdm/g65_case.hpp"
+#include "msdm_runner/csv_table.hpp"
+#include "msdm_runner/summary_schema.hpp"
 #include "msdm_validation/verdict.hpp"
 
 #include <string>
@@ -57,6 +59,16 @@ std::vector<LadderClaim> ladder_claims(const std::vector<std::string>& claimed,
                                        const std::vector<double>& loads,
                                        const std::vector<std::vector<double>>& wear,
                                        std::size_t load_columns);
+
+// ladder.csv's columns (one line per rung and claim) and ladder.json's keys, declared once: the
+// writer uses them, `msdm-validate schema` prints them for docs/outputs.md.
+struct LadderCsvRow {
+  std::size_t index; // the rung's position in the ladder
+  const LadderRow& row;
+  const LadderClaim& claim;
+};
+const std::vector<runner::CsvColumn<LadderCsvRow>>& ladder_csv_columns();
+const std::vector<runner::JsonKey>& ladder_json_keys();
 
 // ladder.md (table, counts, a sentence per verdict flip), ladder.csv, ladder.json and, with a
 // display, ladder.png (the rung x claim heat map). Returns the process exit code (0).
