@@ -109,37 +109,38 @@ ClaimVerdict trend_verdict(const std::vector<double>& x, const std::vector<Uncer
 
 namespace {
 
-// P(|N / D| <= tolerance), N = sum a_i y_i and D = sum b_i y_i, with the ratio taken as normal
-// and its variance by the delta method: N and D are linear in y, so their variances and
-// covariance are exact (var N = sum a_i^2 u_i^2, var D = sum b_i^2 u_i^2, cov = sum a_i b_i
-// u_i^2). A D that is not positive has no relative size: both probabilities 0 (unresolved).
+// P(|N / D| <= tolerance) and, as what refutes it, the larger of P(N / D > tolerance) and
+// P(N / D < -tolerance); N = sum a_i y_i and D = sum b_i y_i. A parametric bootstrap (the values
+// drawn as independent normals, seeded so it is repeatable), not the delta method: when a value's
+// uncertainty is a large part of it, N and D move together and the linearised ratio is far too
+// sure. A draw whose D is not positive has no relative size and counts for neither side; exact
+// values (no uncertainty) give exact answers.
 ClaimVerdict ratio_within(const std::vector<double>& a, const std::vector<double>& b,
-                          const std::vector<Uncertain>& y, double tolerance) {
-  double num = 0.0, den = 0.0, var_n = 0.0, var_d = 0.0, cov = 0.0;
-  for (std::size_t i = 0; i < y.size(); ++i) {
-    const double u2 = y[i].u() * y[i].u();
-    num += a[i] * y[i].value;
-    den += b[i] * y[i].value;
-    var_n += a[i] * a[i] * u2;
-    var_d += b[i] * b[i] * u2;
-    cov += a[i] * b[i] * u2;
+                          const std::vector<Uncertain>& y, double tolerance, std::uint64_t seed = 1,
+                          int draws = 20000) {
+  bool exact = true;
+  for (const Uncertain& v : y)
+    exact = exact && !(v.u() > 0.0);
+  Rng rng = make_rng(seed);
+  const int n_draws = exact ? 1 : draws;
+  int inside = 0, above = 0, below = 0;
+  for (int d = 0; d < n_draws; ++d) {
+    double num = 0.0, den = 0.0;
+    for (std::size_t i = 0; i < y.size(); ++i) {
+      const double v = draw(rng.get(), y[i]);
+      num += a[i] * v;
+      den += b[i] * v;
+    }
+    if (!(den > 0.0))
+      continue;
+    const double r = num / den;
+    inside += std::abs(r) <= tolerance ? 1 : 0;
+    above += r > tolerance ? 1 : 0;
+    below += r < -tolerance ? 1 : 0;
   }
   ClaimVerdict out;
-  if (!(den > 0.0)) {
-    out.verdict = Verdict::unresolved;
-    return out;
-  }
-  const double r = num / den;
-  // d r / d N = 1 / D, d r / d D = -r / D.
-  const double gn = 1.0 / den, gd = -r / den;
-  const double sd =
-      std::sqrt(std::max(gn * gn * var_n + gd * gd * var_d + 2.0 * gn * gd * cov, 0.0));
-  if (sd > 0.0)
-    out.p_claim =
-        gsl_cdf_ugaussian_P((tolerance - r) / sd) - gsl_cdf_ugaussian_P((-tolerance - r) / sd);
-  else
-    out.p_claim = std::abs(r) <= tolerance ? 1.0 : 0.0;
-  out.p_opposite = 1.0 - out.p_claim;
+  out.p_claim = double(inside) / double(n_draws);
+  out.p_opposite = double(std::max(above, below)) / double(n_draws);
   out.verdict = verdict_from(out.p_claim, out.p_opposite);
   return out;
 }

@@ -152,10 +152,26 @@ TEST(ClaimVerdicts, FlatWithinItsToleranceAtNinetyFivePercent) {
   // Exactly level, each end +-0.05: the change's sd is range x sd(slope) / mean = 4 x 0.05 x
   // sqrt(2) / 4 = 0.0707, so P(|change| <= 0.1) = 2 Phi(sqrt 2) - 1 = erf(1).
   EXPECT_NEAR(flat_verdict(speed, {{1.0, 0, 0.05}, {1.0, 0, 0.05}}, 0.1).p_claim, std::erf(1.0),
-              1e-9);
+              0.01);
+  // A change inside the band, but with an uncertainty ten times the band: the probability lies
+  // mostly outside it, yet on neither side at 95 %, so the claim is unresolved, not refuted.
+  const ClaimVerdict wide = flat_verdict(speed, {{1.0, 0, 1.0}, {1.0, 0, 1.0}}, 0.1);
+  EXPECT_LT(wide.p_claim, 0.1);
+  EXPECT_EQ(wide.verdict, Verdict::unresolved);
+  // The change's sd is about sqrt(2): P(change > 0.1) is a little under one half.
+  EXPECT_GT(wide.p_opposite, 0.3);
+  EXPECT_LT(wide.p_opposite, 0.5);
+  // A large value with a large relative uncertainty beside a small exact one: the ratio is
+  // bounded (about 2 (y1 - y0) / (y1 + y0)), so it is refuted only when y1 is clearly above y0.
+  // Here y1 = 5 +- 4.8 is below 0.48 (change <= 0.1) with probability Phi(-0.94) = 0.17, so
+  // P(change > 0.1) is about 0.8: unresolved (the delta method would call it refuted).
+  const ClaimVerdict bounded = flat_verdict(speed, {{0.4, 0, 0}, {5.0, 0, 4.8}}, 0.1);
+  EXPECT_EQ(bounded.verdict, Verdict::unresolved);
+  EXPECT_GT(bounded.p_opposite, 0.7);
+  EXPECT_LT(bounded.p_opposite, 0.9);
   // The numerical uncertainty counts the same as the statistical one.
   EXPECT_NEAR(flat_verdict(speed, {{1.0, 0.05, 0}, {1.0, 0.05, 0}}, 0.1).p_claim, std::erf(1.0),
-              1e-9);
+              0.01);
   // Nothing wore: no relative change to judge.
   const ClaimVerdict none = flat_verdict(speed, {{0, 0, 0}, {0, 0, 0}}, 0.1);
   EXPECT_EQ(none.verdict, Verdict::unresolved);
@@ -164,9 +180,9 @@ TEST(ClaimVerdicts, FlatWithinItsToleranceAtNinetyFivePercent) {
   EXPECT_THROW(flat_verdict(speed, {{1, 0, 0}, {1, 0, 0}}, -0.1), std::invalid_argument);
 }
 
-TEST(ClaimVerdicts, FlatsDeltaMethodAgreesWithSamplingTheRatio) {
-  // A rising series with small uncertainties: the delta method's P(|change| <= tol) against a
-  // Monte Carlo of the ratio slope x range / mean over draws of the three values.
+TEST(ClaimVerdicts, FlatAgreesWithAnIndependentSampleOfTheRatio) {
+  // A rising series: P(|change| <= tol) against a Monte Carlo of the ratio slope x range / mean
+  // over draws of the three values with another generator and seed.
   const std::vector<double> speed{1, 3, 5};
   const std::vector<Uncertain> y{{1.0, 0, 0.02}, {1.07, 0, 0.03}, {1.2, 0, 0.02}};
   const double tol = 0.2;
@@ -207,7 +223,7 @@ TEST(ClaimVerdicts, LinearWhenTheCurvatureIsWithinItsTolerance) {
   // is (y0 + y2) / 2 - y1, its sd sqrt(1.5) x 0.05, so P(|sag| <= 0.1) = 2 Phi(0.1 / that) - 1.
   const std::vector<Uncertain> level{{1, 0, 0.05}, {1, 0, 0.05}, {1, 0, 0.05}};
   EXPECT_NEAR(linear_verdict({1, 2, 3}, level, 0.1).p_claim,
-              2.0 * 0.5 * std::erfc(-0.1 / (std::sqrt(1.5) * 0.05) / std::sqrt(2.0)) - 1.0, 1e-9);
+              2.0 * 0.5 * std::erfc(-0.1 / (std::sqrt(1.5) * 0.05) / std::sqrt(2.0)) - 1.0, 0.01);
   // The sag is exact: y = t^2 on five uneven points has coefficient 1 -> 1 / mean.
   const std::vector<double> uneven{-1, -0.5, 0.1, 0.7, 1};
   std::vector<Uncertain> square;
@@ -232,7 +248,7 @@ TEST(ClaimVerdicts, ConvergesWhenTheLastRefinementIsWithinTolerance) {
   // Equal values, u on the second only: the change is (y1 - y0) / y0 with sd u / y0 -> P(|change|
   // <= 0.1) = 2 Phi(0.1 / 0.05) - 1 = erf(sqrt 2).
   EXPECT_NEAR(converges_verdict({{2.0, 0, 0}, {2.0, 0, 0.1}}, 0.1).p_claim,
-              std::erf(std::sqrt(2.0)), 1e-9);
+              std::erf(std::sqrt(2.0)), 0.01);
   EXPECT_EQ(converges_verdict({{0, 0, 0}, {0, 0, 0}}, 0.1).verdict, Verdict::unresolved);
   EXPECT_THROW(converges_verdict({{1, 0, 0}}, 0.1), std::invalid_argument);
 }

@@ -46,21 +46,21 @@ ClaimVerdict ranking_verdict(const std::vector<Uncertain>& largest_first, std::u
 ClaimVerdict trend_verdict(const std::vector<double>& x, const std::vector<Uncertain>& y, int sign);
 
 // The claim "y is flat in x": the fitted change over the range, slope (x_max - x_min) / mean(y),
-// is within +-tolerance. The change is taken as normal with the delta method's uncertainty (the
-// slope and the mean are both linear in y, so their variances and covariance are exact);
-// p_claim = P(|change| <= tolerance), p_opposite = 1 - p_claim. A series whose mean is not
-// positive has no relative change: both probabilities are 0 (unresolved).
+// is within +-tolerance. p_claim = P(|change| <= tolerance), p_opposite the larger of
+// P(change > tolerance) and P(change < -tolerance), both by a seeded parametric bootstrap of the
+// values (20 000 draws), so that a wide uncertainty leaves the claim unresolved rather than
+// refuting it. A series whose mean is not positive has no relative change (unresolved).
 ClaimVerdict flat_verdict(const std::vector<double>& x, const std::vector<Uncertain>& y,
                           double tolerance);
 
 // The claim "y is linear in x": the best quadratic's departure from its chord at mid-range (its
 // x^2 coefficient times (range / 2)^2), relative to the mean, is within +-tolerance; it needs
-// three distinct x. Taken as normal with the delta method's uncertainty, as flat_verdict.
+// three distinct x. Probabilities as in flat_verdict.
 ClaimVerdict linear_verdict(const std::vector<double>& x, const std::vector<Uncertain>& y,
                             double tolerance);
 
 // The claim "the last refinement changes y by at most tolerance": (y[1] - y[0]) / y[0] within
-// +-tolerance, finest first (e.g. dt factors ascending), normal by the same delta method.
+// +-tolerance, finest first (e.g. dt factors ascending); probabilities as in flat_verdict.
 ClaimVerdict converges_verdict(const std::vector<Uncertain>& finest_first, double tolerance);
 
 // The claim "y has its maximum strictly inside the range": p_claim the bootstrap probability
