@@ -61,13 +61,33 @@ WearRate steady_wear_rate(const std::vector<double>& loss_mm3,
       }
   }
   out.run_in_passes = best;
-  const std::size_t m = n - best;
-  double loss = 0.0, dist = 0.0;
-  for (std::size_t k = best; k < n; ++k) {
-    loss += loss_mm3[k];
-    dist += distance_m[k];
+  const auto rate_after = [&](std::size_t d) {
+    double loss = 0.0, dist = 0.0;
+    for (std::size_t k = d; k < n; ++k) {
+      loss += loss_mm3[k];
+      dist += distance_m[k];
+    }
+    return loss / dist;
+  };
+  out.rate_mm3_per_m = rate_after(best);
+
+  // Run length: the same search over three quarters of the run (at least a quarter left, so the
+  // statistic of the last few passes cannot win by chance).
+  if (n >= 8) {
+    std::size_t late = best;
+    double late_value = mser(y, best);
+    for (std::size_t d = n / 2 + 1; d <= 3 * n / 4; ++d)
+      if (const double v = mser(y, d); v < late_value) {
+        late_value = v;
+        late = d;
+      }
+    out.late_run_in_passes = late;
+    out.run_in_settled = late == best;
+    if (!out.run_in_settled)
+      out.u_run_in_mm3_per_m = std::abs(out.rate_mm3_per_m - rate_after(late));
   }
-  out.rate_mm3_per_m = loss / dist;
+
+  const std::size_t m = n - best;
   if (m < 4)
     return out; // too few passes for two batches of two: the interval stays infinite
 
@@ -113,6 +133,7 @@ WearRate steady_wear_rate(const std::vector<double>& loss_mm3,
     out.drift_ci95_half = t_quantile_975(double(B - 2)) * se;
     out.stationary = std::abs(slope) <= out.drift_ci95_half;
   }
+  out.stationary = out.stationary && out.run_in_settled;
   return out;
 }
 

@@ -296,7 +296,11 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
       {"run_in_passes", rate.run_in_passes},
       {"batches", rate.batches},
       {"stationary", rate.stationary},
-      {"method", "MSER run-in, batch means (floor(sqrt(n)) batches), Student t 95 %"},
+      {"run_in_settled", rate.run_in_settled},
+      {"late_run_in_passes", rate.late_run_in_passes},
+      {"u_run_in", rate.u_run_in_mm3_per_m},
+      {"method", "MSER run-in, batch means (floor(sqrt(n)) batches), Student t 95 %; run length: "
+                 "MSER over 3/4 of the run"},
       {"by_passes", by_passes}};
   json summary = {
       {"tool", "msdm run"},
@@ -376,8 +380,13 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
                        t.worn_sites, thesis_units ? double(t.worn_sites) : t.volume_loss_mm3,
                        thesis_units ? "sites" : "mm^3", rate.rate_mm3_per_m,
                        thesis_units ? "sites per length unit" : "mm^3/m",
-                       rate.stationary ? "" : " (not stationary)", t.mean_sand_damage_pct,
-                       t.ke_ie_ratio, t.steps));
+                       !rate.run_in_settled
+                           ? fmt::format(" (run-in not settled: MSER cuts {} of {} "
+                                         "passes; run longer)",
+                                         rate.late_run_in_passes, rate.passes)
+                       : rate.stationary ? std::string()
+                                         : std::string(" (not stationary)"),
+                       t.mean_sand_damage_pct, t.ke_ie_ratio, t.steps));
   log.line(fmt::format("seconds: {:.2f} this invocation, {:.2f} per pass", out.seconds,
                        out.seconds / double(std::max(1, c.grains))));
   log.write(); // before summary.json, which marks the run complete

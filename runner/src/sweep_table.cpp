@@ -11,6 +11,7 @@
 #include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -54,6 +55,34 @@ std::string count(const json& v) {
 const json& wear_rate_of(const json& s) {
   static const json none;
   return s.contains("wear_rate") ? s["wear_rate"] : none;
+}
+
+// A summary written before the run-length check (wear_rate without run_in_settled): the
+// estimator again on its passes, with the loss and distance run_g65 gives it, so old run folders
+// get the same columns a new run writes. None for a summary without its passes.
+std::optional<WearRate> rate_from_passes(const RowSource& r) {
+  if (!r.summary.contains("passes") || !r.summary.contains("time"))
+    return std::nullopt;
+  const G65Case& c = r.run.c;
+  const bool thesis_units = c.preset == Preset::thesis;
+  const double site_volume =
+      thesis_units ? 1.0 : c.lattice.l0_m * c.lattice.l0_m * c.lattice.t_m * 1e9; // mm^3
+  const double dt_s = r.summary["time"]["dt_s"].get<double>();
+  std::vector<double> loss, distance;
+  for (const json& p : r.summary["passes"]) {
+    loss.push_back(p["worn_sites"].get<double>() * site_volume);
+    distance.push_back(p["steps"].get<double>() * dt_s * c.speed_m_s);
+  }
+  return steady_wear_rate(loss, distance);
+}
+
+// A cell from the summary's wear_rate, empty before the run finished or without a rate.
+Cell from_rate(std::function<std::string(const RowSource&, const json&)> get) {
+  return [get](const RowSource& r) {
+    if (r.summary.is_null() || wear_rate_of(r.summary).is_null())
+      return std::string();
+    return get(r, wear_rate_of(r.summary));
+  };
 }
 
 // The declaration: name, unit, meaning, cell. Order is file order.
@@ -163,10 +192,23 @@ const std::vector<ColumnDef>& column_defs() {
                                   half.get<double>() / t_quantile_975(double(batches - 1)))
                     : std::string();
        })},
-      {{"wear_rate_stationary", "", "1 when the rate is stationary after the run-in"},
-       from_summary([](const json& s) {
-         const json& w = wear_rate_of(s);
-         return w.is_null() ? std::string() : std::string(w["stationary"].get<bool>() ? "1" : "0");
+      {{"wear_rate_stationary", "",
+        "1 when the rate is stationary after the run-in (no drift, run-in settled)"},
+       from_rate([](const RowSource& r, const json& w) {
+         bool settled = true;
+         if (w.contains("run_in_settled"))
+           settled = w["run_in_settled"].get<bool>();
+         else if (const auto again = rate_from_passes(r))
+           settled = again->run_in_settled;
+         return std::string(w["stationary"].get<bool>() && settled ? "1" : "0");
+       })},
+      {{"wear_rate_u_run_in", "mm^3/m",
+        "numerical uncertainty of a run-in that has not settled (0: settled; docs/g65.md)"},
+       from_rate([](const RowSource& r, const json& w) {
+         if (w.contains("u_run_in"))
+           return fmt::format("{:.6g}", w["u_run_in"].get<double>());
+         const auto again = rate_from_passes(r);
+         return again ? fmt::format("{:.6g}", again->u_run_in_mm3_per_m) : std::string();
        })},
       {{"mass_scale", "", "the global factor on every site mass"},
        [](const RowSource& r) { return fmt::format("{:g}", r.run.c.lattice.mass_scale); }},

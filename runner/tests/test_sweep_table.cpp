@@ -1,6 +1,8 @@
 // sweep.csv: the declared columns are what the writer writes and the reader reads, once each.
 #include "msdm_runner/sweep_table.hpp"
 
+#include "msdm/wear_rate.hpp"
+
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
@@ -121,6 +123,7 @@ TEST(SweepTable, WrittenAndReadBackCellByCell) {
   EXPECT_EQ(done.text("wear_rate_ci95_half"), "");
   EXPECT_EQ(done.text("wear_rate_u_stat"), "");
   EXPECT_EQ(done.text("wear_rate_stationary"), "0");
+  EXPECT_EQ(done.text("wear_rate_u_run_in"), ""); // no passes to estimate it from
   EXPECT_DOUBLE_EQ(done.number("interface_strength_Pa"), -1.0);
   EXPECT_TRUE(done.finished());
 
@@ -159,6 +162,42 @@ TEST(SweepTable, RateUncertaintyFromTheSummaryOrItsInterval) {
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_DOUBLE_EQ(rows[0].number("wear_rate_u_stat"), 0.03);
   EXPECT_NEAR(rows[1].number("wear_rate_u_stat"), 0.1 / 2.776445, 1e-6);
+}
+
+// The run-length check's columns: summary.json's run_in_settled and u_run_in, or for a summary
+// written before them, the estimator again on its passes (the same loss and distance a run
+// gives it: worn sites x site volume, steps x dt x speed).
+TEST(SweepTable, RunInColumnsFromTheSummaryOrItsPasses) {
+  const fs::path dir = fresh_dir("run_in");
+  const G65File f = two_load_sweep(dir);
+  // 40 passes: the first 26 wear 10 sites, the rest 2, so the run-in outlasts half the run.
+  nlohmann::json before = finished_summary();
+  const G65Case& c = f.runs[1].c;
+  const double site_mm3 = c.lattice.l0_m * c.lattice.l0_m * c.lattice.t_m * 1e9;
+  std::vector<double> loss, distance;
+  for (int k = 0; k < 40; ++k) {
+    const int worn = (k < 26 ? 10 : 2) + k % 3;
+    before["passes"].push_back({{"worn_sites", worn}, {"steps", 1000}});
+    loss.push_back(worn * site_mm3);
+    distance.push_back(1000 * 1.25e-8 * c.speed_m_s);
+  }
+  const WearRate expected = steady_wear_rate(loss, distance);
+  ASSERT_FALSE(expected.run_in_settled);
+  nlohmann::json now = before;
+  now["wear_rate"]["run_in_settled"] = true;
+  now["wear_rate"]["u_run_in"] = 0.0;
+  now["wear_rate"]["stationary"] = true;
+  write(dir / "out" / "runs" / f.runs[0].name / "summary.json", now.dump());
+  write(dir / "out" / "runs" / f.runs[1].name / "summary.json", before.dump());
+  write_sweep_table(f, dir / "out");
+  const std::vector<SweepRow> rows = read_sweep_table(dir / "out" / "sweep.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].number("wear_rate_u_run_in"), 0.0); // what the summary says
+  EXPECT_EQ(rows[0].text("wear_rate_stationary"), "1");
+  EXPECT_NEAR(rows[1].number("wear_rate_u_run_in"), expected.u_run_in_mm3_per_m,
+              1e-5 * expected.u_run_in_mm3_per_m);
+  EXPECT_GT(rows[1].number("wear_rate_u_run_in"), 0.0);
+  EXPECT_EQ(rows[1].text("wear_rate_stationary"), "0");
 }
 
 TEST(SweepTable, AnotherHeaderIsRefused) {

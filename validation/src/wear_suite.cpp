@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
+#include <numeric>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -335,19 +336,38 @@ std::map<std::string, std::vector<double>> within_run_u(const WearClaimSpec& c,
     }
   return out;
 }
+
+// Per series and point: the mean of its runs' numerical uncertainty (u_column, e.g.
+// wear_rate_u_run_in); an empty cell counts as 0 (nothing estimated).
+std::map<std::string, std::vector<double>>
+mean_run_u(const WearClaimSpec& c, const std::vector<SweepRow>& rows, const std::string& u_column) {
+  std::map<std::string, std::map<double, std::vector<double>>> pts;
+  for (const SweepRow& r : rows) {
+    const std::string m = r.text(c.series);
+    if (std::find(c.materials.begin(), c.materials.end(), m) == c.materials.end())
+      continue;
+    pts[m][r.number(c.across)].push_back(r.text(u_column).empty() ? 0.0 : r.number(u_column));
+  }
+  std::map<std::string, std::vector<double>> out;
+  for (const auto& [m, by_x] : pts)
+    for (const auto& [x, us] : by_x)
+      out[m].push_back(std::accumulate(us.begin(), us.end(), 0.0) / double(us.size()));
+  return out;
+}
 } // namespace
 
-std::map<std::string, std::vector<Uncertain>>
-uncertain_series(const WearClaimSpec& c,
-                 const std::vector<const std::vector<SweepRow>*>& replicates,
-                 const std::vector<SweepRow>* dt_variant, const std::string& column,
-                 const std::string& u_column, double u_num_relative) {
+std::map<std::string, std::vector<Uncertain>> uncertain_series(
+    const WearClaimSpec& c, const std::vector<const std::vector<SweepRow>*>& replicates,
+    const std::vector<SweepRow>* dt_variant, const std::string& column, const std::string& u_column,
+    double u_num_relative, const std::string& u_num_column) {
   std::vector<std::map<std::string, MeanSeries>> reps;
-  std::vector<std::map<std::string, std::vector<double>>> within;
+  std::vector<std::map<std::string, std::vector<double>>> within, run_num;
   for (const std::vector<SweepRow>* r : replicates) {
     reps.push_back(mean_series(c, *r, column));
     if (!u_column.empty())
       within.push_back(within_run_u(c, *r, u_column));
+    if (!u_num_column.empty())
+      run_num.push_back(mean_run_u(c, *r, u_num_column));
   }
   std::map<std::string, MeanSeries> dt;
   if (dt_variant)
@@ -382,6 +402,10 @@ uncertain_series(const WearClaimSpec& c,
       if (dt_variant)
         p.u_num = std::abs(dt.at(m).y.at(i) - base.y[i]);
       p.u_num = std::hypot(p.u_num, u_num_relative * std::abs(p.value));
+      double u_run = 0.0;
+      for (const auto& rn : run_num)
+        u_run += rn.at(m).at(i) / R;
+      p.u_num = std::hypot(p.u_num, u_run);
       u.push_back(p);
     }
   }
@@ -588,7 +612,8 @@ WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions
         // With uncertainty: the base and the seed variants are replicates, dt the numerics.
         const bool sand = c.check == "sand_hardness";
         const std::string column = sand ? "mean_sand_damage_pct" : spec.measure;
-        const std::string u_column = !sand && spec.measure == "wear_rate" ? "wear_rate_u_stat" : "";
+        const bool rates = !sand && spec.measure == "wear_rate";
+        const std::string u_column = rates ? "wear_rate_u_stat" : "";
         std::vector<const std::vector<SweepRow>*> reps{&data.at(v.folder)};
         const std::vector<SweepRow>* dt_rows = nullptr;
         if (c.robustness)
@@ -604,7 +629,8 @@ WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions
           o.detail_u = "nothing wore";
         } else {
           const auto us = uncertain_series(c, reps, dt_rows, column, u_column,
-                                           sand ? 0.0 : spec.u_num_mass_scale);
+                                           sand ? 0.0 : spec.u_num_mass_scale,
+                                           rates ? "wear_rate_u_run_in" : "");
           std::vector<double> hardness;
           if (sand)
             for (const std::string& m : c.materials)
@@ -617,17 +643,21 @@ WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions
                                  o, hardness);
           if (!u_column.empty()) {
             // A rate from passes that never settled is a number with a caveat: say how many.
-            int runs = 0, unsettled = 0;
+            int runs = 0, unsettled = 0, long_run_in = 0;
             for (const auto* rows : reps)
               for (const SweepRow& r : *rows)
                 if (std::find(c.materials.begin(), c.materials.end(), r.text(c.series)) !=
                     c.materials.end()) {
                   ++runs;
                   unsettled += r.text("wear_rate_stationary") == "0";
+                  long_run_in +=
+                      !r.text("wear_rate_u_run_in").empty() && r.number("wear_rate_u_run_in") > 0.0;
                 }
-            o.detail_u +=
-                fmt::format("; {} of {} runs not stationary after the run-in", unsettled, runs);
+            o.detail_u += fmt::format("; {} of {} runs not stationary after the run-in ({} with a "
+                                      "run-in past half the run: u_run_in in u_num)",
+                                      unsettled, runs, long_run_in);
             o.metrics["runs_not_stationary"] = unsettled;
+            o.metrics["runs_run_in_unsettled"] = long_run_in;
           }
         }
         res.metrics[key + ".verdict_u_holds"] = o.verdict_u == Verdict::holds ? 1.0 : 0.0;

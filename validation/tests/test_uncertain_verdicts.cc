@@ -35,11 +35,21 @@ Series synthetic(gsl_rng* r, int n, double rate, double noise, int run_in, doubl
   return s;
 }
 
+// One series from its own generator seeded with 'seed'.
+Series seeded(unsigned long seed, int n, double rate, double noise, int run_in, double run_in_extra,
+              double drift = 0.0) {
+  gsl_rng* r = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(r, seed);
+  Series s = synthetic(r, n, rate, noise, run_in, run_in_extra, drift);
+  gsl_rng_free(r);
+  return s;
+}
+
 TEST(WearRate, IntervalCoversTheTrueSlopeAtAbout95Percent) {
   gsl_rng* r = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(r, 11);
   const double rate = 12.5; // mm^3/m
-  int covered = 0, stationary = 0;
+  int covered = 0, stationary = 0, settled = 0;
   const int trials = 2000;
   double width = 0.0;
   for (int t = 0; t < trials; ++t) {
@@ -47,29 +57,30 @@ TEST(WearRate, IntervalCoversTheTrueSlopeAtAbout95Percent) {
     const WearRate w = steady_wear_rate(s.loss_mm3, s.distance_m);
     covered += std::abs(w.rate_mm3_per_m - rate) <= w.ci95_half_mm3_per_m ? 1 : 0;
     stationary += w.stationary ? 1 : 0;
+    settled += w.run_in_settled ? 1 : 0;
+    EXPECT_EQ(w.u_run_in_mm3_per_m > 0.0, !w.run_in_settled);
     width += w.ci95_half_mm3_per_m / trials;
   }
   gsl_rng_free(r);
   const double coverage = double(covered) / trials;
   std::printf("coverage %.3f, mean half-width %.3f mm^3/m (rate %.1f, 60 %% noise per pass), "
-              "stationary %.3f\n",
-              coverage, width, rate, double(stationary) / trials);
+              "stationary %.3f, run-in settled %.3f\n",
+              coverage, width, rate, double(stationary) / trials, double(settled) / trials);
   // MSER cuts a few passes even from a stationary series, choosing the cut that looks least
   // noisy, which makes the interval slightly short (coverage about 0.93 here, not 0.95).
   EXPECT_GT(coverage, 0.92);
   EXPECT_LT(coverage, 0.98);
   EXPECT_GT(double(stationary) / trials, 0.9);
+  // A stationary run is almost never called too short (0.998 settled here).
+  EXPECT_GT(double(settled) / trials, 0.98);
   // Expected half-width: t(7) 0.6 rate / sqrt(n - run-in); about 2.1 mm^3/m here.
   EXPECT_GT(width, 1.5);
   EXPECT_LT(width, 3.0);
 }
 
 TEST(WearRate, RunInIsCutAndTheSlopeRecovered) {
-  gsl_rng* r = gsl_rng_alloc(gsl_rng_mt19937);
-  gsl_rng_set(r, 5);
   // The first 8 passes lose an extra 0.5 mm^3 each (a fresh surface): 4x the steady loss.
-  const Series s = synthetic(r, 60, 12.5, 0.2, 8, 0.5);
-  gsl_rng_free(r);
+  const Series s = seeded(5, 60, 12.5, 0.2, 8, 0.5);
   const WearRate w = steady_wear_rate(s.loss_mm3, s.distance_m);
   std::printf("run-in %zu passes, rate %.2f +- %.2f mm^3/m\n", w.run_in_passes, w.rate_mm3_per_m,
               w.ci95_half_mm3_per_m);
@@ -81,14 +92,36 @@ TEST(WearRate, RunInIsCutAndTheSlopeRecovered) {
 }
 
 TEST(WearRate, ADriftingRateIsNotStationary) {
-  gsl_rng* r = gsl_rng_alloc(gsl_rng_mt19937);
-  gsl_rng_set(r, 9);
   // The rate doubles over the run: 10 -> 20 mm^3/m.
-  const Series s = synthetic(r, 64, 10.0, 0.1, 0, 0.0, 10.0 / 64);
-  gsl_rng_free(r);
+  const Series s = seeded(9, 64, 10.0, 0.1, 0, 0.0, 10.0 / 64);
   const WearRate w = steady_wear_rate(s.loss_mm3, s.distance_m);
   EXPECT_FALSE(w.stationary);
   EXPECT_GT(w.drift_per_batch_mm3_per_m, w.drift_ci95_half);
+}
+
+TEST(WearRate, ARunInLongerThanHalfTheRunIsFlaggedWithItsBias) {
+  // The first 50 of 80 passes lose an extra 0.5 mm^3 each: the run-in outlasts MSER's search
+  // over the first half, so the rate from that search still carries part of it.
+  const Series s = seeded(3, 80, 12.5, 0.2, 50, 0.5);
+  const WearRate w = steady_wear_rate(s.loss_mm3, s.distance_m);
+  std::printf("run-in %zu, late run-in %zu, rate %.2f, u_run_in %.2f mm^3/m\n", w.run_in_passes,
+              w.late_run_in_passes, w.rate_mm3_per_m, w.u_run_in_mm3_per_m);
+  EXPECT_FALSE(w.run_in_settled);
+  EXPECT_FALSE(w.stationary);
+  EXPECT_GE(w.late_run_in_passes, 50u);
+  EXPECT_LE(w.late_run_in_passes, 54u);
+  // The first-half search finds no cut that helps and keeps every pass: 12.5 + 50 x 0.5 /
+  // (80 x 0.0103) = 42.8 mm^3/m; after the late cut the steady 12.5. u_run_in is the gap between
+  // them, so it covers the bias.
+  EXPECT_GT(w.rate_mm3_per_m, 20.0);
+  EXPECT_NEAR(w.u_run_in_mm3_per_m, w.rate_mm3_per_m - 12.5, 1.5);
+
+  // The same run-in over 160 passes settles inside the first half: no flag, no share.
+  const Series longer = seeded(3, 160, 12.5, 0.2, 50, 0.5);
+  const WearRate l = steady_wear_rate(longer.loss_mm3, longer.distance_m);
+  EXPECT_TRUE(l.run_in_settled);
+  EXPECT_EQ(l.u_run_in_mm3_per_m, 0.0);
+  EXPECT_NEAR(l.rate_mm3_per_m, 12.5, l.ci95_half_mm3_per_m);
 }
 
 TEST(WearRate, TooFewPassesGiveNoInterval) {

@@ -228,6 +228,17 @@ TEST(WearChecks, RatesCarryTheirRunsIntervals) {
   EXPECT_NEAR(
       uncertain_series(rank, {&narrow}, &dt, "wear_rate", "wear_rate_u_stat", 0.1).at("A")[0].u_num,
       std::hypot(0.3, 0.2), 1e-12);
+
+  // A run-in that outlasted half the run: its u_run_in joins u_num in quadrature, the mean over
+  // replicates (a bias of one sign does not average down); an empty cell counts as 0.
+  auto unsettled = narrow;
+  unsettled[0].set_text("wear_rate_u_run_in", "0.4"); // A at 50 N
+  auto unsettled_too = narrow;
+  unsettled_too[0].set_text("wear_rate_u_run_in", "0.2");
+  const auto run_in = uncertain_series(rank, {&unsettled, &unsettled_too}, nullptr, "wear_rate",
+                                       "wear_rate_u_stat", 0.1, "wear_rate_u_run_in");
+  EXPECT_NEAR(run_in.at("A")[0].u_num, std::hypot(0.2, 0.3), 1e-12);
+  EXPECT_NEAR(run_in.at("B")[1].u_num, 0.11, 1e-12);
 }
 
 // Sand damage with uncertainty: the materials' means must rank by hardness (harder, more damage)

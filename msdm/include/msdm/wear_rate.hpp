@@ -12,7 +12,13 @@
 //   of the batch rates, so correlation between neighbouring passes (the damaged surface each
 //   grain leaves for the next) widens the interval as it should.
 // - Stationarity: the line through the batch rates against their position; a run is stationary
-//   unless that slope's 95 % interval excludes zero.
+//   unless that slope's 95 % interval excludes zero, or its run-in has not settled (below).
+// - Run length: MSER searched again over d up to three quarters of the passes. A minimum past
+//   half the run means the run-in lasts longer than the search allows, so the run is too short
+//   for a steady rate (the usual MSER rule: a truncation point in the second half of the data
+//   asks for a longer run). The rate stays the one from the first half; u_run_in, a numerical
+//   (not statistical) standard uncertainty, is its difference from the rate after the later
+//   truncation point, the bias that the unfinished run-in leaves in it. It is 0 for a settled run.
 
 #include <cstddef>
 #include <vector>
@@ -27,6 +33,9 @@ struct WearRate {
   bool stationary = true;
   double drift_per_batch_mm3_per_m = 0.0; // slope of the batch rates, with its half-width
   double drift_ci95_half = 0.0;
+  bool run_in_settled = true;         // MSER over 3/4 of the run finds its cut in the first half
+  std::size_t late_run_in_passes = 0; // that cut
+  double u_run_in_mm3_per_m = 0.0;    // |rate - rate after the late cut| when not settled
 };
 
 // loss_mm3[k], distance_m[k]: volume lost and distance slid in pass k (distance > 0).

@@ -96,12 +96,15 @@ mean_series(const WearClaimSpec& c, const std::vector<SweepRow>& rows, const std
 // standard error), a point's u_stat is the larger of the scatter over replicates (when there
 // are several) and the within-run uncertainty of the mean, so one long run per point is enough
 // for a finite u_stat. A run whose u_column is empty (too few passes for an interval) makes its
-// point's u_stat infinite.
+// point's u_stat infinite. With u_num_column (a run's own numerical uncertainty, e.g.
+// wear_rate_u_run_in, the bias an unsettled run-in leaves), the mean of it over the point's runs
+// joins u_num in quadrature: a bias of one sign does not average down over replicates.
 std::map<std::string, std::vector<Uncertain>>
 uncertain_series(const WearClaimSpec& c,
                  const std::vector<const std::vector<SweepRow>*>& replicates,
                  const std::vector<SweepRow>* dt_variant, const std::string& column,
-                 const std::string& u_column = "", double u_num_relative = 0.0);
+                 const std::string& u_column = "", double u_num_relative = 0.0,
+                 const std::string& u_num_column = "");
 
 // Judges every check with uncertainty (docs/validation.md, "Verdicts"): a ranking on the means
 // over the swept values; rises, falls, flat, linear, interior_max and converges on every series;
