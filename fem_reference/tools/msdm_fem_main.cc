@@ -8,6 +8,7 @@
 // first writes). Options given on the command line override the case file's [fem] section.
 // Exit codes: 0 success, 1 a solve failed, 2 bad input (nothing written).
 
+#include "fem_outputs.hpp"
 #include "msdm/abrasion.hpp"
 #include "msdm/data_dir.hpp"
 #include "msdm/input_error.hpp"
@@ -101,22 +102,23 @@ SolvedCase solve_and_write(const msdm::PressedSandCase& c, MPI_Comm comm, const 
   if (!writer)
     return out;
   msdm::reports::write_stream_atomically(dir / "sites.csv", [&](std::ostream& f) {
-    f << "i,j,X_m,Y_m,ux_m,uy_m,tr_eps,sxx_Pa,syy_Pa,sxy_Pa,eps_xx,eps_yy,eps_xy,"
-         "tr_eps_cell,alpha\n";
+    const auto& cols = msdm::fem::sites_columns();
+    f << msdm::reports::csv_header(cols);
     for (std::size_t k = 0; k < sites.size(); ++k) {
       const msdm::fem::CellSample& s = cells[k];
-      f << fmt::format("{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
-                       "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n",
-                       k % c.nx, k / c.nx, sites[k][0], sites[k][1], disp[k][0], disp[k][1], tr[k],
-                       s.stress[0][0], s.stress[1][1], s.stress[0][1], s.strain[0][0],
-                       s.strain[1][1], s.strain[0][1], s.tr_eps, s.alpha);
+      f << msdm::reports::csv_line(
+          cols,
+          msdm::fem::SiteRow{int(k % c.nx), int(k / c.nx), sites[k][0], sites[k][1], disp[k][0],
+                             disp[k][1], tr[k], s.stress[0][0], s.stress[1][1], s.stress[0][1],
+                             s.strain[0][0], s.strain[1][1], s.strain[0][1], s.tr_eps, s.alpha});
     }
   });
   msdm::reports::write_stream_atomically(dir / "contact.csv", [&](std::ostream& f) {
-    f << "x_m,force_N,pressure_Pa,gap_m,active\n";
+    const auto& cols = msdm::fem::contact_columns();
+    f << msdm::reports::csv_header(cols);
     for (const auto& n : problem.contact_nodes())
-      f << fmt::format("{:.17g},{:.17g},{:.17g},{:.17g},{}\n", n.x_m, n.force_N, n.pressure_Pa,
-                       n.gap_m, n.active ? 1 : 0);
+      f << msdm::reports::csv_line(
+          cols, msdm::fem::ContactRow{n.x_m, n.force_N, n.pressure_Pa, n.gap_m, n.active});
   });
   nlohmann::json summary = {
       {"tool", "msdm-fem"},
@@ -200,8 +202,22 @@ int main(int argc, char** argv) {
   std::string case_file, positions_text = "0,0.25,0.5,0.75,0.9";
   fs::path out;
   Overrides o;
-  app.add_option("case", case_file, "case file (TOML), e.g. cases/pressed_sand.toml")->required();
-  app.add_option("--out", out, "run folder to write (created if missing)")->required();
+  app.add_option("case", case_file, "case file (TOML), e.g. cases/pressed_sand.toml");
+  app.add_option("--out", out, "run folder to write (created if missing)");
+  std::string schema_file;
+  fs::path schema_check;
+  auto* schema = app.add_subcommand(
+      "schema", "print an output file's columns or keys (name, unit, meaning) as a Markdown table");
+  schema
+      ->add_option("file", schema_file,
+                   "summary.json (a pressed-sand solve), snapshot/summary.json (one position's "
+                   "sub-folder), snapshots/summary.json (a g65 case's folder), sites.csv, "
+                   "contact.csv, snapshots.csv")
+      ->required()
+      ->check(CLI::IsMember(msdm::fem::schema_files()));
+  schema->add_option("--check", schema_check,
+                     "a summary.json: hold this written file against the declaration instead "
+                     "(exit 1 and one line per key that differs)");
   app.add_option("--loading", o.loading, "override fem.loading")
       ->check(CLI::IsMember({"grain", "punch", "patch"}));
   app.add_option("--degree", o.degree, "override fem.degree (1: Q1, 2: Q2)")
@@ -224,6 +240,27 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
+  if (*schema)
+    return msdm::run_tool(
+        "msdm-fem",
+        [&]() -> int {
+          const auto* keys = msdm::fem::json_keys_of(schema_file);
+          if (schema_check.empty()) {
+            fmt::print("{}", msdm::fem::schema_markdown(schema_file));
+            return 0;
+          }
+          if (!keys)
+            throw msdm::InputError({"(command line)", 0}, "--check", schema_check.string(),
+                                   "only for a summary.json");
+          return msdm::reports::check_json_file(schema_check, *keys);
+        },
+        writer);
+  if (case_file.empty() || out.empty()) {
+    if (writer)
+      fmt::print(stderr, "msdm-fem: a case file and --out are required (or: msdm-fem schema "
+                         "FILE); see --help\n");
+    return 2;
+  }
   case_file = msdm::shipped_file(case_file); // cases/... from any folder (msdm/data_dir.hpp)
 
   return msdm::run_tool(
@@ -243,8 +280,7 @@ int main(int argc, char** argv) {
             fmt::print("msdm-fem: {} snapshots of {} (contact half-width a = {:.4g} mm)\n",
                        positions.size(), case_file, 1e3 * a);
           nlohmann::json list = nlohmann::json::array();
-          std::string table = "x_over_a,x_m,force_N,contact_force_N,min_tr_eps,max_tr_eps,"
-                              "max_equivalent_plastic_strain,newton_iterations,dofs,converged\n";
+          std::string table = msdm::reports::csv_header(msdm::fem::snapshots_columns());
           bool all_converged = true;
           for (const double s : positions) {
             msdm::PressedSandCase c = base;
@@ -267,10 +303,11 @@ int main(int argc, char** argv) {
                             {"min_tr_eps_at_sites", r.min_tr_eps},
                             {"max_tr_eps_at_sites", r.max_tr_eps},
                             {"converged", r.rep.converged}});
-            table += fmt::format("{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{},{},{}\n", s,
-                                 s * a, c.force_N, r.rep.contact_force_N, r.min_tr_eps,
-                                 r.max_tr_eps, r.rep.max_plastic_strain, r.rep.newton_iterations,
-                                 r.rep.n_dofs, r.rep.converged ? 1 : 0);
+            table += msdm::reports::csv_line(
+                msdm::fem::snapshots_columns(),
+                msdm::fem::SnapshotRow{s, s * a, c.force_N, r.rep.contact_force_N, r.min_tr_eps,
+                                       r.max_tr_eps, r.rep.max_plastic_strain,
+                                       r.rep.newton_iterations, r.rep.n_dofs, r.rep.converged});
             if (writer)
               fmt::print("  x = {:+.3f} a: grain load {:.4g} N, {}; min tr(eps) {:.4g}\n", s,
                          c.force_N, solver_line(c, r.rep), r.min_tr_eps);

@@ -56,6 +56,7 @@ set_tests_properties(msdm_cli_thesis_code PROPERTIES LABELS verification PROCESS
 # docs/outputs.md's generated tables match the writers' declarations.
 add_test(NAME msdm_docs_schema
   COMMAND ${CMAKE_COMMAND} -DMSDM=$<TARGET_FILE:msdm> -DVALIDATE=$<TARGET_FILE:msdm-validate>
+          -DFEM=$<TARGET_FILE:msdm-fem>
           -DSRC=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/docs_schema.cmake)
 set_tests_properties(msdm_docs_schema PROPERTIES LABELS unit)
 

@@ -27,15 +27,15 @@ std::string schema_markdown(std::string_view file) {
   if (file == "sweep.csv")
     return sweep_columns_markdown();
   if (file == "passes.csv")
-    return csv_markdown(passes_columns());
+    return reports::csv_markdown(passes_columns());
   if (file == "history.csv")
-    return csv_markdown(history_columns());
+    return reports::csv_markdown(history_columns());
   if (file == "thesis_code/summary.json")
     return summary_markdown(thesis_code_summary_keys());
   if (file == "pressed_sand/summary.json")
     return summary_markdown(pressed_sand_summary_keys());
   if (file == "sites.csv")
-    return csv_markdown(sites_columns());
+    return reports::csv_markdown(sites_columns());
   if (file == "summary.json")
     return g65_summary_markdown();
   if (file == "lattice.vtu")

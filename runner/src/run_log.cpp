@@ -30,7 +30,7 @@ double seconds_between(std::chrono::steady_clock::time_point a,
 } // namespace
 
 const std::string& HistoryFile::header() {
-  static const std::string h = csv_header(history_columns());
+  static const std::string h = reports::csv_header(history_columns());
   return h;
 }
 
@@ -52,7 +52,7 @@ HistoryFile::HistoryFile(fs::path file, bool resume, std::size_t resumed_step)
 }
 
 void HistoryFile::add(const HistoryRow& h) {
-  rows_ += csv_line(history_columns(), h);
+  rows_ += reports::csv_line(history_columns(), h);
 }
 
 void HistoryFile::write() const {

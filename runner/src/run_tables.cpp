@@ -14,8 +14,8 @@ std::string g9(double v) {
 }
 } // namespace
 
-const std::vector<CsvColumn<PassRow>>& passes_columns() {
-  static const std::vector<CsvColumn<PassRow>> cols = {
+const std::vector<reports::CsvColumn<PassRow>>& passes_columns() {
+  static const std::vector<reports::CsvColumn<PassRow>> cols = {
       {"pass", "", "grain pass, from 1", [](const PassRow& r) { return text(r.pass); }},
       {"steps", "", "time steps of the pass", [](const PassRow& r) { return text(r.p->steps); }},
       {"worn_sites", "", "specimen sites worn in the pass (cluster count)",
@@ -38,8 +38,8 @@ const std::vector<CsvColumn<PassRow>>& passes_columns() {
   return cols;
 }
 
-const std::vector<CsvColumn<HistoryRow>>& history_columns() {
-  static const std::vector<CsvColumn<HistoryRow>> cols = {
+const std::vector<reports::CsvColumn<HistoryRow>>& history_columns() {
+  static const std::vector<reports::CsvColumn<HistoryRow>> cols = {
       {"pass", "", "grain pass, from 1", [](const HistoryRow& h) { return text(h.pass); }},
       {"step_in_pass", "", "steps into this pass",
        [](const HistoryRow& h) { return text(h.step_in_pass); }},
@@ -65,9 +65,9 @@ const std::vector<CsvColumn<HistoryRow>>& history_columns() {
 }
 
 std::string passes_csv(const std::vector<PassResult>& passes) {
-  std::string s = csv_header(passes_columns());
+  std::string s = reports::csv_header(passes_columns());
   for (std::size_t k = 0; k < passes.size(); ++k)
-    s += csv_line(passes_columns(), PassRow{int(k + 1), &passes[k]});
+    s += reports::csv_line(passes_columns(), PassRow{int(k + 1), &passes[k]});
   return s;
 }
 

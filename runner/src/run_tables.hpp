@@ -3,7 +3,7 @@
 // passes.csv (one row per grain pass) and history.csv (one row per wear check).
 
 #include "msdm/abrasion.hpp"
-#include "msdm_runner/csv_table.hpp"
+#include "msdm_reports/csv_table.hpp"
 
 #include <vector>
 
@@ -14,8 +14,8 @@ struct PassRow {
   const PassResult* p = nullptr;
 };
 
-const std::vector<CsvColumn<PassRow>>& passes_columns();
-const std::vector<CsvColumn<HistoryRow>>& history_columns();
+const std::vector<reports::CsvColumn<PassRow>>& passes_columns();
+const std::vector<reports::CsvColumn<HistoryRow>>& history_columns();
 
 std::string passes_csv(const std::vector<PassResult>& passes);
 

@@ -17,8 +17,8 @@ std::size_t local(const SiteRow& r) {
 }
 } // namespace
 
-const std::vector<CsvColumn<SiteRow>>& sites_columns() {
-  static const std::vector<CsvColumn<SiteRow>> cols = {
+const std::vector<reports::CsvColumn<SiteRow>>& sites_columns() {
+  static const std::vector<reports::CsvColumn<SiteRow>> cols = {
       {"site", "", "site index, 0-based, as in lattice.vtu's site_id",
        [](const SiteRow& r) { return fmt::format("{}", r.site); }},
       {"body", "", "the body the site belongs to, by name (block, grain)",
@@ -50,9 +50,9 @@ void write_sites_csv(const std::filesystem::path& path, const Lattice& lat,
                      const SiteStrain& strain) {
   const auto& cols = sites_columns();
   reports::write_stream_atomically(path, [&](std::ostream& out) {
-    out << csv_header(cols);
+    out << reports::csv_header(cols);
     for (std::size_t s = 0; s < lat.size(); ++s)
-      out << csv_line(cols, SiteRow{lat, strain, s});
+      out << reports::csv_line(cols, SiteRow{lat, strain, s});
   });
 }
 

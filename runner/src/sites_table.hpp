@@ -5,7 +5,7 @@
 
 #include "msdm/lattice.hpp"
 #include "msdm/strain.hpp"
-#include "msdm_runner/csv_table.hpp"
+#include "msdm_reports/csv_table.hpp"
 
 #include <filesystem>
 #include <vector>
@@ -18,7 +18,7 @@ struct SiteRow {
   std::size_t site = 0;
 };
 
-const std::vector<CsvColumn<SiteRow>>& sites_columns();
+const std::vector<reports::CsvColumn<SiteRow>>& sites_columns();
 
 void write_sites_csv(const std::filesystem::path& path, const Lattice& lat,
                      const SiteStrain& strain);

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <fmt/format.h>
-#include <map>
-#include <set>
 #include <tuple>
 
 namespace msdm::runner {
@@ -13,43 +11,6 @@ namespace {
 using json = nlohmann::json;
 
 using namespace json_types;
-
-bool has_type(const json& v, std::string_view type) {
-  auto all = [&](auto pred) {
-    if (!v.is_array())
-      return false;
-    for (const json& e : v)
-      if (!pred(e))
-        return false;
-    return true;
-  };
-  if (type == kString)
-    return v.is_string();
-  if (type == kNumber)
-    return v.is_number();
-  if (type == kInteger)
-    return v.is_number_integer();
-  if (type == kBoolean)
-    return v.is_boolean();
-  if (type == kNumberOrNull)
-    return v.is_number() || v.is_null();
-  if (type == kIntegers)
-    return all([](const json& e) { return e.is_number_integer(); });
-  if (type == kNumbers)
-    return all([](const json& e) { return e.is_number(); });
-  if (type == kStrings)
-    return all([](const json& e) { return e.is_string(); });
-  if (type == kNumberRows)
-    return all([](const json& row) {
-      return row.is_array() &&
-             std::all_of(row.begin(), row.end(), [](const json& e) { return e.is_number(); });
-    });
-  if (type == kObject)
-    return v.is_object();
-  if (type == kObjects)
-    return all([](const json& e) { return e.is_object(); });
-  return false;
-}
 
 // material_json()'s keys under 'prefix'.
 void add_material(std::vector<JsonKey>& keys, const std::string& prefix) {
@@ -205,20 +166,6 @@ std::vector<JsonKey> declare() {
   };
   k.insert(k.end(), more.begin(), more.end());
   return k;
-}
-
-std::string_view scope_text(KeyScope s) {
-  switch (s) {
-  case KeyScope::physical:
-    return "physical";
-  case KeyScope::thesis:
-    return "thesis";
-  case KeyScope::open:
-    return "every (keys vary)";
-  case KeyScope::every:
-    break;
-  }
-  return "every";
 }
 
 } // namespace
@@ -429,67 +376,13 @@ std::string g65_summary_markdown() {
   return summary_markdown(g65_summary_keys());
 }
 
-std::string summary_markdown(const std::vector<JsonKey>& keys) {
-  std::string md = "| key | type | unit | written by | meaning |\n|---|---|---|---|---|\n";
-  for (const JsonKey& k : keys)
-    md += fmt::format("| `{}` | {} | {} | {} | {} |\n", k.path, k.type,
-                      k.unit.empty() ? "-" : k.unit, scope_text(k.scope), k.meaning);
-  return md;
-}
-
 std::vector<std::string> check_summary_keys(const nlohmann::json& summary, Preset preset) {
   return check_summary_keys(summary, g65_summary_keys(), preset);
 }
 
 std::vector<std::string> check_summary_keys(const nlohmann::json& summary,
                                             const std::vector<JsonKey>& keys, Preset preset) {
-  std::map<std::string, const JsonKey*> declared;
-  for (const JsonKey& k : keys)
-    declared[k.path] = &k;
-  const KeyScope other = preset == Preset::thesis ? KeyScope::physical : KeyScope::thesis;
-  std::vector<std::string> problems;
-  std::set<std::string> seen;
-  std::vector<std::string> empty_arrays;
-  auto visit = [&](auto&& self, const json& object, const std::string& prefix) -> void {
-    for (const auto& [name, value] : object.items()) {
-      const std::string path = prefix.empty() ? name : prefix + "." + name;
-      const auto it = declared.find(path);
-      if (it == declared.end()) {
-        problems.push_back(fmt::format("{}: not declared", path));
-        continue;
-      }
-      const JsonKey& key = *it->second;
-      seen.insert(path);
-      if (key.scope == other)
-        problems.push_back(fmt::format("{}: declared for {} runs only", path, scope_text(other)));
-      if (!has_type(value, key.type)) {
-        problems.push_back(
-            fmt::format("{}: is {}, declared {}", path, value.type_name(), key.type));
-        continue;
-      }
-      if (key.scope == KeyScope::open)
-        continue;
-      if (value.is_object())
-        self(self, value, path);
-      else if (key.type == kObjects) {
-        if (value.empty())
-          empty_arrays.push_back(path + "[]");
-        for (const json& element : value)
-          self(self, element, path + "[]");
-      }
-    }
-  };
-  visit(visit, summary, "");
-  for (const JsonKey& k : keys) {
-    if (seen.count(k.path) || k.scope == other)
-      continue;
-    bool under_empty = false;
-    for (const std::string& e : empty_arrays)
-      under_empty = under_empty || k.path.rfind(e, 0) == 0;
-    if (!under_empty)
-      problems.push_back(fmt::format("{}: declared but not written", k.path));
-  }
-  return problems;
+  return reports::check_json_keys(summary, keys, preset == Preset::thesis);
 }
 
 } // namespace msdm::runner

@@ -275,9 +275,9 @@ std::vector<LadderRow> run_ladder(const LadderSpec& spec, const LadderOptions& o
   return rows;
 }
 
-const std::vector<runner::CsvColumn<LadderCsvRow>>& ladder_csv_columns() {
+const std::vector<reports::CsvColumn<LadderCsvRow>>& ladder_csv_columns() {
   using R = LadderCsvRow;
-  static const std::vector<runner::CsvColumn<R>> cols = {
+  static const std::vector<reports::CsvColumn<R>> cols = {
       {"rung", "", "the rung's position, 0 first",
        [](const R& r) { return std::to_string(r.index); }},
       {"name", "", "the rung's name (quoted)",
@@ -344,7 +344,7 @@ int write_ladder_report(const LadderSpec& spec, const std::vector<LadderRow>& ro
   for (std::size_t i = 0; i < first.size(); ++i)
     md += "---|";
   md += "\n";
-  std::string csv = runner::csv_header(ladder_csv_columns());
+  std::string csv = reports::csv_header(ladder_csv_columns());
   json j = json::array();
   std::vector<std::string> row_labels, col_labels;
   std::vector<std::vector<int>> grid;
@@ -361,7 +361,7 @@ int write_ladder_report(const LadderSpec& spec, const std::vector<LadderRow>& ro
     for (const LadderClaim& c : r.claims) {
       const std::string v = c.has_value ? fmt::format("{:.2f}", c.value) : "-";
       md += fmt::format("{} ({}) | ", verdict_name(c.verdict), v);
-      csv += runner::csv_line(ladder_csv_columns(), LadderCsvRow{k, r, c});
+      csv += reports::csv_line(ladder_csv_columns(), LadderCsvRow{k, r, c});
       grid.back().push_back(int(c.verdict));
       text.back().push_back(v);
       jc.push_back({{"claim", c.column},

@@ -52,10 +52,6 @@ if(CLAIMS EQUAL 4)
 endif()
 # ladder.csv's header is its declaration and ladder.json holds exactly the declared keys
 # (msdm-validate schema ladder.csv / ladder.json --check).
-include(${CMAKE_CURRENT_LIST_DIR}/declared_header.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/declared_header.cmake)
 expect_declared_header(${TOOL} ladder.csv ${OUT}/ladder.csv ncols)
-execute_process(COMMAND ${TOOL} schema ladder.json --check ${OUT}/ladder.json
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "ladder.json is not as declared (exit ${rc}):\n${out}${err}")
-endif()
+expect_declared_json(${TOOL} ladder.json ${OUT}/ladder.json)

@@ -14,7 +14,7 @@ foreach(f summary.md summary.json claims.csv junit.xml)
 endforeach()
 # claims.csv: the header is the declaration (msdm-validate schema claims.csv), and every row,
 # Archard's too, has every column (cells hold no commas).
-include(${CMAKE_CURRENT_LIST_DIR}/declared_header.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/declared_header.cmake)
 expect_declared_header(${TOOL} claims.csv ${OUT}/claims.csv ncols)
 file(STRINGS ${OUT}/claims.csv lines)
 set(archard_rows 0)
@@ -34,11 +34,7 @@ if(archard_rows EQUAL 0)
 endif()
 # summary.json holds exactly the declared keys (msdm-validate schema wear/summary.json), and the
 # check finds a key that is not declared.
-execute_process(COMMAND ${TOOL} schema wear/summary.json --check ${OUT}/summary.json
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "wear report summary.json is not as declared:\n${out}${err}")
-endif()
+expect_declared_json(${TOOL} wear/summary.json ${OUT}/summary.json)
 file(READ ${OUT}/summary.json js)
 string(JSON js SET "${js}" undeclared_key "1")
 file(WRITE ${OUT}/edited_summary.json "${js}")

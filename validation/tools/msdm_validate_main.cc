@@ -146,8 +146,8 @@ int main(int argc, char** argv) {
   return run_tool("msdm-validate", [&]() -> int {
     if (*schema) {
       const std::map<std::string, std::string> csv_tables = {
-          {"claims.csv", runner::csv_markdown(claims_columns())},
-          {"ladder.csv", runner::csv_markdown(ladder_csv_columns())}};
+          {"claims.csv", reports::csv_markdown(claims_columns())},
+          {"ladder.csv", reports::csv_markdown(ladder_csv_columns())}};
       const std::map<std::string, const std::vector<runner::JsonKey>*> json_files = {
           {"wear/summary.json", &wear_summary_keys()}, {"ladder.json", &ladder_json_keys()}};
       if (csv_tables.count(schema_file)) {
@@ -162,21 +162,7 @@ int main(int argc, char** argv) {
         fmt::print("{}", runner::summary_markdown(keys));
         return 0;
       }
-      std::ifstream in(schema_check);
-      nlohmann::json js;
-      try {
-        in >> js;
-      } catch (const std::exception& e) {
-        throw InputError({schema_check.string(), 0}, "--check", schema_check.string(),
-                         std::string("a JSON file (") + e.what() + ")");
-      }
-      const std::vector<std::string> problems =
-          runner::check_summary_keys(js, keys, Preset::physical);
-      for (const std::string& p : problems)
-        fmt::print("{}: {}\n", schema_check.string(), p);
-      if (problems.empty())
-        fmt::print("{}: as declared ({} keys)\n", schema_check.string(), keys.size());
-      return problems.empty() ? 0 : 1;
+      return reports::check_json_file(schema_check, keys);
     }
     if (*summary) {
       fmt::print("{}", wear_verdict_table(report_folder));

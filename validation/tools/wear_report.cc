@@ -24,9 +24,9 @@ std::string csv_cell(std::string s) {
 }
 } // namespace
 
-const std::vector<runner::CsvColumn<ClaimCsvRow>>& claims_columns() {
+const std::vector<reports::CsvColumn<ClaimCsvRow>>& claims_columns() {
   using R = ClaimCsvRow;
-  static const std::vector<runner::CsvColumn<R>> cols = {
+  static const std::vector<reports::CsvColumn<R>> cols = {
       {"claim", "", "findings.csv row", [](const R& r) { return r.o.id; }},
       {"check", "", "ranking, linear, rises, falls, flat, interior_max, sand_hardness, converges",
        [](const R& r) { return r.o.check; }},
@@ -127,7 +127,7 @@ int write_wear_report(const WearSuiteSpec& spec, const WearSuiteResult& res,
           : "");
   md += "\n| claim | check | sweep | variant | MSDM | with uncertainty | P(claim) | numbers | "
         "with uncertainty: numbers |\n|---|---|---|---|---|---|---|---|---|\n";
-  std::string csv = runner::csv_header(claims_columns());
+  std::string csv = reports::csv_header(claims_columns());
   nlohmann::json js = {{"tool", "msdm-validate wear"},
                        {"suite", spec.file},
                        {"measure", spec.measure},
@@ -141,7 +141,7 @@ int write_wear_report(const WearSuiteSpec& spec, const WearSuiteResult& res,
     const std::string p = base && std::isfinite(o.p_claim) ? fmt::format("{:.3f}", o.p_claim) : "";
     md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", o.id, o.check, o.sweep,
                       o.variant, verdict(o), vu, p, o.detail, base ? o.detail_u : "");
-    csv += runner::csv_line(claims_columns(), ClaimCsvRow{o, false});
+    csv += reports::csv_line(claims_columns(), ClaimCsvRow{o, false});
     nlohmann::json j = {{"claim", o.id},        {"check", o.check},    {"sweep", o.sweep},
                         {"variant", o.variant}, {"holds", o.holds},    {"verdict", verdict(o)},
                         {"detail", o.detail},   {"metrics", o.metrics}};
@@ -158,7 +158,7 @@ int write_wear_report(const WearSuiteSpec& spec, const WearSuiteResult& res,
         "|\n|---|---|---|---|---|\n";
   for (const ClaimOutcome& o : res.archard) {
     md += fmt::format("| {} | {} | {} | {} | {} |\n", o.id, o.check, o.sweep, verdict(o), o.detail);
-    csv += runner::csv_line(claims_columns(), ClaimCsvRow{o, true});
+    csv += reports::csv_line(claims_columns(), ClaimCsvRow{o, true});
   }
   md += "\n## MSDM against Archard\n\n";
   for (const ClaimOutcome& a : res.archard) {

@@ -2,7 +2,7 @@
 // The wear suite's report: summary.md (calibration, one row per claim with the MSDM verdict,
 // its robustness and Archard's), claims.csv, summary.json, junit.xml. Returns the exit code.
 
-#include "msdm_runner/csv_table.hpp"
+#include "msdm_reports/csv_table.hpp"
 #include "msdm_runner/summary_schema.hpp"
 #include "msdm_validation/wear_suite.hpp"
 
@@ -19,7 +19,7 @@ struct ClaimCsvRow {
   bool archard = false;
   bool base() const { return !archard && o.variant == "base"; }
 };
-const std::vector<runner::CsvColumn<ClaimCsvRow>>& claims_columns();
+const std::vector<reports::CsvColumn<ClaimCsvRow>>& claims_columns();
 
 // summary.json of a wear report, declared once (`msdm-validate schema wear/summary.json`; a
 // written file is checked against it with `msdm-validate schema wear/summary.json --check FILE`).

@@ -5,6 +5,7 @@
 // physical and a thesis-preset run), so the docs cannot drift from the writer.
 
 #include "msdm/g65_case.hpp"
+#include "msdm_reports/json_schema.hpp"
 
 #include <nlohmann/json.hpp>
 #include <string>
@@ -13,24 +14,11 @@
 
 namespace msdm::runner {
 
-// The value types a key may hold (JsonKey::type).
-namespace json_types {
-inline constexpr std::string_view kString = "string", kNumber = "number", kInteger = "integer",
-                                  kBoolean = "boolean", kNumberOrNull = "number or null",
-                                  kIntegers = "integers", kNumbers = "numbers",
-                                  kStrings = "strings", kNumberRows = "arrays of numbers",
-                                  kObject = "object", kObjects = "array of objects";
-} // namespace json_types
-
-// every: each run writes the key; physical / thesis: only runs of that preset; open: an object
-// whose keys vary with the case (the case file echoed, the swept keys), its own keys unchecked.
-enum class KeyScope { every, physical, thesis, open };
-
-struct JsonKey {
-  std::string path; // dots between keys, [] for the elements of an array of objects
-  std::string_view type, unit, meaning;
-  KeyScope scope = KeyScope::every;
-};
+// The declaration types live with the other writers' (msdm_reports/json_schema.hpp).
+namespace json_types = reports::json_types;
+using reports::JsonKey;
+using reports::KeyScope;
+using reports::summary_markdown;
 
 const std::vector<JsonKey>& g65_summary_keys();
 // A pressed-sand run's summary.json (every key written by every run).
@@ -38,14 +26,10 @@ const std::vector<JsonKey>& pressed_sand_summary_keys();
 // A thesis-code replica run's summary.json (preset "thesis_code").
 const std::vector<JsonKey>& thesis_code_summary_keys();
 
-// The Markdown table of a declaration, and of g65_summary_keys().
-std::string summary_markdown(const std::vector<JsonKey>& keys);
+// The Markdown table of g65_summary_keys().
 std::string g65_summary_markdown();
 
-// The paths in a summary (objects by key, arrays of objects as [] over all their elements;
-// below an open key nothing), and what is wrong with them against the declaration for a run of
-// 'preset': an undeclared key, a declared one missing, or a value of another type. Empty when
-// the file is as declared.
+// reports::check_json_keys() for a run of 'preset'.
 std::vector<std::string> check_summary_keys(const nlohmann::json& summary,
                                             const std::vector<JsonKey>& keys, Preset preset);
 // Against g65_summary_keys().

@@ -6,7 +6,7 @@
 // load, the pooled ranking, linearity in load. The report shows which rung flips which verdict.
 
 #include "msdm/g65_case.hpp"
-#include "msdm_runner/csv_table.hpp"
+#include "msdm_reports/csv_table.hpp"
 #include "msdm_runner/summary_schema.hpp"
 #include "msdm_validation/verdict.hpp"
 
@@ -67,7 +67,7 @@ struct LadderCsvRow {
   const LadderRow& row;
   const LadderClaim& claim;
 };
-const std::vector<runner::CsvColumn<LadderCsvRow>>& ladder_csv_columns();
+const std::vector<reports::CsvColumn<LadderCsvRow>>& ladder_csv_columns();
 const std::vector<runner::JsonKey>& ladder_json_keys();
 
 // ladder.md (table, counts, a sentence per verdict flip), ladder.csv, ladder.json and, with a

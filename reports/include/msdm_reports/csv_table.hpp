@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-namespace msdm::runner {
+namespace msdm::reports {
 
 template <class Row> struct CsvColumn {
   std::string_view name, unit, meaning;
@@ -37,4 +37,4 @@ template <class Row> std::string csv_markdown(const std::vector<CsvColumn<Row>>&
   return md;
 }
 
-} // namespace msdm::runner
+} // namespace msdm::reports

@@ -1,3 +1,6 @@
+# Checks that a written file is what its tool declares (`TOOL schema NAME`), for the CMake test
+# scripts.
+
 # expect_declared_header(TOOL NAME CSV OUT_NCOLS): CSV's header must be NAME's declared columns
 # (`TOOL schema NAME`); sets OUT_NCOLS to their number.
 function(expect_declared_header tool name csv out_ncols)
@@ -11,4 +14,14 @@ function(expect_declared_header tool name csv out_ncols)
     message(FATAL_ERROR "${name} header '${lines}' is not the declared '${declared}'")
   endif()
   set(${out_ncols} ${ncols} PARENT_SCOPE)
+endfunction()
+
+# expect_declared_json(TOOL NAME JSON): JSON must hold exactly NAME's declared keys
+# (`TOOL schema NAME --check JSON` exits 0).
+function(expect_declared_json tool name json)
+  execute_process(COMMAND ${tool} schema ${name} --check ${json}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${json} is not as declared for ${name} (exit ${rc}):\n${out}${err}")
+  endif()
 endfunction()
