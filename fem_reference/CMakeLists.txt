@@ -9,7 +9,7 @@ target_include_directories(msdm_fem SYSTEM PUBLIC ${DEAL_II_INCLUDE_DIRS})
 target_compile_definitions(msdm_fem PUBLIC ${DEAL_II_USER_DEFINITIONS})
 target_link_libraries(msdm_fem PUBLIC ${DEAL_II_TARGET_RELEASE} msdm_core PRIVATE msdm_build_flags)
 
-add_executable(msdm-fem tools/msdm_fem_main.cc tools/fem_outputs.cc)
+add_executable(msdm-fem tools/msdm_fem_main.cc tools/fem_runs.cc tools/fem_outputs.cc)
 target_link_libraries(msdm-fem PRIVATE msdm_fem msdm_reports CLI11::CLI11 msdm_build_flags)
 
 add_subdirectory(tests)
