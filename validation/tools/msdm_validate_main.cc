@@ -12,11 +12,9 @@
 #include "msdm/input_error.hpp"
 #include "msdm/tool_exit.hpp"
 #include "msdm/version.hpp"
-#include "msdm_fem/case_setup.hpp"
 #include "msdm_reports/output_folder.hpp"
 #include "msdm_validation/gates.hpp"
 #include "msdm_validation/ladder.hpp"
-#include "msdm_validation/strain_suite.hpp"
 #include "msdm_validation/wear_suite.hpp"
 #include "strain_report.hpp"
 #include "wear_report.hpp"
@@ -200,51 +198,8 @@ int main(int argc, char** argv) {
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       return write_wear_report(spec, res, out, wear_gates, secs);
     }
-    // Everything that reads input is validated before any solver runs, the output folder too.
-    if (!gates_file.empty())
-      read_gates(gates_file);
-    if (*suite)
-      for (const auto& item : read_suite(suite_file).comparisons)
-        read_case(item.case_file);
-    else
-      read_case(case_file);
-    const reports::OutputFolder claim(out);
-    StrainReport rep;
-    auto add = [&](const std::string& name, const std::string& file, const std::string& c) {
-      try {
-        rep.comparisons.push_back(run_comparison(name, file, c, progress));
-      } catch (const fem::NoContinuumForLattice& e) {
-        rep.notes.push_back(fmt::format("{}: no {} comparison: {}", name, role(c), e.what()));
-      }
-    };
-    if (*suite) {
-      const SuiteSpec spec = read_suite(suite_file);
-      for (const auto& item : spec.comparisons)
-        read_case(item.case_file);
-      for (const auto& item : spec.comparisons)
-        for (const std::string& c : item.constants)
-          add(item.name, item.case_file, c);
-      for (const auto& item : spec.dynamic) {
-        for (const std::string& c : item.constants)
-          rep.comparisons.push_back(run_dynamic_snapshot(item.name, item.case_file, c, progress));
-        rep.notes.push_back(fmt::format(
-            "{}: MSDM during a rubber-wheel pass ({}), the grain at the contact centre, "
-            "against the FEM of the same grain pressed statically with the wheel's load there",
-            item.name, item.case_file));
-      }
-      if (spec.has_convergence) {
-        rep.convergence = run_convergence(spec, progress);
-        rep.has_convergence = true;
-      }
-    } else {
-      read_case(case_file);
-      const std::string name = fs::path(case_file).stem().string();
-      for (const std::string c : {"lattice", "material"})
-        if (constants == "both" || constants == c)
-          add(name, case_file, c);
-    }
-    const double secs =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return write_strain_report(rep, out, gates_file, !no_figures, secs);
+    return *suite
+               ? run_strain_suite(suite_file, gates_file, out, !no_figures, progress)
+               : run_strain_compare(case_file, constants, gates_file, out, !no_figures, progress);
   });
 }

@@ -1,7 +1,9 @@
 #include "strain_report.hpp"
 
 #include "gate_junit.hpp"
+#include "msdm/case_spec.hpp"
 #include "msdm/version.hpp"
+#include "msdm_fem/case_setup.hpp"
 #include "msdm_reports/atomic_file.hpp"
 #include "msdm_reports/field_report.hpp"
 #include "msdm_reports/output_folder.hpp"
@@ -9,6 +11,7 @@
 #include "msdm_validation/strain_blocks.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <fmt/format.h>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -243,6 +246,67 @@ int write_strain_report(const StrainReport& rep, const fs::path& out, const std:
     return 1;
   }
   return failed ? 1 : 0;
+}
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// One comparison into the report; a lattice without a continuum counterpart for these constants
+// (fem::NoContinuumForLattice, a typed reason) is a note.
+void add_comparison(StrainReport& rep, const std::string& name, const std::string& file,
+                    const std::string& constants, Progress progress) {
+  try {
+    rep.comparisons.push_back(run_comparison(name, file, constants, progress));
+  } catch (const fem::NoContinuumForLattice& e) {
+    rep.notes.push_back(fmt::format("{}: no {} comparison: {}", name, role(constants), e.what()));
+  }
+}
+} // namespace
+
+int run_strain_suite(const std::string& suite_file, const std::string& gates_file,
+                     const fs::path& out, bool figures, Progress progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!gates_file.empty())
+    read_gates(gates_file);
+  const SuiteSpec spec = read_suite(suite_file);
+  for (const auto& item : spec.comparisons)
+    read_case(item.case_file);
+  const reports::OutputFolder claim(out);
+  StrainReport rep;
+  for (const auto& item : spec.comparisons)
+    for (const std::string& c : item.constants)
+      add_comparison(rep, item.name, item.case_file, c, progress);
+  for (const auto& item : spec.dynamic) {
+    for (const std::string& c : item.constants)
+      rep.comparisons.push_back(run_dynamic_snapshot(item.name, item.case_file, c, progress));
+    rep.notes.push_back(fmt::format(
+        "{}: MSDM during a rubber-wheel pass ({}), the grain at the contact centre, "
+        "against the FEM of the same grain pressed statically with the wheel's load there",
+        item.name, item.case_file));
+  }
+  if (spec.has_convergence) {
+    rep.convergence = run_convergence(spec, progress);
+    rep.has_convergence = true;
+  }
+  return write_strain_report(rep, out, gates_file, figures, seconds_since(t0));
+}
+
+int run_strain_compare(const std::string& case_file, const std::string& constants,
+                       const std::string& gates_file, const fs::path& out, bool figures,
+                       Progress progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!gates_file.empty())
+    read_gates(gates_file);
+  read_case(case_file);
+  const reports::OutputFolder claim(out);
+  StrainReport rep;
+  const std::string name = fs::path(case_file).stem().string();
+  for (const std::string c : {"lattice", "material"})
+    if (constants == "both" || constants == c)
+      add_comparison(rep, name, case_file, c, progress);
+  return write_strain_report(rep, out, gates_file, figures, seconds_since(t0));
 }
 
 } // namespace msdm::validation

@@ -22,4 +22,14 @@ struct StrainReport {
 int write_strain_report(const StrainReport& rep, const std::filesystem::path& out,
                         const std::string& gates_file, bool figures, double seconds);
 
+// msdm-validate suite and compare: every input read and the output folder claimed before any
+// solver runs, the comparisons made (a lattice without a continuum counterpart becomes a note,
+// not a failure), the report written; the exit code as write_strain_report's.
+int run_strain_suite(const std::string& suite_file, const std::string& gates_file,
+                     const std::filesystem::path& out, bool figures, Progress progress);
+// One case; constants: lattice, material or both.
+int run_strain_compare(const std::string& case_file, const std::string& constants,
+                       const std::string& gates_file, const std::filesystem::path& out,
+                       bool figures, Progress progress);
+
 } // namespace msdm::validation
