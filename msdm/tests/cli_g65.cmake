@@ -28,6 +28,12 @@ foreach(f summary.json passes.csv final.vtu pass1.pvd history.csv log.txt)
     message(FATAL_ERROR "single run: ${f} missing")
   endif()
 endforeach()
+# Its summary.json holds exactly the declared keys (`msdm schema summary.json --check`), its
+# passes.csv and history.csv headers are the declared columns.
+include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/declared_header.cmake)
+expect_declared_json(${MSDM} summary.json ${OUT}/single/summary.json)
+expect_declared_header(${MSDM} passes.csv ${OUT}/single/passes.csv ncols)
+expect_declared_header(${MSDM} history.csv ${OUT}/single/history.csv ncols)
 # The run's own record: a log with one line per pass and the outcome, a time history with a
 # row per wear check (issue 16).
 file(READ ${OUT}/single/log.txt log)

@@ -1,11 +1,14 @@
 #include "msdm_runner/output_schema.hpp"
 
+#include "msdm/input_error.hpp"
 #include "msdm_reports/vtu_schema.hpp"
 #include "msdm_runner/summary_schema.hpp"
 #include "msdm_runner/sweep_table.hpp"
 #include "run_tables.hpp"
 #include "sites_table.hpp"
 
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 namespace msdm::runner {
@@ -43,6 +46,26 @@ std::string schema_markdown(std::string_view file) {
   if (file == "frame.vtu")
     return reports::vtu_markdown(reports::frame_vtu_arrays());
   throw std::invalid_argument("no declared columns for " + std::string(file));
+}
+
+int check_written_file(std::string_view file, const std::filesystem::path& written) {
+  const std::vector<JsonKey>* keys =
+      file == "summary.json"                ? &g65_summary_keys()
+      : file == "pressed_sand/summary.json" ? &pressed_sand_summary_keys()
+      : file == "thesis_code/summary.json"  ? &thesis_code_summary_keys()
+                                            : nullptr;
+  if (!keys)
+    throw InputError({"(command line)", 0}, "--check", written.string(),
+                     "only for a summary.json (summary.json, pressed_sand/summary.json, "
+                     "thesis_code/summary.json)");
+  // A rubber-wheel run's keys depend on its preset, which the file records.
+  bool thesis = false;
+  if (file == "summary.json") {
+    std::ifstream in(written);
+    const nlohmann::json js = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+    thesis = js.is_object() && js.value("preset", "") == "thesis";
+  }
+  return reports::check_json_file(written, *keys, thesis);
 }
 
 } // namespace msdm::runner

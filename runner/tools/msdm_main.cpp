@@ -85,6 +85,10 @@ int main(int argc, char** argv) {
                    "thesis_code/summary.json: a thesis-code replica run's)")
       ->required()
       ->check(CLI::IsMember(runner::schema_files()));
+  std::filesystem::path schema_check;
+  schema->add_option("--check", schema_check,
+                     "a summary.json: hold this written file against the declaration instead "
+                     "(exit 1 and one line per key that differs)");
 
   try {
     app.parse(argc, argv);
@@ -102,6 +106,8 @@ int main(int argc, char** argv) {
     if (*cal)
       return runner::calibrate_command(material, stencil, plane, materials);
     if (*schema) {
+      if (!schema_check.empty())
+        return runner::check_written_file(schema_file, schema_check);
       fmt::print("{}", runner::schema_markdown(schema_file));
       return 0;
     }
