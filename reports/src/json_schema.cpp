@@ -60,6 +60,8 @@ std::string_view scope_text(KeyScope s) {
     return "thesis";
   case KeyScope::open:
     return "every (keys vary)";
+  case KeyScope::optional:
+    return "when present";
   case KeyScope::every:
     break;
   }
@@ -115,8 +117,19 @@ std::vector<std::string> check_json_keys(const nlohmann::json& summary,
     }
   };
   visit(visit, summary, "");
+  // An optional key that is absent takes its declared children with it.
+  std::vector<std::string> absent;
+  for (const JsonKey& k : keys)
+    if (k.scope == KeyScope::optional && !seen.count(k.path))
+      absent.push_back(k.path);
+  auto below_absent = [&](const std::string& path) {
+    for (const std::string& a : absent)
+      if (path == a || path.rfind(a + ".", 0) == 0 || path.rfind(a + "[]", 0) == 0)
+        return true;
+    return false;
+  };
   for (const JsonKey& k : keys) {
-    if (seen.count(k.path) || k.scope == other)
+    if (seen.count(k.path) || k.scope == other || below_absent(k.path))
       continue;
     bool under_empty = false;
     for (const std::string& e : empty_arrays)

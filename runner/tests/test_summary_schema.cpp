@@ -151,5 +151,25 @@ TEST(SummarySchema, RowsOfNumbersAreTyped) {
   EXPECT_FALSE(problems(R"({"wear": [1, 2]})").empty());
 }
 
+// An optional key may be absent, and its children with it; when present, its children are
+// checked like any key.
+TEST(SummarySchema, OptionalKeysMayBeAbsentButNotHalfWritten) {
+  using namespace json_types;
+  const std::vector<JsonKey> keys = {{"seconds", kNumber, "s", "time"},
+                                     {"study", kObject, "", "a study", KeyScope::optional},
+                                     {"study.order", kNumber, "", "its order"},
+                                     {"study.levels", kObjects, "", "levels"},
+                                     {"study.levels[].h", kNumber, "m", "spacing"}};
+  auto problems = [&](const char* text) {
+    return joined(check_summary_keys(nlohmann::json::parse(text), keys, Preset::physical));
+  };
+  EXPECT_EQ(problems(R"({"seconds": 1})"), "");
+  EXPECT_EQ(problems(R"({"seconds": 1, "study": {"order": 2, "levels": [{"h": 1e-5}]}})"), "");
+  EXPECT_EQ(problems(R"({"seconds": 1, "study": {"levels": [{"h": 1e-5}]}})"),
+            "study.order: declared but not written\n");
+  EXPECT_EQ(problems(R"({"study": {"order": 2, "levels": []}})"),
+            "seconds: declared but not written\n");
+}
+
 } // namespace
 } // namespace msdm::runner

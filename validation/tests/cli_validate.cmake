@@ -28,6 +28,9 @@ execute_process(COMMAND ${TOOL} compare ${SRC}/cases/pressed_sand.toml --constan
 if(NOT rc EQUAL 0 OR NOT EXISTS ${OUT}/one_case/summary.md)
   message(FATAL_ERROR "compare without --gates: exit ${rc}\n${out}${err}")
 endif()
+# One case's report has the suite's keys but the convergence study (declared optional).
+include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/declared_header.cmake)
+expect_declared_json(${TOOL} strain/summary.json ${OUT}/one_case/summary.json)
 # A stale DISPLAY (set, no X server behind it): VTK would abort; the report is written whole,
 # the pictures are not, and the exit code says so (issue 19 #6).
 set(ENV{DISPLAY} ":987")

@@ -113,9 +113,11 @@ int main(int argc, char** argv) {
   schema
       ->add_option("file", schema_file,
                    "the report file: msdm-validate wear's claims.csv or wear/summary.json, "
-                   "msdm-validate ladder's ladder.csv or ladder.json")
+                   "msdm-validate ladder's ladder.csv or ladder.json, msdm-validate suite's and "
+                   "compare's strain/summary.json")
       ->required()
-      ->check(CLI::IsMember({"claims.csv", "wear/summary.json", "ladder.csv", "ladder.json"}));
+      ->check(CLI::IsMember(
+          {"claims.csv", "wear/summary.json", "ladder.csv", "ladder.json", "strain/summary.json"}));
   schema->add_option("--check", schema_check,
                      "a JSON file: hold this written file against the declaration instead "
                      "(exit 1 and one line per key that differs)");
@@ -147,7 +149,9 @@ int main(int argc, char** argv) {
           {"claims.csv", reports::csv_markdown(claims_columns())},
           {"ladder.csv", reports::csv_markdown(ladder_csv_columns())}};
       const std::map<std::string, const std::vector<runner::JsonKey>*> json_files = {
-          {"wear/summary.json", &wear_summary_keys()}, {"ladder.json", &ladder_json_keys()}};
+          {"wear/summary.json", &wear_summary_keys()},
+          {"ladder.json", &ladder_json_keys()},
+          {"strain/summary.json", &strain_summary_keys()}};
       if (csv_tables.count(schema_file)) {
         if (!schema_check.empty())
           throw InputError({"(command line)", 0}, "--check", schema_check.string(),

@@ -43,6 +43,92 @@ void render_block(const fs::path& png, const std::string& title, const reports::
 
 } // namespace
 
+namespace {
+using namespace reports::json_types;
+using reports::JsonKey;
+using reports::KeyScope;
+
+// metrics_json()'s keys under 'prefix'.
+void add_field_metrics(std::vector<JsonKey>& keys, const std::string& prefix) {
+  auto key = [&](const char* name, std::string_view type, std::string_view unit,
+                 std::string_view meaning) {
+    keys.push_back({prefix + "." + name, type, unit, meaning});
+  };
+  key("points", kInteger, "", "sites compared");
+  key("rel_l2", kNumber, "", "relative L2 error of MSDM's tr(eps) against the FEM's");
+  key("pearson_r", kNumber, "", "Pearson correlation of the two fields");
+  key("max_abs_error", kNumber, "", "largest absolute difference of tr(eps)");
+  key("max_error_at_m", kNumbers, "m", "where: x, y");
+  key("sign_agreement", kNumber, "", "fraction of sites where the signs agree");
+  key("min_msdm", kNumber, "", "MSDM's smallest tr(eps) (largest compression)");
+  key("min_fem", kNumber, "", "the FEM's smallest tr(eps)");
+  key("min_msdm_at_m", kNumbers, "m", "where MSDM's is: x, y");
+  key("min_fem_at_m", kNumbers, "m", "where the FEM's is: x, y");
+  key("min_distance_m", kNumber, "m", "distance between the two minima");
+}
+
+std::vector<JsonKey> declare_strain_summary() {
+  std::vector<JsonKey> k = {
+      {"tool", kString, "", "msdm-validate"},
+      {"version", kString, "", "the toolkit's version and git commit"},
+      {"seconds", kNumber, "s", "wall time of the report"},
+      {"metrics", kObject, "", "every metric by name, as the gates name them", KeyScope::open},
+      {"comparisons", kObjects, "", "one entry per comparison and FEM constants"},
+      {"comparisons[].name", kString, "", "the comparison's name"},
+      {"comparisons[].role", kString, "", "verification (lattice constants) or validation"},
+      {"comparisons[].fem_constants", kString, "", "lattice or material"},
+      {"comparisons[].case_file", kString, "", "the case compared"},
+      {"comparisons[].whole", kObject, "", "metrics over the whole block"},
+  };
+  add_field_metrics(k, "comparisons[].whole");
+  k.push_back({"comparisons[].window", kObject, "", "metrics in the contact window"});
+  add_field_metrics(k, "comparisons[].window");
+  const std::vector<JsonKey> more = {
+      {"comparisons[].msdm_iterations", kInteger, "", "MSDM's solver iterations (or steps)"},
+      {"comparisons[].msdm_seconds", kNumber, "s", "MSDM's wall time"},
+      {"comparisons[].fem_seconds", kNumber, "s", "the FEM's wall time"},
+      {"comparisons[].fem_dofs", kInteger, "", "the FEM's degrees of freedom"},
+      {"convergence", kObject, "", "the suite's lattice-refinement study", KeyScope::optional},
+      {"convergence.name", kString, "", "its comparison"},
+      {"convergence.case_file", kString, "", "its case"},
+      {"convergence.fem_constants", kString, "", "lattice or material"},
+      {"convergence.fem_refine", kInteger, "", "the fine FEM's elements per coarsest spacing"},
+      {"convergence.fem_dofs", kInteger, "", "the fine FEM's degrees of freedom"},
+      {"convergence.levels", kObjects, "", "one entry per lattice refinement"},
+      {"convergence.levels[].refine", kInteger, "", "lattice refinement"},
+      {"convergence.levels[].spacing_m", kNumber, "m", "lattice spacing"},
+      {"convergence.levels[].window", kObject, "", "metrics in the contact window"},
+  };
+  k.insert(k.end(), more.begin(), more.end());
+  add_field_metrics(k, "convergence.levels[].window");
+  k.push_back({"convergence.levels[].whole", kObject, "", "metrics over the whole block"});
+  add_field_metrics(k, "convergence.levels[].whole");
+  const std::vector<JsonKey> rest = {
+      {"convergence.order_window", kNumber, "", "observed order of the window's rel_l2"},
+      {"convergence.order_whole", kNumber, "", "observed order of the whole block's rel_l2"},
+      {"convergence.gci_mean_tr_eps", kNumberOrNull, "",
+       "grid convergence index of the mean tr(eps), finest level (null: not monotone)"},
+      {"notes", kStrings, "", "comparisons that could not be made, and why; other remarks"},
+      {"gates", kObjects, "", "one entry per gate of the gates file"},
+      {"gates[].name", kString, "", "the gate"},
+      {"gates[].kind", kString, "", "regression (fails the run) or goal"},
+      {"gates[].metric", kString, "", "the metric it reads"},
+      {"gates[].status", kString, "", "pass, FAIL, goal not met or missing"},
+      {"gates[].value", kNumberOrNull, "", "the metric's value (null: missing)"},
+      {"gates[].message", kString, "", "the verdict in words"},
+      {"gates[].why", kString, "", "why the gate exists"},
+      {"figures", kStrings, "", "the PNG files drawn"},
+  };
+  k.insert(k.end(), rest.begin(), rest.end());
+  return k;
+}
+} // namespace
+
+const std::vector<JsonKey>& strain_summary_keys() {
+  static const std::vector<JsonKey> keys = declare_strain_summary();
+  return keys;
+}
+
 int write_strain_report(const StrainReport& rep, const fs::path& out, const std::string& gates_file,
                         bool figures, double seconds) {
   std::map<std::string, double> metrics;

@@ -4,6 +4,7 @@
 // junit.xml and the PNG maps. Returns the exit code: 1 when a regression gate failed (or the
 // display is broken), 0 otherwise.
 
+#include "msdm_reports/json_schema.hpp"
 #include "msdm_validation/strain_suite.hpp"
 
 #include <filesystem>
@@ -18,6 +19,10 @@ struct StrainReport {
   ConvergenceStudy convergence;
   std::vector<std::string> notes; // comparisons that could not be made, and why
 };
+
+// summary.json of a strain report (suite or compare), declared once (`msdm-validate schema
+// strain/summary.json [--check FILE]`); `metrics` holds every metric by name (keys vary).
+const std::vector<reports::JsonKey>& strain_summary_keys();
 
 int write_strain_report(const StrainReport& rep, const std::filesystem::path& out,
                         const std::string& gates_file, bool figures, double seconds);

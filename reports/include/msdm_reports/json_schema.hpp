@@ -24,8 +24,9 @@ inline constexpr std::string_view kString = "string", kNumber = "number", kInteg
 
 // every: each file has the key; physical / thesis: only rubber-wheel runs of that preset; open:
 // an object whose keys vary with the case (the case file echoed, the swept keys), its own keys
-// unchecked.
-enum class KeyScope { every, physical, thesis, open };
+// unchecked; optional: written only when the report has it (e.g. a suite's convergence study),
+// and when it is, its declared children are checked as every key.
+enum class KeyScope { every, physical, thesis, open, optional };
 
 struct JsonKey {
   std::string path; // dots between keys, [] for the elements of an array of objects
