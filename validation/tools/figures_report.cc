@@ -6,6 +6,7 @@
 #include "msdm/toml_reader.hpp"
 #include "msdm_reports/atomic_file.hpp"
 #include "msdm_reports/charts.hpp"
+#include "msdm_reports/csv_table.hpp"
 #include "msdm_reports/field_report.hpp"
 #include "msdm_reports/output_folder.hpp"
 #include "msdm_runner/run_g65.hpp"
@@ -194,6 +195,85 @@ void check_claims(const FigureSpec& f, const std::vector<WearClaimSpec>& claims,
   }
 }
 
+// The figures' CSVs, declared once; the writers below make their headers and lines from these.
+struct CurveRow {
+  const std::string& value;
+  double x, mean, sd;
+  int runs;
+};
+struct StrainMapRow {
+  double x_m, y_m, msdm, fem;
+};
+struct PhaseRow {
+  int i, j, particle;
+};
+struct FrameRow {
+  std::size_t frame;
+  std::string file;
+};
+
+const std::vector<reports::CsvColumn<CurveRow>>& curve_columns() {
+  using R = CurveRow;
+  static const std::vector<reports::CsvColumn<R>> cols = {
+      {"{series}", "", "the series' value (e.g. the material)", [](const R& r) { return r.value; }},
+      {"{x}", "as the swept key", "the swept value",
+       [](const R& r) { return fmt::format("{:.9g}", r.x); }},
+      {"{y}_mean", "as the measure (e.g. mm^3)", "the measure's mean over the runs at that value",
+       [](const R& r) { return fmt::format("{:.9g}", r.mean); }},
+      {"{y}_sd", "as the measure", "its standard deviation over the runs (0 with one run)",
+       [](const R& r) { return fmt::format("{:.6g}", r.sd); }},
+      {"runs", "", "the runs averaged (the seeds)",
+       [](const R& r) { return fmt::format("{}", r.runs); }},
+  };
+  return cols;
+}
+
+const std::vector<reports::CsvColumn<StrainMapRow>>& strain_map_columns() {
+  using R = StrainMapRow;
+  static const std::vector<reports::CsvColumn<R>> cols = {
+      {"x_m", "m", "the site's reference x",
+       [](const R& r) { return fmt::format("{:.9g}", r.x_m); }},
+      {"y_m", "m", "its reference y", [](const R& r) { return fmt::format("{:.9g}", r.y_m); }},
+      {"tr_eps_msdm", "", "MSDM's volumetric strain at the site",
+       [](const R& r) { return fmt::format("{:.9g}", r.msdm); }},
+      {"tr_eps_fem", "", "the FEM's (material constants) at the same point",
+       [](const R& r) { return fmt::format("{:.9g}", r.fem); }},
+  };
+  return cols;
+}
+
+const std::vector<reports::CsvColumn<PhaseRow>>& phase_columns() {
+  using R = PhaseRow;
+  static const std::vector<reports::CsvColumn<R>> cols = {
+      {"i", "", "the site's column", [](const R& r) { return fmt::format("{}", r.i); }},
+      {"j", "", "its row", [](const R& r) { return fmt::format("{}", r.j); }},
+      {"particle", "", "1 for a reinforcement site, 0 for matrix",
+       [](const R& r) { return fmt::format("{}", r.particle); }},
+  };
+  return cols;
+}
+
+const std::vector<reports::CsvColumn<FrameRow>>& frame_columns() {
+  using R = FrameRow;
+  static const std::vector<reports::CsvColumn<R>> cols = {
+      {"frame", "", "the frame's number in the pass, 1 first",
+       [](const R& r) { return fmt::format("{}", r.frame); }},
+      {"file", "", "its VTK file, relative to the output folder",
+       [](const R& r) { return r.file; }},
+  };
+  return cols;
+}
+
+// A curves figure's header: the declared names with its own keys in place.
+std::string curve_header(const FigureSpec& f) {
+  std::string h = reports::csv_header(curve_columns());
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"{series}", f.series}, {"{x}", f.x}, {"{y}", f.y}})
+    for (std::size_t at; (at = h.find(from)) != std::string::npos;)
+      h.replace(at, from.size(), to);
+  return h;
+}
+
 void curves(const FigureSpec& f, const std::vector<SweepRow>& rows,
             const std::vector<WearClaimSpec>& claims, bool draw, FigureResult& res,
             const fs::path& out) {
@@ -204,7 +284,7 @@ void curves(const FigureSpec& f, const std::vector<SweepRow>& rows,
   sel.materials = f.values;
   const std::map<std::string, MeanSeries> s = mean_series(sel, rows, f.y);
   std::vector<reports::ChartSeries> chart;
-  std::string csv = fmt::format("{},{},{}_mean,{}_sd,runs\n", f.series, f.x, f.y, f.y);
+  std::string csv = curve_header(f);
   std::string got;
   for (std::size_t k = 0; k < f.values.size(); ++k) {
     const std::string& v = f.values[k];
@@ -212,7 +292,7 @@ void curves(const FigureSpec& f, const std::vector<SweepRow>& rows,
     reports::ChartSeries c{f.labels.at(k), m.x, m.y, m.sd};
     chart.push_back(c);
     for (std::size_t i = 0; i < m.x.size(); ++i)
-      csv += fmt::format("{},{:.9g},{:.9g},{:.6g},{}\n", v, m.x[i], m.y[i], m.sd[i], m.n[i]);
+      csv += reports::csv_line(curve_columns(), CurveRow{v, m.x[i], m.y[i], m.sd[i], m.n[i]});
     got +=
         fmt::format("{}{} {:.3g} -> {:.3g}", got.empty() ? "" : "; ", v, m.y.front(), m.y.back());
   }
@@ -238,10 +318,10 @@ void strain_maps(const FigureSpec& f, bool draw, FigureResult& res, const fs::pa
   const Comparison c =
       run_comparison("fig" + f.id, f.case_file, "material", opt.quiet ? nullptr : show);
   const reports::FieldBlock b = strain_block("fig" + f.id, c.msdm, c.fem, c.whole, c.window);
-  std::string csv = "x_m,y_m,tr_eps_msdm,tr_eps_fem\n";
+  std::string csv = reports::csv_header(strain_map_columns());
   for (std::size_t k = 0; k < c.msdm.at.size(); ++k)
-    csv += fmt::format("{:.9g},{:.9g},{:.9g},{:.9g}\n", c.msdm.at[k].x, c.msdm.at[k].y,
-                       c.msdm.tr_eps[k], c.fem[k]);
+    csv += reports::csv_line(strain_map_columns(), StrainMapRow{c.msdm.at[k].x, c.msdm.at[k].y,
+                                                                c.msdm.tr_eps[k], c.fem[k]});
   res.csv = "fig" + f.id + ".csv";
   reports::write_text_atomically(out / res.csv, csv);
   // The thesis compared patterns by eye; the suite's goal gate on the contact window is
@@ -280,14 +360,14 @@ void microstructure(const FigureSpec& f, bool draw, FigureResult& res, const fs:
   b.nx = c.nx;
   b.ny = c.ny;
   std::vector<double> phase;
-  std::string csv = "i,j,particle\n";
+  std::string csv = reports::csv_header(phase_columns());
   for (int j = 0; j < c.ny; ++j)
     for (int i = 0; i < c.nx; ++i) {
       b.X.push_back(i * c.lattice.l0_m);
       b.Y.push_back(j * c.lattice.l0_m);
       const int p = l.is_particle[std::size_t(j) * c.nx + i];
       phase.push_back(p);
-      csv += fmt::format("{},{},{}\n", i, j, p);
+      csv += reports::csv_line(phase_columns(), PhaseRow{i, j, p});
     }
   b.arrays = {{"particle", phase}};
   res.csv = "fig" + f.id + ".csv";
@@ -337,12 +417,13 @@ void pass_movie(const FigureSpec& f, bool draw, FigureResult& res, const fs::pat
         fmt::format("figure {}: {} frames written, {} wanted", f.id, frames.size(), f.frames));
   std::vector<fs::path> pick;
   std::vector<std::string> captions;
-  std::string csv = "frame,file\n";
+  std::string csv = reports::csv_header(frame_columns());
   for (int k = 0; k < f.frames; ++k) {
     const std::size_t i = std::size_t(k) * (frames.size() - 1) / std::size_t(f.frames - 1);
     pick.push_back(frames[i]);
     captions.push_back(fmt::format("frame {} of {}", i + 1, frames.size()));
-    csv += fmt::format("{},{}\n", i + 1, fs::relative(frames[i], out).string());
+    csv +=
+        reports::csv_line(frame_columns(), FrameRow{i + 1, fs::relative(frames[i], out).string()});
   }
   res.csv = "fig" + f.id + ".csv";
   reports::write_text_atomically(out / res.csv, csv);
@@ -490,6 +571,7 @@ int run_figures(const FigureSuiteSpec& spec, const FigureOptions& opt) {
                              {"title", f.title},
                              {"png", r.png},
                              {"csv", r.csv},
+                             {"csv_schema", "figure_" + f.kind + ".csv"},
                              {"extra", r.extra},
                              {"ink_fraction", r.ink},
                              {"problem", r.problem},
@@ -535,6 +617,25 @@ int run_figures(const FigureSuiteSpec& spec, const FigureOptions& opt) {
     return 1;
   }
   return failures ? 1 : 0;
+}
+
+const std::vector<std::string>& figure_csv_names() {
+  static const std::vector<std::string> names = {"figure_curves.csv", "figure_strain_maps.csv",
+                                                 "figure_microstructure.csv",
+                                                 "figure_pass_movie.csv"};
+  return names;
+}
+
+std::string figure_csv_markdown(const std::string& name) {
+  if (name == "figure_curves.csv")
+    return reports::csv_markdown(curve_columns());
+  if (name == "figure_strain_maps.csv")
+    return reports::csv_markdown(strain_map_columns());
+  if (name == "figure_microstructure.csv")
+    return reports::csv_markdown(phase_columns());
+  if (name == "figure_pass_movie.csv")
+    return reports::csv_markdown(frame_columns());
+  throw std::logic_error("no declared columns for " + name);
 }
 
 } // namespace msdm::validation

@@ -48,6 +48,13 @@ struct FigureOptions {
   bool quiet = false;
 };
 
+// The CSV behind each kind of figure, declared once (`msdm-validate schema figure_KIND.csv`,
+// KIND one of curves, strain_maps, microstructure, pass_movie). A curves figure's first four
+// column names are its own keys: {series} (e.g. material), {x} (the swept key) and {y}
+// (the measure) stand for them.
+const std::vector<std::string>& figure_csv_names();
+std::string figure_csv_markdown(const std::string& name);
+
 // Runs what the chosen figures need and writes them; returns the exit code (0; 1 when a
 // figure could not be drawn, e.g. no X display, or came out blank).
 int run_figures(const FigureSuiteSpec& spec, const FigureOptions& opt);

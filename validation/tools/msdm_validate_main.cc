@@ -114,10 +114,15 @@ int main(int argc, char** argv) {
       ->add_option("file", schema_file,
                    "the report file: msdm-validate wear's claims.csv or wear/summary.json, "
                    "msdm-validate ladder's ladder.csv or ladder.json, msdm-validate suite's and "
-                   "compare's strain/summary.json")
+                   "compare's strain/summary.json, msdm-validate figures' figure_KIND.csv")
       ->required()
-      ->check(CLI::IsMember(
-          {"claims.csv", "wear/summary.json", "ladder.csv", "ladder.json", "strain/summary.json"}));
+      ->check(CLI::IsMember([] {
+        std::vector<std::string> names = {"claims.csv", "wear/summary.json", "ladder.csv",
+                                          "ladder.json", "strain/summary.json"};
+        for (const std::string& f : figure_csv_names())
+          names.push_back(f);
+        return names;
+      }()));
   schema->add_option("--check", schema_check,
                      "a JSON file: hold this written file against the declaration instead "
                      "(exit 1 and one line per key that differs)");
@@ -152,11 +157,14 @@ int main(int argc, char** argv) {
           {"wear/summary.json", &wear_summary_keys()},
           {"ladder.json", &ladder_json_keys()},
           {"strain/summary.json", &strain_summary_keys()}};
-      if (csv_tables.count(schema_file)) {
+      std::map<std::string, std::string> tables = csv_tables;
+      for (const std::string& f : figure_csv_names())
+        tables[f] = figure_csv_markdown(f);
+      if (tables.count(schema_file)) {
         if (!schema_check.empty())
           throw InputError({"(command line)", 0}, "--check", schema_check.string(),
                            "only for a JSON file (wear/summary.json, ladder.json)");
-        fmt::print("{}", csv_tables.at(schema_file));
+        fmt::print("{}", tables.at(schema_file));
         return 0;
       }
       const std::vector<runner::JsonKey>& keys = *json_files.at(schema_file);
