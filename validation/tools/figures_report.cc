@@ -638,4 +638,30 @@ std::string figure_csv_markdown(const std::string& name) {
   throw std::logic_error("no declared columns for " + name);
 }
 
+const std::vector<reports::JsonKey>& figures_json_keys() {
+  using namespace reports::json_types;
+  static const std::vector<reports::JsonKey> keys = {
+      {"tool", kString, "", "msdm-validate figures"},
+      {"suite", kString, "", "the figure definitions file"},
+      {"seconds", kNumber, "s", "wall time"},
+      {"figures", kObjects, "", "one entry per figure made, in the file's order"},
+      {"figures[].id", kString, "", "the thesis figure number"},
+      {"figures[].title", kString, "", "its title"},
+      {"figures[].png", kString, "", "its PNG (empty: not drawn, see problem)"},
+      {"figures[].csv", kString, "", "the CSV behind it"},
+      {"figures[].csv_schema", kString, "", "the CSV's declaration: figure_KIND.csv"},
+      {"figures[].extra", kString, "", "a ParaView file for it (a pass's .pvd), or empty"},
+      {"figures[].ink_fraction", kNumber, "", "share of the PNG's pixels that are not background"},
+      {"figures[].problem", kString, "", "why it could not be drawn, or empty"},
+      {"figures[].got", kString, "", "what the toolkit got, in words"},
+      {"figures[].claims", kObjects, "", "the claims checked on the figure's runs"},
+      {"figures[].claims[].id", kString, "", "the claim"},
+      {"figures[].claims[].check", kString, "", "its check (ranking, rises, ...)"},
+      {"figures[].claims[].holds", kBoolean, "", "the point verdict as a flag"},
+      {"figures[].claims[].verdict", kString, "", "holds, does not hold, unresolved or untestable"},
+      {"figures[].claims[].detail", kString, "", "the numbers behind it"},
+  };
+  return keys;
+}
+
 } // namespace msdm::validation

@@ -4,6 +4,8 @@
 // reproduces, what the thesis showed, what we got and whether the claim holds (the wear
 // suite's checks on the figure's own runs). Optionally a gallery page (docs/gallery.md).
 
+#include "msdm_reports/json_schema.hpp"
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -54,6 +56,8 @@ struct FigureOptions {
 // (the measure) stand for them.
 const std::vector<std::string>& figure_csv_names();
 std::string figure_csv_markdown(const std::string& name);
+// figures.json, declared once (`msdm-validate schema figures.json [--check FILE]`).
+const std::vector<reports::JsonKey>& figures_json_keys();
 
 // Runs what the chosen figures need and writes them; returns the exit code (0; 1 when a
 // figure could not be drawn, e.g. no X display, or came out blank).

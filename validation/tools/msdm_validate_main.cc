@@ -117,8 +117,8 @@ int main(int argc, char** argv) {
                    "compare's strain/summary.json, msdm-validate figures' figure_KIND.csv")
       ->required()
       ->check(CLI::IsMember([] {
-        std::vector<std::string> names = {"claims.csv", "wear/summary.json", "ladder.csv",
-                                          "ladder.json", "strain/summary.json"};
+        std::vector<std::string> names = {"claims.csv",  "wear/summary.json",   "ladder.csv",
+                                          "ladder.json", "strain/summary.json", "figures.json"};
         for (const std::string& f : figure_csv_names())
           names.push_back(f);
         return names;
@@ -156,7 +156,8 @@ int main(int argc, char** argv) {
       const std::map<std::string, const std::vector<runner::JsonKey>*> json_files = {
           {"wear/summary.json", &wear_summary_keys()},
           {"ladder.json", &ladder_json_keys()},
-          {"strain/summary.json", &strain_summary_keys()}};
+          {"strain/summary.json", &strain_summary_keys()},
+          {"figures.json", &figures_json_keys()}};
       std::map<std::string, std::string> tables = csv_tables;
       for (const std::string& f : figure_csv_names())
         tables[f] = figure_csv_markdown(f);
