@@ -278,7 +278,7 @@ TEST(WearChecks, SuiteMeasureIsReadAndChecked) {
   const std::string src = MSDM_SOURCE_DIR;
   EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_final.toml").measure, "wear_rate");
   EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_ci.toml").measure, "volume_loss");
-  EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_final.toml").u_num_mass_scale, 0.90);
+  EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_final.toml").u_num_mass_scale, 0.64);
   EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_ci.toml").u_num_mass_scale, 0.0);
   // A suite whose first line is 'line' is refused with an error naming each of 'names'.
   auto expect_refused = [&](const std::string& line, const std::vector<std::string>& names) {
