@@ -16,9 +16,9 @@ function(expect_declared_header tool name csv out_ncols)
   set(${out_ncols} ${ncols} PARENT_SCOPE)
 endfunction()
 
-# expect_declared_json(TOOL NAME JSON): JSON must hold exactly NAME's declared keys
-# (`TOOL schema NAME --check JSON` exits 0).
-function(expect_declared_json tool name json)
+# expect_as_declared(TOOL NAME FILE): FILE (a JSON or VTK file) must hold exactly NAME's
+# declared keys or arrays (`TOOL schema NAME --check FILE` exits 0).
+function(expect_as_declared tool name json)
   execute_process(COMMAND ${tool} schema ${name} --check ${json}
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)

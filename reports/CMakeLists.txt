@@ -5,11 +5,13 @@ add_library(msdm_reports
   src/field_report.cpp
   src/frame_vtu.cpp
   src/vtu_schema.cpp
+  src/vtu_check.cpp
   src/charts.cpp
   src/verdict_grid.cpp
   src/output_folder.cpp
   src/display_check.cpp
   src/json_schema.cpp
+  src/summary_header.cpp
 )
 target_include_directories(msdm_reports PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -9,6 +9,7 @@ target_link_libraries(msdm_validation PUBLIC msdm_core msdm_fem msdm_runner msdm
   PRIVATE msdm_build_flags)
 
 add_executable(msdm-validate tools/msdm_validate_main.cc tools/wear_report.cc tools/strain_report.cc
+  tools/report_schemas.cc
   tools/figures_report.cc)
 target_link_libraries(msdm-validate PRIVATE msdm_validation msdm_reports CLI11::CLI11
                                             msdm_build_flags)

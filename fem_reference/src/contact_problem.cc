@@ -1,4 +1,5 @@
 #include "msdm_fem/contact_problem.hpp"
+#include "msdm_fem/fem_vtu_arrays.hpp"
 
 #include <deal.II/base/index_set.h>
 #include <deal.II/base/quadrature_lib.h>
@@ -991,9 +992,9 @@ void ContactProblem::write_vtu(const std::string& path) const {
   out.attach_dof_handler(m.dof);
   std::vector<DataComponentInterpretation::DataComponentInterpretation> vec(
       2, DataComponentInterpretation::component_is_part_of_vector);
-  out.add_data_vector(m.u, std::vector<std::string>(2, "displacement"), DataOut<2>::type_dof_data,
-                      vec);
-  out.add_data_vector(m.dof_scalar, m.tr_eps_nodal, "tr_eps");
+  out.add_data_vector(m.u, std::vector<std::string>(2, fem_vtu_name("displacement")),
+                      DataOut<2>::type_dof_data, vec);
+  out.add_data_vector(m.dof_scalar, m.tr_eps_nodal, fem_vtu_name("tr_eps"));
   const unsigned nc = unsigned(cs.size());
   Vector<float> sxx(nc), syy(nc), sxy(nc), exx(nc), eyy(nc), exy(nc), tr(nc), al(nc), mat(nc);
   for (unsigned i = 0; i < nc; ++i) {
@@ -1007,15 +1008,15 @@ void ContactProblem::write_vtu(const std::string& path) const {
     al[i] = float(cs[i].alpha);
     mat[i] = float(cs[i].material);
   }
-  out.add_data_vector(sxx, "stress_xx_Pa");
-  out.add_data_vector(syy, "stress_yy_Pa");
-  out.add_data_vector(sxy, "stress_xy_Pa");
-  out.add_data_vector(exx, "strain_xx");
-  out.add_data_vector(eyy, "strain_yy");
-  out.add_data_vector(exy, "strain_xy");
-  out.add_data_vector(tr, "tr_eps_cell");
-  out.add_data_vector(al, "equivalent_plastic_strain");
-  out.add_data_vector(mat, "material");
+  out.add_data_vector(sxx, fem_vtu_name("stress_xx_Pa"));
+  out.add_data_vector(syy, fem_vtu_name("stress_yy_Pa"));
+  out.add_data_vector(sxy, fem_vtu_name("stress_xy_Pa"));
+  out.add_data_vector(exx, fem_vtu_name("strain_xx"));
+  out.add_data_vector(eyy, fem_vtu_name("strain_yy"));
+  out.add_data_vector(exy, fem_vtu_name("strain_xy"));
+  out.add_data_vector(tr, fem_vtu_name("tr_eps_cell"));
+  out.add_data_vector(al, fem_vtu_name("equivalent_plastic_strain"));
+  out.add_data_vector(mat, fem_vtu_name("material"));
   // Collective up to here (DataOut sets up its vectors with the other ranks); the patches are
   // then the same on every rank and the first writes them.
   out.build_patches(m.mapping, m.s.degree);

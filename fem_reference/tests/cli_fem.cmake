@@ -24,7 +24,14 @@ endif()
 include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/declared_header.cmake)
 expect_declared_header(${TOOL} sites.csv ${OUT}/run/sites.csv ncols)
 expect_declared_header(${TOOL} contact.csv ${OUT}/run/contact.csv ncols)
-expect_declared_json(${TOOL} summary.json ${OUT}/run/summary.json)
+expect_as_declared(${TOOL} summary.json ${OUT}/run/summary.json)
+expect_as_declared(${TOOL} fem.vtu ${OUT}/run/fem.vtu)
+# A file that is not a .vtu is refused as bad input, naming it.
+execute_process(COMMAND ${TOOL} schema fem.vtu --check ${OUT}/run/summary.json
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "summary.json")
+  message(FATAL_ERROR "fem.vtu --check on a JSON file: exit ${rc}\n${out}${err}")
+endif()
 execute_process(COMMAND ${TOOL} ${SRC}/cases/pressed_sand_von_neumann.toml --out ${OUT}/bad
                 --constants lattice RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
 if(NOT rc EQUAL 2 OR NOT err MATCHES "no shear stiffness" OR EXISTS ${OUT}/bad)
@@ -43,8 +50,9 @@ foreach(f snapshots.csv summary.json x+0.000a/sites.csv x+0.500a/fem.vtu x+0.500
   endif()
 endforeach()
 expect_declared_header(${TOOL} snapshots.csv ${OUT}/snap/snapshots.csv ncols)
-expect_declared_json(${TOOL} snapshots/summary.json ${OUT}/snap/summary.json)
-expect_declared_json(${TOOL} snapshot/summary.json ${OUT}/snap/x+0.500a/summary.json)
+expect_as_declared(${TOOL} snapshots/summary.json ${OUT}/snap/summary.json)
+expect_as_declared(${TOOL} snapshot/summary.json ${OUT}/snap/x+0.500a/summary.json)
+expect_as_declared(${TOOL} fem.vtu ${OUT}/snap/x+0.500a/fem.vtu)
 # A file of the other kind is refused, naming the keys that differ.
 execute_process(COMMAND ${TOOL} schema summary.json --check ${OUT}/snap/summary.json
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

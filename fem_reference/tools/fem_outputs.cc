@@ -1,5 +1,8 @@
 #include "fem_outputs.hpp"
 
+#include "msdm_fem/fem_vtu_arrays.hpp"
+#include "msdm_reports/summary_header.hpp"
+
 #include <fmt/format.h>
 #include <stdexcept>
 
@@ -89,9 +92,7 @@ const std::vector<reports::CsvColumn<SnapshotRow>>& snapshots_columns() {
 namespace {
 // The keys every solve's summary.json has; 'extra' (inputs or snapshot) in between.
 std::vector<JsonKey> solve_keys(const std::vector<JsonKey>& extra) {
-  std::vector<JsonKey> k = {
-      {"tool", kString, "", "msdm-fem"},
-      {"version", kString, "", "the toolkit's version and git commit"},
+  std::vector<JsonKey> k = reports::with_summary_header({
       {"case_file", kString, "", "the case file solved"},
       {"fem", kObject, "", "the FEM options used (case [fem] with the command line's overrides)"},
       {"fem.loading", kString, "", "grain, punch or patch"},
@@ -119,7 +120,7 @@ std::vector<JsonKey> solve_keys(const std::vector<JsonKey>& extra) {
       {"solver.cycles[].linear_iterations", kInteger, "", "its CG iterations"},
       {"solver.cycles[].contact_force_N", kNumber, "N", "its contact force"},
       {"solver.cycles[].seconds", kNumber, "s", "its wall time"},
-  };
+  });
   k.insert(k.end(), extra.begin(), extra.end());
   const std::vector<JsonKey> rest = {
       {"results", kObject, "", "what the solve found"},
@@ -163,9 +164,7 @@ const std::vector<JsonKey>& snapshot_summary_keys() {
 }
 
 const std::vector<JsonKey>& snapshots_summary_keys() {
-  static const std::vector<JsonKey> keys = {
-      {"tool", kString, "", "msdm-fem"},
-      {"version", kString, "", "the toolkit's version and git commit"},
+  static const std::vector<JsonKey> keys = reports::with_summary_header({
       {"case_file", kString, "", "the rubber-wheel case"},
       {"inputs", kObject, "", "the case file echoed, as parsed", KeyScope::open},
       {"contact_half_width_m", kNumber, "m", "a, Hertz's half-width of the wheel contact"},
@@ -179,14 +178,15 @@ const std::vector<JsonKey>& snapshots_summary_keys() {
       {"snapshots[].min_tr_eps_at_sites", kNumber, "", "smallest projected tr_eps at the sites"},
       {"snapshots[].max_tr_eps_at_sites", kNumber, "", "largest projected tr_eps at the sites"},
       {"snapshots[].converged", kBoolean, "", "whether the solve converged"},
-  };
+  });
   return keys;
 }
 
 const std::vector<std::string>& schema_files() {
   static const std::vector<std::string> files = {
       "summary.json", "snapshot/summary.json", "snapshots/summary.json",
-      "sites.csv",    "contact.csv",           "snapshots.csv"};
+      "sites.csv",    "contact.csv",           "snapshots.csv",
+      "fem.vtu"};
   return files;
 }
 
@@ -209,6 +209,8 @@ std::string schema_markdown(std::string_view file) {
     return reports::csv_markdown(contact_columns());
   if (file == "snapshots.csv")
     return reports::csv_markdown(snapshots_columns());
+  if (file == "fem.vtu")
+    return reports::vtu_markdown(fem_vtu_arrays());
   throw std::logic_error(fmt::format("msdm-fem schema: no declaration for {}", file));
 }
 

@@ -6,11 +6,11 @@
 #include "fem_outputs.hpp"
 #include "msdm/abrasion.hpp"
 #include "msdm/pressed_sand.hpp"
-#include "msdm/version.hpp"
 #include "msdm/wheel_load.hpp"
 #include "msdm_fem/case_setup.hpp"
 #include "msdm_reports/atomic_file.hpp"
 #include "msdm_reports/output_folder.hpp"
+#include "msdm_reports/summary_header.hpp"
 
 #include <algorithm>
 #include <deal.II/base/mpi.h>
@@ -104,9 +104,7 @@ SolvedCase solve_and_write(const PressedSandCase& c, MPI_Comm comm, const fs::pa
     for (const auto& n : problem.contact_nodes())
       f << reports::csv_line(cols, ContactRow{n.x_m, n.force_N, n.pressure_Pa, n.gap_m, n.active});
   });
-  nlohmann::json summary = {{"tool", "msdm-fem"},
-                            {"version", MSDM_VERSION},
-                            {"case_file", c.file},
+  nlohmann::json summary = {{"case_file", c.file},
                             {"fem",
                              {{"loading", c.fem.loading},
                               {"degree", c.fem.degree},
@@ -133,6 +131,7 @@ SolvedCase solve_and_write(const PressedSandCase& c, MPI_Comm comm, const fs::pa
                               {"projection", rep.phases.projection}}},
                             {"files", {"fem.vtu", "sites.csv", "contact.csv"}}};
   summary.update(extra);
+  summary.update(reports::summary_header("msdm-fem"));
   reports::write_text_atomically(dir / "summary.json", summary.dump(2) + "\n");
   return out;
 }
@@ -198,11 +197,12 @@ int run_snapshots(const std::string& case_file, const std::vector<double>& posit
   }
   if (writer) {
     reports::write_text_atomically(out / "snapshots.csv", table);
-    const nlohmann::json summary = {
-        {"tool", "msdm-fem"},        {"version", MSDM_VERSION},
-        {"case_file", case_file},    {"inputs", nlohmann::json::parse(*g.toml_json)},
-        {"contact_half_width_m", a}, {"peak_pressure_Pa", hertz.p_max_Pa},
-        {"snapshots", list}};
+    nlohmann::json summary = {{"case_file", case_file},
+                              {"inputs", nlohmann::json::parse(*g.toml_json)},
+                              {"contact_half_width_m", a},
+                              {"peak_pressure_Pa", hertz.p_max_Pa},
+                              {"snapshots", list}};
+    summary.update(reports::summary_header("msdm-fem"));
     reports::write_text_atomically(out / "summary.json", summary.dump(2) + "\n");
     fmt::print("  wrote {}/{{summary.json, snapshots.csv, x.../}}\n", out.string());
   }

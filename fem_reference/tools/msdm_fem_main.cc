@@ -14,6 +14,8 @@
 #include "msdm/input_error.hpp"
 #include "msdm/tool_exit.hpp"
 #include "msdm/version.hpp"
+#include "msdm_fem/fem_vtu_arrays.hpp"
+#include "msdm_reports/vtu_check.hpp"
 
 #include <CLI/CLI.hpp>
 #include <cmath>
@@ -72,12 +74,12 @@ int main(int argc, char** argv) {
       ->add_option("file", schema_file,
                    "summary.json (a pressed-sand solve), snapshot/summary.json (one position's "
                    "sub-folder), snapshots/summary.json (a g65 case's folder), sites.csv, "
-                   "contact.csv, snapshots.csv")
+                   "contact.csv, snapshots.csv, fem.vtu")
       ->required()
       ->check(CLI::IsMember(msdm::fem::schema_files()));
   schema->add_option("--check", schema_check,
-                     "a summary.json: hold this written file against the declaration instead "
-                     "(exit 1 and one line per key that differs)");
+                     "a summary.json or fem.vtu: hold this written file against the declaration "
+                     "instead (exit 1 and one line per key or array that differs)");
   app.add_option("--loading", o.loading, "override fem.loading")
       ->check(CLI::IsMember({"grain", "punch", "patch"}));
   app.add_option("--degree", o.degree, "override fem.degree (1: Q1, 2: Q2)")
@@ -109,9 +111,14 @@ int main(int argc, char** argv) {
             fmt::print("{}", msdm::fem::schema_markdown(schema_file));
             return 0;
           }
+          if (schema_file == "fem.vtu")
+            return msdm::reports::report_vtk_check(
+                schema_check,
+                msdm::reports::check_vtu_arrays(schema_check, msdm::fem::fem_vtu_arrays()),
+                msdm::fem::fem_vtu_arrays().size());
           if (!keys)
             throw msdm::InputError({"(command line)", 0}, "--check", schema_check.string(),
-                                   "only for a summary.json");
+                                   "only for a summary.json or fem.vtu");
           return msdm::reports::check_json_file(schema_check, *keys);
         },
         writer);

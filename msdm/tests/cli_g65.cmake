@@ -31,7 +31,8 @@ endforeach()
 # Its summary.json holds exactly the declared keys (`msdm schema summary.json --check`), its
 # passes.csv and history.csv headers are the declared columns.
 include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/declared_header.cmake)
-expect_declared_json(${MSDM} summary.json ${OUT}/single/summary.json)
+expect_as_declared(${MSDM} summary.json ${OUT}/single/summary.json)
+expect_as_declared(${MSDM} lattice.vtu ${OUT}/single/final.vtu)
 expect_declared_header(${MSDM} passes.csv ${OUT}/single/passes.csv ncols)
 expect_declared_header(${MSDM} history.csv ${OUT}/single/history.csv ncols)
 # The run's own record: a log with one line per pass and the outcome, a time history with a
@@ -67,6 +68,8 @@ list(LENGTH frames nframes)
 if(nframes LESS 5)
   message(FATAL_ERROR "single run: ${nframes} movie frames, expected at least 5")
 endif()
+list(GET frames 0 frame)
+expect_as_declared(${MSDM} frame.vtu ${frame})
 
 # A folder of an earlier run is refused unless --overwrite, which clears it (issue 16).
 execute_process(COMMAND ${MSDM} run ${OUT}/single.toml --out ${OUT}/single --quiet
@@ -95,6 +98,17 @@ if(NOT nby EQUAL 5 OR NOT first EQUAL 6 OR NOT last_n EQUAL 30 OR NOT last EQUAL
   message(FATAL_ERROR "30-pass run: by_passes ${nby} entries, first ${first}, last ${last_n} "
                       "passes at rate ${last} (run: ${rate})")
 endif()
+# The docs' tables from a sweep folder (docs/g65.md): one row per run.
+find_program(PYTHON3 python3 REQUIRED)
+foreach(script rates_table.py pass_blocks.py)
+  execute_process(COMMAND ${PYTHON3} ${SRC}/scripts/${script} ${OUT}/straight
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE table ERROR_VARIABLE err)
+  string(REGEX MATCHALL "\n\\| (Al6061|seed-[123]) \\|" rows "${table}")
+  list(LENGTH rows nrows)
+  if(NOT rc EQUAL 0 OR NOT nrows EQUAL 3)
+    message(FATAL_ERROR "scripts/${script}: exit ${rc}, ${nrows} rows\n${table}${err}")
+  endif()
+endforeach()
 execute_process(COMMAND timeout --preserve-status -s INT 1 ${MSDM} run ${OUT}/sweep.toml --out ${OUT}/resumed
                         --jobs 1 --quiet RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 130)

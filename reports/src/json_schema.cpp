@@ -140,9 +140,10 @@ std::vector<std::string> check_json_keys(const nlohmann::json& summary,
   return problems;
 }
 
-int check_json_file(const std::filesystem::path& written, const std::vector<JsonKey>& keys,
-                    bool thesis_run) {
+nlohmann::json read_json_file(const std::filesystem::path& written) {
   std::ifstream in(written);
+  if (!in)
+    throw InputError({written.string(), 0}, "--check", written.string(), "a readable JSON file");
   nlohmann::json js;
   try {
     in >> js;
@@ -150,12 +151,22 @@ int check_json_file(const std::filesystem::path& written, const std::vector<Json
     throw InputError({written.string(), 0}, "--check", written.string(),
                      std::string("a JSON file (") + e.what() + ")");
   }
+  return js;
+}
+
+int report_json_check(const std::filesystem::path& written, const nlohmann::json& js,
+                      const std::vector<JsonKey>& keys, bool thesis_run) {
   const std::vector<std::string> problems = check_json_keys(js, keys, thesis_run);
   for (const std::string& p : problems)
     fmt::print("{}: {}\n", written.string(), p);
   if (problems.empty())
     fmt::print("{}: as declared ({} keys)\n", written.string(), keys.size());
   return problems.empty() ? 0 : 1;
+}
+
+int check_json_file(const std::filesystem::path& written, const std::vector<JsonKey>& keys,
+                    bool thesis_run) {
+  return report_json_check(written, read_json_file(written), keys, thesis_run);
 }
 
 } // namespace msdm::reports

@@ -1,71 +1,24 @@
 // The VTK files hold exactly the declared arrays (reports/src/vtu_schema.cpp): a rubber-wheel
-// run's final.vtu and a movie frame, read back with VTK's reader, against the declarations in
-// both directions, with their place (point, cell, field data), components and value type.
+// run's final.vtu and a movie frame, read back with VTK's reader (reports/src/vtu_check.cpp),
+// against the declarations in both directions, with their place (point, cell, field data),
+// components and value type; and a multiblock's blocks and name patterns.
 
 #include "msdm/abrasion.hpp"
 #include "msdm/g65_case.hpp"
 #include "msdm/strain.hpp"
+#include "msdm_reports/field_report.hpp"
 #include "msdm_reports/frame_vtu.hpp"
 #include "msdm_reports/lattice_vtu.hpp"
+#include "msdm_reports/vtu_check.hpp"
 #include "msdm_reports/vtu_schema.hpp"
 
+#include <algorithm>
 #include <filesystem>
-#include <fmt/format.h>
 #include <fstream>
 #include <gtest/gtest.h>
-#include <set>
-#include <vtkAbstractArray.h>
-#include <vtkCellData.h>
-#include <vtkFieldData.h>
-#include <vtkPointData.h>
-#include <vtkSmartPointer.h>
-#include <vtkUnstructuredGrid.h>
-#include <vtkXMLUnstructuredGridReader.h>
 
 namespace msdm::reports {
 namespace {
-
-std::string vtk_type(int t) {
-  switch (t) {
-  case VTK_DOUBLE:
-    return "float64";
-  case VTK_INT:
-    return "int32";
-  case VTK_UNSIGNED_CHAR:
-    return "uint8";
-  case VTK_STRING:
-    return "string";
-  default:
-    return fmt::format("VTK type {}", t);
-  }
-}
-
-// "where name components type" for every array of the file, and for every declared one.
-std::set<std::string> file_arrays(const std::filesystem::path& file) {
-  auto reader = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
-  reader->SetFileName(file.string().c_str());
-  reader->Update();
-  vtkUnstructuredGrid* g = reader->GetOutput();
-  std::set<std::string> out;
-  auto add = [&](vtkFieldData* data, std::string_view where) {
-    for (int k = 0; k < data->GetNumberOfArrays(); ++k) {
-      vtkAbstractArray* a = data->GetAbstractArray(k);
-      out.insert(fmt::format("{} {} {} {}", where, a->GetName(), a->GetNumberOfComponents(),
-                             vtk_type(a->GetDataType())));
-    }
-  };
-  add(g->GetPointData(), to_string(VtuData::point));
-  add(g->GetCellData(), to_string(VtuData::cell));
-  add(g->GetFieldData(), to_string(VtuData::field));
-  return out;
-}
-
-std::set<std::string> declared(const std::vector<VtuArray>& arrays) {
-  std::set<std::string> out;
-  for (const VtuArray& a : arrays)
-    out.insert(fmt::format("{} {} {} {}", to_string(a.where), a.name, a.components, a.type));
-  return out;
-}
 
 TEST(VtuSchema, FinalVtuAndMovieFrameHoldTheDeclaredArrays) {
   const auto dir = std::filesystem::temp_directory_path() / "msdm_vtu_schema_test";
@@ -82,8 +35,37 @@ TEST(VtuSchema, FinalVtuAndMovieFrameHoldTheDeclaredArrays) {
   write_lattice_vtu(dir / "final.vtu", lat, site_volumetric_strain(lat),
                     cell_volumetric_strain(lat));
   write_frame_vtu(dir / "frame.vtu", lat);
-  EXPECT_EQ(file_arrays(dir / "final.vtu"), declared(lattice_vtu_arrays()));
-  EXPECT_EQ(file_arrays(dir / "frame.vtu"), declared(frame_vtu_arrays()));
+  EXPECT_EQ(check_vtu_arrays(dir / "final.vtu", lattice_vtu_arrays()), std::vector<std::string>{});
+  EXPECT_EQ(check_vtu_arrays(dir / "frame.vtu", frame_vtu_arrays()), std::vector<std::string>{});
+
+  // The check can fail: the frame against the lattice's declaration, each way.
+  const std::vector<std::string> wrong = check_vtu_arrays(dir / "frame.vtu", lattice_vtu_arrays());
+  auto has = [&](const std::string& line) {
+    return std::find(wrong.begin(), wrong.end(), line) != wrong.end();
+  };
+  EXPECT_TRUE(has("point data 'velocity_m_s': not declared"));
+  EXPECT_TRUE(has("point data 'tr_eps': declared but not written"));
+}
+
+TEST(VtuSchema, AMultiblockIsCheckedBlockByBlockWithNamePatterns) {
+  const auto dir = std::filesystem::temp_directory_path() / "msdm_vtm_schema_test";
+  std::filesystem::create_directories(dir);
+  FieldBlock b{"one", 2, 1, {0.0, 1.0}, {0.0, 0.0}, {{"f", {1.0, 2.0}}}, {{"m.rel_l2", 0.5}}};
+  write_multiblock(dir / "r.vtm", {b}, {{"a.rel_l2", 1.0}}, {{"gate.x", "pass"}});
+  const std::vector<VtuArray> root = {{"{metric}", VtuData::field, 1, "float64", "-", "metric"},
+                                      {"gate.{name}", VtuData::field, 1, "string", "-", "gate"}};
+  const std::vector<VtuArray> block = {{"f", VtuData::point, 1, "float64", "-", "a field"},
+                                       {"m.{metric}", VtuData::field, 1, "float64", "-", "m"}};
+  EXPECT_EQ(check_vtm_arrays(dir / "r.vtm", root, block), std::vector<std::string>{});
+  const std::vector<VtuArray> other = {{"g", VtuData::point, 1, "float64", "-", "another"},
+                                       {"m.{metric}", VtuData::field, 1, "float64", "-", "m"}};
+  EXPECT_EQ(check_vtm_arrays(dir / "r.vtm", root, other),
+            (std::vector<std::string>{"block 'one': point data 'f': not declared",
+                                      "block 'one': point data 'g': declared but not written"}));
+  // A pattern matches only names with text in its braces' place.
+  const std::vector<VtuArray> strict = {{"gate.{name}", VtuData::field, 1, "string", "-", "g"}};
+  EXPECT_EQ(check_vtm_arrays(dir / "r.vtm", strict, block),
+            std::vector<std::string>{"field data 'a.rel_l2': not declared"});
 }
 
 TEST(VtuSchema, AnUndeclaredArrayIsAProgrammingError) {

@@ -1,13 +1,13 @@
 #include "msdm_runner/output_schema.hpp"
 
 #include "msdm/input_error.hpp"
+#include "msdm_reports/vtu_check.hpp"
 #include "msdm_reports/vtu_schema.hpp"
 #include "msdm_runner/summary_schema.hpp"
 #include "msdm_runner/sweep_table.hpp"
 #include "run_tables.hpp"
 #include "sites_table.hpp"
 
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -49,6 +49,12 @@ std::string schema_markdown(std::string_view file) {
 }
 
 int check_written_file(std::string_view file, const std::filesystem::path& written) {
+  if (file == "lattice.vtu" || file == "frame.vtu") {
+    const auto& arrays =
+        file == "lattice.vtu" ? reports::lattice_vtu_arrays() : reports::frame_vtu_arrays();
+    return reports::report_vtk_check(written, reports::check_vtu_arrays(written, arrays),
+                                     arrays.size());
+  }
   const std::vector<JsonKey>* keys =
       file == "summary.json"                ? &g65_summary_keys()
       : file == "pressed_sand/summary.json" ? &pressed_sand_summary_keys()
@@ -57,15 +63,12 @@ int check_written_file(std::string_view file, const std::filesystem::path& writt
   if (!keys)
     throw InputError({"(command line)", 0}, "--check", written.string(),
                      "only for a summary.json (summary.json, pressed_sand/summary.json, "
-                     "thesis_code/summary.json)");
+                     "thesis_code/summary.json) or a VTK file (lattice.vtu, frame.vtu)");
+  const nlohmann::json js = reports::read_json_file(written);
   // A rubber-wheel run's keys depend on its preset, which the file records.
-  bool thesis = false;
-  if (file == "summary.json") {
-    std::ifstream in(written);
-    const nlohmann::json js = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
-    thesis = js.is_object() && js.value("preset", "") == "thesis";
-  }
-  return reports::check_json_file(written, *keys, thesis);
+  const bool thesis =
+      file == "summary.json" && js.is_object() && js.value("preset", "") == "thesis";
+  return reports::report_json_check(written, js, *keys, thesis);
 }
 
 } // namespace msdm::runner

@@ -10,6 +10,7 @@
 #include "msdm_reports/frame_vtu.hpp"
 #include "msdm_reports/lattice_vtu.hpp"
 #include "msdm_reports/output_folder.hpp"
+#include "msdm_reports/summary_header.hpp"
 #include "read_text.hpp"
 #include "run_log.hpp"
 #include "run_tables.hpp"
@@ -202,7 +203,8 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
   };
   cb.history = [&](const HistoryRow& h) {
     history.add(h);
-    log.passes_done(sim);
+    if (log.passes_done(sim))
+      log.write();
   };
   if (run.c.movie_pass > 0) {
     fs::create_directories(dir / "movie");
@@ -303,8 +305,6 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
                  "MSER over 3/4 of the run"},
       {"by_passes", by_passes}};
   json summary = {
-      {"tool", "msdm run"},
-      {"version", MSDM_VERSION},
       {"problem", "g65"},
       {"preset", to_string(c.preset)},
       {"case_file", c.file},
@@ -371,6 +371,7 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
        {{"total", out.seconds}, {"per_pass", out.seconds / double(std::max(1, c.grains))}}},
       {"files", {"summary.json", "passes.csv", "final.vtu", kCaseRecord, kHistoryFile, kLogFile}},
   };
+  summary.update(reports::summary_header("msdm run"));
   if (c.movie_pass > 0) {
     summary["files"].push_back(fmt::format("pass{}.pvd", c.movie_pass));
     summary["files"].push_back("movie/");
@@ -491,8 +492,11 @@ int run_g65(const G65File& f, const G65RunOptions& opt) {
   fs::create_directories(opt.out / "runs");
   const int jobs = std::max(1, std::min<int>(opt.jobs, int(mine.size())));
   if (opt.rank == 0)
-    fmt::print("sweep {}: {} runs ({} on this rank of {}, {} already done), {} worker(s)\n",
-               f.base.file, f.runs.size(), mine.size() + skipped, opt.ranks, skipped, jobs);
+    fmt::print("sweep {}: {} runs ({} on this rank of {}, {} already done), {} worker(s); "
+               "each run's progress: {}/runs/<run>/log.txt\n",
+               f.base.file, f.runs.size(), mine.size() + skipped, opt.ranks, skipped, jobs,
+               opt.out.string());
+  std::fflush(stdout);
   std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> finished{0};
   std::mutex print_mutex;

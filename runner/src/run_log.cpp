@@ -74,8 +74,9 @@ RunLog::RunLog(fs::path file, const G65Case& c, const std::string& run_name, boo
                       c.specimen.name, c.grains, c.load_N, c.speed_m_s);
 }
 
-void RunLog::passes_done(const AbrasionSim& sim) {
+bool RunLog::passes_done(const AbrasionSim& sim) {
   const auto& passes = sim.passes();
+  const std::size_t before = logged_passes_;
   for (; logged_passes_ < passes.size(); ++logged_passes_) {
     const PassResult& p = passes[logged_passes_];
     const auto now = std::chrono::steady_clock::now();
@@ -86,6 +87,7 @@ void RunLog::passes_done(const AbrasionSim& sim) {
                     p.ke_ie_ratio(), p.broken_bonds, seconds_between(last_, now));
     last_ = now;
   }
+  return logged_passes_ > before;
 }
 
 void RunLog::line(const std::string& text) {

@@ -4,9 +4,10 @@
 //   LAMMPS's thermo output, for a spreadsheet or a plot;
 // - log.txt: what was run (version, case, run, threads, start), one line per finished pass,
 //   the outcome and the timings.
-// Both are rewritten whole (atomically) at every checkpoint and at the end, so an interrupted
-// run keeps them up to its checkpoint; a resumed run drops the history rows past the checkpoint
-// it continues from and notes the resume in the log.
+// Both are rewritten whole (atomically) at every checkpoint and at the end, the log also after
+// every pass (a sweep's workers print nothing until a run ends, so the log is what a user
+// follows), so an interrupted run keeps them up to its checkpoint; a resumed run drops the history
+// rows past the checkpoint it continues from and notes the resume in the log.
 
 #include "msdm/abrasion.hpp"
 
@@ -40,8 +41,8 @@ public:
   // it finds.
   RunLog(std::filesystem::path file, const G65Case& c, const std::string& run_name, bool resume,
          std::size_t resumed_step, std::size_t passes_before);
-  // Lines for the passes finished since the last call.
-  void passes_done(const AbrasionSim& sim);
+  // Lines for the passes finished since the last call; whether there were any.
+  bool passes_done(const AbrasionSim& sim);
   void line(const std::string& text);
   void write() const;
 

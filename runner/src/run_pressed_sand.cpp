@@ -7,6 +7,7 @@
 #include "msdm_reports/atomic_file.hpp"
 #include "msdm_reports/lattice_vtu.hpp"
 #include "msdm_reports/output_folder.hpp"
+#include "msdm_reports/summary_header.hpp"
 #include "sites_table.hpp"
 #include "summary_json.hpp"
 #include "terminal_progress.hpp"
@@ -48,8 +49,6 @@ int run_pressed_sand(const PressedSandCase& c, const RunOptions& opt) {
     bond_classes.push_back(bond_class_json(p));
   LatticeSpec block_spec = c.lattice;
   json summary = {
-      {"tool", "msdm run"},
-      {"version", MSDM_VERSION},
       {"problem", "pressed_sand"},
       {"case_file", c.file},
       {"materials_file", c.materials_file},
@@ -94,6 +93,7 @@ int run_pressed_sand(const PressedSandCase& c, const RunOptions& opt) {
       {"timings_s", {{"build", t_build}, {"solve", t_solve}, {"output", t_out}}},
       {"files", {"sites.csv", "lattice.vtu"}},
   };
+  summary.update(reports::summary_header("msdm run"));
   reports::write_text_atomically(opt.out / "summary.json", summary.dump(2) + "\n");
 
   fmt::print("pressed sand: {} x {} block ({}), {} x {} grain ({}), F = {:g} N, {} stencil\n", c.nx,

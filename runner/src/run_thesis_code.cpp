@@ -8,6 +8,7 @@
 #include "msdm_reports/atomic_file.hpp"
 #include "msdm_reports/frame_vtu.hpp"
 #include "msdm_reports/lattice_vtu.hpp"
+#include "msdm_reports/summary_header.hpp"
 #include "summary_json.hpp"
 
 #include <cmath>
@@ -181,8 +182,6 @@ ReplicaRun run_thesis_code(const SweepRun& run, const fs::path& dir) {
     files.push_back("movie/");
   }
   out.summary = {
-      {"tool", "msdm run"},
-      {"version", MSDM_VERSION},
       {"problem", "g65"},
       {"preset", "thesis_code"},
       {"case_file", c.file},
@@ -250,6 +249,7 @@ ReplicaRun run_thesis_code(const SweepRun& run, const fs::path& dir) {
       {"timings_s", {{"total", out.seconds}}},
       {"files", files},
   };
+  out.summary.update(reports::summary_header("msdm run"));
   reports::write_text_atomically(dir / "summary.json", out.summary.dump(2) + "\n");
   return out;
 }

@@ -1,5 +1,7 @@
 #include "msdm_runner/summary_schema.hpp"
 
+#include "msdm_reports/summary_header.hpp"
+
 #include <algorithm>
 #include <fmt/format.h>
 #include <tuple>
@@ -34,9 +36,7 @@ void add_material(std::vector<JsonKey>& keys, const std::string& prefix) {
 
 std::vector<JsonKey> declare() {
   using S = KeyScope;
-  std::vector<JsonKey> k = {
-      {"tool", kString, "", "`msdm run`"},
-      {"version", kString, "", "msdm version and commit"},
+  std::vector<JsonKey> k = reports::with_summary_header({
       {"problem", kString, "", "`g65`"},
       {"preset", kString, "", "`physical` or `thesis`"},
       {"case_file", kString, "", "the case file as given"},
@@ -65,7 +65,7 @@ std::vector<JsonKey> declare() {
       {"calibration.speed_l0_per_time", kNumber, "l0 per time unit", "grain speed", S::thesis},
       {"calibration.dt", kNumber, "time unit", "the thesis's time step", S::thesis},
       {"calibration.sand", kObject, "", "the sand grain material"},
-  };
+  });
   add_material(k, "calibration.sand");
   const std::vector<JsonKey> rest = {
       {"threads", kInteger, "", "OpenMP threads the run used"},

@@ -87,8 +87,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember(runner::schema_files()));
   std::filesystem::path schema_check;
   schema->add_option("--check", schema_check,
-                     "a summary.json: hold this written file against the declaration instead "
-                     "(exit 1 and one line per key that differs)");
+                     "a summary.json, lattice.vtu (or final.vtu) or frame.vtu: hold this written "
+                     "file against the declaration instead (exit 1 and one line per key or array "
+                     "that differs)");
 
   try {
     app.parse(argc, argv);

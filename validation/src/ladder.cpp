@@ -5,6 +5,7 @@
 #include "msdm_reports/atomic_file.hpp"
 #include "msdm_reports/charts.hpp"
 #include "msdm_reports/field_report.hpp"
+#include "msdm_reports/summary_header.hpp"
 #include "msdm_runner/run_g65.hpp"
 #include "msdm_validation/rank_stats.hpp"
 #include "msdm_validation/wear_suite.hpp"
@@ -300,7 +301,7 @@ const std::vector<reports::CsvColumn<LadderCsvRow>>& ladder_csv_columns() {
 
 const std::vector<runner::JsonKey>& ladder_json_keys() {
   using namespace runner::json_types;
-  static const std::vector<runner::JsonKey> keys = {
+  static const std::vector<runner::JsonKey> keys = reports::with_summary_header({
       {"ladder", kString, "", "the ladder file"},
       {"seconds", kNumber, "s", "wall time of the ladder"},
       {"files", kStrings, "", "the report's files"},
@@ -320,7 +321,7 @@ const std::vector<runner::JsonKey>& ladder_json_keys() {
       {"rungs[].claims[].value", kNumberOrNull, "",
        "Spearman rho or the smallest R^2 (null: none)"},
       {"rungs[].seconds", kNumber, "s", "wall time of the rung's sweep"},
-  };
+  });
   return keys;
 }
 
@@ -420,10 +421,9 @@ int write_ladder_report(const LadderSpec& spec, const std::vector<LadderRow>& ro
   }
   reports::write_text_atomically(dir / "ladder.md", md);
   reports::write_text_atomically(dir / "ladder.csv", csv);
-  reports::write_text_atomically(
-      dir / "ladder.json",
-      json{{"ladder", spec.file}, {"seconds", seconds}, {"rungs", j}, {"files", files}}.dump(2) +
-          "\n");
+  json summary = reports::summary_header("msdm-validate ladder");
+  summary.update({{"ladder", spec.file}, {"seconds", seconds}, {"rungs", j}, {"files", files}});
+  reports::write_text_atomically(dir / "ladder.json", summary.dump(2) + "\n");
   fmt::print("ladder: {} rungs in {:.0f} s; report {}/ladder.md\n", rows.size(), seconds, out);
   if (reports::display_is_broken()) {
     fmt::print(stderr, "msdm-validate ladder: no heat map: {}\n", why);

@@ -1,8 +1,57 @@
 #include "msdm_validation/strain_blocks.hpp"
 
+#include <string>
+#include <string_view>
 #include <utility>
 
 namespace msdm::validation {
+
+namespace {
+constexpr std::string_view kFloat = "float64", kText = "string";
+
+std::string declared(std::string_view name) {
+  return std::string(reports::declared_array(strain_block_arrays(), name).name);
+}
+} // namespace
+
+const std::vector<reports::VtuArray>& report_vtm_root_arrays() {
+  using enum reports::VtuData;
+  static const std::vector<reports::VtuArray> arrays = {
+      {"convergence.{study}.{constants}.{metric}", field, 1, kFloat, "-",
+       "the convergence study's metrics (summary.md's table; rel_l2.rN at refinement N, the "
+       "observed orders)"},
+      {"{comparison}.{constants}.{part}.{metric}", field, 1, kFloat, "-",
+       "a comparison's metric as in summary.json (part: whole, window, window_no_corners, "
+       "corners, like_estimator.window...; metric: rel_l2, pearson_r, sign_agreement, "
+       "max_abs_error, min_distance_m)"},
+      {"gate.{name}", field, 1, kText, "-", "a gate's status and message"},
+  };
+  return arrays;
+}
+
+const std::vector<reports::VtuArray>& strain_block_arrays() {
+  using enum reports::VtuData;
+  static const std::vector<reports::VtuArray> arrays = [] {
+    std::vector<reports::VtuArray> a = {
+        {"tr_eps_msdm", point, 1, kFloat, "-",
+         "MSDM's volumetric strain at the site (NaN where its bonds cannot carry one)"},
+        {"tr_eps_fem", point, 1, kFloat, "-", "the FEM's, projected, at the same site"},
+        {"difference", point, 1, kFloat, "-", "MSDM minus FEM (NaN where either is not finite)"},
+        {"in_window", point, 1, kFloat, "-", "1 inside the contact window, else 0"},
+    };
+    // The block's own metrics, whole block and window.
+    static const std::string names[] = {"whole.rel_l2",          "whole.pearson_r",
+                                        "whole.max_abs_error",   "whole.sign_agreement",
+                                        "whole.min_distance_m",  "window.rel_l2",
+                                        "window.pearson_r",      "window.max_abs_error",
+                                        "window.sign_agreement", "window.min_distance_m"};
+    for (const std::string& n : names)
+      a.push_back({n, field, 1, kFloat, n.ends_with("_m") ? "m" : "-",
+                   "this comparison's metric (as in summary.json)"});
+    return a;
+  }();
+  return arrays;
+}
 
 reports::FieldBlock strain_block(const std::string& name, const SiteField& f,
                                  const std::vector<double>& fem, const FieldMetrics& whole,
@@ -20,15 +69,17 @@ reports::FieldBlock strain_block(const std::string& name, const SiteField& f,
     diff[k] = f.tr_eps[k] - fem[k];
     win[k] = f.window[k] ? 1.0 : 0.0;
   }
-  b.arrays = {
-      {"tr_eps_msdm", f.tr_eps}, {"tr_eps_fem", fem}, {"difference", diff}, {"in_window", win}};
+  b.arrays = {{declared("tr_eps_msdm"), f.tr_eps},
+              {declared("tr_eps_fem"), fem},
+              {declared("difference"), diff},
+              {declared("in_window"), win}};
   for (const auto& [where, m] : {std::pair{"whole", &whole}, std::pair{"window", &window}}) {
     const std::string p = std::string(where) + ".";
-    b.numbers.push_back({p + "rel_l2", m->rel_l2});
-    b.numbers.push_back({p + "pearson_r", m->pearson_r});
-    b.numbers.push_back({p + "max_abs_error", m->max_abs_error});
-    b.numbers.push_back({p + "sign_agreement", m->sign_agreement});
-    b.numbers.push_back({p + "min_distance_m", m->min_distance_m});
+    b.numbers.push_back({declared(p + "rel_l2"), m->rel_l2});
+    b.numbers.push_back({declared(p + "pearson_r"), m->pearson_r});
+    b.numbers.push_back({declared(p + "max_abs_error"), m->max_abs_error});
+    b.numbers.push_back({declared(p + "sign_agreement"), m->sign_agreement});
+    b.numbers.push_back({declared(p + "min_distance_m"), m->min_distance_m});
   }
   return b;
 }

@@ -30,7 +30,8 @@ if(NOT rc EQUAL 0 OR NOT EXISTS ${OUT}/one_case/summary.md)
 endif()
 # One case's report has the suite's keys but the convergence study (declared optional).
 include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/declared_header.cmake)
-expect_declared_json(${TOOL} strain/summary.json ${OUT}/one_case/summary.json)
+expect_as_declared(${TOOL} strain/summary.json ${OUT}/one_case/summary.json)
+expect_as_declared(${TOOL} report.vtm ${OUT}/one_case/report.vtm)
 # A stale DISPLAY (set, no X server behind it): VTK would abort; the report is written whole,
 # the pictures are not, and the exit code says so (issue 19 #6).
 set(ENV{DISPLAY} ":987")

@@ -54,4 +54,4 @@ endif()
 # (msdm-validate schema ladder.csv / ladder.json --check).
 include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/declared_header.cmake)
 expect_declared_header(${TOOL} ladder.csv ${OUT}/ladder.csv ncols)
-expect_declared_json(${TOOL} ladder.json ${OUT}/ladder.json)
+expect_as_declared(${TOOL} ladder.json ${OUT}/ladder.json)

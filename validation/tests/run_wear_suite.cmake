@@ -34,7 +34,7 @@ if(archard_rows EQUAL 0)
 endif()
 # summary.json holds exactly the declared keys (msdm-validate schema wear/summary.json), and the
 # check finds a key that is not declared.
-expect_declared_json(${TOOL} wear/summary.json ${OUT}/summary.json)
+expect_as_declared(${TOOL} wear/summary.json ${OUT}/summary.json)
 file(READ ${OUT}/summary.json js)
 string(JSON js SET "${js}" undeclared_key "1")
 file(WRITE ${OUT}/edited_summary.json "${js}")

@@ -9,6 +9,7 @@
 #include "msdm_reports/csv_table.hpp"
 #include "msdm_reports/field_report.hpp"
 #include "msdm_reports/output_folder.hpp"
+#include "msdm_reports/summary_header.hpp"
 #include "msdm_runner/run_g65.hpp"
 #include "msdm_validation/strain_blocks.hpp"
 #include "msdm_validation/strain_suite.hpp"
@@ -550,7 +551,8 @@ int run_figures(const FigureSuiteSpec& spec, const FigureOptions& opt) {
                     "claim holds (the wear suite's checks, {}, on the figure's own runs).\n\n",
                     spec.file, secs, spec.claims_file);
   md += "| thesis figure | files | the thesis showed | we got | claim |\n|---|---|---|---|---|\n";
-  nlohmann::json js = {{"tool", "msdm-validate figures"}, {"suite", spec.file}, {"seconds", secs}};
+  nlohmann::json js = reports::summary_header("msdm-validate figures");
+  js.update({{"suite", spec.file}, {"seconds", secs}});
   js["figures"] = nlohmann::json::array();
   for (const FigureResult& r : results) {
     const FigureSpec& f = *r.spec;
@@ -640,8 +642,7 @@ std::string figure_csv_markdown(const std::string& name) {
 
 const std::vector<reports::JsonKey>& figures_json_keys() {
   using namespace reports::json_types;
-  static const std::vector<reports::JsonKey> keys = {
-      {"tool", kString, "", "msdm-validate figures"},
+  static const std::vector<reports::JsonKey> keys = reports::with_summary_header({
       {"suite", kString, "", "the figure definitions file"},
       {"seconds", kNumber, "s", "wall time"},
       {"figures", kObjects, "", "one entry per figure made, in the file's order"},
@@ -660,7 +661,7 @@ const std::vector<reports::JsonKey>& figures_json_keys() {
       {"figures[].claims[].holds", kBoolean, "", "the point verdict as a flag"},
       {"figures[].claims[].verdict", kString, "", "holds, does not hold, unresolved or untestable"},
       {"figures[].claims[].detail", kString, "", "the numbers behind it"},
-  };
+  });
   return keys;
 }
 

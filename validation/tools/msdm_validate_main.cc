@@ -16,6 +16,7 @@
 #include "msdm_validation/gates.hpp"
 #include "msdm_validation/ladder.hpp"
 #include "msdm_validation/wear_suite.hpp"
+#include "report_schemas.hpp"
 #include "strain_report.hpp"
 #include "wear_report.hpp"
 
@@ -25,9 +26,6 @@
 #include <deal.II/base/mpi.h>
 #include <filesystem>
 #include <fmt/format.h>
-#include <fstream>
-#include <map>
-#include <nlohmann/json.hpp>
 #include <thread>
 #include <unistd.h>
 
@@ -114,18 +112,13 @@ int main(int argc, char** argv) {
       ->add_option("file", schema_file,
                    "the report file: msdm-validate wear's claims.csv or wear/summary.json, "
                    "msdm-validate ladder's ladder.csv or ladder.json, msdm-validate suite's and "
-                   "compare's strain/summary.json, msdm-validate figures' figure_KIND.csv")
+                   "compare's strain/summary.json or report.vtm, msdm-validate figures' "
+                   "figure_KIND.csv or figures.json")
       ->required()
-      ->check(CLI::IsMember([] {
-        std::vector<std::string> names = {"claims.csv",  "wear/summary.json",   "ladder.csv",
-                                          "ladder.json", "strain/summary.json", "figures.json"};
-        for (const std::string& f : figure_csv_names())
-          names.push_back(f);
-        return names;
-      }()));
+      ->check(CLI::IsMember(report_schema_files()));
   schema->add_option("--check", schema_check,
-                     "a JSON file: hold this written file against the declaration instead "
-                     "(exit 1 and one line per key that differs)");
+                     "a JSON file or report.vtm: hold this written file against the declaration "
+                     "instead (exit 1 and one line per key or array that differs)");
   for (auto* sc : {suite, compare}) {
     sc->add_option("--out", out, "report folder (created if missing)")->required();
     sc->add_option("--gates", gates_file,
@@ -149,32 +142,8 @@ int main(int argc, char** argv) {
     *f = shipped_file(*f);
   const auto t0 = std::chrono::steady_clock::now();
   return run_tool("msdm-validate", [&]() -> int {
-    if (*schema) {
-      const std::map<std::string, std::string> csv_tables = {
-          {"claims.csv", reports::csv_markdown(claims_columns())},
-          {"ladder.csv", reports::csv_markdown(ladder_csv_columns())}};
-      const std::map<std::string, const std::vector<runner::JsonKey>*> json_files = {
-          {"wear/summary.json", &wear_summary_keys()},
-          {"ladder.json", &ladder_json_keys()},
-          {"strain/summary.json", &strain_summary_keys()},
-          {"figures.json", &figures_json_keys()}};
-      std::map<std::string, std::string> tables = csv_tables;
-      for (const std::string& f : figure_csv_names())
-        tables[f] = figure_csv_markdown(f);
-      if (tables.count(schema_file)) {
-        if (!schema_check.empty())
-          throw InputError({"(command line)", 0}, "--check", schema_check.string(),
-                           "only for a JSON file (wear/summary.json, ladder.json)");
-        fmt::print("{}", tables.at(schema_file));
-        return 0;
-      }
-      const std::vector<runner::JsonKey>& keys = *json_files.at(schema_file);
-      if (schema_check.empty()) {
-        fmt::print("{}", runner::summary_markdown(keys));
-        return 0;
-      }
-      return reports::check_json_file(schema_check, keys);
-    }
+    if (*schema)
+      return run_report_schema(schema_file, schema_check);
     if (*summary) {
       fmt::print("{}", wear_verdict_table(report_folder));
       return 0;

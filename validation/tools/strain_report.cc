@@ -2,11 +2,11 @@
 
 #include "gate_junit.hpp"
 #include "msdm/case_spec.hpp"
-#include "msdm/version.hpp"
 #include "msdm_fem/case_setup.hpp"
 #include "msdm_reports/atomic_file.hpp"
 #include "msdm_reports/field_report.hpp"
 #include "msdm_reports/output_folder.hpp"
+#include "msdm_reports/summary_header.hpp"
 #include "msdm_validation/gates.hpp"
 #include "msdm_validation/strain_blocks.hpp"
 
@@ -68,9 +68,7 @@ void add_field_metrics(std::vector<JsonKey>& keys, const std::string& prefix) {
 }
 
 std::vector<JsonKey> declare_strain_summary() {
-  std::vector<JsonKey> k = {
-      {"tool", kString, "", "msdm-validate"},
-      {"version", kString, "", "the toolkit's version and git commit"},
+  std::vector<JsonKey> k = reports::with_summary_header({
       {"seconds", kNumber, "s", "wall time of the report"},
       {"metrics", kObject, "", "every metric by name, as the gates name them", KeyScope::open},
       {"comparisons", kObjects, "", "one entry per comparison and FEM constants"},
@@ -79,7 +77,7 @@ std::vector<JsonKey> declare_strain_summary() {
       {"comparisons[].fem_constants", kString, "", "lattice or material"},
       {"comparisons[].case_file", kString, "", "the case compared"},
       {"comparisons[].whole", kObject, "", "metrics over the whole block"},
-  };
+  });
   add_field_metrics(k, "comparisons[].whole");
   k.push_back({"comparisons[].window", kObject, "", "metrics in the contact window"});
   add_field_metrics(k, "comparisons[].window");
@@ -189,9 +187,7 @@ int write_strain_report(const StrainReport& rep, const fs::path& out, const std:
   }
 
   // summary.json
-  json j;
-  j["tool"] = "msdm-validate";
-  j["version"] = MSDM_VERSION;
+  json j = reports::summary_header("msdm-validate");
   j["seconds"] = seconds;
   j["metrics"] = metrics;
   j["comparisons"] = json::array();

@@ -3,6 +3,7 @@
 #include "gate_junit.hpp"
 #include "msdm/input_error.hpp"
 #include "msdm_reports/atomic_file.hpp"
+#include "msdm_reports/summary_header.hpp"
 #include "msdm_validation/gates.hpp"
 
 #include <cmath>
@@ -57,8 +58,7 @@ const std::vector<reports::CsvColumn<ClaimCsvRow>>& claims_columns() {
 const std::vector<runner::JsonKey>& wear_summary_keys() {
   using namespace runner::json_types;
   using S = runner::KeyScope;
-  static const std::vector<runner::JsonKey> keys = {
-      {"tool", kString, "", "`msdm-validate wear`"},
+  static const std::vector<runner::JsonKey> keys = reports::with_summary_header({
       {"suite", kString, "", "the suite file"},
       {"measure", kString, "", "what the claims judge: `volume_loss` or `wear_rate`"},
       {"u_num_mass_scale", kNumber, "",
@@ -93,7 +93,7 @@ const std::vector<runner::JsonKey>& wear_summary_keys() {
       {"gates[].value", kNumberOrNull, "", "the measured metric (null: missing)"},
       {"gates[].message", kString, "", "the measurement against the gate, in words"},
       {"gates[].why", kString, "", "why the gate exists"},
-  };
+  });
   return keys;
 }
 
@@ -128,12 +128,12 @@ int write_wear_report(const WearSuiteSpec& spec, const WearSuiteResult& res,
   md += "\n| claim | check | sweep | variant | MSDM | with uncertainty | P(claim) | numbers | "
         "with uncertainty: numbers |\n|---|---|---|---|---|---|---|---|---|\n";
   std::string csv = reports::csv_header(claims_columns());
-  nlohmann::json js = {{"tool", "msdm-validate wear"},
-                       {"suite", spec.file},
-                       {"measure", spec.measure},
-                       {"u_num_mass_scale", spec.u_num_mass_scale},
-                       {"calibration", res.calibration_lines},
-                       {"seconds", seconds}};
+  nlohmann::json js = reports::summary_header("msdm-validate wear");
+  js.update({{"suite", spec.file},
+             {"measure", spec.measure},
+             {"u_num_mass_scale", spec.u_num_mass_scale},
+             {"calibration", res.calibration_lines},
+             {"seconds", seconds}});
   nlohmann::json claims = nlohmann::json::array();
   auto row = [&](const ClaimOutcome& o) {
     const bool base = o.variant == "base";

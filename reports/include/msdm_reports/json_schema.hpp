@@ -44,9 +44,15 @@ std::string summary_markdown(const std::vector<JsonKey>& keys);
 std::vector<std::string> check_json_keys(const nlohmann::json& file,
                                          const std::vector<JsonKey>& keys, bool thesis_run = false);
 
-// A tool's `schema FILE --check WRITTEN`: reads WRITTEN (msdm::InputError naming it when it is
-// not JSON), prints one line per problem or "as declared", and returns the exit code (0 as
-// declared, 1 not).
+// WRITTEN parsed; msdm::InputError naming it when it is not JSON.
+nlohmann::json read_json_file(const std::filesystem::path& written);
+
+// A tool's `schema FILE --check WRITTEN` on the file already read (js): prints one line per
+// problem or "as declared", and returns the exit code (0 as declared, 1 not).
+int report_json_check(const std::filesystem::path& written, const nlohmann::json& js,
+                      const std::vector<JsonKey>& keys, bool thesis_run = false);
+
+// Both: reads WRITTEN and reports.
 int check_json_file(const std::filesystem::path& written, const std::vector<JsonKey>& keys,
                     bool thesis_run = false);
 

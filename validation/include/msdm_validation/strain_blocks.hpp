@@ -4,6 +4,7 @@
 // metrics as field data. The strain suite's report and the figures build it here, once.
 
 #include "msdm_reports/field_report.hpp"
+#include "msdm_reports/vtu_schema.hpp"
 #include "msdm_validation/strain_suite.hpp"
 
 #include <string>
@@ -14,5 +15,11 @@ namespace msdm::validation {
 reports::FieldBlock strain_block(const std::string& name, const SiteField& msdm_field,
                                  const std::vector<double>& fem, const FieldMetrics& whole,
                                  const FieldMetrics& window);
+
+// report.vtm's arrays, declared once (`msdm-validate schema report.vtm [--check WRITTEN]`): the
+// root's field data (the metrics and gates, named after the comparisons: patterns) and each
+// block's arrays, which strain_block() creates from this list.
+const std::vector<reports::VtuArray>& report_vtm_root_arrays();
+const std::vector<reports::VtuArray>& strain_block_arrays();
 
 } // namespace msdm::validation
