@@ -5,6 +5,7 @@
 #include "msdm_reports/atomic_file.hpp"
 #include "msdm_reports/charts.hpp"
 #include "msdm_reports/field_report.hpp"
+#include "msdm_reports/output_folder.hpp"
 #include "msdm_reports/summary_header.hpp"
 #include "msdm_runner/run_g65.hpp"
 #include "msdm_validation/rank_stats.hpp"
@@ -430,6 +431,15 @@ int write_ladder_report(const LadderSpec& spec, const std::vector<LadderRow>& ro
     return 1;
   }
   return 0;
+}
+
+int run_ladder_command(const std::string& ladder_file, const LadderOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const LadderSpec spec = read_ladder(ladder_file);
+  const reports::OutputFolder claim(options.out);
+  const std::vector<LadderRow> rows = run_ladder(spec, options);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return write_ladder_report(spec, rows, options.out, secs);
 }
 
 } // namespace msdm::validation

@@ -1,21 +1,21 @@
-// msdm-validate: MSDM against the FEM reference, with gates CI can trust.
-//   msdm-validate suite   [--suite validation/suite.toml] [--gates validation/gates.toml] --out DIR
-//   msdm-validate wear    [--suite validation/wear_suite.toml] [--gates validation/wear_gates.toml]
-//   --out DIR msdm-validate compare CASE [--constants lattice|material|both] [--gates FILE] --out
-//   DIR
+// msdm-validate: MSDM against the FEM reference and the thesis's findings, with gates CI can
+// trust. Its commands (each --help says more):
+//   suite    [--suite FILE] [--gates FILE] --out DIR    strain fields against the FEM
+//   compare  CASE [--constants lattice|material|both] --out DIR
+//   wear     [--suite FILE] [--gates FILE] --out DIR    the wear findings, with uncertainty
+//   ladder   [--ladder FILE] --out DIR                  thesis program -> physical model
+//   figures  [IDS...] [--suite FILE] --out DIR          the thesis's figures
+//   summary  REPORT                                     a wear report's verdict table
+//   schema   FILE [--check WRITTEN]                     a report file's declaration
 // Exit codes: 0 all gates pass (goals may be unmet), 1 a regression gate failed or a metric
 // named by a gate is missing, 2 bad input (nothing written).
 
 #include "figures_report.hpp"
 #include "msdm/data_dir.hpp"
-#include "msdm/g65_case.hpp"
 #include "msdm/input_error.hpp"
 #include "msdm/tool_exit.hpp"
 #include "msdm/version.hpp"
-#include "msdm_reports/output_folder.hpp"
-#include "msdm_validation/gates.hpp"
 #include "msdm_validation/ladder.hpp"
-#include "msdm_validation/wear_suite.hpp"
 #include "report_schemas.hpp"
 #include "strain_report.hpp"
 #include "wear_report.hpp"
@@ -71,20 +71,12 @@ int main(int argc, char** argv) {
       "wear", "run the rubber-wheel sweeps and check the thesis's wear findings (rankings, "
               "trends, robustness, Archard)");
   wear->add_option("--suite", wear_file, "wear suite definition (TOML)");
-  wear->add_option("--out", out, "report folder (created if missing)")->required();
   wear->add_option("--gates", wear_gates, "gates file (TOML); empty for none");
-  wear->add_option("--jobs", jobs, "runs at once (default: cores)")->check(CLI::Range(1, 1024));
-  wear->add_flag("--resume", resume, "reuse finished runs in the report folder");
-  wear->add_flag("--quiet", g_quiet, "no progress messages");
   std::string ladder_file = "validation/ladder.toml";
   auto* ladder = app.add_subcommand(
       "ladder", "step from the thesis's program (the thesis-code replica) to the physical model, "
                 "one change per rung, checking the chapter-3 claims at every rung");
   ladder->add_option("--ladder", ladder_file, "ladder definition (TOML)");
-  ladder->add_option("--out", out, "report folder (created if missing)")->required();
-  ladder->add_option("--jobs", jobs, "runs at once (default: cores)")->check(CLI::Range(1, 1024));
-  ladder->add_flag("--resume", resume, "reuse finished runs in the report folder");
-  ladder->add_flag("--quiet", g_quiet, "no progress messages");
   std::string figures_file = "validation/figures.toml";
   fs::path gallery;
   std::vector<std::string> figure_ids;
@@ -92,12 +84,8 @@ int main(int argc, char** argv) {
       "figures", "reproduce the thesis's figures: PNG + CSV each, figures.md with the verdicts");
   figures->add_option("ids", figure_ids, "figure ids to make (default: all), e.g. 3-5 5-2");
   figures->add_option("--suite", figures_file, "figure definitions (TOML)");
-  figures->add_option("--out", out, "output folder (created if missing)")->required();
   figures->add_option("--gallery", gallery,
                       "also write gallery.md and gallery/*.png into this folder (e.g. docs)");
-  figures->add_option("--jobs", jobs, "runs at once (default: cores)")->check(CLI::Range(1, 1024));
-  figures->add_flag("--resume", resume, "reuse finished runs in the output folder");
-  figures->add_flag("--quiet", g_quiet, "no progress messages");
   fs::path report_folder;
   auto* summary = app.add_subcommand(
       "summary", "print the verdict table of a written wear report as Markdown (the README's "
@@ -119,6 +107,13 @@ int main(int argc, char** argv) {
   schema->add_option("--check", schema_check,
                      "a JSON file or report.vtm: hold this written file against the declaration "
                      "instead (exit 1 and one line per key or array that differs)");
+  // The commands that run sweeps: a report folder, workers, resume.
+  for (auto* sc : {wear, ladder, figures}) {
+    sc->add_option("--out", out, "report folder (created if missing)")->required();
+    sc->add_option("--jobs", jobs, "runs at once (default: cores)")->check(CLI::Range(1, 1024));
+    sc->add_flag("--resume", resume, "reuse finished runs in the report folder");
+    sc->add_flag("--quiet", g_quiet, "no progress messages");
+  }
   for (auto* sc : {suite, compare}) {
     sc->add_option("--out", out, "report folder (created if missing)")->required();
     sc->add_option("--gates", gates_file,
@@ -140,7 +135,6 @@ int main(int argc, char** argv) {
   for (std::string* f :
        {&suite_file, &gates_file, &case_file, &wear_file, &wear_gates, &ladder_file, &figures_file})
     *f = shipped_file(*f);
-  const auto t0 = std::chrono::steady_clock::now();
   return run_tool("msdm-validate", [&]() -> int {
     if (*schema)
       return run_report_schema(schema_file, schema_check);
@@ -159,27 +153,10 @@ int main(int argc, char** argv) {
       fo.quiet = g_quiet;
       return run_figures(spec, fo);
     }
-    if (*ladder) {
-      const LadderSpec spec = read_ladder(ladder_file);
-      const reports::OutputFolder claim(out);
-      const std::vector<LadderRow> rows = run_ladder(spec, {out.string(), jobs, resume, g_quiet});
-      const double secs =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      return write_ladder_report(spec, rows, out.string(), secs);
-    }
-    if (*wear) {
-      if (!wear_gates.empty())
-        read_gates(wear_gates);
-      const WearSuiteSpec spec = read_wear_suite(wear_file);
-      for (const WearSweepSpec& sw : spec.sweeps)
-        read_g65_case(sw.case_file);
-      const reports::OutputFolder claim(out);
-      WearSuiteOptions wo{out.string(), jobs, resume, g_quiet};
-      const WearSuiteResult res = run_wear_suite(spec, wo);
-      const double secs =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      return write_wear_report(spec, res, out, wear_gates, secs);
-    }
+    if (*ladder)
+      return run_ladder_command(ladder_file, {out.string(), jobs, resume, g_quiet});
+    if (*wear)
+      return run_wear_command(wear_file, wear_gates, {out.string(), jobs, resume, g_quiet});
     return *suite
                ? run_strain_suite(suite_file, gates_file, out, !no_figures, progress)
                : run_strain_compare(case_file, constants, gates_file, out, !no_figures, progress);

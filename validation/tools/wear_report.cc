@@ -1,11 +1,14 @@
 #include "wear_report.hpp"
 
 #include "gate_junit.hpp"
+#include "msdm/g65_case.hpp"
 #include "msdm/input_error.hpp"
 #include "msdm_reports/atomic_file.hpp"
+#include "msdm_reports/output_folder.hpp"
 #include "msdm_reports/summary_header.hpp"
 #include "msdm_validation/gates.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <fmt/format.h>
 #include <fstream>
@@ -268,6 +271,20 @@ std::string wear_verdict_table(const std::filesystem::path& report_folder) {
                       p.is_number() ? fmt::format("{:.2f}", p.get<double>()) : std::string("-"));
   }
   return md;
+}
+
+int run_wear_command(const std::string& suite_file, const std::string& gates_file,
+                     const WearSuiteOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!gates_file.empty())
+    read_gates(gates_file);
+  const WearSuiteSpec spec = read_wear_suite(suite_file);
+  for (const WearSweepSpec& sw : spec.sweeps)
+    read_g65_case(sw.case_file);
+  const reports::OutputFolder claim(options.out);
+  const WearSuiteResult res = run_wear_suite(spec, options);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return write_wear_report(spec, res, options.out, gates_file, secs);
 }
 
 } // namespace msdm::validation

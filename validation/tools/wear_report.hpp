@@ -29,6 +29,11 @@ int write_wear_report(const WearSuiteSpec& spec, const WearSuiteResult& res,
                       const std::filesystem::path& out, const std::string& gates_file,
                       double seconds);
 
+// msdm-validate wear: every input read (the gates, the suite and each sweep's case) and the
+// report folder claimed before any run, then the sweeps and the report. Returns the exit code.
+int run_wear_command(const std::string& suite_file, const std::string& gates_file,
+                     const WearSuiteOptions& options);
+
 // The verdict table of a written wear report (its summary.json): one Markdown row per claim on
 // its base sweep, with the verdict on the point values, the one with uncertainty and P(claim).
 // The README's results table is this output (tested). Throws msdm::InputError when the file is

@@ -75,4 +75,8 @@ const std::vector<runner::JsonKey>& ladder_json_keys();
 int write_ladder_report(const LadderSpec& spec, const std::vector<LadderRow>& rows,
                         const std::string& out, double seconds);
 
+// msdm-validate ladder: the ladder read and the report folder claimed before any run, then the
+// rungs and the report. Returns the exit code.
+int run_ladder_command(const std::string& ladder_file, const LadderOptions& options);
+
 } // namespace msdm::validation
