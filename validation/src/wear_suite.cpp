@@ -23,11 +23,12 @@ namespace fs = std::filesystem;
 WearSuiteSpec read_wear_suite(const std::string& path) {
   const toml::table root_table = parse_toml_file(path);
   TomlReader root(root_table, path, "", 1);
-  root.allow({"sweep", "claim", "robustness", "measure", "u_num_mass_scale"});
+  root.allow({"sweep", "claim", "robustness", "measure", "u_num_mass_scale", "u_num_domain"});
   WearSuiteSpec s;
   s.file = path;
   s.measure = root.choice("measure", "volume_loss", {"volume_loss", "wear_rate"});
   s.u_num_mass_scale = root.number("u_num_mass_scale", 0.0, Range::closed(0.0, 1.0));
+  s.u_num_domain = root.number("u_num_domain", 0.0, Range::closed(0.0, 2.0));
   const fs::path dir = fs::path(path).parent_path();
   auto tables = [&](const char* key) { return array_of_tables(root_table, root, key); };
   std::set<std::string> sweep_names;
@@ -629,7 +630,7 @@ WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions
           o.detail_u = "nothing wore";
         } else {
           const auto us = uncertain_series(c, reps, dt_rows, column, u_column,
-                                           sand ? 0.0 : spec.u_num_mass_scale,
+                                           sand ? 0.0 : spec.u_num_relative(),
                                            rates ? "wear_rate_u_run_in" : "");
           std::vector<double> hardness;
           if (sand)

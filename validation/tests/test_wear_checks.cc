@@ -280,6 +280,13 @@ TEST(WearChecks, SuiteMeasureIsReadAndChecked) {
   EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_ci.toml").measure, "volume_loss");
   EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_final.toml").u_num_mass_scale, 0.64);
   EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_ci.toml").u_num_mass_scale, 0.0);
+  EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_final.toml").u_num_domain, 0.91);
+  EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_ci.toml").u_num_relative(), 0.0);
+  // The two shares combine as a root sum of squares.
+  WearSuiteSpec both;
+  both.u_num_mass_scale = 0.6;
+  both.u_num_domain = 0.8;
+  EXPECT_DOUBLE_EQ(both.u_num_relative(), 1.0);
   // A suite whose first line is 'line' is refused with an error naming each of 'names'.
   auto expect_refused = [&](const std::string& line, const std::vector<std::string>& names) {
     const std::filesystem::path bad =
@@ -298,6 +305,7 @@ TEST(WearChecks, SuiteMeasureIsReadAndChecked) {
   expect_refused("measure = \"wear_depth\"", {"measure", "wear_rate"});
   // A mass-scale share outside [0, 1]: the key, the value and the range.
   expect_refused("u_num_mass_scale = 1.5", {"u_num_mass_scale", "1.5"});
+  expect_refused("u_num_domain = -0.1", {"u_num_domain", "-0.1"});
 }
 
 } // namespace

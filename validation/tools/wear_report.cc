@@ -66,6 +66,8 @@ const std::vector<runner::JsonKey>& wear_summary_keys() {
       {"measure", kString, "", "what the claims judge: `volume_loss` or `wear_rate`"},
       {"u_num_mass_scale", kNumber, "",
        "the mass scale's share of u_num, relative to each wear value (0: not counted)"},
+      {"u_num_domain", kNumber, "",
+       "the domain's share of u_num, relative to each wear value (0: not counted)"},
       {"calibration", kStrings, "", "the global calibration, one line per preset"},
       {"seconds", kNumber, "s", "wall time of the suite"},
       {"claims", kObjects, "", "one entry per claim and variant, as claims.csv's MSDM rows"},
@@ -123,10 +125,10 @@ int write_wear_report(const WearSuiteSpec& spec, const WearSuiteResult& res,
       "Two verdicts per claim: on the point values as before, and with uncertainty (replicates: "
       "the base sweep and its seed variants; numerics: the dt variant{}; holds or does not hold "
       "at 95 %, otherwise unresolved; docs/validation.md, \"Verdicts\").\n",
-      spec.u_num_mass_scale > 0
-          ? fmt::format(" and the mass scale, {:g} % of each wear value (u_num_mass_scale, from "
-                        "the mass-scaling study in docs/g65.md)",
-                        100 * spec.u_num_mass_scale)
+      spec.u_num_relative() > 0
+          ? fmt::format(" and the mass scale and domain, {:g} % and {:g} % of each wear value "
+                        "(u_num_mass_scale, u_num_domain: the checks in docs/g65.md)",
+                        100 * spec.u_num_mass_scale, 100 * spec.u_num_domain)
           : "");
   md += "\n| claim | check | sweep | variant | MSDM | with uncertainty | P(claim) | numbers | "
         "with uncertainty: numbers |\n|---|---|---|---|---|---|---|---|---|\n";
@@ -135,6 +137,7 @@ int write_wear_report(const WearSuiteSpec& spec, const WearSuiteResult& res,
   js.update({{"suite", spec.file},
              {"measure", spec.measure},
              {"u_num_mass_scale", spec.u_num_mass_scale},
+             {"u_num_domain", spec.u_num_domain},
              {"calibration", res.calibration_lines},
              {"seconds", seconds}});
   nlohmann::json claims = nlohmann::json::array();

@@ -10,6 +10,7 @@
 #include "msdm_validation/claim_verdicts.hpp"
 #include "msdm_validation/verdict.hpp"
 
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
@@ -48,6 +49,11 @@ struct WearSuiteSpec {
   // The mass scale's share of u_num, relative to each judged wear value (not sand damage):
   // measured by the mass-scaling study (docs/g65.md), one global number; 0: not counted.
   double u_num_mass_scale = 0.0;
+  // The domain's share, the same way: the change of a wear rate when the specimen doubles in
+  // width and depth (docs/g65.md, "Run length"); 0: not counted.
+  double u_num_domain = 0.0;
+  // Both, combined as a root sum of squares: the relative u_num every judged wear value carries.
+  double u_num_relative() const { return std::hypot(u_num_mass_scale, u_num_domain); }
 };
 
 WearSuiteSpec read_wear_suite(const std::string& path); // throws msdm::InputError
@@ -91,7 +97,8 @@ mean_series(const WearClaimSpec& c, const std::vector<SweepRow>& rows, const std
 // (the base and its seed variants), u_stat the standard error over them (with one replicate:
 // over the sweep's own seeds at that point; infinite when there is a single run), u_num the
 // change the dt variant makes (0 without one: not estimated), combined as a root sum of squares
-// with u_num_relative x |value| (the mass scale's share, WearSuiteSpec::u_num_mass_scale).
+// with u_num_relative x |value| (the mass scale's and the domain's shares,
+// WearSuiteSpec::u_num_relative()).
 // With u_column (a run's own standard uncertainty, e.g. wear_rate_u_stat, the batch means'
 // standard error), a point's u_stat is the larger of the scatter over replicates (when there
 // are several) and the within-run uncertainty of the mean, so one long run per point is enough
