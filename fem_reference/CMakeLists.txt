@@ -2,7 +2,8 @@
 # msdm-fem tool. It depends on msdm's case-spec module only. deal.II's own setup macro uses the
 # plain target_link_libraries signature, which cannot be mixed with keywords, so its include
 # directories, definitions and library are attached here directly.
-add_library(msdm_fem src/contact_problem.cc src/case_setup.cc src/fem_vtu_arrays.cc)
+add_library(msdm_fem src/contact_problem.cc src/top_loading.cc src/case_setup.cc
+                     src/fem_vtu_arrays.cc)
 target_include_directories(msdm_fem PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(msdm_fem SYSTEM PUBLIC ${DEAL_II_INCLUDE_DIRS})

@@ -1,5 +1,6 @@
 #include "msdm_fem/contact_problem.hpp"
 #include "msdm_fem/fem_vtu_arrays.hpp"
+#include "top_loading.hpp"
 
 #include <deal.II/base/index_set.h>
 #include <deal.II/base/quadrature_lib.h>
@@ -56,9 +57,13 @@ MeshedRect MeshedRect::uniform(double x0, double y0, double width, double height
   return r;
 }
 
+using detail::ContactPair;
+using detail::kBlockTop;
+using detail::kFixed;
+using detail::kGrainBottom;
+using detail::kGrainTop;
+
 namespace {
-// Boundary ids.
-constexpr types::boundary_id kFixed = 1, kBlockTop = 2, kGrainBottom = 3, kGrainTop = 4;
 constexpr types::material_id kBlock = 0, kGrain = 1;
 
 // Appends a structured rectangle's vertices and cells (x fastest, deal.II's vertex order) with
@@ -100,18 +105,9 @@ double box_distance(const CellIt& c, const Point<2>& p) {
 }
 } // namespace
 
-// A node pair that may touch: 'slave' is constrained to 'master' (+ offset) while active.
-struct ContactPair {
-  types::global_dof_index slave, master;
-  double x;
-  double offset; // punch profile relative to the master node, h(x) - h(x_master)
-  bool active = true;
-  bool is_master = false; // the punch's own reference node: always in contact
-  double lambda = 0.0, gap = 0.0;
-};
-
 struct ContactProblem::Impl {
   ProblemSetup s;
+  std::unique_ptr<detail::TopLoading> loading; // what differs between the loading kinds
   MPI_Comm comm;
   unsigned rank = 0;
   parallel::shared::Triangulation<2> tria;
@@ -142,56 +138,19 @@ struct ContactProblem::Impl {
   std::vector<Point<2>> support; // support point of every dof
   std::vector<PointState> state, trial;
   std::vector<SymmetricTensor<2, 2>> stress_q;
-  std::vector<types::global_dof_index> grain_top_x, grain_top_y, fixed, fixed_y;
+  std::vector<types::global_dof_index> fixed, fixed_y;
   std::vector<ContactPair> pairs;
   std::vector<ContactNode> contact_out;
   double h_min = 0.0;
   unsigned linear_solves = 0, linear_iterations = 0;
 
   explicit Impl(const ProblemSetup& setup)
-      : s(setup), comm(setup.comm), rank(Utilities::MPI::this_mpi_process(setup.comm)),
+      : s(setup), loading(detail::make_top_loading(s)), comm(setup.comm),
+        rank(Utilities::MPI::this_mpi_process(setup.comm)),
         tria(setup.comm, Triangulation<2>::none, false,
              parallel::shared::Triangulation<2>::partition_metis),
         fe(FE_Q<2>(setup.degree), 2), fe_scalar(setup.degree), quad(setup.degree + 1),
         face_quad(setup.degree + 1) {}
-
-  const ElasticPlasticMaterial& material(const ActiveIt& c) const {
-    return c->material_id() == kGrain ? s.grain_material : s.block_material;
-  }
-
-  void make_grid() {
-    const double tol = 1e-9 * std::min(*std::min_element(s.block.dx.begin(), s.block.dx.end()),
-                                       *std::min_element(s.block.dy.begin(), s.block.dy.end()));
-    std::vector<Point<2>> vertices;
-    std::vector<CellData<2>> cells;
-    append_rect(s.block, kBlock, vertices, cells);
-    if (s.loading == Loading::grain) {
-      if (s.grain_gap_m <= tol)
-        throw std::invalid_argument("the grain mesh must start above the block (grain_gap_m > 0)");
-      append_rect(s.grain, kGrain, vertices, cells);
-    }
-    tria.create_triangulation(vertices, cells, SubCellData());
-    for (auto& c : tria.active_cell_iterators())
-      for (const unsigned f : c->face_indices()) {
-        if (!c->face(f)->at_boundary())
-          continue;
-        const Point<2> m = c->face(f)->center();
-        if (c->material_id() == kBlock) {
-          if (std::abs(m[0] - s.block.x0) < tol || std::abs(m[0] - s.block.x1()) < tol ||
-              std::abs(m[1] - s.block.y0) < tol)
-            c->face(f)->set_boundary_id(kFixed);
-          else if (std::abs(m[1] - s.block.y1()) < tol)
-            c->face(f)->set_boundary_id(kBlockTop);
-        } else {
-          if (std::abs(m[1] - s.grain.y0) < tol)
-            c->face(f)->set_boundary_id(kGrainBottom);
-          else if (std::abs(m[1] - s.grain.y1()) < tol)
-            c->face(f)->set_boundary_id(kGrainTop);
-          else
-            c->face(f)->set_boundary_id(0);
-        }
-      }
-  }
 
   // Point location: the coarse cells of each structured rectangle by two binary searches, then
   // down the refinement tree to the active cell holding the point.
@@ -201,625 +160,627 @@ struct ContactProblem::Impl {
   };
   std::vector<Lattice2> locators;
 
-  void build_locators() {
-    locators.clear();
-    for (const MeshedRect* r : {&s.block, &s.grain}) {
-      if (r == &s.grain && s.loading != Loading::grain)
-        break;
-      Lattice2 L;
-      L.xs.push_back(r->x0);
-      for (double d : r->dx)
-        L.xs.push_back(L.xs.back() + d);
-      L.ys.push_back(r->y0);
-      for (double d : r->dy)
-        L.ys.push_back(L.ys.back() + d);
-      L.cell.resize(r->dx.size() * r->dy.size());
-      locators.push_back(std::move(L));
-    }
-    for (const auto& c : dof.cell_iterators_on_level(0)) {
-      Lattice2& L = locators[c->material_id() == kGrain ? 1 : 0];
-      const Point<2> m = c->center();
-      const auto ix = unsigned(std::upper_bound(L.xs.begin(), L.xs.end(), m[0]) - L.xs.begin() - 1);
-      const auto iy = unsigned(std::upper_bound(L.ys.begin(), L.ys.end(), m[1]) - L.ys.begin() - 1);
-      L.cell[std::size_t(iy) * (L.xs.size() - 1) + ix] = c;
-    }
-  }
-
-  // The active cell holding p (points on shared edges go to either neighbour: the fields
-  // sampled are continuous) and p's reference coordinates in it. Throws outside the mesh.
-  // Adds an owned cell's averages of the cell fields to v (defined with cell_samples()).
+  // The driver, in the order a solve calls it (step-42's setup, assemble, solve, output); each
+  // is defined below with why it is done that way.
+  void make_grid();
+  SolveReport solve_on_mesh(); // one mesh: dofs, load steps, active-set and Newton loops
+  void setup_dofs();
+  void map_support_points();
+  std::vector<std::pair<double, types::global_dof_index>> boundary_dofs(types::boundary_id id,
+                                                                        unsigned component) const;
+  void build_locators();
+  void make_constraints();
+  void rebuild_pattern();
+  int newton(double load_factor, double& rel_residual);
+  double assemble(double load_factor, bool with_matrix);
+  void add_external(double load_factor, PVector& v) const;
+  void solve_linear(PVector& du);
+  std::vector<double> condensed_internal_force() const;
+  bool update_active_set();
+  void project_volumetric_strain();
+  void refine_mesh();
+  bool match_interface_flags();
+  // Post-processing.
+  std::pair<ActiveIt, Point<2>> locate(const Point<2>& p) const;
   void cell_averages(FEValues<2>& fv, const ActiveIt& cell, double* v) const;
 
-  std::pair<ActiveIt, Point<2>> locate(const Point<2>& p) const {
-    const double tol = 1e-9 * h_min;
-    for (const Lattice2& L : locators) {
-      if (p[0] < L.xs.front() - tol || p[0] > L.xs.back() + tol || p[1] < L.ys.front() - tol ||
-          p[1] > L.ys.back() + tol)
-        continue;
-      auto find = [](const std::vector<double>& e, double v) {
-        const auto k = std::upper_bound(e.begin(), e.end(), v) - e.begin() - 1;
-        return unsigned(std::clamp<long>(long(k), 0, long(e.size()) - 2));
-      };
-      const unsigned ix = find(L.xs, p[0]), iy = find(L.ys, p[1]);
-      CellIt cell = L.cell[std::size_t(iy) * (L.xs.size() - 1) + ix];
-      while (cell->has_children()) {
-        unsigned best = 0;
-        double best_d = std::numeric_limits<double>::max();
-        for (unsigned k = 0; k < cell->n_children(); ++k) {
-          const double d = box_distance(cell->child(k), p);
-          if (d < best_d) {
-            best_d = d;
-            best = k;
-          }
-        }
-        cell = cell->child(best);
-      }
-      const Point<2> lo = cell->vertex(0), hi = cell->vertex(3);
-      const Point<2> ref(std::clamp((p[0] - lo[0]) / (hi[0] - lo[0]), 0.0, 1.0),
-                         std::clamp((p[1] - lo[1]) / (hi[1] - lo[1]), 0.0, 1.0));
-      return {ActiveIt(cell), ref};
-    }
-    throw std::invalid_argument(fmt_point("point outside the FEM mesh", p));
+  const ElasticPlasticMaterial& material(const ActiveIt& c) const {
+    return c->material_id() == kGrain ? s.grain_material : s.block_material;
   }
-
-  static std::string fmt_point(const char* what, const Point<2>& p) {
-    return std::string(what) + " (" + std::to_string(p[0]) + ", " + std::to_string(p[1]) + ")";
-  }
-
-  // Support points of every dof, on every rank (the cells are axis-aligned rectangles).
-  void map_support_points() {
-    support.assign(dof.n_dofs(), Point<2>());
-    const auto& unit = fe.get_unit_support_points();
-    std::vector<types::global_dof_index> ids(fe.n_dofs_per_cell());
-    for (const auto& c : dof.active_cell_iterators()) {
-      c->get_dof_indices(ids);
-      const Point<2> lo = c->vertex(0), hi = c->vertex(3);
-      for (unsigned i = 0; i < ids.size(); ++i)
-        support[ids[i]] =
-            Point<2>(lo[0] + unit[i][0] * (hi[0] - lo[0]), lo[1] + unit[i][1] * (hi[1] - lo[1]));
-    }
-  }
-
-  // The dofs of one displacement component on the faces with boundary id 'id', sorted by x,
-  // taken from every cell (not only this rank's): every rank gets the same list.
-  std::vector<std::pair<double, types::global_dof_index>> boundary_dofs(types::boundary_id id,
-                                                                        unsigned component) const {
-    std::vector<std::pair<double, types::global_dof_index>> out;
-    std::vector<types::global_dof_index> ids(fe.n_dofs_per_cell());
-    const double tol = 1e-9 * h_min;
-    for (const auto& c : dof.active_cell_iterators())
-      for (const unsigned f : c->face_indices()) {
-        if (!c->face(f)->at_boundary() || c->face(f)->boundary_id() != id)
-          continue;
-        c->get_dof_indices(ids);
-        const Point<2> a = c->face(f)->vertex(0), b = c->face(f)->vertex(1);
-        for (unsigned i = 0; i < ids.size(); ++i) {
-          if (fe.system_to_component_index(i).first != component)
-            continue;
-          const Point<2>& p = support[ids[i]];
-          const bool on = std::abs(a[0] - b[0]) < tol ? std::abs(p[0] - a[0]) < tol
-                                                      : std::abs(p[1] - a[1]) < tol;
-          if (on)
-            out.emplace_back(p[0], ids[i]);
-        }
-      }
-    std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
-    return out;
-  }
-
-  void setup_dofs() {
-    const PhaseTimer timer{phases.setup};
-    h_min = std::numeric_limits<double>::max();
-    for (auto& c : tria.active_cell_iterators())
-      h_min = std::min(h_min, c->minimum_vertex_distance());
-    dof.reinit(tria);
-    dof.distribute_dofs(fe);
-    dof_scalar.reinit(tria);
-    dof_scalar.distribute_dofs(fe_scalar);
-    owned = dof.locally_owned_dofs();
-    all = complete_index_set(dof.n_dofs());
-    owned_s = dof_scalar.locally_owned_dofs();
-    all_s = complete_index_set(dof_scalar.n_dofs());
-    hanging.clear();
-    hanging.reinit(all);
-    DoFTools::make_hanging_node_constraints(dof, hanging);
-    hanging.close();
-    hanging_s.clear();
-    hanging_s.reinit(all_s);
-    DoFTools::make_hanging_node_constraints(dof_scalar, hanging_s);
-    hanging_s.close();
-    map_support_points();
-
-    // A hanging node follows its parents: it is no contact candidate of its own.
-    auto free_of_hanging = [&](std::vector<std::pair<double, types::global_dof_index>> v) {
-      v.erase(std::remove_if(v.begin(), v.end(),
-                             [&](const auto& e) { return hanging.is_constrained(e.second); }),
-              v.end());
-      return v;
-    };
-    const auto top = free_of_hanging(boundary_dofs(kBlockTop, 1));
-    pairs.clear();
-    grain_top_x.clear();
-    grain_top_y.clear();
-    const double tol = 1e-6 * h_min;
-    if (s.loading == Loading::grain) {
-      std::map<long long, types::global_dof_index> by_x;
-      for (const auto& [x, d] : top)
-        by_x[std::llround(x / tol)] = d;
-      for (const auto& [x, d] : free_of_hanging(boundary_dofs(kGrainBottom, 1))) {
-        auto it = by_x.find(std::llround(x / tol));
-        if (it == by_x.end())
-          throw std::invalid_argument("grain bottom node has no block node at the same x");
-        pairs.push_back({d, it->second, x, 0.0});
-      }
-      for (const auto& [x, d] : boundary_dofs(kGrainTop, 1))
-        if (!hanging.is_constrained(d))
-          grain_top_y.push_back(d);
-      for (const auto& [x, d] : boundary_dofs(kGrainTop, 0))
-        grain_top_x.push_back(d);
-    } else if (s.loading == Loading::punch) {
-      auto profile = [&](double x) {
-        const double dx = x - s.centre_x_m;
-        return s.radius_m > 0 ? dx * dx / (2 * s.radius_m) : 0.0;
-      };
-      std::vector<std::pair<double, types::global_dof_index>> cand;
-      // Candidates: the flat punch's width, or the search width given for a cylinder (all
-      // of the top when none is given).
-      for (const auto& [x, d] : top)
-        if ((s.radius_m > 0 && s.half_width_m <= 0) ||
-            std::abs(x - s.centre_x_m) <= s.half_width_m + tol)
-          cand.emplace_back(x, d);
-      if (cand.empty())
-        throw std::invalid_argument("the punch covers no node of the block's top");
-      const auto master = *std::min_element(cand.begin(), cand.end(), [&](auto a, auto b) {
-        return std::abs(a.first - s.centre_x_m) < std::abs(b.first - s.centre_x_m);
-      });
-      for (const auto& [x, d] : cand) {
-        ContactPair p{d, master.second, x, profile(x) - profile(master.first)};
-        p.is_master = d == master.second;
-        pairs.push_back(p);
-      }
-    }
-    fixed.clear();
-    fixed_y.clear();
-    for (unsigned comp = 0; comp < 2; ++comp)
-      for (const auto& [x, d] : boundary_dofs(kFixed, comp)) {
-        fixed.push_back(d);
-        if (comp == 1)
-          fixed_y.push_back(d);
-      }
-
-    // Every candidate pair starts active; the pattern is made by newton() for each active set.
-    for (auto& p : pairs)
-      p.active = true;
-    u_owned.reinit(owned, comm);
-    rhs.reinit(owned, comm);
-    f_int_owned.reinit(owned, comm);
-    u.reinit(owned, all, comm);
-    f_int.reinit(owned, all, comm);
-    state.assign(tria.n_active_cells() * quad.size(), PointState{});
-    trial = state;
-    stress_q.assign(state.size(), SymmetricTensor<2, 2>());
-  }
-
-  // Constraints on the Newton increment: hanging nodes; zero on fixed boundaries (and the
-  // guided grain top in x); for active pairs du_slave = du_master + (u_master + offset -
-  // u_slave), which restores the contact condition exactly after the step. Every rank builds
-  // all of them from the same replicated data.
-  void make_constraints() {
-    constraints.clear();
-    constraints.reinit(all);
-    constraints.merge(hanging);
-    auto fix = [&](types::global_dof_index d) {
-      if (!constraints.is_constrained(d)) {
-        constraints.add_line(d);
-      }
-    };
-    for (const auto d : fixed)
-      fix(d);
-    if (s.loading == Loading::grain && s.grain_guided)
-      for (const auto d : grain_top_x)
-        fix(d);
-    for (const ContactPair& p : pairs) {
-      if (!p.active || p.is_master || constraints.is_constrained(p.slave))
-        continue;
-      constraints.add_line(p.slave);
-      constraints.add_entry(p.slave, p.master, 1.0);
-      constraints.set_inhomogeneity(p.slave, u[p.master] + p.offset - u[p.slave]);
-    }
-    constraints.close();
-  }
-
-  // Nodal external forces (grain top, punch reference node), added once (by the first rank).
-  void add_external(double load_factor, PVector& v) const {
-    if (rank != 0)
-      return;
-    const double F = load_factor * s.force_N / s.thickness_m; // per unit thickness
-    if (s.loading == Loading::grain) {
-      for (const auto d : grain_top_y)
-        v(d) += -F / double(grain_top_y.size());
-    } else if (s.loading == Loading::punch) {
-      for (const ContactPair& p : pairs)
-        if (p.is_master)
-          v(p.master) += -F;
-    }
-  }
-
-  double patch_pressure(double x, double load_factor) const {
-    const double a = s.half_width_m, F = load_factor * s.force_N / s.thickness_m;
-    const double r = x - s.centre_x_m;
-    if (std::abs(r) > a)
-      return 0.0;
-    return s.elliptical ? 2 * F / (M_PI * a) * std::sqrt(std::max(0.0, 1 - r * r / (a * a)))
-                        : F / (2 * a);
-  }
-
-  // Assembles, over this rank's cells, the condensed tangent (when with_matrix) and residual
-  // f_ext - f_int, the raw internal force f_int and the trial states. Returns the norm of the
-  // free residual.
-  double assemble(double load_factor, bool with_matrix) {
-    const PhaseTimer timer{phases.assembly};
-    if (with_matrix)
-      K = 0;
-    rhs = 0;
-    f_int_owned = 0;
-    FEValues<2> fv(mapping, fe, quad,
-                   update_values | update_gradients | update_JxW_values | update_quadrature_points);
-    FEFaceValues<2> ffv(mapping, fe, face_quad,
-                        update_values | update_JxW_values | update_quadrature_points);
-    const unsigned dpc = fe.n_dofs_per_cell(), nq = quad.size();
-    FullMatrix<double> cell_K(dpc, dpc);
-    Vector<double> cell_r(dpc), cell_f(dpc);
-    std::vector<types::global_dof_index> ids(dpc);
-    std::vector<SymmetricTensor<2, 2>> eps(nq);
-    std::vector<SymmetricTensor<2, 2>> B(dpc);
-    for (const auto& cell : dof.active_cell_iterators()) {
-      if (!cell->is_locally_owned())
-        continue;
-      fv.reinit(cell);
-      cell_K = 0;
-      cell_r = 0;
-      cell_f = 0;
-      fv[disp].get_function_symmetric_gradients(u, eps);
-      const ElasticPlasticMaterial& m = material(cell);
-      for (unsigned q = 0; q < nq; ++q) {
-        const std::size_t k = cell->active_cell_index() * nq + q;
-        const PointResponse r = respond(m, s.plane, eps[q], state[k]);
-        trial[k] = r.state;
-        stress_q[k] = r.stress;
-        for (unsigned i = 0; i < dpc; ++i)
-          B[i] = fv[disp].symmetric_gradient(i, q);
-        const double w = fv.JxW(q);
-        for (unsigned i = 0; i < dpc; ++i)
-          cell_f(i) += (r.stress * B[i]) * w;
-        if (with_matrix)
-          for (unsigned j = 0; j < dpc; ++j) {
-            // K_ij = B_i : C : B_j = d f_i / d u_j.
-            const SymmetricTensor<2, 2> CB = r.tangent * B[j];
-            for (unsigned i = 0; i < dpc; ++i)
-              cell_K(i, j) += (B[i] * CB) * w;
-          }
-      }
-      for (unsigned i = 0; i < dpc; ++i)
-        cell_r(i) = -cell_f(i);
-      if (s.loading == Loading::patch)
-        for (const unsigned f : cell->face_indices())
-          if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == kBlockTop) {
-            ffv.reinit(cell, f);
-            for (unsigned q = 0; q < face_quad.size(); ++q) {
-              const double p = patch_pressure(ffv.quadrature_point(q)[0], load_factor);
-              for (unsigned i = 0; i < dpc; ++i)
-                cell_r(i) += -p * ffv[disp].value(i, q)[1] * ffv.JxW(q);
-            }
-          }
-      cell->get_dof_indices(ids);
-      f_int_owned.add(ids, cell_f);
-      if (with_matrix)
-        constraints.distribute_local_to_global(cell_K, cell_r, ids, K, rhs, true);
-      else
-        constraints.distribute_local_to_global(cell_r, ids, rhs);
-    }
-    // Nodal forces act on unconstrained dofs (grain top in y, the punch's reference node), so
-    // they need no condensation.
-    add_external(load_factor, rhs);
-    if (with_matrix)
-      K.compress(VectorOperation::add);
-    rhs.compress(VectorOperation::add);
-    f_int_owned.compress(VectorOperation::add);
-    f_int = f_int_owned;
-    PVector free = rhs;
-    constraints.set_zero(free);
-    return free.l2_norm();
-  }
-
   double load_scale(double load_factor) const {
     return std::max(1e-300, load_factor * s.force_N / s.thickness_m);
   }
-
+  // A direct solve grows superlinearly in time and memory: AMG above 200 000 dofs.
   bool use_amg() const {
     return s.linear_solver == LinearSolver::amg ||
            (s.linear_solver == LinearSolver::automatic && dof.n_dofs() > 200000);
   }
-
-  // Direct (MUMPS through Amesos, parallel) for small systems; CG with smoothed-aggregation AMG
-  // (Trilinos ML, the rigid-body translations as near-null space) for large ones, where a direct
-  // solve grows superlinearly in time and memory. The condensed tangent is symmetric positive
-  // definite.
-  void solve_linear(PVector& du) {
-    const PhaseTimer timer{phases.linear_solve};
-    if (!use_amg()) {
-      SolverControl control(1, 0);
-      TrilinosWrappers::SolverDirect direct(
-          control, TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Mumps"));
-      direct.initialize(K);
-      direct.solve(du, rhs);
-      return;
-    }
-    TrilinosWrappers::PreconditionAMG amg;
-    TrilinosWrappers::PreconditionAMG::AdditionalData data;
-    data.elliptic = true;
-    data.higher_order_elements = s.degree > 1;
-    data.smoother_sweeps = 2;
-    data.aggregation_threshold = 0.02;
-    DoFTools::extract_constant_modes(dof, ComponentMask(), data.constant_modes);
-    amg.initialize(K, data);
-    SolverControl control(10000, 1e-13 * rhs.l2_norm());
-    SolverCG<PVector> cg(control);
-    cg.solve(K, du, rhs, amg);
-    linear_iterations += control.last_step();
-  }
-
-  void rebuild_pattern() {
-    DynamicSparsityPattern dsp(all);
-    DoFTools::make_sparsity_pattern(dof, dsp, constraints, false);
-    SparsityTools::distribute_sparsity_pattern(dsp, owned, comm, all);
-    K.reinit(owned, owned, dsp, comm);
-  }
-
-  // Newton for the current active set. Returns iterations, or -1 on failure.
-  int newton(double load_factor, double& rel_residual) {
-    for (unsigned it = 0; it < s.max_newton_iterations; ++it) {
-      make_constraints();
-      // The active set decides which rows are condensed into which: the matrix pattern
-      // follows it (a pattern made once for all pairs active misses entries after releases).
-      if (it == 0)
-        rebuild_pattern();
-      double res = assemble(load_factor, true);
-      double inhom = 0.0;
-      for (const ContactPair& p : pairs)
-        if (p.active && !p.is_master)
-          inhom = std::max(inhom, std::abs(u[p.master] + p.offset - u[p.slave]));
-      rel_residual = res / load_scale(load_factor);
-      if (!std::isfinite(rel_residual)) // a NaN would pass no test below and loop to the limit
-        throw std::runtime_error("the FEM residual is not finite (" + std::to_string(rel_residual) +
-                                 ") at Newton iteration " + std::to_string(it) +
-                                 " of load factor " + std::to_string(load_factor) +
-                                 ": the solve is stopped");
-      if (std::getenv("MSDM_FEM_DEBUG") && rank == 0)
-        std::fprintf(stderr, "newton %u: rel residual %.3e, tie violation %.3e\n", it, rel_residual,
-                     inhom);
-      if (rel_residual < s.newton_tolerance && inhom <= 1e-12 * h_min)
-        return int(it);
-      PVector du(owned, comm);
-      solve_linear(du);
-      ++linear_solves;
-      constraints.distribute(du);
-      // Backtracking on the residual (plastic steps); a constraint-restoring step is taken
-      // whole, since the residual with violated ties is not comparable.
-      const PVector u0 = u_owned;
-      double step = 1.0;
-      u_owned.add(step, du);
-      u = u_owned;
-      if (inhom <= 1e-12 * h_min) {
-        for (int ls = 0; ls < 6; ++ls) {
-          make_constraints();
-          const double trial_res = assemble(load_factor, false);
-          if (trial_res <= res || ls == 5)
-            break;
-          step *= 0.5;
-          u_owned = u0;
-          u_owned.add(step, du);
-          u = u_owned;
-        }
-      }
-    }
-    return -1;
-  }
-
-  // The internal force of every dof with each hanging node's share handed to its parents, as
-  // the condensed equations see it (a raw force at a hanging node belongs to its parents,
-  // which may be contact or fixed nodes).
-  std::vector<double> condensed_internal_force() const {
-    std::vector<double> f(f_int.size());
-    for (types::global_dof_index i = 0; i < f.size(); ++i)
-      f[i] = f_int[i];
-    for (const auto& line : hanging.get_lines()) {
-      for (const auto& [j, c] : line.entries)
-        f[j] += c * f[line.index];
-      f[line.index] = 0.0;
-    }
-    return f;
-  }
-
-  // Contact forces and gaps from the internal forces; returns whether the set changed.
-  bool update_active_set() {
-    bool changed = false;
-    const std::vector<double> f = condensed_internal_force();
-    // lambda is a nodal force per unit thickness (N/m) and E * gap has the same unit: a node's
-    // stiffness is of order E (per unit thickness), whatever the mesh size.
-    const double c =
-        s.block_material.lattice_constants ? s.block_material.C11_Pa : s.block_material.E_Pa;
-    for (ContactPair& p : pairs) {
-      if (s.loading == Loading::grain) {
-        p.lambda = p.active ? f[p.slave] : 0.0;
-        p.gap = p.active ? 0.0 : u[p.slave] - u[p.master];
-      } else {
-        p.lambda = (p.active || p.is_master) ? -f[p.slave] : 0.0;
-        p.gap = (p.active || p.is_master) ? 0.0 : u[p.master] + p.offset - u[p.slave];
-      }
-      if (p.is_master)
-        continue;
-      const bool now = p.lambda - c * p.gap > 0.0;
-      changed = changed || now != p.active;
-      p.active = now;
-    }
-    if (std::getenv("MSDM_FEM_DEBUG") && rank == 0) {
-      std::size_t n = 0;
-      for (const ContactPair& p : pairs)
-        n += p.active || p.is_master;
-      std::fprintf(stderr, "active set: %zu of %zu nodes%s\n", n, pairs.size(),
-                   changed ? " (changed)" : "");
-    }
-    return changed;
-  }
-
-  // L2 projection of the in-plane trace of the strain onto the continuous scalar space.
-  void project_volumetric_strain() {
-    const PhaseTimer timer{phases.projection};
-    DynamicSparsityPattern dsp(all_s);
-    DoFTools::make_sparsity_pattern(dof_scalar, dsp, hanging_s, false);
-    SparsityTools::distribute_sparsity_pattern(dsp, owned_s, comm, all_s);
-    TrilinosWrappers::SparseMatrix M;
-    M.reinit(owned_s, owned_s, dsp, comm);
-    PVector b(owned_s, comm), x(owned_s, comm);
-    FEValues<2> fv(mapping, fe, quad, update_gradients | update_JxW_values);
-    FEValues<2> fs(mapping, fe_scalar, quad, update_values | update_JxW_values);
-    const unsigned dpc = fe_scalar.n_dofs_per_cell(), nq = quad.size();
-    FullMatrix<double> cm(dpc, dpc);
-    Vector<double> cb(dpc);
-    std::vector<types::global_dof_index> ids(dpc);
-    std::vector<SymmetricTensor<2, 2>> eps(nq);
-    auto cell_s = dof_scalar.begin_active();
-    for (const auto& cell : dof.active_cell_iterators()) {
-      if (cell->is_locally_owned()) {
-        fv.reinit(cell);
-        fs.reinit(cell_s);
-        fv[disp].get_function_symmetric_gradients(u, eps);
-        cm = 0;
-        cb = 0;
-        for (unsigned q = 0; q < nq; ++q)
-          for (unsigned i = 0; i < dpc; ++i) {
-            cb(i) += fs.shape_value(i, q) * trace(eps[q]) * fs.JxW(q);
-            for (unsigned j = 0; j < dpc; ++j)
-              cm(i, j) += fs.shape_value(i, q) * fs.shape_value(j, q) * fs.JxW(q);
-          }
-        cell_s->get_dof_indices(ids);
-        hanging_s.distribute_local_to_global(cm, cb, ids, M, b);
-      }
-      ++cell_s;
-    }
-    M.compress(VectorOperation::add);
-    b.compress(VectorOperation::add);
-    SolverControl control(10000, 1e-14 * b.l2_norm() + 1e-300);
-    SolverCG<PVector> cg(control);
-    TrilinosWrappers::PreconditionJacobi jacobi;
-    jacobi.initialize(M);
-    cg.solve(M, x, b, jacobi);
-    hanging_s.distribute(x);
-    tr_eps_nodal.reinit(owned_s, all_s, comm);
-    tr_eps_nodal = x;
-  }
-
-  // Kelly's indicator on every cell (each rank computes its own, all get all), then the top
-  // fraction refined, with the cells across the grain-block interface kept matching.
-  void refine_mesh() {
-    Vector<float> mine(tria.n_active_cells()), err(tria.n_active_cells());
-    KellyErrorEstimator<2>::estimate(mapping, dof, face_quad, {}, u, mine);
-    Utilities::MPI::sum(mine, comm, err);
-    GridRefinement::refine_and_coarsen_fixed_number(tria, err, s.adaptive_fraction, 0.0);
-    while (true) {
-      tria.prepare_coarsening_and_refinement();
-      if (!match_interface_flags())
-        break;
-    }
-    tria.execute_coarsening_and_refinement();
-  }
-
-  // Makes the refine flags of the block's top cells and the grain's bottom cells agree where
-  // they face each other (same x extent); returns whether a flag was added.
-  bool match_interface_flags() {
-    if (s.loading != Loading::grain)
-      return false;
-    const double tol = 1e-6 * h_min;
-    std::map<long long, std::vector<Triangulation<2>::active_cell_iterator>> facing;
-    for (const auto& c : tria.active_cell_iterators())
-      for (const unsigned f : c->face_indices())
-        if (c->face(f)->at_boundary() &&
-            (c->face(f)->boundary_id() == kBlockTop || c->face(f)->boundary_id() == kGrainBottom))
-          facing[std::llround(c->face(f)->center()[0] / tol)].push_back(c);
-    bool added = false;
-    for (auto& [x, cells] : facing) {
-      if (cells.size() < 2)
-        continue;
-      const bool any = std::any_of(cells.begin(), cells.end(),
-                                   [](const auto& c) { return c->refine_flag_set(); });
-      for (auto& c : cells)
-        if (any && !c->refine_flag_set()) {
-          c->set_refine_flag();
-          added = true;
-        }
-    }
-    return added;
-  }
-
-  SolveReport solve_on_mesh() {
-    SolveReport rep;
-    setup_dofs();
-    build_locators();
-    rep.n_dofs = dof.n_dofs();
-    rep.n_cells = tria.n_active_cells();
-    rep.candidate_contacts = pairs.size();
-    rep.converged = true;
-    for (unsigned step = 1; step <= s.load_steps && rep.converged; ++step) {
-      const double lf = double(step) / s.load_steps;
-      bool settled = false;
-      for (unsigned as = 0; as < s.max_active_set_iterations; ++as) {
-        double rel = 0.0;
-        const int its = newton(lf, rel);
-        rep.relative_residual = rel;
-        ++rep.active_set_iterations;
-        if (its < 0) {
-          rep.converged = false;
-          break;
-        }
-        rep.newton_iterations += unsigned(its);
-        if (!update_active_set()) {
-          settled = true;
-          break;
-        }
-      }
-      rep.converged = rep.converged && settled;
-      state = trial; // commit the load step
-    }
-    contact_out.clear();
-    for (const ContactPair& p : pairs) {
-      ContactNode n{p.x, p.lambda * s.thickness_m, p.gap, p.active || p.is_master};
-      rep.active_contacts += n.active ? 1 : 0;
-      rep.contact_force_N += n.force_N;
-      contact_out.push_back(n);
-    }
-    for (std::size_t k = 0; k < contact_out.size(); ++k) { // pairs are sorted by x
-      const double left = k > 0 ? contact_out[k].x_m - contact_out[k - 1].x_m : 0.0;
-      const double right =
-          k + 1 < contact_out.size() ? contact_out[k + 1].x_m - contact_out[k].x_m : 0.0;
-      const double share = 0.5 * (left + right);
-      if (share > 0)
-        contact_out[k].pressure_Pa = contact_out[k].force_N / (share * s.thickness_m);
-    }
-    const std::vector<double> f = condensed_internal_force();
-    for (const auto d : fixed_y)
-      rep.reaction_N += f[d] * s.thickness_m;
-    double alpha = 0.0;
-    for (const auto& cell : dof.active_cell_iterators())
-      if (cell->is_locally_owned())
-        for (unsigned q = 0; q < quad.size(); ++q)
-          alpha = std::max(alpha, state[cell->active_cell_index() * quad.size() + q].alpha);
-    rep.max_plastic_strain = Utilities::MPI::max(alpha, comm);
-    project_volumetric_strain();
-    return rep;
+  static std::string fmt_point(const char* what, const Point<2>& p) {
+    return std::string(what) + " (" + std::to_string(p[0]) + ", " + std::to_string(p[1]) + ")";
   }
 };
+
+// Both bodies as structured rectangles in one triangulation, their edges tagged: fixed block
+// sides and bottom, the block's top (contact or traction), the grain's bottom and top.
+void ContactProblem::Impl::make_grid() {
+  const double tol = 1e-9 * std::min(*std::min_element(s.block.dx.begin(), s.block.dx.end()),
+                                     *std::min_element(s.block.dy.begin(), s.block.dy.end()));
+  std::vector<Point<2>> vertices;
+  std::vector<CellData<2>> cells;
+  append_rect(s.block, kBlock, vertices, cells);
+  if (const MeshedRect* grain = loading->second_body())
+    append_rect(*grain, kGrain, vertices, cells);
+  tria.create_triangulation(vertices, cells, SubCellData());
+  for (auto& c : tria.active_cell_iterators())
+    for (const unsigned f : c->face_indices()) {
+      if (!c->face(f)->at_boundary())
+        continue;
+      const Point<2> m = c->face(f)->center();
+      if (c->material_id() == kBlock) {
+        if (std::abs(m[0] - s.block.x0) < tol || std::abs(m[0] - s.block.x1()) < tol ||
+            std::abs(m[1] - s.block.y0) < tol)
+          c->face(f)->set_boundary_id(kFixed);
+        else if (std::abs(m[1] - s.block.y1()) < tol)
+          c->face(f)->set_boundary_id(kBlockTop);
+      } else {
+        if (std::abs(m[1] - s.grain.y0) < tol)
+          c->face(f)->set_boundary_id(kGrainBottom);
+        else if (std::abs(m[1] - s.grain.y1()) < tol)
+          c->face(f)->set_boundary_id(kGrainTop);
+        else
+          c->face(f)->set_boundary_id(0);
+      }
+    }
+}
+
+// The coarse cells of each rectangle indexed by (ix, iy), so locate() needs no search over
+// cells: point evaluation at 10^5 MSDM sites stays cheap.
+void ContactProblem::Impl::build_locators() {
+  locators.clear();
+  const std::vector<const MeshedRect*> bodies{&s.block, loading->second_body()};
+  for (const MeshedRect* r : bodies) {
+    if (!r)
+      break;
+    Lattice2 L;
+    L.xs.push_back(r->x0);
+    for (double d : r->dx)
+      L.xs.push_back(L.xs.back() + d);
+    L.ys.push_back(r->y0);
+    for (double d : r->dy)
+      L.ys.push_back(L.ys.back() + d);
+    L.cell.resize(r->dx.size() * r->dy.size());
+    locators.push_back(std::move(L));
+  }
+  for (const auto& c : dof.cell_iterators_on_level(0)) {
+    Lattice2& L = locators[c->material_id() == kGrain ? 1 : 0];
+    const Point<2> m = c->center();
+    const auto ix = unsigned(std::upper_bound(L.xs.begin(), L.xs.end(), m[0]) - L.xs.begin() - 1);
+    const auto iy = unsigned(std::upper_bound(L.ys.begin(), L.ys.end(), m[1]) - L.ys.begin() - 1);
+    L.cell[std::size_t(iy) * (L.xs.size() - 1) + ix] = c;
+  }
+}
+
+// The active cell holding p (points on shared edges go to either neighbour: the fields
+// sampled are continuous) and p's reference coordinates in it. Throws outside the mesh.
+std::pair<ActiveIt, Point<2>> ContactProblem::Impl::locate(const Point<2>& p) const {
+  const double tol = 1e-9 * h_min;
+  for (const Lattice2& L : locators) {
+    if (p[0] < L.xs.front() - tol || p[0] > L.xs.back() + tol || p[1] < L.ys.front() - tol ||
+        p[1] > L.ys.back() + tol)
+      continue;
+    auto find = [](const std::vector<double>& e, double v) {
+      const auto k = std::upper_bound(e.begin(), e.end(), v) - e.begin() - 1;
+      return unsigned(std::clamp<long>(long(k), 0, long(e.size()) - 2));
+    };
+    const unsigned ix = find(L.xs, p[0]), iy = find(L.ys, p[1]);
+    CellIt cell = L.cell[std::size_t(iy) * (L.xs.size() - 1) + ix];
+    while (cell->has_children()) {
+      unsigned best = 0;
+      double best_d = std::numeric_limits<double>::max();
+      for (unsigned k = 0; k < cell->n_children(); ++k) {
+        const double d = box_distance(cell->child(k), p);
+        if (d < best_d) {
+          best_d = d;
+          best = k;
+        }
+      }
+      cell = cell->child(best);
+    }
+    const Point<2> lo = cell->vertex(0), hi = cell->vertex(3);
+    const Point<2> ref(std::clamp((p[0] - lo[0]) / (hi[0] - lo[0]), 0.0, 1.0),
+                       std::clamp((p[1] - lo[1]) / (hi[1] - lo[1]), 0.0, 1.0));
+    return {ActiveIt(cell), ref};
+  }
+  throw std::invalid_argument(fmt_point("point outside the FEM mesh", p));
+}
+
+// Support points of every dof, on every rank (the cells are axis-aligned rectangles).
+void ContactProblem::Impl::map_support_points() {
+  support.assign(dof.n_dofs(), Point<2>());
+  const auto& unit = fe.get_unit_support_points();
+  std::vector<types::global_dof_index> ids(fe.n_dofs_per_cell());
+  for (const auto& c : dof.active_cell_iterators()) {
+    c->get_dof_indices(ids);
+    const Point<2> lo = c->vertex(0), hi = c->vertex(3);
+    for (unsigned i = 0; i < ids.size(); ++i)
+      support[ids[i]] =
+          Point<2>(lo[0] + unit[i][0] * (hi[0] - lo[0]), lo[1] + unit[i][1] * (hi[1] - lo[1]));
+  }
+}
+
+// The dofs of one displacement component on the faces with boundary id 'id', sorted by x,
+// taken from every cell (not only this rank's): every rank gets the same list.
+std::vector<std::pair<double, types::global_dof_index>>
+ContactProblem::Impl::boundary_dofs(types::boundary_id id, unsigned component) const {
+  std::vector<std::pair<double, types::global_dof_index>> out;
+  std::vector<types::global_dof_index> ids(fe.n_dofs_per_cell());
+  const double tol = 1e-9 * h_min;
+  for (const auto& c : dof.active_cell_iterators())
+    for (const unsigned f : c->face_indices()) {
+      if (!c->face(f)->at_boundary() || c->face(f)->boundary_id() != id)
+        continue;
+      c->get_dof_indices(ids);
+      const Point<2> a = c->face(f)->vertex(0), b = c->face(f)->vertex(1);
+      for (unsigned i = 0; i < ids.size(); ++i) {
+        if (fe.system_to_component_index(i).first != component)
+          continue;
+        const Point<2>& p = support[ids[i]];
+        const bool on =
+            std::abs(a[0] - b[0]) < tol ? std::abs(p[0] - a[0]) < tol : std::abs(p[1] - a[1]) < tol;
+        if (on)
+          out.emplace_back(p[0], ids[i]);
+      }
+    }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+// After every (re)meshing: dofs, hanging-node constraints, the loading's contact pairs and the
+// fixed dofs, all built from replicated data so every rank holds the same lists.
+void ContactProblem::Impl::setup_dofs() {
+  const PhaseTimer timer{phases.setup};
+  h_min = std::numeric_limits<double>::max();
+  for (auto& c : tria.active_cell_iterators())
+    h_min = std::min(h_min, c->minimum_vertex_distance());
+  dof.reinit(tria);
+  dof.distribute_dofs(fe);
+  dof_scalar.reinit(tria);
+  dof_scalar.distribute_dofs(fe_scalar);
+  owned = dof.locally_owned_dofs();
+  all = complete_index_set(dof.n_dofs());
+  owned_s = dof_scalar.locally_owned_dofs();
+  all_s = complete_index_set(dof_scalar.n_dofs());
+  hanging.clear();
+  hanging.reinit(all);
+  DoFTools::make_hanging_node_constraints(dof, hanging);
+  hanging.close();
+  hanging_s.clear();
+  hanging_s.reinit(all_s);
+  DoFTools::make_hanging_node_constraints(dof_scalar, hanging_s);
+  hanging_s.close();
+  map_support_points();
+
+  const detail::BoundaryNodes nodes = [this](types::boundary_id id, unsigned component,
+                                             bool keep_hanging) {
+    auto v = boundary_dofs(id, component);
+    if (!keep_hanging)
+      v.erase(std::remove_if(v.begin(), v.end(),
+                             [&](const auto& e) { return hanging.is_constrained(e.second); }),
+              v.end());
+    return v;
+  };
+  pairs = loading->find_pairs(nodes, 1e-6 * h_min);
+  fixed.clear();
+  fixed_y.clear();
+  for (unsigned comp = 0; comp < 2; ++comp)
+    for (const auto& [x, d] : boundary_dofs(kFixed, comp)) {
+      fixed.push_back(d);
+      if (comp == 1)
+        fixed_y.push_back(d);
+    }
+
+  // Every candidate pair starts active; the pattern is made by newton() for each active set.
+  for (auto& p : pairs)
+    p.active = true;
+  u_owned.reinit(owned, comm);
+  rhs.reinit(owned, comm);
+  f_int_owned.reinit(owned, comm);
+  u.reinit(owned, all, comm);
+  f_int.reinit(owned, all, comm);
+  state.assign(tria.n_active_cells() * quad.size(), PointState{});
+  trial = state;
+  stress_q.assign(state.size(), SymmetricTensor<2, 2>());
+}
+
+// Constraints on the Newton increment: hanging nodes; zero on fixed boundaries (and the
+// guided grain top in x); for active pairs du_slave = du_master + (u_master + offset -
+// u_slave), which restores the contact condition exactly after the step. Every rank builds
+// all of them from the same replicated data.
+void ContactProblem::Impl::make_constraints() {
+  constraints.clear();
+  constraints.reinit(all);
+  constraints.merge(hanging);
+  auto fix = [&](types::global_dof_index d) {
+    if (!constraints.is_constrained(d)) {
+      constraints.add_line(d);
+    }
+  };
+  for (const auto d : fixed)
+    fix(d);
+  for (const auto d : loading->guided_dofs())
+    fix(d);
+  for (const ContactPair& p : pairs) {
+    if (!p.active || p.is_master || constraints.is_constrained(p.slave))
+      continue;
+    constraints.add_line(p.slave);
+    constraints.add_entry(p.slave, p.master, 1.0);
+    constraints.set_inhomogeneity(p.slave, u[p.master] + p.offset - u[p.slave]);
+  }
+  constraints.close();
+}
+
+// Nodal external forces (grain top, punch reference node), added once (by the first rank).
+void ContactProblem::Impl::add_external(double load_factor, PVector& v) const {
+  if (rank != 0)
+    return;
+  for (const auto& [d, f] : loading->nodal_forces(load_factor * s.force_N / s.thickness_m, pairs))
+    v(d) += f;
+}
+
+// Assembles, over this rank's cells, the condensed tangent (when with_matrix) and residual
+// f_ext - f_int, the raw internal force f_int and the trial states. Returns the norm of the
+// free residual.
+double ContactProblem::Impl::assemble(double load_factor, bool with_matrix) {
+  const PhaseTimer timer{phases.assembly};
+  if (with_matrix)
+    K = 0;
+  rhs = 0;
+  f_int_owned = 0;
+  FEValues<2> fv(mapping, fe, quad,
+                 update_values | update_gradients | update_JxW_values | update_quadrature_points);
+  FEFaceValues<2> ffv(mapping, fe, face_quad,
+                      update_values | update_JxW_values | update_quadrature_points);
+  const unsigned dpc = fe.n_dofs_per_cell(), nq = quad.size();
+  FullMatrix<double> cell_K(dpc, dpc);
+  Vector<double> cell_r(dpc), cell_f(dpc);
+  std::vector<types::global_dof_index> ids(dpc);
+  std::vector<SymmetricTensor<2, 2>> eps(nq);
+  std::vector<SymmetricTensor<2, 2>> B(dpc);
+  for (const auto& cell : dof.active_cell_iterators()) {
+    if (!cell->is_locally_owned())
+      continue;
+    fv.reinit(cell);
+    cell_K = 0;
+    cell_r = 0;
+    cell_f = 0;
+    fv[disp].get_function_symmetric_gradients(u, eps);
+    const ElasticPlasticMaterial& m = material(cell);
+    for (unsigned q = 0; q < nq; ++q) {
+      const std::size_t k = cell->active_cell_index() * nq + q;
+      const PointResponse r = respond(m, s.plane, eps[q], state[k]);
+      trial[k] = r.state;
+      stress_q[k] = r.stress;
+      for (unsigned i = 0; i < dpc; ++i)
+        B[i] = fv[disp].symmetric_gradient(i, q);
+      const double w = fv.JxW(q);
+      for (unsigned i = 0; i < dpc; ++i)
+        cell_f(i) += (r.stress * B[i]) * w;
+      if (with_matrix)
+        for (unsigned j = 0; j < dpc; ++j) {
+          // K_ij = B_i : C : B_j = d f_i / d u_j.
+          const SymmetricTensor<2, 2> CB = r.tangent * B[j];
+          for (unsigned i = 0; i < dpc; ++i)
+            cell_K(i, j) += (B[i] * CB) * w;
+        }
+    }
+    for (unsigned i = 0; i < dpc; ++i)
+      cell_r(i) = -cell_f(i);
+    if (loading->has_traction())
+      for (const unsigned f : cell->face_indices())
+        if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == kBlockTop) {
+          ffv.reinit(cell, f);
+          for (unsigned q = 0; q < face_quad.size(); ++q) {
+            const double p = loading->traction_Pa(ffv.quadrature_point(q)[0],
+                                                  load_factor * s.force_N / s.thickness_m);
+            for (unsigned i = 0; i < dpc; ++i)
+              cell_r(i) += -p * ffv[disp].value(i, q)[1] * ffv.JxW(q);
+          }
+        }
+    cell->get_dof_indices(ids);
+    f_int_owned.add(ids, cell_f);
+    if (with_matrix)
+      constraints.distribute_local_to_global(cell_K, cell_r, ids, K, rhs, true);
+    else
+      constraints.distribute_local_to_global(cell_r, ids, rhs);
+  }
+  // Nodal forces act on unconstrained dofs (grain top in y, the punch's reference node), so
+  // they need no condensation.
+  add_external(load_factor, rhs);
+  if (with_matrix)
+    K.compress(VectorOperation::add);
+  rhs.compress(VectorOperation::add);
+  f_int_owned.compress(VectorOperation::add);
+  f_int = f_int_owned;
+  PVector free = rhs;
+  constraints.set_zero(free);
+  return free.l2_norm();
+}
+
+// Direct (MUMPS through Amesos, parallel) for small systems; CG with smoothed-aggregation AMG
+// (Trilinos ML, the rigid-body translations as near-null space) for large ones, where a direct
+// solve grows superlinearly in time and memory. The condensed tangent is symmetric positive
+// definite.
+void ContactProblem::Impl::solve_linear(PVector& du) {
+  const PhaseTimer timer{phases.linear_solve};
+  if (!use_amg()) {
+    SolverControl control(1, 0);
+    TrilinosWrappers::SolverDirect direct(
+        control, TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Mumps"));
+    direct.initialize(K);
+    direct.solve(du, rhs);
+    return;
+  }
+  TrilinosWrappers::PreconditionAMG amg;
+  TrilinosWrappers::PreconditionAMG::AdditionalData data;
+  data.elliptic = true;
+  data.higher_order_elements = s.degree > 1;
+  data.smoother_sweeps = 2;
+  data.aggregation_threshold = 0.02;
+  DoFTools::extract_constant_modes(dof, ComponentMask(), data.constant_modes);
+  amg.initialize(K, data);
+  SolverControl control(10000, 1e-13 * rhs.l2_norm());
+  SolverCG<PVector> cg(control);
+  cg.solve(K, du, rhs, amg);
+  linear_iterations += control.last_step();
+}
+
+// The sparsity follows the active set: ties condense rows into their masters' rows.
+void ContactProblem::Impl::rebuild_pattern() {
+  DynamicSparsityPattern dsp(all);
+  DoFTools::make_sparsity_pattern(dof, dsp, constraints, false);
+  SparsityTools::distribute_sparsity_pattern(dsp, owned, comm, all);
+  K.reinit(owned, owned, dsp, comm);
+}
+
+// Newton for the current active set. Returns iterations, or -1 on failure.
+int ContactProblem::Impl::newton(double load_factor, double& rel_residual) {
+  for (unsigned it = 0; it < s.max_newton_iterations; ++it) {
+    make_constraints();
+    // The active set decides which rows are condensed into which: the matrix pattern
+    // follows it (a pattern made once for all pairs active misses entries after releases).
+    if (it == 0)
+      rebuild_pattern();
+    double res = assemble(load_factor, true);
+    double inhom = 0.0;
+    for (const ContactPair& p : pairs)
+      if (p.active && !p.is_master)
+        inhom = std::max(inhom, std::abs(u[p.master] + p.offset - u[p.slave]));
+    rel_residual = res / load_scale(load_factor);
+    if (!std::isfinite(rel_residual)) // a NaN would pass no test below and loop to the limit
+      throw std::runtime_error("the FEM residual is not finite (" + std::to_string(rel_residual) +
+                               ") at Newton iteration " + std::to_string(it) + " of load factor " +
+                               std::to_string(load_factor) + ": the solve is stopped");
+    if (std::getenv("MSDM_FEM_DEBUG") && rank == 0)
+      std::fprintf(stderr, "newton %u: rel residual %.3e, tie violation %.3e\n", it, rel_residual,
+                   inhom);
+    if (rel_residual < s.newton_tolerance && inhom <= 1e-12 * h_min)
+      return int(it);
+    PVector du(owned, comm);
+    solve_linear(du);
+    ++linear_solves;
+    constraints.distribute(du);
+    // Backtracking on the residual (plastic steps); a constraint-restoring step is taken
+    // whole, since the residual with violated ties is not comparable.
+    const PVector u0 = u_owned;
+    double step = 1.0;
+    u_owned.add(step, du);
+    u = u_owned;
+    if (inhom <= 1e-12 * h_min) {
+      for (int ls = 0; ls < 6; ++ls) {
+        make_constraints();
+        const double trial_res = assemble(load_factor, false);
+        if (trial_res <= res || ls == 5)
+          break;
+        step *= 0.5;
+        u_owned = u0;
+        u_owned.add(step, du);
+        u = u_owned;
+      }
+    }
+  }
+  return -1;
+}
+
+// The internal force of every dof with each hanging node's share handed to its parents, as
+// the condensed equations see it (a raw force at a hanging node belongs to its parents,
+// which may be contact or fixed nodes).
+std::vector<double> ContactProblem::Impl::condensed_internal_force() const {
+  std::vector<double> f(f_int.size());
+  for (types::global_dof_index i = 0; i < f.size(); ++i)
+    f[i] = f_int[i];
+  for (const auto& line : hanging.get_lines()) {
+    for (const auto& [j, c] : line.entries)
+      f[j] += c * f[line.index];
+    f[line.index] = 0.0;
+  }
+  return f;
+}
+
+// Contact forces and gaps from the internal forces; returns whether the set changed.
+bool ContactProblem::Impl::update_active_set() {
+  bool changed = false;
+  const std::vector<double> f = condensed_internal_force();
+  // lambda is a nodal force per unit thickness (N/m) and E * gap has the same unit: a node's
+  // stiffness is of order E (per unit thickness), whatever the mesh size.
+  const double c =
+      s.block_material.lattice_constants ? s.block_material.C11_Pa : s.block_material.E_Pa;
+  for (ContactPair& p : pairs) {
+    loading->measure(p, f[p.slave], u[p.slave], u[p.master]);
+    if (p.is_master)
+      continue;
+    const bool now = p.lambda - c * p.gap > 0.0;
+    changed = changed || now != p.active;
+    p.active = now;
+  }
+  if (std::getenv("MSDM_FEM_DEBUG") && rank == 0) {
+    std::size_t n = 0;
+    for (const ContactPair& p : pairs)
+      n += p.active || p.is_master;
+    std::fprintf(stderr, "active set: %zu of %zu nodes%s\n", n, pairs.size(),
+                 changed ? " (changed)" : "");
+  }
+  return changed;
+}
+
+// L2 projection of the in-plane trace of the strain onto the continuous scalar space.
+void ContactProblem::Impl::project_volumetric_strain() {
+  const PhaseTimer timer{phases.projection};
+  DynamicSparsityPattern dsp(all_s);
+  DoFTools::make_sparsity_pattern(dof_scalar, dsp, hanging_s, false);
+  SparsityTools::distribute_sparsity_pattern(dsp, owned_s, comm, all_s);
+  TrilinosWrappers::SparseMatrix M;
+  M.reinit(owned_s, owned_s, dsp, comm);
+  PVector b(owned_s, comm), x(owned_s, comm);
+  FEValues<2> fv(mapping, fe, quad, update_gradients | update_JxW_values);
+  FEValues<2> fs(mapping, fe_scalar, quad, update_values | update_JxW_values);
+  const unsigned dpc = fe_scalar.n_dofs_per_cell(), nq = quad.size();
+  FullMatrix<double> cm(dpc, dpc);
+  Vector<double> cb(dpc);
+  std::vector<types::global_dof_index> ids(dpc);
+  std::vector<SymmetricTensor<2, 2>> eps(nq);
+  auto cell_s = dof_scalar.begin_active();
+  for (const auto& cell : dof.active_cell_iterators()) {
+    if (cell->is_locally_owned()) {
+      fv.reinit(cell);
+      fs.reinit(cell_s);
+      fv[disp].get_function_symmetric_gradients(u, eps);
+      cm = 0;
+      cb = 0;
+      for (unsigned q = 0; q < nq; ++q)
+        for (unsigned i = 0; i < dpc; ++i) {
+          cb(i) += fs.shape_value(i, q) * trace(eps[q]) * fs.JxW(q);
+          for (unsigned j = 0; j < dpc; ++j)
+            cm(i, j) += fs.shape_value(i, q) * fs.shape_value(j, q) * fs.JxW(q);
+        }
+      cell_s->get_dof_indices(ids);
+      hanging_s.distribute_local_to_global(cm, cb, ids, M, b);
+    }
+    ++cell_s;
+  }
+  M.compress(VectorOperation::add);
+  b.compress(VectorOperation::add);
+  SolverControl control(10000, 1e-14 * b.l2_norm() + 1e-300);
+  SolverCG<PVector> cg(control);
+  TrilinosWrappers::PreconditionJacobi jacobi;
+  jacobi.initialize(M);
+  cg.solve(M, x, b, jacobi);
+  hanging_s.distribute(x);
+  tr_eps_nodal.reinit(owned_s, all_s, comm);
+  tr_eps_nodal = x;
+}
+
+// Kelly's indicator on every cell (each rank computes its own, all get all), then the top
+// fraction refined, with the cells across the grain-block interface kept matching.
+void ContactProblem::Impl::refine_mesh() {
+  Vector<float> mine(tria.n_active_cells()), err(tria.n_active_cells());
+  KellyErrorEstimator<2>::estimate(mapping, dof, face_quad, {}, u, mine);
+  Utilities::MPI::sum(mine, comm, err);
+  GridRefinement::refine_and_coarsen_fixed_number(tria, err, s.adaptive_fraction, 0.0);
+  while (true) {
+    tria.prepare_coarsening_and_refinement();
+    if (!match_interface_flags())
+      break;
+  }
+  tria.execute_coarsening_and_refinement();
+}
+
+// Makes the refine flags of the block's top cells and the grain's bottom cells agree where
+// they face each other (same x extent); returns whether a flag was added.
+bool ContactProblem::Impl::match_interface_flags() {
+  if (!loading->second_body())
+    return false;
+  const double tol = 1e-6 * h_min;
+  std::map<long long, std::vector<Triangulation<2>::active_cell_iterator>> facing;
+  for (const auto& c : tria.active_cell_iterators())
+    for (const unsigned f : c->face_indices())
+      if (c->face(f)->at_boundary() &&
+          (c->face(f)->boundary_id() == kBlockTop || c->face(f)->boundary_id() == kGrainBottom))
+        facing[std::llround(c->face(f)->center()[0] / tol)].push_back(c);
+  bool added = false;
+  for (auto& [x, cells] : facing) {
+    if (cells.size() < 2)
+      continue;
+    const bool any =
+        std::any_of(cells.begin(), cells.end(), [](const auto& c) { return c->refine_flag_set(); });
+    for (auto& c : cells)
+      if (any && !c->refine_flag_set()) {
+        c->set_refine_flag();
+        added = true;
+      }
+  }
+  return added;
+}
+
+// One mesh: load steps, each an active-set loop around Newton (the set is updated from the
+// contact forces and gaps until it no longer changes), then the contact table, the reaction
+// and the projected strain. A load step's plastic states are committed once its set settles.
+SolveReport ContactProblem::Impl::solve_on_mesh() {
+  SolveReport rep;
+  setup_dofs();
+  build_locators();
+  rep.n_dofs = dof.n_dofs();
+  rep.n_cells = tria.n_active_cells();
+  rep.candidate_contacts = pairs.size();
+  rep.converged = true;
+  for (unsigned step = 1; step <= s.load_steps && rep.converged; ++step) {
+    const double lf = double(step) / s.load_steps;
+    bool settled = false;
+    for (unsigned as = 0; as < s.max_active_set_iterations; ++as) {
+      double rel = 0.0;
+      const int its = newton(lf, rel);
+      rep.relative_residual = rel;
+      ++rep.active_set_iterations;
+      if (its < 0) {
+        rep.converged = false;
+        break;
+      }
+      rep.newton_iterations += unsigned(its);
+      if (!update_active_set()) {
+        settled = true;
+        break;
+      }
+    }
+    rep.converged = rep.converged && settled;
+    state = trial; // commit the load step
+  }
+  contact_out.clear();
+  for (const ContactPair& p : pairs) {
+    ContactNode n{p.x, p.lambda * s.thickness_m, p.gap, p.active || p.is_master};
+    rep.active_contacts += n.active ? 1 : 0;
+    rep.contact_force_N += n.force_N;
+    contact_out.push_back(n);
+  }
+  for (std::size_t k = 0; k < contact_out.size(); ++k) { // pairs are sorted by x
+    const double left = k > 0 ? contact_out[k].x_m - contact_out[k - 1].x_m : 0.0;
+    const double right =
+        k + 1 < contact_out.size() ? contact_out[k + 1].x_m - contact_out[k].x_m : 0.0;
+    const double share = 0.5 * (left + right);
+    if (share > 0)
+      contact_out[k].pressure_Pa = contact_out[k].force_N / (share * s.thickness_m);
+  }
+  const std::vector<double> f = condensed_internal_force();
+  for (const auto d : fixed_y)
+    rep.reaction_N += f[d] * s.thickness_m;
+  double alpha = 0.0;
+  for (const auto& cell : dof.active_cell_iterators())
+    if (cell->is_locally_owned())
+      for (unsigned q = 0; q < quad.size(); ++q)
+        alpha = std::max(alpha, state[cell->active_cell_index() * quad.size() + q].alpha);
+  rep.max_plastic_strain = Utilities::MPI::max(alpha, comm);
+  project_volumetric_strain();
+  return rep;
+}
 
 ContactProblem::ContactProblem(const ProblemSetup& setup) : impl_(std::make_unique<Impl>(setup)) {}
 ContactProblem::~ContactProblem() = default;
