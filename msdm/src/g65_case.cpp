@@ -13,6 +13,7 @@
 #include <functional>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 #include <unordered_set>
 
 namespace msdm {
@@ -51,7 +52,9 @@ Material thesis_sand() {
 
 // Keys that may be swept, each read by the same function for a single value and for every
 // item of a sweep array, so the two are validated identically.
-using KeyReader = std::function<void(const TomlReader&, G65Case&, std::string& material)>;
+// The reader is handed the key's name, so the name is written once, in the table below.
+using KeyReader =
+    std::function<void(const TomlReader&, const char* key, G65Case&, std::string& material)>;
 
 struct SweepKey {
   const char* name;
@@ -62,67 +65,66 @@ struct SweepKey {
 const std::vector<SweepKey>& sweep_keys() {
   static const std::vector<SweepKey> keys = {
       {"material", true, true,
-       [](const TomlReader& r, G65Case&, std::string& m) { m = r.string("material"); }},
+       [](const TomlReader& r, const char* key, G65Case&, std::string& m) { m = r.string(key); }},
       {"load_N", true, false,
-       [](const TomlReader& r, G65Case& c, std::string&) {
-         c.load_N = r.number("load_N", c.load_N, Range::positive("normal load of the wheel"));
+       [](const TomlReader& r, const char* key, G65Case& c, std::string&) {
+         c.load_N = r.number(key, c.load_N, Range::positive("normal load of the wheel"));
        }},
       {"relative_load", false, true,
-       [](const TomlReader& r, G65Case& c, std::string&) {
-         c.relative_load = r.number("relative_load", c.relative_load,
+       [](const TomlReader& r, const char* key, G65Case& c, std::string&) {
+         c.relative_load = r.number(key, c.relative_load,
                                     Range::open_closed(0.0, 3.5, "the thesis code's range"));
        }},
       {"speed_m_s", true, false,
-       [](const TomlReader& r, G65Case& c, std::string&) {
-         c.speed_m_s = r.number("speed_m_s", c.speed_m_s,
+       [](const TomlReader& r, const char* key, G65Case& c, std::string&) {
+         c.speed_m_s = r.number(key, c.speed_m_s,
                                 Range::closed(0.01, 100.0, "sliding speed of the wheel rim"));
        }},
       {"seed", true, true,
-       [](const TomlReader& r, G65Case& c, std::string&) {
-         c.seed = std::uint64_t(r.integer("seed", long(c.seed), 0, 1L << 62));
+       [](const TomlReader& r, const char* key, G65Case& c, std::string&) {
+         c.seed = std::uint64_t(r.integer(key, long(c.seed), 0, 1L << 62));
        }},
       {"dt_factor", true, true,
-       [](const TomlReader& r, G65Case& c, std::string&) {
-         c.dt_factor = r.number("dt_factor", c.dt_factor,
+       [](const TomlReader& r, const char* key, G65Case& c, std::string&) {
+         c.dt_factor = r.number(key, c.dt_factor,
                                 Range::open_closed(0.0, 1.0, "multiplies the chosen time step"));
        }},
       {"reinforcement_fraction", true, false,
-       [](const TomlReader& r, G65Case& c, std::string&) {
+       [](const TomlReader& r, const char* key, G65Case& c, std::string&) {
          c.reinforcement_fraction =
-             r.number("reinforcement_fraction", c.reinforcement_fraction,
+             r.number(key, c.reinforcement_fraction,
                       Range::closed(0.0, 0.6, "area fraction of the particles"));
        }},
       {"reinforcement_sites", true, false,
-       [](const TomlReader& r, G65Case& c, std::string&) {
-         c.reinforcement_sites = int(r.integer("reinforcement_sites", c.reinforcement_sites, 1, 100,
-                                               "particle edge in sites"));
+       [](const TomlReader& r, const char* key, G65Case& c, std::string&) {
+         c.reinforcement_sites =
+             int(r.integer(key, c.reinforcement_sites, 1, 100, "particle edge in sites"));
        }},
       {"interface_strength_Pa", true, false,
-       [](const TomlReader& r, G65Case& c, std::string&) {
+       [](const TomlReader& r, const char* key, G65Case& c, std::string&) {
          const double none = -1.0;
-         const double v = r.number("interface_strength_Pa", none,
-                                   Range::closed(-1.0, 1e12, "-1: no interface criterion"));
+         const double v =
+             r.number(key, none, Range::closed(-1.0, 1e12, "-1: no interface criterion"));
          if (v != none && v <= 0.0)
-           r.fail("interface_strength_Pa", fmt::format("{:g}", v),
-                  "an interface strength is > 0 Pa (or -1: none)");
+           r.fail(key, fmt::format("{:g}", v), "an interface strength is > 0 Pa (or -1: none)");
          c.lattice.interface_strength_Pa = v == none ? kNever : v;
        }},
       {"mass_scale", true, false,
-       [](const TomlReader& r, G65Case& c, std::string&) {
-         c.lattice.mass_scale = r.number("mass_scale", c.lattice.mass_scale,
+       [](const TomlReader& r, const char* key, G65Case& c, std::string&) {
+         c.lattice.mass_scale = r.number(key, c.lattice.mass_scale,
                                          Range::closed(1e-6, 1e12, "factor on every site mass"));
        }},
       {"boundary", true, false,
-       [](const TomlReader& r, G65Case& c, std::string&) {
+       [](const TomlReader& r, const char* key, G65Case& c, std::string&) {
          const bool absorbing =
-             r.choice("boundary", c.boundary == SpecimenBoundary::absorbing ? "absorbing" : "fixed",
+             r.choice(key, c.boundary == SpecimenBoundary::absorbing ? "absorbing" : "fixed",
                       {"fixed", "absorbing"}) == "absorbing";
          c.boundary = absorbing ? SpecimenBoundary::absorbing : SpecimenBoundary::fixed;
          c.absorbing_layer_sites = absorbing ? AbsorbingLayerShape{}.sites : 0;
        }},
       {"refine", true, false,
-       [](const TomlReader& r, G65Case& c, std::string&) {
-         c.refine = int(r.integer("refine", c.refine, 1, 8, "lattice spacing divided by it"));
+       [](const TomlReader& r, const char* key, G65Case& c, std::string&) {
+         c.refine = int(r.integer(key, c.refine, 1, 8, "lattice spacing divided by it"));
        }},
   };
   return keys;
@@ -133,6 +135,14 @@ const SweepKey* find_key(const std::string& name) {
     if (name == k.name)
       return &k;
   return nullptr;
+}
+
+// A sweepable key read as a single value; a name not in the table is a programming error.
+void read_key(const char* name, const TomlReader& r, G65Case& c, std::string& material) {
+  const SweepKey* k = find_key(name);
+  if (!k)
+    throw std::logic_error(std::string("g65 case: '") + name + "' is not in sweep_keys()");
+  k->read(r, k->name, c, material);
 }
 
 void read_physical(const TomlReader& root, G65Case& c, std::string& material) {
@@ -147,15 +157,15 @@ void read_physical(const TomlReader& root, G65Case& c, std::string& material) {
   TomlReader sp = root.table("specimen", true);
   sp.allow({"material", "nx", "ny", "boundary", "reinforcement", "reinforcement_fraction",
             "reinforcement_sites", "microstructure_seed", "interface_strength_Pa"});
-  sweep_keys()[0].read(sp, c, material);
+  read_key("material", sp, c, material);
   c.nx = int(sp.integer("nx", 109, 8, 100000));
   c.ny = int(sp.integer("ny", 57, 4, 100000));
-  find_key("boundary")->read(sp, c, material);
+  read_key("boundary", sp, c, material);
   c.reinforcement.name = sp.string("reinforcement", "");
-  find_key("reinforcement_fraction")->read(sp, c, material);
-  find_key("reinforcement_sites")->read(sp, c, material);
+  read_key("reinforcement_fraction", sp, c, material);
+  read_key("reinforcement_sites", sp, c, material);
   if (sp.has("interface_strength_Pa"))
-    find_key("interface_strength_Pa")->read(sp, c, material);
+    read_key("interface_strength_Pa", sp, c, material);
   c.microstructure_seed = sp.integer("microstructure_seed", -1, -1, 1L << 62, "-1: the run seed");
   if (c.reinforcement_fraction > 0.0 && c.reinforcement.name.empty())
     sp.fail("reinforcement_fraction", fmt::format("{:g}", c.reinforcement_fraction),
@@ -174,8 +184,8 @@ void read_physical(const TomlReader& root, G65Case& c, std::string& material) {
   c.wheel_radius_m = w.number("radius_m", c.wheel_radius_m, Range::closed(1e-3, 10.0));
   c.wheel_width_m = w.number("width_m", c.wheel_width_m, Range::closed(1e-4, 1.0));
   c.rubber_E_Pa = w.number("rubber_E_Pa", c.rubber_E_Pa, Range::closed(1e5, 1e9));
-  find_key("load_N")->read(w, c, material);
-  find_key("speed_m_s")->read(w, c, material);
+  read_key("load_N", w, c, material);
+  read_key("speed_m_s", w, c, material);
   c.load_sharing = w.number("load_sharing", c.load_sharing,
                             Range::closed(1e-3, 1e9, "grain footprints of pressure per grain"));
   const std::string depth =
@@ -217,12 +227,12 @@ void read_thesis(const TomlReader& root, G65Case& c, std::string& material) {
 
   TomlReader sp = root.table("specimen", true);
   sp.allow({"material", "nx", "ny"});
-  sweep_keys()[0].read(sp, c, material);
+  read_key("material", sp, c, material);
   c.nx = int(sp.integer("nx", 109, 8, 100000));
   c.ny = int(sp.integer("ny", 57, 4, 100000));
   TomlReader w = root.table("wheel", false);
   w.allow({"relative_load"});
-  find_key("relative_load")->read(w, c, material);
+  read_key("relative_load", w, c, material);
 }
 
 // The replica of the thesis's program: its set-up is fixed (109 x 57 sites, 3 x 3 grains, its
@@ -241,10 +251,10 @@ void read_thesis_code(const TomlReader& root, G65Case& c, std::string& material)
   c.remove_above_surface = true;
   TomlReader sp = root.table("specimen", true);
   sp.allow({"material"});
-  sweep_keys()[0].read(sp, c, material);
+  read_key("material", sp, c, material);
   TomlReader w = root.table("wheel", false);
   w.allow({"relative_load"});
-  find_key("relative_load")->read(w, c, material);
+  read_key("relative_load", w, c, material);
 
   TomlReader q = root.table("thesis_code", false);
   const std::vector<SwitchInfo>& info = thesis_code_switch_info();
@@ -296,8 +306,8 @@ void read_common(const TomlReader& root, G65Case& c) {
   }
   c.dt_safety = run.number("dt_safety", c.dt_safety, Range::open_closed(0.0, 1.0));
   std::string unused;
-  find_key("dt_factor")->read(run, c, unused);
-  find_key("seed")->read(run, c, unused);
+  read_key("dt_factor", run, c, unused);
+  read_key("seed", run, c, unused);
   c.max_steps_per_pass =
       std::size_t(run.integer("max_steps_per_pass", long(c.max_steps_per_pass), 1, 1L << 40));
 
@@ -568,7 +578,7 @@ G65File read_g65_impl(const std::string& path, const std::vector<CaseOverride>& 
     }
     for (std::size_t a = 0; a < axes.size(); ++a) {
       const TomlReader::ArrayItem& item = axes[a].items[idx[a]];
-      axes[a].key->read(sw.item_reader(item), run.c, mat);
+      axes[a].key->read(sw.item_reader(item), axes[a].key->name, run.c, mat);
       run.values.emplace_back(axes[a].key->name, value_text(item.table));
     }
     finalize(run.c, table, root.table("specimen", true), mat);

@@ -352,6 +352,18 @@ std::vector<SweepRow> run_sweep(const G65File& f, const fs::path& out, const Sui
   return read_sweep_table(out / "sweep.csv");
 }
 
+SweepRow read_run_row(const SweepRun& run, const fs::path& run_folder) {
+  const fs::path p = run_folder / "summary.json";
+  const json summary = fs::exists(p) ? json::parse(read_text(p)) : json();
+  // A run on its own is its sweep's largest loss, as write_sweep_table has it for one run.
+  const double own = summary.is_null() ? 0.0 : summary["wear"]["volume_loss_mm3"].get<double>();
+  const RowSource src{run, summary, own};
+  std::vector<std::string> cells;
+  for (const ColumnDef& d : column_defs())
+    cells.push_back(d.cell(src));
+  return SweepRow(p.string(), std::move(cells));
+}
+
 void write_sweep_table(const G65File& f, const fs::path& out) {
   std::vector<json> summaries;
   double reference = 0.0;

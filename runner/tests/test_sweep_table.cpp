@@ -145,6 +145,25 @@ TEST(SweepTable, WrittenAndReadBackCellByCell) {
   EXPECT_THROW((void)done.text("volume_loss_mm3"), std::logic_error);
 }
 
+// One run's folder read on its own (the figures' movie run has no sweep.csv): the same cells
+// as its row in the sweep's table, relative to itself.
+TEST(SweepTable, OneRunsFolderReadsAsItsRow) {
+  const fs::path dir = fresh_dir("one_run");
+  const G65File f = two_load_sweep(dir);
+  const fs::path run0 = dir / "out" / "runs" / f.runs[0].name;
+  write(run0 / "summary.json", finished_summary().dump());
+  write_sweep_table(f, dir / "out");
+  const std::vector<SweepRow> rows = read_sweep_table(dir / "out" / "sweep.csv");
+  const SweepRow one = read_run_row(f.runs[0], run0);
+  for (const SweepColumn& c : sweep_columns())
+    EXPECT_EQ(one.text(c.name), rows[0].text(c.name)) << c.name;
+  EXPECT_DOUBLE_EQ(one.number("worn_sites"), 12.0);
+  EXPECT_DOUBLE_EQ(one.number("mean_sand_damage_pct"), 44.5);
+  const SweepRow missing = read_run_row(f.runs[1], dir / "out" / "runs" / f.runs[1].name);
+  EXPECT_FALSE(missing.finished());
+  EXPECT_EQ(missing.text("volume_loss"), "");
+}
+
 // The rate's standard uncertainty: summary.json's u_stat, or for a summary written before it
 // was, the 95 % half-width over t(0.975, batches - 1) (here t(4) = 2.776445).
 TEST(SweepTable, RateUncertaintyFromTheSummaryOrItsInterval) {

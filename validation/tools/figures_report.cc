@@ -11,6 +11,7 @@
 #include "msdm_reports/output_folder.hpp"
 #include "msdm_reports/summary_header.hpp"
 #include "msdm_runner/run_g65.hpp"
+#include "msdm_runner/sweep_table.hpp"
 #include "msdm_validation/strain_blocks.hpp"
 #include "msdm_validation/strain_suite.hpp"
 #include "msdm_validation/wear_suite.hpp"
@@ -429,13 +430,11 @@ void pass_movie(const FigureSpec& f, bool draw, FigureResult& res, const fs::pat
   res.csv = "fig" + f.id + ".csv";
   reports::write_text_atomically(out / res.csv, csv);
   res.extra = fmt::format("{}/pass{}.pvd", folder, c.movie_pass);
-  std::ifstream in(ro.out / "summary.json");
-  const nlohmann::json sj = nlohmann::json::parse(in);
+  const runner::SweepRow row = runner::read_run_row(file.runs.front(), ro.out);
   res.got = fmt::format("pass {} of {} on {} at {:g} N: {} frames in {} (ParaView: open it, colour "
                         "by body, press play); whole run: {} sites worn, sand damage {:.1f} %",
                         c.movie_pass, c.grains, c.specimen.name, c.load_N, frames.size(), res.extra,
-                        sj["wear"]["worn_sites"].get<std::size_t>(),
-                        sj["wear"]["mean_sand_damage_pct"].get<double>());
+                        row.number("worn_sites"), row.number("mean_sand_damage_pct"));
   if (draw) {
     res.png = "fig" + f.id + ".png";
     reports::render_frame_strip(out / res.png, f.title, pick, captions);

@@ -1,12 +1,8 @@
 // msdm-validate: MSDM against the FEM reference and the thesis's findings, with gates CI can
-// trust. Its commands (each --help says more):
-//   suite    [--suite FILE] [--gates FILE] --out DIR    strain fields against the FEM
-//   compare  CASE [--constants lattice|material|both] --out DIR
-//   wear     [--suite FILE] [--gates FILE] --out DIR    the wear findings, with uncertainty
-//   ladder   [--ladder FILE] --out DIR                  thesis program -> physical model
-//   figures  [IDS...] [--suite FILE] --out DIR          the thesis's figures
-//   summary  REPORT                                     a wear report's verdict table
-//   schema   FILE [--check WRITTEN]                     a report file's declaration
+// trust. Commands (each --help says more): suite and compare (strain fields against the FEM),
+// wear (the wear findings, with uncertainty), ladder (thesis program -> physical model),
+// figures (the thesis's figures), summary (a wear report's verdict table) and schema (a report
+// file's declaration).
 // Exit codes: 0 all gates pass (goals may be unmet), 1 a regression gate failed or a metric
 // named by a gate is missing, 2 bad input (nothing written).
 
@@ -142,17 +138,9 @@ int main(int argc, char** argv) {
       fmt::print("{}", wear_verdict_table(report_folder));
       return 0;
     }
-    if (*figures) {
-      const FigureSuiteSpec spec = read_figure_suite(figures_file);
-      FigureOptions fo;
-      fo.out = out;
-      fo.gallery = gallery;
-      fo.only = figure_ids;
-      fo.jobs = jobs;
-      fo.resume = resume;
-      fo.quiet = g_quiet;
-      return run_figures(spec, fo);
-    }
+    if (*figures)
+      return run_figures(read_figure_suite(figures_file),
+                         {out, gallery, figure_ids, jobs, resume, g_quiet});
     if (*ladder)
       return run_ladder_command(ladder_file, {out.string(), jobs, resume, g_quiet});
     if (*wear)

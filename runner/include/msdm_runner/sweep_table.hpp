@@ -67,6 +67,11 @@ struct SuiteRunOptions {
 std::vector<SweepRow> run_sweep(const G65File& f, const std::filesystem::path& out,
                                 const SuiteRunOptions& o, const std::string& what);
 
+// One run's row, from its own folder (the summary.json a run without a sweep writes at the top
+// of --out): the declared columns, as write_sweep_table gives a sweep of this run alone. A run that
+// has not finished has status "not run".
+SweepRow read_run_row(const SweepRun& run, const std::filesystem::path& run_folder);
+
 // Writes out/sweep.csv from the runs' own summaries (out/runs/<name>/summary.json), so a resumed
 // or MPI-split sweep writes the same table as a straight one. Runs without a summary are rows
 // with status "not run".
