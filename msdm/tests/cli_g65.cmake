@@ -86,7 +86,14 @@ endif()
 # 2. A sweep straight through, and the same sweep interrupted and resumed. Enough grains that
 # the sweep takes a few seconds, so the interrupt after one second lands inside it.
 file(WRITE ${OUT}/sweep.toml "${head}[sand]\ngrains = 30\n[sweep]\nseed = [1, 2, 3]\n")
-run_ok(${MSDM} run ${OUT}/sweep.toml --out ${OUT}/straight --jobs 1 --quiet)
+run_ok(${MSDM} --threads 1 run ${OUT}/sweep.toml --out ${OUT}/straight --jobs 1 --quiet)
+# --threads reaches the sweep's worker (OpenMP's thread count is per thread: a worker started
+# without it ran on every core).
+file(READ ${OUT}/straight/runs/seed-2/summary.json js)
+string(JSON threads GET "${js}" threads)
+if(NOT threads EQUAL 1)
+  message(FATAL_ERROR "msdm --threads 1 run SWEEP --jobs 1: a run used ${threads} threads")
+endif()
 # 30 passes: the rate on the first 6, 12, 18, 24 passes and on all 30, the last the run's rate.
 file(READ ${OUT}/straight/runs/seed-1/summary.json js)
 string(JSON nby LENGTH "${js}" wear_rate by_passes)

@@ -501,9 +501,11 @@ int run_g65(const G65File& f, const G65RunOptions& opt) {
   std::atomic<std::size_t> finished{0};
   std::mutex print_mutex;
   std::exception_ptr error;
+  // OpenMP's thread count is per thread: a std::thread starts with the default, not the one
+  // --threads set on this thread, so a single worker is handed it explicitly.
+  const int threads_per_run = jobs > 1 ? 1 : max_threads();
   auto worker = [&] {
-    if (jobs > 1)
-      omp_set_num_threads(1);
+    omp_set_num_threads(threads_per_run);
     while (!g_stop.load()) {
       const std::size_t k = next.fetch_add(1);
       if (k >= mine.size())
