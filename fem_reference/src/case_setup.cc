@@ -10,7 +10,7 @@ namespace msdm::fem {
 namespace {
 
 ElasticPlasticMaterial fem_material(const PressedSandCase& c, const Material& m) {
-  if (c.fem.constants == "lattice") {
+  if (c.fem.constants == FemConstants::lattice) {
     const ElasticConstants k = measure_constants(c.lattice, m);
     if (!(k.C44_Pa > 1e-9 * k.C11_Pa))
       throw NoContinuumForLattice(
@@ -41,28 +41,28 @@ ProblemSetup setup_from_case(const PressedSandCase& c) {
   s.force_N = c.force_N;
   s.centre_x_m = 0.0;
   const double half_span = 0.5 * (c.grain_n - 1) * l0; // from the first to the last grain site
-  if (c.fem.loading == "grain") {
+  if (c.fem.loading == FemLoading::grain) {
     s.loading = Loading::grain;
     s.grain = MeshedRect::uniform(-half_span, c.ny * l0, 2 * half_span, (c.grain_n - 1) * l0,
                                   unsigned(c.grain_n - 1) * r, unsigned(c.grain_n - 1) * r);
     s.grain_material = fem_material(c, c.grain_material);
     s.grain_gap_m = l0; // msdm's sites touch at distance l0
     s.grain_guided = c.grain_guided;
-  } else if (c.fem.loading == "punch") {
+  } else if (c.fem.loading == FemLoading::punch) {
     s.loading = Loading::punch;
     s.half_width_m = half_span;
   } else {
     s.loading = Loading::patch;
     s.half_width_m = half_span;
-    s.elliptical = c.fem.patch_profile == "elliptical";
+    s.elliptical = c.fem.patch_profile == PatchProfile::elliptical;
   }
   s.load_steps = unsigned(c.fem.load_steps);
   s.newton_tolerance = c.fem.newton_tolerance;
   s.max_newton_iterations = unsigned(c.fem.max_newton_iterations);
   s.max_active_set_iterations = unsigned(c.fem.max_active_set_iterations);
-  s.linear_solver = c.fem.linear_solver == "direct" ? LinearSolver::direct
-                    : c.fem.linear_solver == "amg"  ? LinearSolver::amg
-                                                    : LinearSolver::automatic;
+  s.linear_solver = c.fem.linear_solver == FemSolver::direct ? LinearSolver::direct
+                    : c.fem.linear_solver == FemSolver::amg  ? LinearSolver::amg
+                                                             : LinearSolver::automatic;
   s.adaptive_cycles = unsigned(c.fem.adaptive_cycles);
   s.adaptive_fraction = c.fem.adaptive_fraction;
   return s;

@@ -285,7 +285,7 @@ TEST(ElasticGrain, BalancesForcesAndAStiffGrainActsLikeARigidPunch) {
 TEST(CaseSetup, VonNeumannLatticeConstantsAreRefused) {
   msdm::CaseFile cf =
       msdm::read_case(std::string(MSDM_SOURCE_DIR) + "/cases/pressed_sand_von_neumann.toml");
-  cf.pressed_sand.fem.constants = "lattice";
+  cf.pressed_sand.fem.constants = FemConstants::lattice;
   try {
     setup_from_case(cf.pressed_sand);
     FAIL() << "accepted";

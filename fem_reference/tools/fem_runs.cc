@@ -21,15 +21,15 @@ namespace msdm::fem {
 
 void Overrides::apply(FemSpec& f) const {
   if (!loading.empty())
-    f.loading = loading;
+    f.loading = fem_choice<FemLoading>(loading);
   if (degree)
     f.degree = degree;
   if (refine)
     f.refine = refine;
   if (!constants.empty())
-    f.constants = constants;
+    f.constants = fem_choice<FemConstants>(constants);
   if (!solver.empty())
-    f.linear_solver = solver;
+    f.linear_solver = fem_choice<FemSolver>(solver);
   if (adaptive_cycles >= 0)
     f.adaptive_cycles = adaptive_cycles;
 }
@@ -106,10 +106,10 @@ SolvedCase solve_and_write(const PressedSandCase& c, MPI_Comm comm, const fs::pa
   });
   nlohmann::json summary = {{"case_file", c.file},
                             {"fem",
-                             {{"loading", c.fem.loading},
+                             {{"loading", to_string(c.fem.loading)},
                               {"degree", c.fem.degree},
                               {"refine", c.fem.refine},
-                              {"constants", c.fem.constants},
+                              {"constants", to_string(c.fem.constants)},
                               {"adaptive_cycles", c.fem.adaptive_cycles},
                               {"adaptive_fraction", c.fem.adaptive_fraction},
                               {"plane", setup.plane == Plane::stress ? "stress" : "strain"}}},
@@ -140,9 +140,9 @@ std::string solver_line(const PressedSandCase& c, const SolveReport& rep) {
   return fmt::format(
       "{} loading, Q{}, refine {}{}, {} constants: {} dofs on {} rank{}, {} Newton / {} "
       "active-set iterations, {}{}, {:.2f} s, {}",
-      c.fem.loading, c.fem.degree, c.fem.refine,
+      to_string(c.fem.loading), c.fem.degree, c.fem.refine,
       c.fem.adaptive_cycles ? fmt::format(" + {} adaptive cycles", c.fem.adaptive_cycles) : "",
-      c.fem.constants, rep.n_dofs, rep.mpi_ranks, rep.mpi_ranks == 1 ? "" : "s",
+      to_string(c.fem.constants), rep.n_dofs, rep.mpi_ranks, rep.mpi_ranks == 1 ? "" : "s",
       rep.newton_iterations, rep.active_set_iterations, rep.linear_solver,
       rep.linear_iterations ? fmt::format(" ({} CG iterations)", rep.linear_iterations) : "",
       rep.seconds, rep.converged ? "converged" : "NOT converged");

@@ -12,7 +12,8 @@
 
 namespace msdm::fem {
 
-// Command-line options that override the case's [fem] section (empty / 0 / -1: not given).
+// Command-line options that override the case's [fem] section (empty / 0 / -1: not given); the
+// names are the case file's, checked by the command line and parsed by apply().
 struct Overrides {
   std::string loading, constants, solver;
   int degree = 0, refine = 0, adaptive_cycles = -1;

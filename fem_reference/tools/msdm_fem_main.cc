@@ -28,6 +28,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The case file's names of a [fem] choice, for the command line's check.
+template <class Choice> std::vector<std::string> names_of() {
+  const std::vector<const char*>& n = msdm::fem_choice_names<Choice>();
+  return {n.begin(), n.end()};
+}
+
 std::vector<double> parse_positions(const std::string& text) {
   std::vector<double> out;
   std::stringstream in(text);
@@ -81,15 +87,15 @@ int main(int argc, char** argv) {
                      "a summary.json or fem.vtu: hold this written file against the declaration "
                      "instead (exit 1 and one line per key or array that differs)");
   app.add_option("--loading", o.loading, "override fem.loading")
-      ->check(CLI::IsMember({"grain", "punch", "patch"}));
+      ->check(CLI::IsMember(names_of<msdm::FemLoading>()));
   app.add_option("--degree", o.degree, "override fem.degree (1: Q1, 2: Q2)")
       ->check(CLI::Range(1, 2));
   app.add_option("--refine", o.refine, "override fem.refine (elements per lattice spacing)")
       ->check(CLI::Range(1, 32));
   app.add_option("--constants", o.constants, "override fem.constants")
-      ->check(CLI::IsMember({"material", "lattice"}));
+      ->check(CLI::IsMember(names_of<msdm::FemConstants>()));
   app.add_option("--linear-solver", o.solver, "override fem.linear_solver")
-      ->check(CLI::IsMember({"auto", "direct", "amg"}));
+      ->check(CLI::IsMember(names_of<msdm::FemSolver>()));
   app.add_option("--adaptive-cycles", o.adaptive_cycles,
                  "override fem.adaptive_cycles (Kelly refinement cycles after the first solve)")
       ->check(CLI::Range(0, 10));

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <sstream>
+#include <stdexcept>
 
 namespace msdm {
 
@@ -143,6 +144,13 @@ void read_solver(const TomlReader& root, PressedSandCase& c) {
   }
 }
 
+// A [fem] choice read by its names.
+template <class Choice>
+Choice read_fem_choice(const TomlReader& r, const char* key, Choice fallback) {
+  const std::vector<const char*>& names = fem_choice_names<Choice>();
+  return fem_choice<Choice>(r.choice(key, to_string(fallback), names));
+}
+
 void read_fem(const TomlReader& root, FemSpec& f) {
   TomlReader r = root.table("fem", false);
   r.allow({"degree", "refine", "loading", "patch_profile", "constants", "load_steps",
@@ -150,14 +158,14 @@ void read_fem(const TomlReader& root, FemSpec& f) {
            "linear_solver", "adaptive_cycles", "adaptive_fraction"});
   f.degree = int(r.integer("degree", 1, 1, 2, "Q1 or Q2 elements"));
   f.refine = int(r.integer("refine", 1, 1, 32, "elements per lattice spacing"));
-  f.loading = r.choice("loading", "grain", {"grain", "punch", "patch"});
-  f.patch_profile = r.choice("patch_profile", "uniform", {"uniform", "elliptical"});
-  f.constants = r.choice("constants", "material", {"material", "lattice"});
+  f.loading = read_fem_choice(r, "loading", FemLoading::grain);
+  f.patch_profile = read_fem_choice(r, "patch_profile", PatchProfile::uniform);
+  f.constants = read_fem_choice(r, "constants", FemConstants::material);
   f.load_steps = int(r.integer("load_steps", 1, 1, 10000));
   f.newton_tolerance = r.number("newton_tolerance", 1e-10, Range::open(0.0, 1e-2));
   f.max_newton_iterations = int(r.integer("max_newton_iterations", 50, 1, 10000));
   f.max_active_set_iterations = int(r.integer("max_active_set_iterations", 50, 1, 10000));
-  f.linear_solver = r.choice("linear_solver", "auto", {"auto", "direct", "amg"});
+  f.linear_solver = read_fem_choice(r, "linear_solver", FemSolver::automatic);
   f.adaptive_cycles = int(r.integer("adaptive_cycles", 0, 0, 10, "refinement cycles"));
   f.adaptive_fraction = r.number("adaptive_fraction", 0.2, Range::open_closed(0.0, 1.0));
 }
@@ -237,5 +245,50 @@ std::string resolved_case_toml(const std::string& path) {
   os << toml::toml_formatter{*resolved};
   return os.str() + "\n";
 }
+
+template <> const std::vector<const char*>& fem_choice_names<FemLoading>() {
+  static const std::vector<const char*> names{"grain", "punch", "patch"};
+  return names;
+}
+template <> const std::vector<const char*>& fem_choice_names<PatchProfile>() {
+  static const std::vector<const char*> names{"uniform", "elliptical"};
+  return names;
+}
+template <> const std::vector<const char*>& fem_choice_names<FemConstants>() {
+  static const std::vector<const char*> names{"material", "lattice"};
+  return names;
+}
+template <> const std::vector<const char*>& fem_choice_names<FemSolver>() {
+  static const std::vector<const char*> names{"auto", "direct", "amg"};
+  return names;
+}
+
+const char* to_string(FemLoading c) {
+  return fem_choice_names<FemLoading>().at(std::size_t(c));
+}
+const char* to_string(PatchProfile c) {
+  return fem_choice_names<PatchProfile>().at(std::size_t(c));
+}
+const char* to_string(FemConstants c) {
+  return fem_choice_names<FemConstants>().at(std::size_t(c));
+}
+const char* to_string(FemSolver c) {
+  return fem_choice_names<FemSolver>().at(std::size_t(c));
+}
+
+template <class Choice> Choice fem_choice(const std::string& name) {
+  const std::vector<const char*>& names = fem_choice_names<Choice>();
+  std::string list;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (name == names[k])
+      return Choice(k);
+    list += (list.empty() ? "" : ", ") + std::string(names[k]);
+  }
+  throw std::invalid_argument("'" + name + "' is not one of " + list);
+}
+template FemLoading fem_choice<FemLoading>(const std::string&);
+template PatchProfile fem_choice<PatchProfile>(const std::string&);
+template FemConstants fem_choice<FemConstants>(const std::string&);
+template FemSolver fem_choice<FemSolver>(const std::string&);
 
 } // namespace msdm

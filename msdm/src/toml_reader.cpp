@@ -177,6 +177,11 @@ std::string TomlReader::string(const char* key, const std::string& fallback) con
 
 std::string TomlReader::choice(const char* key, const std::string& fallback,
                                std::initializer_list<const char*> allowed) const {
+  return choice(key, fallback, std::vector<const char*>(allowed));
+}
+
+std::string TomlReader::choice(const char* key, const std::string& fallback,
+                               const std::vector<const char*>& allowed) const {
   const std::string v = string(key, fallback);
   std::string list;
   for (const char* a : allowed) {

@@ -207,6 +207,34 @@ TEST_F(CaseErrors, FemSectionIsValidatedToo) {
   EXPECT_NE(m.find("key 'fem.mesh' = (unknown key)"), std::string::npos) << m;
 }
 
+// The [fem] choices are enums named once: every name reads back as its choice, and the
+// case file's values are read into them (the reader's error lists the same names).
+template <class Choice> void expect_names_round_trip(std::size_t n) {
+  const std::vector<const char*>& names = fem_choice_names<Choice>();
+  ASSERT_EQ(names.size(), n);
+  for (std::size_t k = 0; k < n; ++k) {
+    EXPECT_EQ(fem_choice<Choice>(names[k]), Choice(k)) << names[k];
+    EXPECT_STREQ(to_string(Choice(k)), names[k]);
+  }
+  EXPECT_THROW((void)fem_choice<Choice>("hammer"), std::invalid_argument);
+}
+
+TEST_F(CaseErrors, FemChoicesAreNamedOnceAndReadIntoEnums) {
+  expect_names_round_trip<FemLoading>(3);
+  expect_names_round_trip<PatchProfile>(2);
+  expect_names_round_trip<FemConstants>(2);
+  expect_names_round_trip<FemSolver>(3);
+  EXPECT_STREQ(to_string(FemSolver::automatic), "auto");
+  const CaseFile c =
+      read_case(write("case.toml", variant("", "[fem]\nloading = \"patch\"\npatch_profile = "
+                                               "\"elliptical\"\nconstants = \"lattice\"\n"
+                                               "linear_solver = \"amg\"")));
+  EXPECT_EQ(c.pressed_sand.fem.loading, FemLoading::patch);
+  EXPECT_EQ(c.pressed_sand.fem.patch_profile, PatchProfile::elliptical);
+  EXPECT_EQ(c.pressed_sand.fem.constants, FemConstants::lattice);
+  EXPECT_EQ(c.pressed_sand.fem.linear_solver, FemSolver::amg);
+}
+
 TEST_F(CaseErrors, SyntaxError) {
   const std::string m = error_of(variant("nx = 20", "nx = = 20"));
   EXPECT_NE(m.find("case.toml:7: key '(syntax)'"), std::string::npos) << m;

@@ -18,8 +18,8 @@ namespace msdm::validation {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-std::string role(const std::string& constants) {
-  return constants == "lattice" ? "verification" : "validation";
+std::string role(FemConstants constants) {
+  return constants == FemConstants::lattice ? "verification" : "validation";
 }
 
 SuiteSpec read_suite(const std::string& path) {
@@ -30,7 +30,7 @@ SuiteSpec read_suite(const std::string& path) {
   const fs::path dir = fs::path(path).parent_path();
   auto resolve = [&](const std::string& p) { return (dir / p).lexically_normal().string(); };
   auto constants_of = [&](const TomlReader& r, const toml::table& t) {
-    std::vector<std::string> out;
+    std::vector<FemConstants> out;
     const toml::array* a = t["constants"].as_array();
     if (!a)
       r.fail("constants", "(missing)", "an array of \"lattice\" and/or \"material\"");
@@ -38,7 +38,7 @@ SuiteSpec read_suite(const std::string& path) {
       auto s = v.value<std::string>();
       if (!s || (*s != "lattice" && *s != "material"))
         r.fail("constants", "(array)", "each entry must be \"lattice\" or \"material\"");
-      out.push_back(*s);
+      out.push_back(fem_choice<FemConstants>(*s));
     }
     return out;
   };
@@ -63,7 +63,8 @@ SuiteSpec read_suite(const std::string& path) {
     spec.has_convergence = true;
     spec.convergence = {r.string("name"),
                         resolve(r.string("case")),
-                        {r.choice("constants", "lattice", {"lattice", "material"})}};
+                        {fem_choice<FemConstants>(
+                            r.choice("constants", "lattice", fem_choice_names<FemConstants>()))}};
     spec.refine.clear();
     const toml::array* a = t["refine"].as_array();
     if (!a || a->size() < 3)
@@ -292,7 +293,7 @@ void solve_and_compare(Comparison& c, const fem::ProblemSetup& setup, Progress p
 } // namespace
 
 Comparison run_comparison(const std::string& name, const std::string& case_file,
-                          const std::string& constants, Progress progress) {
+                          FemConstants constants, Progress progress) {
   Comparison c;
   c.name = name;
   c.constants = constants;
@@ -308,7 +309,7 @@ Comparison run_comparison(const std::string& name, const std::string& case_file,
 }
 
 Comparison run_dynamic_snapshot(const std::string& name, const std::string& g65_case_file,
-                                const std::string& constants, Progress progress) {
+                                FemConstants constants, Progress progress) {
   Comparison c;
   c.name = name;
   c.constants = constants;

@@ -318,7 +318,7 @@ void strain_maps(const FigureSpec& f, bool draw, FigureResult& res, const fs::pa
                  const FigureOptions& opt) {
   const Progress show = [](const std::string& w) { fmt::print("  {}\n", w); };
   const Comparison c =
-      run_comparison("fig" + f.id, f.case_file, "material", opt.quiet ? nullptr : show);
+      run_comparison("fig" + f.id, f.case_file, FemConstants::material, opt.quiet ? nullptr : show);
   const reports::FieldBlock b = strain_block("fig" + f.id, c.msdm, c.fem, c.whole, c.window);
   std::string csv = reports::csv_header(strain_map_columns());
   for (std::size_t k = 0; k < c.msdm.at.size(); ++k)

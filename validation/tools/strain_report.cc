@@ -163,7 +163,7 @@ int write_strain_report(const StrainReport& rep, const fs::path& out, const std:
       const std::string f = fmt::format("map_{}_{}.png", c.name, role(c.constants));
       render_block(out / f,
                    fmt::format("{} ({}, FEM with {} constants): window rel. L2 {:.1f} %", c.name,
-                               role(c.constants), c.constants, 100 * c.window.rel_l2),
+                               role(c.constants), to_string(c.constants), 100 * c.window.rel_l2),
                    blocks[k]);
       pictures.push_back(f);
     }
@@ -194,7 +194,7 @@ int write_strain_report(const StrainReport& rep, const fs::path& out, const std:
   for (const Comparison& c : rep.comparisons)
     j["comparisons"].push_back({{"name", c.name},
                                 {"role", role(c.constants)},
-                                {"fem_constants", c.constants},
+                                {"fem_constants", to_string(c.constants)},
                                 {"case_file", c.case_file},
                                 {"whole", metrics_json(c.whole)},
                                 {"window", metrics_json(c.window)},
@@ -212,7 +212,7 @@ int write_strain_report(const StrainReport& rep, const fs::path& out, const std:
                         {"whole", metrics_json(s.whole[k])}});
     j["convergence"] = {{"name", s.name},
                         {"case_file", s.case_file},
-                        {"fem_constants", s.constants},
+                        {"fem_constants", to_string(s.constants)},
                         {"fem_refine", s.fem_refine},
                         {"fem_dofs", s.fem_dofs},
                         {"levels", levels},
@@ -338,7 +338,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 // One comparison into the report; a lattice without a continuum counterpart for these constants
 // (fem::NoContinuumForLattice, a typed reason) is a note.
 void add_comparison(StrainReport& rep, const std::string& name, const std::string& file,
-                    const std::string& constants, Progress progress) {
+                    FemConstants constants, Progress progress) {
   try {
     rep.comparisons.push_back(run_comparison(name, file, constants, progress));
   } catch (const fem::NoContinuumForLattice& e) {
@@ -358,10 +358,10 @@ int run_strain_suite(const std::string& suite_file, const std::string& gates_fil
   const reports::OutputFolder claim(out);
   StrainReport rep;
   for (const auto& item : spec.comparisons)
-    for (const std::string& c : item.constants)
+    for (const FemConstants c : item.constants)
       add_comparison(rep, item.name, item.case_file, c, progress);
   for (const auto& item : spec.dynamic) {
-    for (const std::string& c : item.constants)
+    for (const FemConstants c : item.constants)
       rep.comparisons.push_back(run_dynamic_snapshot(item.name, item.case_file, c, progress));
     rep.notes.push_back(fmt::format(
         "{}: MSDM during a rubber-wheel pass ({}), the grain at the contact centre, "
@@ -385,8 +385,8 @@ int run_strain_compare(const std::string& case_file, const std::string& constant
   const reports::OutputFolder claim(out);
   StrainReport rep;
   const std::string name = fs::path(case_file).stem().string();
-  for (const std::string c : {"lattice", "material"})
-    if (constants == "both" || constants == c)
+  for (const FemConstants c : {FemConstants::lattice, FemConstants::material})
+    if (constants == "both" || constants == to_string(c))
       add_comparison(rep, name, case_file, c, progress);
   return write_strain_report(rep, out, gates_file, figures, seconds_since(t0));
 }

@@ -8,6 +8,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 namespace msdm {
 
@@ -17,21 +18,45 @@ struct MaterialTable {
 };
 MaterialTable read_materials(const std::string& path);
 
+// The FEM reference's choices, parsed once where the case file (or msdm-fem's command line) is
+// read; each name is written once, in fem_choice_names() (msdm/src/case_spec.cpp).
+enum class FemLoading { grain, punch, patch }; // elastic grain body, rigid flat punch, traction
+enum class PatchProfile { uniform, elliptical };
+enum class FemConstants {
+  material,
+  lattice
+};                                               // E and real nu (validation); the lattice's own
+                                                 // C11, C12, C44 (verification)
+enum class FemSolver { automatic, direct, amg }; // automatic: AMG above 200 000 dofs
+
+// The names a choice is written with, in enum order ("grain", "punch", "patch"; "auto" for
+// FemSolver::automatic).
+template <class Choice> const std::vector<const char*>& fem_choice_names();
+template <> const std::vector<const char*>& fem_choice_names<FemLoading>();
+template <> const std::vector<const char*>& fem_choice_names<PatchProfile>();
+template <> const std::vector<const char*>& fem_choice_names<FemConstants>();
+template <> const std::vector<const char*>& fem_choice_names<FemSolver>();
+const char* to_string(FemLoading c);
+const char* to_string(PatchProfile c);
+const char* to_string(FemConstants c);
+const char* to_string(FemSolver c);
+// The choice a name stands for; std::invalid_argument naming the allowed ones otherwise.
+template <class Choice> Choice fem_choice(const std::string& name);
+
 // Options of the FEM reference ([fem] section); the engine ignores them.
 struct FemSpec {
-  int degree = 1;                // Q1 or Q2
-  int refine = 1;                // elements per lattice spacing
-  std::string loading = "grain"; // "grain" (elastic grain body), "punch" (rigid flat), "patch"
-  std::string patch_profile = "uniform"; // traction patch shape: "uniform" or "elliptical"
-  std::string constants = "material";    // "material" (E, real nu: validation) or "lattice"
-                                         // (the lattice's own C11, C12, C44: verification)
+  int degree = 1; // Q1 or Q2
+  int refine = 1; // elements per lattice spacing
+  FemLoading loading = FemLoading::grain;
+  PatchProfile patch_profile = PatchProfile::uniform;
+  FemConstants constants = FemConstants::material;
   int load_steps = 1;
   double newton_tolerance = 1e-10; // on the residual relative to the load
   int max_newton_iterations = 50;
   int max_active_set_iterations = 50;
-  std::string linear_solver = "auto"; // "auto" (AMG above 200 000 dofs), "direct", "amg"
-  int adaptive_cycles = 0;            // Kelly refinement cycles after the first solve
-  double adaptive_fraction = 0.2;     // fraction of cells refined per cycle
+  FemSolver linear_solver = FemSolver::automatic;
+  int adaptive_cycles = 0;        // Kelly refinement cycles after the first solve
+  double adaptive_fraction = 0.2; // fraction of cells refined per cycle
 };
 
 // Lattice, bond-law and solver sections shared by every problem.

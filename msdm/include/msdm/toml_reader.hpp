@@ -60,6 +60,8 @@ public:
   std::string string(const char* key, const std::string& fallback) const;
   std::string choice(const char* key, const std::string& fallback,
                      std::initializer_list<const char*> allowed) const;
+  std::string choice(const char* key, const std::string& fallback,
+                     const std::vector<const char*>& allowed) const;
   // The items of a non-empty array under 'key', each as a one-key table {key = item}, so the
   // same getters (and error messages) serve a swept value and a single one.
   struct ArrayItem {

@@ -32,7 +32,8 @@ struct SiteField {
 };
 
 struct Comparison {
-  std::string name, constants; // constants: "lattice" (verification) or "material" (validation)
+  std::string name;
+  FemConstants constants = FemConstants::material; // lattice: verification; material: validation
   std::string case_file;
   SiteField msdm;
   std::vector<double> fem; // FEM tr_eps at the same sites (its L2 projection)
@@ -48,7 +49,8 @@ struct Comparison {
 };
 
 struct ConvergenceStudy {
-  std::string name, case_file, constants;
+  std::string name, case_file;
+  FemConstants constants = FemConstants::lattice;
   std::vector<int> refine;
   std::vector<double> h_m;
   std::vector<FieldMetrics> whole, window;
@@ -71,7 +73,7 @@ struct ConvergenceStudy {
 struct SuiteSpec {
   struct Item {
     std::string name, case_file;
-    std::vector<std::string> constants;
+    std::vector<FemConstants> constants;
   };
   std::vector<Item> comparisons;
   std::vector<Item> dynamic; // rubber-wheel snapshots: g65 case files
@@ -85,7 +87,7 @@ SuiteSpec read_suite(const std::string& path); // paths resolved relative to the
 using Progress = void (*)(const std::string& what);
 
 Comparison run_comparison(const std::string& name, const std::string& case_file,
-                          const std::string& constants, Progress progress);
+                          FemConstants constants, Progress progress);
 ConvergenceStudy run_convergence(const SuiteSpec& spec, Progress progress);
 
 // Dynamic against static (issue 5): the specimen's volumetric strain at the moment the first
@@ -93,7 +95,7 @@ ConvergenceStudy run_convergence(const SuiteSpec& spec, Progress progress);
 // crosses the contact centre, against the FEM of the same grain pressed statically there with
 // the wheel's load at the centre. Shows what mass scaling, speed and the drive do to the field.
 Comparison run_dynamic_snapshot(const std::string& name, const std::string& g65_case_file,
-                                const std::string& constants, Progress progress);
+                                FemConstants constants, Progress progress);
 
 // The contact window: |x| <= 1.5 w and within 1.5 w of the top, w the grain's width.
 // The contact window of a block of nx x ny sites (row-major), exactly by site indices: within
@@ -106,6 +108,6 @@ std::vector<bool> corner_disks(int nx, int ny, int corner_x2, int radius2);
 // Flat metric names for gates and reports, e.g. "moore_elastic.verification.window.rel_l2".
 void add_metrics(std::map<std::string, double>& out, const Comparison& c);
 void add_metrics(std::map<std::string, double>& out, const ConvergenceStudy& s);
-std::string role(const std::string& constants); // "verification" or "validation"
+std::string role(FemConstants constants); // "verification" or "validation"
 
 } // namespace msdm::validation
