@@ -107,7 +107,7 @@ if(NOT nby EQUAL 5 OR NOT first EQUAL 6 OR NOT last_n EQUAL 30 OR NOT last EQUAL
 endif()
 # The docs' tables from a sweep folder (docs/g65.md): one row per run.
 find_program(PYTHON3 python3 REQUIRED)
-foreach(script rates_table.py pass_blocks.py)
+foreach(script rates_table.py pass_blocks.py run_in_check.py)
   execute_process(COMMAND ${PYTHON3} ${SRC}/scripts/${script} ${OUT}/straight
                   RESULT_VARIABLE rc OUTPUT_VARIABLE table ERROR_VARIABLE err)
   string(REGEX MATCHALL "\n\\| (Al6061|seed-[123]) \\|" rows "${table}")
