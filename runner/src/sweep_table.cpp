@@ -248,6 +248,19 @@ std::string header_line() {
   return h;
 }
 
+// One row's cells, a cell per declared column: what sweep.csv holds and read_run_row returns.
+std::vector<std::string> row_cells(const RowSource& src) {
+  std::vector<std::string> cells;
+  for (const ColumnDef& d : column_defs())
+    cells.push_back(d.cell(src));
+  return cells;
+}
+
+// A run's summary.json, null when the run has not finished.
+json read_summary(const fs::path& p) {
+  return fs::exists(p) ? json::parse(read_text(p)) : json();
+}
+
 } // namespace
 
 const std::vector<SweepColumn>& sweep_columns() {
@@ -354,14 +367,10 @@ std::vector<SweepRow> run_sweep(const G65File& f, const fs::path& out, const Sui
 
 SweepRow read_run_row(const SweepRun& run, const fs::path& run_folder) {
   const fs::path p = run_folder / "summary.json";
-  const json summary = fs::exists(p) ? json::parse(read_text(p)) : json();
+  const json summary = read_summary(p);
   // A run on its own is its sweep's largest loss, as write_sweep_table has it for one run.
   const double own = summary.is_null() ? 0.0 : summary["wear"]["volume_loss_mm3"].get<double>();
-  const RowSource src{run, summary, own};
-  std::vector<std::string> cells;
-  for (const ColumnDef& d : column_defs())
-    cells.push_back(d.cell(src));
-  return SweepRow(p.string(), std::move(cells));
+  return SweepRow(p.string(), row_cells({run, summary, own}));
 }
 
 void write_sweep_table(const G65File& f, const fs::path& out) {
@@ -369,7 +378,7 @@ void write_sweep_table(const G65File& f, const fs::path& out) {
   double reference = 0.0;
   for (const SweepRun& r : f.runs) {
     const fs::path p = out / "runs" / r.name / "summary.json";
-    summaries.push_back(fs::exists(p) ? json::parse(read_text(p)) : json());
+    summaries.push_back(read_summary(p));
     if (summaries.back().is_null())
       continue;
     const double w = summaries.back()["wear"]["volume_loss_mm3"].get<double>();
@@ -380,9 +389,9 @@ void write_sweep_table(const G65File& f, const fs::path& out) {
   }
   std::string csv = header_line() + "\n";
   for (std::size_t i = 0; i < f.runs.size(); ++i) {
-    const RowSource src{f.runs[i], summaries[i], reference};
-    for (std::size_t k = 0; k < column_defs().size(); ++k)
-      csv.append(k == 0 ? "" : ",").append(column_defs()[k].cell(src));
+    const std::vector<std::string> cells = row_cells({f.runs[i], summaries[i], reference});
+    for (std::size_t k = 0; k < cells.size(); ++k)
+      csv.append(k == 0 ? "" : ",").append(cells[k]);
     csv += "\n";
   }
   reports::write_text_atomically(out / "sweep.csv", csv);
