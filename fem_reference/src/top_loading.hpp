@@ -1,11 +1,11 @@
 #pragma once
 // How the FEM block is loaded on its top, one object per loading kind (Loading in
-// contact_problem.hpp): a traction patch, a rigid punch, an elastic grain. The driver
+// problem_setup.hpp): a traction patch, a rigid punch, an elastic grain. The driver
 // (contact_problem.cc) owns the mesh, the dofs, the Newton and active-set loops; it asks the
 // loading only what differs between kinds. Kept free of deal.II's finite-element and Trilinos
 // headers, so this file compiles in seconds and the kinds read side by side.
 
-#include "msdm_fem/contact_problem.hpp"
+#include "msdm_fem/problem_setup.hpp"
 
 #include <deal.II/base/types.h>
 
