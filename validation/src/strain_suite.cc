@@ -12,6 +12,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
+#include <stdexcept>
 
 namespace msdm::validation {
 
@@ -29,16 +30,23 @@ SuiteSpec read_suite(const std::string& path) {
   SuiteSpec spec;
   const fs::path dir = fs::path(path).parent_path();
   auto resolve = [&](const std::string& p) { return (dir / p).lexically_normal().string(); };
+  // The allowed names are fem_choice_names<FemConstants>(), the case files' own.
   auto constants_of = [&](const TomlReader& r, const toml::table& t) {
+    std::string names;
+    for (const char* n : fem_choice_names<FemConstants>())
+      names += (names.empty() ? "\"" : "\" or \"") + std::string(n);
+    names += "\"";
     std::vector<FemConstants> out;
     const toml::array* a = t["constants"].as_array();
     if (!a)
-      r.fail("constants", "(missing)", "an array of \"lattice\" and/or \"material\"");
+      r.fail("constants", "(missing)", "an array of " + names);
     for (const auto& v : *a) {
-      auto s = v.value<std::string>();
-      if (!s || (*s != "lattice" && *s != "material"))
-        r.fail("constants", "(array)", "each entry must be \"lattice\" or \"material\"");
-      out.push_back(fem_choice<FemConstants>(*s));
+      const auto s = v.value<std::string>();
+      try {
+        out.push_back(fem_choice<FemConstants>(s.value_or("")));
+      } catch (const std::invalid_argument&) {
+        r.fail("constants", "(array)", "each entry must be " + names);
+      }
     }
     return out;
   };
