@@ -31,6 +31,54 @@ double mser(const std::vector<double>& y, std::size_t d) {
   return ss / (n * n);
 }
 
+// Running median over 2 h + 1 passes, the window cut short at the ends: it removes a burst of
+// up to h passes and keeps a step (Tukey's smoother).
+std::vector<double> running_median(const std::vector<double>& y, std::size_t h) {
+  std::vector<double> out(y.size()), window;
+  for (std::size_t k = 0; k < y.size(); ++k) {
+    const std::size_t lo = k >= h ? k - h : 0, hi = std::min(y.size(), k + h + 1);
+    window.assign(y.begin() + long(lo), y.begin() + long(hi));
+    const auto mid = window.begin() + long(window.size() / 2);
+    std::nth_element(window.begin(), mid, window.end());
+    double m = *mid;
+    if (window.size() % 2 == 0) // the two middle values' mean, as for a median of an even count
+      m = 0.5 * (m + *std::max_element(window.begin(), mid));
+    out[k] = m;
+  }
+  return out;
+}
+
+double median_of(std::vector<double> v) {
+  const auto mid = v.begin() + long(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return v.size() % 2 == 1 ? *mid : 0.5 * (*mid + *std::max_element(v.begin(), mid));
+}
+
+// Hampel's identifier: a pass whose wear lies more than kBurstThreshold robust standard
+// deviations from the running median is a burst and takes the median's value; every other pass
+// keeps its own. Only the bursts are changed, so MSER still sees the passes' own scatter (a
+// smoothed series would be correlated from pass to pass, and MSER's late search then finds cuts
+// past half a stationary run: 13 % of the time against 0.3 %).
+std::vector<double> without_bursts(const std::vector<double>& y) {
+  const std::vector<double> m = running_median(y, kBurstHalfWidth);
+  std::vector<double> dev(y.size());
+  double mean_dev = 0.0;
+  for (std::size_t k = 0; k < y.size(); ++k) {
+    dev[k] = std::abs(y[k] - m[k]);
+    mean_dev += dev[k] / double(y.size());
+  }
+  // The scale: 1.4826 MAD, or 1.2533 times the mean absolute deviation when over half the passes
+  // sit on their median (few worn sites per pass, most of them equal); both are the standard
+  // deviation for normal scatter (Iglewicz and Hoaglin 1993).
+  const double mad = median_of(dev);
+  const double scale = mad > 0.0 ? 1.4826 * mad : 1.2533 * mean_dev;
+  std::vector<double> z(y);
+  for (std::size_t k = 0; k < y.size(); ++k)
+    if (dev[k] > kBurstThreshold * scale)
+      z[k] = m[k];
+  return z;
+}
+
 } // namespace
 
 WearRate steady_wear_rate(const std::vector<double>& loss_mm3,
@@ -50,12 +98,16 @@ WearRate steady_wear_rate(const std::vector<double>& loss_mm3,
   for (std::size_t k = 0; k < n; ++k)
     y[k] = loss_mm3[k] / distance_m[k];
 
-  // Run-in: MSER over d <= n/2 (ties: the earliest).
+  // Run-in: MSER over d <= n/2 (ties: the earliest), on the wear per metre with its bursts
+  // replaced. On the raw series a single burst is most of the variance, so MSER would cut just
+  // after the last burst of the run's first half and drop it from the rate
+  // (docs/validation.md, "Bursts").
+  const std::vector<double> typical = without_bursts(y);
   std::size_t best = 0;
   if (n >= 4) {
-    double best_value = mser(y, 0);
+    double best_value = mser(typical, 0);
     for (std::size_t d = 1; d <= n / 2; ++d)
-      if (const double v = mser(y, d); v < best_value) {
+      if (const double v = mser(typical, d); v < best_value) {
         best_value = v;
         best = d;
       }
@@ -75,9 +127,9 @@ WearRate steady_wear_rate(const std::vector<double>& loss_mm3,
   // statistic of the last few passes cannot win by chance).
   if (n >= 8) {
     std::size_t late = best;
-    double late_value = mser(y, best);
+    double late_value = mser(typical, best);
     for (std::size_t d = n / 2 + 1; d <= 3 * n / 4; ++d)
-      if (const double v = mser(y, d); v < late_value) {
+      if (const double v = mser(typical, d); v < late_value) {
         late_value = v;
         late = d;
       }

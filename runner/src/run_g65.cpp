@@ -289,21 +289,19 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
     by_passes.push_back(entry(steady_wear_rate({loss.begin(), loss.begin() + long(n)},
                                                {distance.begin(), distance.begin() + long(n)})));
   by_passes.push_back(entry(rate));
-  const json rate_json = {
-      {"rate", rate.rate_mm3_per_m},
-      {"ci95_half", finite_or_null(rate.ci95_half_mm3_per_m)},
-      {"u_stat", finite_or_null(rate.u_stat_mm3_per_m)},
-      {"unit", thesis_units ? "sites per length unit" : "mm^3/m"},
-      {"passes", rate.passes},
-      {"run_in_passes", rate.run_in_passes},
-      {"batches", rate.batches},
-      {"stationary", rate.stationary},
-      {"run_in_settled", rate.run_in_settled},
-      {"late_run_in_passes", rate.late_run_in_passes},
-      {"u_run_in", rate.u_run_in_mm3_per_m},
-      {"method", "MSER run-in, batch means (floor(sqrt(n)) batches), Student t 95 %; run length: "
-                 "MSER over 3/4 of the run"},
-      {"by_passes", by_passes}};
+  const json rate_json = {{"rate", rate.rate_mm3_per_m},
+                          {"ci95_half", finite_or_null(rate.ci95_half_mm3_per_m)},
+                          {"u_stat", finite_or_null(rate.u_stat_mm3_per_m)},
+                          {"unit", thesis_units ? "sites per length unit" : "mm^3/m"},
+                          {"passes", rate.passes},
+                          {"run_in_passes", rate.run_in_passes},
+                          {"batches", rate.batches},
+                          {"stationary", rate.stationary},
+                          {"run_in_settled", rate.run_in_settled},
+                          {"late_run_in_passes", rate.late_run_in_passes},
+                          {"u_run_in", rate.u_run_in_mm3_per_m},
+                          {"method", std::string(kWearRateMethod)},
+                          {"by_passes", by_passes}};
   json summary = {
       {"problem", "g65"},
       {"preset", to_string(c.preset)},

@@ -6,6 +6,7 @@
 #include "read_text.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fmt/format.h>
 #include <fstream>
 #include <functional>
@@ -57,9 +58,8 @@ const json& wear_rate_of(const json& s) {
   return s.contains("wear_rate") ? s["wear_rate"] : none;
 }
 
-// A summary written before the run-length check (wear_rate without run_in_settled): the
-// estimator again on its passes, with the loss and distance run_g65 gives it, so old run folders
-// get the same columns a new run writes. None for a summary without its passes.
+// The estimator again on a summary's passes, with the loss and distance run_g65 gives it. None
+// for a summary without its passes.
 std::optional<WearRate> rate_from_passes(const RowSource& r) {
   if (!r.summary.contains("passes") || !r.summary.contains("time"))
     return std::nullopt;
@@ -76,13 +76,51 @@ std::optional<WearRate> rate_from_passes(const RowSource& r) {
   return steady_wear_rate(loss, distance);
 }
 
-// A cell from the summary's wear_rate, empty before the run finished or without a rate.
-Cell from_rate(std::function<std::string(const RowSource&, const json&)> get) {
-  return [get](const RowSource& r) {
-    if (r.summary.is_null() || wear_rate_of(r.summary).is_null())
-      return std::string();
-    return get(r, wear_rate_of(r.summary));
+// The rate as the summary stores it. Keys older summaries lack: u_stat from the half-width
+// (t(0.975, B - 1) u_stat), the run-in settled, u_run_in unknown (NaN: an empty cell).
+WearRate stored_rate(const json& w) {
+  constexpr double none = std::numeric_limits<double>::infinity();
+  const auto number_or_none = [&](const char* key) {
+    return w.contains(key) && w[key].is_number() ? w[key].get<double>() : none;
   };
+  WearRate out;
+  out.rate_mm3_per_m = w["rate"].is_number() ? w["rate"].get<double>() : none;
+  out.ci95_half_mm3_per_m = number_or_none("ci95_half");
+  out.batches = w.value("batches", std::size_t(0));
+  out.u_stat_mm3_per_m = number_or_none("u_stat");
+  if (!w.contains("u_stat") && std::isfinite(out.ci95_half_mm3_per_m) && out.batches >= 2)
+    out.u_stat_mm3_per_m = out.ci95_half_mm3_per_m / t_quantile_975(double(out.batches - 1));
+  out.stationary = w["stationary"].get<bool>();
+  out.run_in_settled = w.value("run_in_settled", true);
+  out.u_run_in_mm3_per_m = w.value("u_run_in", std::numeric_limits<double>::quiet_NaN());
+  return out;
+}
+
+// The rate a row shows: the summary's when this build's estimator wrote it, else the estimator
+// again on the summary's passes, so a run folder from an earlier rule (MSER on the raw wear,
+// or before the run-length check) gets the numbers a new run writes. None before the run
+// finished or without a rate.
+std::optional<WearRate> current_rate(const RowSource& r) {
+  if (r.summary.is_null() || wear_rate_of(r.summary).is_null())
+    return std::nullopt;
+  const json& w = wear_rate_of(r.summary);
+  if (w.value("method", std::string()) != kWearRateMethod)
+    if (std::optional<WearRate> again = rate_from_passes(r))
+      return again;
+  return stored_rate(w);
+}
+
+// A cell from the row's rate, empty before the run finished or without a rate.
+Cell from_rate(std::function<std::string(const WearRate&)> get) {
+  return [get](const RowSource& r) {
+    const std::optional<WearRate> w = current_rate(r);
+    return w ? get(*w) : std::string();
+  };
+}
+
+// A rate's number, empty when it is infinite (too few passes for an interval) or unknown.
+std::string finite_or_empty(double v) {
+  return std::isfinite(v) ? fmt::format("{:.6g}", v) : std::string();
 }
 
 // The declaration: name, unit, meaning, cell. Order is file order.
@@ -167,49 +205,20 @@ const std::vector<ColumnDef>& column_defs() {
        from_summary([](const json& s) { return count(s["wear"]["failed_bonds"]["interface"]); })},
       {{"wear_rate", "mm^3/m",
         "steady-state wear rate (sites per length unit in the thesis preset)"},
-       from_summary([](const json& s) {
-         const json& w = wear_rate_of(s);
-         return w.is_null() ? std::string() : optional_number(w["rate"]);
-       })},
+       from_rate([](const WearRate& w) { return finite_or_empty(w.rate_mm3_per_m); })},
       {{"wear_rate_ci95_half", "mm^3/m", "half-width of its 95 % interval (empty: too few passes)"},
-       from_summary([](const json& s) {
-         const json& w = wear_rate_of(s);
-         return w.is_null() ? std::string() : optional_number(w["ci95_half"]);
-       })},
+       from_rate([](const WearRate& w) { return finite_or_empty(w.ci95_half_mm3_per_m); })},
       {{"wear_rate_u_stat", "mm^3/m",
         "its standard uncertainty, the batch rates' standard error (empty: too few passes)"},
-       from_summary([](const json& s) {
-         const json& w = wear_rate_of(s);
-         if (w.is_null())
-           return std::string();
-         if (w.contains("u_stat"))
-           return optional_number(w["u_stat"]);
-         // A summary written before u_stat was: the half-width is t(0.975, B - 1) u_stat.
-         const json& half = w["ci95_half"];
-         const long batches = w.value("batches", 0L);
-         return half.is_number() && batches >= 2
-                    ? fmt::format("{:.6g}",
-                                  half.get<double>() / t_quantile_975(double(batches - 1)))
-                    : std::string();
-       })},
+       from_rate([](const WearRate& w) { return finite_or_empty(w.u_stat_mm3_per_m); })},
       {{"wear_rate_stationary", "",
         "1 when the rate is stationary after the run-in (no drift, run-in settled)"},
-       from_rate([](const RowSource& r, const json& w) {
-         bool settled = true;
-         if (w.contains("run_in_settled"))
-           settled = w["run_in_settled"].get<bool>();
-         else if (const auto again = rate_from_passes(r))
-           settled = again->run_in_settled;
-         return std::string(w["stationary"].get<bool>() && settled ? "1" : "0");
+       from_rate([](const WearRate& w) {
+         return std::string(w.stationary && w.run_in_settled ? "1" : "0");
        })},
       {{"wear_rate_u_run_in", "mm^3/m",
         "numerical uncertainty of a run-in that has not settled (0: settled; docs/g65.md)"},
-       from_rate([](const RowSource& r, const json& w) {
-         if (w.contains("u_run_in"))
-           return fmt::format("{:.6g}", w["u_run_in"].get<double>());
-         const auto again = rate_from_passes(r);
-         return again ? fmt::format("{:.6g}", again->u_run_in_mm3_per_m) : std::string();
-       })},
+       from_rate([](const WearRate& w) { return finite_or_empty(w.u_run_in_mm3_per_m); })},
       {{"mass_scale", "", "the global factor on every site mass"},
        [](const RowSource& r) { return fmt::format("{:g}", r.run.c.lattice.mass_scale); }},
       {{"boundary", "", "the specimen's sides and bottom: fixed or absorbing"},

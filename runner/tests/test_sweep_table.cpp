@@ -183,10 +183,11 @@ TEST(SweepTable, RateUncertaintyFromTheSummaryOrItsInterval) {
   EXPECT_NEAR(rows[1].number("wear_rate_u_stat"), 0.1 / 2.776445, 1e-6);
 }
 
-// The run-length check's columns: summary.json's run_in_settled and u_run_in, or for a summary
-// written before them, the estimator again on its passes (the same loss and distance a run
-// gives it: worn sites x site volume, steps x dt x speed).
-TEST(SweepTable, RunInColumnsFromTheSummaryOrItsPasses) {
+// The rate's columns: summary.json's when this build's estimator wrote them (its method), or
+// for a summary from another rule (the run-in on the raw wear, or before the run-length check),
+// the estimator again on its passes (the same loss and distance a run gives it: worn sites x
+// site volume, steps x dt x speed).
+TEST(SweepTable, RateColumnsFromTheSummaryOrItsPasses) {
   const fs::path dir = fresh_dir("run_in");
   const G65File f = two_load_sweep(dir);
   // 40 passes: the first 26 wear 10 sites, the rest 2, so the run-in outlasts half the run.
@@ -202,7 +203,10 @@ TEST(SweepTable, RunInColumnsFromTheSummaryOrItsPasses) {
   }
   const WearRate expected = steady_wear_rate(loss, distance);
   ASSERT_FALSE(expected.run_in_settled);
+  before["wear_rate"]["method"] = "MSER run-in, batch means (floor(sqrt(n)) batches), Student t "
+                                  "95 %; run length: MSER over 3/4 of the run";
   nlohmann::json now = before;
+  now["wear_rate"]["method"] = std::string(kWearRateMethod);
   now["wear_rate"]["run_in_settled"] = true;
   now["wear_rate"]["u_run_in"] = 0.0;
   now["wear_rate"]["stationary"] = true;
@@ -213,6 +217,11 @@ TEST(SweepTable, RunInColumnsFromTheSummaryOrItsPasses) {
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[0].number("wear_rate_u_run_in"), 0.0); // what the summary says
   EXPECT_EQ(rows[0].text("wear_rate_stationary"), "1");
+  EXPECT_EQ(rows[0].number("wear_rate"), 0.5);
+  EXPECT_NEAR(rows[1].number("wear_rate"), expected.rate_mm3_per_m,
+              1e-5 * expected.rate_mm3_per_m); // not the stored 0.5
+  EXPECT_NEAR(rows[1].number("wear_rate_u_stat"), expected.u_stat_mm3_per_m,
+              1e-5 * expected.u_stat_mm3_per_m);
   EXPECT_NEAR(rows[1].number("wear_rate_u_run_in"), expected.u_run_in_mm3_per_m,
               1e-5 * expected.u_run_in_mm3_per_m);
   EXPECT_GT(rows[1].number("wear_rate_u_run_in"), 0.0);

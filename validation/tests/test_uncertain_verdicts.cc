@@ -5,6 +5,7 @@
 #include "msdm/wear_rate.hpp"
 #include "msdm_validation/claim_verdicts.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <gsl/gsl_randist.h>
@@ -122,6 +123,68 @@ TEST(WearRate, ARunInLongerThanHalfTheRunIsFlaggedWithItsBias) {
   EXPECT_TRUE(l.run_in_settled);
   EXPECT_EQ(l.u_run_in_mm3_per_m, 0.0);
   EXPECT_NEAR(l.rate_mm3_per_m, 12.5, l.ci95_half_mm3_per_m);
+}
+
+// A bursty series: the steady pass of series() plus, with probability 'burst_chance' per pass,
+// a cluster whose loss is exponentially distributed with mean 'burst_mean_mm3'. Its true rate is
+// rate + burst_chance burst_mean / dist.
+Series bursty(gsl_rng* r, int n, double rate, int run_in, double burst_chance,
+              double burst_mean_mm3) {
+  Series s = synthetic(r, n, rate, 0.5, run_in, 3.0 * rate * 0.0103);
+  for (double& loss : s.loss_mm3) {
+    loss = std::max(loss, 0.0);
+    if (gsl_rng_uniform(r) < burst_chance)
+      loss += gsl_ran_exponential(r, burst_mean_mm3);
+  }
+  return s;
+}
+
+TEST(WearRate, ALateBurstDoesNotMoveTheRunInCut) {
+  // An 8-pass run-in, then two bursts of 30 steady passes' loss each at passes 24 and 30, before
+  // half the run. On the raw wear MSER cuts after the second burst (31 passes) and reports the
+  // steady 12.5 mm^3/m as if no burst had happened.
+  Series s = seeded(5, 64, 12.5, 0.2, 8, 0.5);
+  const double burst = 30.0 * 12.5 * 0.0103;
+  s.loss_mm3[24] += burst;
+  s.loss_mm3[30] += burst;
+  const WearRate w = steady_wear_rate(s.loss_mm3, s.distance_m);
+  std::printf("run-in %zu passes, rate %.2f +- %.2f mm^3/m\n", w.run_in_passes, w.rate_mm3_per_m,
+              w.ci95_half_mm3_per_m);
+  EXPECT_GE(w.run_in_passes, 8u);
+  EXPECT_LE(w.run_in_passes, 12u);
+  // Both bursts stay in the rate: 12.5 + 2 x 30 x 12.5 / (64 - cut) = 26-27 mm^3/m.
+  const double with_bursts = 12.5 + 2.0 * burst / (0.0103 * double(64 - w.run_in_passes));
+  EXPECT_NEAR(w.rate_mm3_per_m, with_bursts, 1.0);
+  EXPECT_TRUE(w.run_in_settled);
+}
+
+TEST(WearRate, BurstsDoNotBiasTheRateLow) {
+  // 72 passes, a 15-pass run-in, a burst in one pass of 20 with a mean of 15 steady passes'
+  // loss: the bursts carry 43 % of the wear, as on the suite specimen (31-47 %, docs/g65.md).
+  gsl_rng* r = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(r, 17);
+  const double rate = 12.5, chance = 0.05, burst_mean = 15.0 * rate * 0.0103;
+  const double truth = rate + chance * burst_mean / 0.0103;
+  const int trials = 1000;
+  double bias = 0.0;
+  int covered = 0;
+  for (int t = 0; t < trials; ++t) {
+    const Series s = bursty(r, 72, rate, 15, chance, burst_mean);
+    const WearRate w = steady_wear_rate(s.loss_mm3, s.distance_m);
+    bias += (w.rate_mm3_per_m - truth) / truth / trials;
+    covered += std::abs(w.rate_mm3_per_m - truth) <= w.ci95_half_mm3_per_m ? 1 : 0;
+  }
+  gsl_rng_free(r);
+  std::printf("true rate %.2f mm^3/m, mean relative bias %+.3f, coverage of the 95 %% interval "
+              "%.3f\n",
+              truth, bias, double(covered) / trials);
+  // MSER on the raw wear (the rule before this one): bias +2.0 %, coverage 0.63; its cut lands
+  // after a burst or before one, and the interval it leaves is then too narrow or too wide.
+  EXPECT_LT(std::abs(bias), 0.04);
+  // With a burst every 20 passes a run of 57 passes after the cut holds about 3, and how many it
+  // holds is most of the scatter: a symmetric interval from so few covers less than 95 % of the
+  // time (0.76 here). docs/validation.md, "Bursts".
+  EXPECT_GT(double(covered) / trials, 0.72);
 }
 
 TEST(WearRate, TooFewPassesGiveNoInterval) {

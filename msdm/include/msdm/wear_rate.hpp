@@ -2,9 +2,15 @@
 // Steady-state wear rate of one run (issue 14): the slope of cumulative volume loss against
 // sliding distance after a run-in, with a 95 % confidence interval from batch means.
 // - Run-in: the truncation point d that minimises the marginal standard error of what is left,
-//   MSER(d) = var(y_d..y_n-1) / (n - d), over d up to half the passes (White 1997, "An effective
+//   MSER(d) = var(z_d..z_n-1) / (n - d), over d up to half the passes (White 1997, "An effective
 //   truncation heuristic for bias reduction in simulation output"), where y_k is the wear of
-//   pass k per metre of sliding.
+//   pass k per metre of sliding and z_k is y_k with its bursts replaced: a pass more than
+//   kBurstThreshold robust standard deviations from the running median of 2 kBurstHalfWidth + 1
+//   passes takes the median's value (Hampel's identifier). Wear comes in bursts (one pass taking
+//   out a cluster of tens to hundreds of sites against a few), and on y MSER cuts just after
+//   the last burst of the first half; on z the cut follows the typical pass, and a burst is
+//   neither cut out for being a burst nor kept for it. The rate and its interval use y, bursts
+//   included.
 // - Rate: total loss after the run-in over the distance slid after it (the slope of the
 //   cumulative curve through its end points, which is the mean of y weighted by distance).
 // - Interval: the passes after the run-in in B = floor(sqrt(n)) (at least 2) consecutive
@@ -13,7 +19,8 @@
 //   grain leaves for the next) widens the interval as it should.
 // - Stationarity: the line through the batch rates against their position; a run is stationary
 //   unless that slope's 95 % interval excludes zero, or its run-in has not settled (below).
-// - Run length: MSER searched again over d up to three quarters of the passes. A minimum past
+// - Run length: MSER (on z) searched again over d up to three quarters of the passes. A minimum
+// past
 //   half the run means the run-in lasts longer than the search allows, so the run is too short
 //   for a steady rate (the usual MSER rule: a truncation point in the second half of the data
 //   asks for a longer run). The rate stays the one from the first half; u_run_in, a numerical
@@ -21,9 +28,23 @@
 //   truncation point, the bias that the unfinished run-in leaves in it. It is 0 for a settled run.
 
 #include <cstddef>
+#include <string_view>
 #include <vector>
 
 namespace msdm {
+
+// The burst rule of the run-in search: the running median's half-width (bursts of up to 2
+// consecutive passes leave it unchanged) and the threshold in robust standard deviations
+// (Hampel's usual 3).
+inline constexpr std::size_t kBurstHalfWidth = 2;
+inline constexpr double kBurstThreshold = 3.0;
+
+// The estimator in words, written with every rate (summary.json's wear_rate.method): a run
+// folder whose rate another rule wrote gets this rule's numbers again from its passes.
+inline constexpr std::string_view kWearRateMethod =
+    "MSER run-in on the wear with its bursts replaced (Hampel: running median of 5 passes, 3 "
+    "robust standard deviations), batch means (floor(sqrt(n)) batches), Student t 95 %; run "
+    "length: MSER over 3/4 of the run";
 
 struct WearRate {
   double rate_mm3_per_m = 0.0;
