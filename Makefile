@@ -53,6 +53,7 @@ wear-final: build
 bench: build
 	bench/run_engine_bench.sh $(BUILD)
 	bench/run_g65_bench.sh $(BUILD)
+	bench/run_step_bench.sh $(BUILD)
 	bench/run_thesis_code_bench.sh $(BUILD)
 	bench/run_figures_bench.sh $(BUILD)
 	bench/run_fem_bench.sh $(BUILD)

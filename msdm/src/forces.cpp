@@ -90,9 +90,13 @@ std::size_t count_moved(std::size_t n, const double* __restrict x, const double*
 
 } // namespace
 
-bool ForceField::contact_list_stale(const Lattice& lat) const {
+bool ForceField::contact_list_stale(const Lattice& lat) {
   if (!list_valid_)
     return true;
+  // A margin of 1e-9 on the bound keeps rounding in the moves' sum from deciding.
+  if (use_move_bound_ && moved_bound_m_ <= 0.5 * skin_m_ * (1.0 - 1e-9))
+    return false;
+  ++scans_;
   const double limit2 = 0.25 * skin_m_ * skin_m_;
   std::size_t moved = 0;
   for (const SiteRun& r : contact_runs_)
@@ -170,10 +174,13 @@ void ForceField::rebuild_contact_list(const Lattice& lat) {
   if (!pairs_.empty())
     near_start_.push_back(std::uint32_t(near_q_.size()));
   list_valid_ = true;
+  moved_bound_m_ = 0.0;
   ++builds_;
 }
 
-ForceStats ForceField::evaluate(Lattice& lat, const std::vector<PointLoad>& loads) {
+ForceStats ForceField::evaluate(Lattice& lat, const std::vector<PointLoad>& loads,
+                                double largest_move_m) {
+  moved_bound_m_ += largest_move_m;
   ForceStats stats;
   stats.newly_broken =
       kernel_ == BondKernel::fast ? update_bonds_fast(lat, classes_) : update_bonds_reference(lat);

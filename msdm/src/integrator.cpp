@@ -63,14 +63,16 @@ inline double pick(std::uint64_t mask, double a, double b) {
 // One block of sites whose byte-wide fix flags were widened to 64-bit masks (all ones: the
 // degree of freedom is free), so that the loop holds no byte array and runs four or eight
 // sites per vector (see bond_kernels.cpp). A fixed degree of freedom keeps its velocity and
-// position bits exactly. Damped: the layer's decay factor on the new velocity.
+// position bits exactly. Damped: the layer's decay factor on the new velocity. Returns the
+// largest squared move of a site, from the positions as stored, for the contact's move bound.
 template <bool Damped>
-void kick_drift_block(std::size_t begin, std::size_t end, double dt, double* __restrict x,
-                      double* __restrict y, double* __restrict vx, double* __restrict vy,
-                      const double* __restrict fx, const double* __restrict fy,
-                      const double* __restrict m, const std::uint64_t* __restrict free_x,
-                      const std::uint64_t* __restrict free_y, const double* __restrict keep) {
-#pragma omp simd
+double kick_drift_block(std::size_t begin, std::size_t end, double dt, double* __restrict x,
+                        double* __restrict y, double* __restrict vx, double* __restrict vy,
+                        const double* __restrict fx, const double* __restrict fy,
+                        const double* __restrict m, const std::uint64_t* __restrict free_x,
+                        const std::uint64_t* __restrict free_y, const double* __restrict keep) {
+  double largest = 0.0;
+#pragma omp simd reduction(max : largest)
   for (std::size_t p = begin; p < end; ++p) {
     const std::size_t i = p - begin;
     const double inv_m = 1.0 / m[p];
@@ -80,40 +82,50 @@ void kick_drift_block(std::size_t begin, std::size_t end, double dt, double* __r
       vx1 *= keep[p];
       vy1 *= keep[p];
     }
-    x[p] = pick(free_x[i], x[p] + dt * vx1, x[p]);
-    y[p] = pick(free_y[i], y[p] + dt * vy1, y[p]);
+    const double x1 = pick(free_x[i], x[p] + dt * vx1, x[p]);
+    const double y1 = pick(free_y[i], y[p] + dt * vy1, y[p]);
+    const double dx = x1 - x[p], dy = y1 - y[p];
+    const double move2 = dx * dx + dy * dy;
+    largest = move2 > largest ? move2 : largest;
+    x[p] = x1;
+    y[p] = y1;
     vx[p] = pick(free_x[i], vx1, vx[p]);
     vy[p] = pick(free_y[i], vy1, vy[p]);
   }
+  return largest;
 }
 
 inline constexpr std::size_t kSiteBlock = 256;
 
 template <bool Damped>
-void kick_drift_chunk(std::size_t begin, std::size_t end, double dt, double* __restrict x,
-                      double* __restrict y, double* __restrict vx, double* __restrict vy,
-                      const double* __restrict fx, const double* __restrict fy,
-                      const double* __restrict m, const std::uint8_t* __restrict fix,
-                      const double* __restrict keep) {
+double kick_drift_chunk(std::size_t begin, std::size_t end, double dt, double* __restrict x,
+                        double* __restrict y, double* __restrict vx, double* __restrict vy,
+                        const double* __restrict fx, const double* __restrict fy,
+                        const double* __restrict m, const std::uint8_t* __restrict fix,
+                        const double* __restrict keep) {
   std::uint64_t free_x[kSiteBlock], free_y[kSiteBlock];
+  double largest = 0.0;
   for (std::size_t b = begin; b < end; b += kSiteBlock) {
     const std::size_t e = end - b < kSiteBlock ? end : b + kSiteBlock;
     for (std::size_t p = b; p < e; ++p) {
       free_x[p - b] = (fix[p] & kFixX) ? 0 : ~std::uint64_t(0);
       free_y[p - b] = (fix[p] & kFixY) ? 0 : ~std::uint64_t(0);
     }
-    kick_drift_block<Damped>(b, e, dt, x, y, vx, vy, fx, fy, m, free_x, free_y, keep);
+    largest = std::max(
+        largest, kick_drift_block<Damped>(b, e, dt, x, y, vx, vy, fx, fy, m, free_x, free_y, keep));
   }
+  return largest;
 }
 } // namespace
 
 ForceStats SymplecticEuler::step(Lattice& lat, ForceField& ff,
                                  const std::vector<PointLoad>& loads) {
+  double largest_move2 = 0.0;
   if (lat.damping_1_s.empty()) {
-    chunked_for(0, lat.size(), [&](std::size_t b, std::size_t e) {
-      kick_drift_chunk<false>(b, e, dt_, lat.x.data(), lat.y.data(), lat.vx.data(), lat.vy.data(),
-                              lat.fx.data(), lat.fy.data(), lat.mass.data(), lat.fix.data(),
-                              nullptr);
+    largest_move2 = chunked_max(0, lat.size(), [&](std::size_t b, std::size_t e) {
+      return kick_drift_chunk<false>(b, e, dt_, lat.x.data(), lat.y.data(), lat.vx.data(),
+                                     lat.vy.data(), lat.fx.data(), lat.fy.data(), lat.mass.data(),
+                                     lat.fix.data(), nullptr);
     });
   } else {
     if (keep_.size() != lat.size()) {
@@ -121,13 +133,13 @@ ForceStats SymplecticEuler::step(Lattice& lat, ForceField& ff,
       for (std::size_t p = 0; p < lat.size(); ++p)
         keep_[p] = std::exp(-lat.damping_1_s[p] * dt_);
     }
-    chunked_for(0, lat.size(), [&](std::size_t b, std::size_t e) {
-      kick_drift_chunk<true>(b, e, dt_, lat.x.data(), lat.y.data(), lat.vx.data(), lat.vy.data(),
-                             lat.fx.data(), lat.fy.data(), lat.mass.data(), lat.fix.data(),
-                             keep_.data());
+    largest_move2 = chunked_max(0, lat.size(), [&](std::size_t b, std::size_t e) {
+      return kick_drift_chunk<true>(b, e, dt_, lat.x.data(), lat.y.data(), lat.vx.data(),
+                                    lat.vy.data(), lat.fx.data(), lat.fy.data(), lat.mass.data(),
+                                    lat.fix.data(), keep_.data());
     });
   }
-  return ff.evaluate(lat, loads);
+  return ff.evaluate(lat, loads, std::sqrt(largest_move2));
 }
 
 void check_stable_step(const StableStep& limit, const Lattice& lat, const InputLocation& where) {

@@ -2,8 +2,10 @@
 // perturbations (Ginkgo's habit: every optimised kernel checked against a simple one).
 
 #include "msdm/forces.hpp"
+#include "msdm/integrator.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <gtest/gtest.h>
 #include <random>
 
@@ -95,6 +97,54 @@ TEST(Contact, RepulsiveOnlyAndSilentBeyondRange) {
   EXPECT_NEAR(ff.contact_energy(lat), 0.5 * 0.75 * 0.25 * 0.25, 1e-15);
   lat.y[1] = 1.5;
   EXPECT_EQ(ff.contact_energy(lat), 0.0);
+}
+
+// The integrator's move bound skips the contact list's staleness scan while no site can have
+// left the skin: the same rebuilds, the same bits as scanning every step, and far fewer scans.
+TEST(Contact, MoveBoundSkipsScansWithTheSameResult) {
+  LatticeSpec spec;
+  spec.l0_m = 1e-5;
+  spec.t_m = 1e-5;
+  BodyLayout block, grain;
+  block.body = {"block", 30, 10, 0, 0.0, 0.0, true};
+  block.phase.assign(300, 0);
+  grain.body = {"grain", 3, 3, 0, 2.0, 9.9, true}; // resting on the block's top row
+  grain.phase.assign(9, 1);
+  const Lattice start = build_lattice(spec, {stiff("m", 200e9), stiff("s", 70e9)}, {block, grain});
+  auto run = [&](bool bound, std::size_t& scans, std::size_t& builds) {
+    Lattice lat = start;
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> v(-1.0, 1.0);
+    for (std::size_t s = 0; s < lat.size(); ++s) {
+      const bool in_grain = lat.body[s] == 1;
+      lat.vx[s] = in_grain ? 20.0 : 0.5 * v(rng); // the grain slides; the block rings
+      lat.vy[s] = in_grain ? -2.0 : 0.5 * v(rng);
+    }
+    ForceField ff(lat);
+    ff.use_move_bound(bound);
+    SymplecticEuler step(0.5 * estimate_stable_step(lat, true).dt_critical_s);
+    ff.evaluate(lat, {});
+    for (int k = 0; k < 3000; ++k)
+      step.step(lat, ff, {});
+    scans = ff.contact_list_scans();
+    builds = ff.contact_list_builds();
+    return lat;
+  };
+  std::size_t scans_on = 0, builds_on = 0, scans_off = 0, builds_off = 0;
+  const Lattice on = run(true, scans_on, builds_on);
+  const Lattice off = run(false, scans_off, builds_off);
+  std::printf("3000 steps: %zu list builds; %zu scans with the move bound, %zu without\n",
+              builds_on, scans_on, scans_off);
+  EXPECT_EQ(builds_on, builds_off);
+  EXPECT_GT(builds_on, 3u); // the grain slid several skins: the bound had to give way
+  EXPECT_EQ(scans_off, 3000u);
+  // 865 of 3000 here: after each build the bound runs a few steps ahead of the fastest site.
+  EXPECT_LT(scans_on, scans_off / 3);
+  for (std::size_t s = 0; s < on.size(); ++s) {
+    ASSERT_EQ(on.x[s], off.x[s]) << "site " << s;
+    ASSERT_EQ(on.y[s], off.y[s]) << "site " << s;
+    ASSERT_EQ(on.vx[s], off.vx[s]) << "site " << s;
+  }
 }
 
 } // namespace

@@ -57,7 +57,15 @@ public:
                       double skin_fraction = 0.3);
   // Updates bond states to the current positions and writes total forces (bonds + contact +
   // loads). Fixed degrees of freedom keep their force (a reaction), the integrator ignores it.
-  ForceStats evaluate(Lattice& lat, const std::vector<PointLoad>& loads);
+  ForceStats evaluate(Lattice& lat, const std::vector<PointLoad>& loads) {
+    return evaluate(lat, loads, INFINITY);
+  }
+  // The same, for a caller that moved no site farther than 'largest_move_m' since the last
+  // evaluation (the integrator knows it). The moves add up to a bound on how far any site has
+  // gone since the contact list was built; while that bound is within half the skin no site
+  // can have left it, so the scan over every contact site is skipped. Same decision, same
+  // bits; the scan's cost then follows the list's rebuilds, not the steps.
+  ForceStats evaluate(Lattice& lat, const std::vector<PointLoad>& loads, double largest_move_m);
   // Contact is only searched between different bodies, and only if there are several.
   bool has_contact() const { return contact_; }
   // Energy stored in contact overlaps, 1/2 k (l0 - r)^2 per pair (J).
@@ -66,9 +74,13 @@ public:
   // were removed or activated, or moved other than by the integrator.
   void invalidate_contacts() { list_valid_ = false; }
   std::size_t contact_list_builds() const { return builds_; }
+  // How often the staleness scan ran; tests and the bench compare it with the steps.
+  std::size_t contact_list_scans() const { return scans_; }
+  // Off: every evaluation scans, as if no caller knew its moves (for the tests' comparison).
+  void use_move_bound(bool on) { use_move_bound_ = on; }
 
 private:
-  bool contact_list_stale(const Lattice& lat) const;
+  bool contact_list_stale(const Lattice& lat);
   void rebuild_contact_list(const Lattice& lat);
 
   BondKernel kernel_;
@@ -84,7 +96,9 @@ private:
   std::vector<SiteRun> contact_runs_;
   // The pair list: sites with candidates, and their candidates (CSR, sorted by index).
   bool list_valid_ = false;
-  std::size_t builds_ = 0;
+  std::size_t builds_ = 0, scans_ = 0;
+  double moved_bound_m_ = 0.0; // sum of the evaluations' largest moves since the last build
+  bool use_move_bound_ = true;
   std::vector<double> built_x_, built_y_; // positions of contact_sites_ at the last build
   std::vector<std::uint32_t> near_sites_, near_start_, near_q_;
   std::vector<std::uint64_t> pairs_;    // rebuild scratch

@@ -86,6 +86,29 @@ std::size_t chunked_count(std::size_t begin, std::size_t end, Chunk&& chunk) {
   return total;
 }
 
+// The same, the largest of the chunks' non-negative results (a maximum is exact in any order).
+template <class Chunk> double chunked_max(std::size_t begin, std::size_t end, Chunk&& chunk) {
+  if (end <= begin)
+    return 0.0;
+  const std::size_t nchunks = (end - begin + kChunk - 1) / kChunk;
+  double largest = 0.0;
+  if (!share_loop(nchunks, 2)) {
+    for (std::size_t k = 0; k < nchunks; ++k) {
+      const std::size_t b = begin + k * kChunk;
+      const double v = chunk(b, b + kChunk < end ? b + kChunk : end);
+      largest = v > largest ? v : largest;
+    }
+    return largest;
+  }
+#pragma omp parallel for schedule(static) reduction(max : largest)
+  for (std::size_t k = 0; k < nchunks; ++k) {
+    const std::size_t b = begin + k * kChunk;
+    const double v = chunk(b, b + kChunk < end ? b + kChunk : end);
+    largest = v > largest ? v : largest;
+  }
+  return largest;
+}
+
 template <class Term> double deterministic_sum(std::size_t n, Term&& term) {
   const std::size_t nblocks = (n + kReductionBlock - 1) / kReductionBlock;
   std::vector<double> partial(nblocks, 0.0);
