@@ -126,106 +126,110 @@ std::string finite_or_empty(double v) {
 // The declaration: name, unit, meaning, cell. Order is file order.
 const std::vector<ColumnDef>& column_defs() {
   static const std::vector<ColumnDef> defs = {
-      {{"run", "", "the run's folder under runs/: its swept key-value pairs"},
+      {{col::run, "", "the run's folder under runs/: its swept key-value pairs"},
        [](const RowSource& r) { return r.run.name; }},
-      {{"material", "", "the specimen's material (materials.toml key)"},
+      {{col::material, "", "the specimen's material (materials.toml key)"},
        [](const RowSource& r) { return r.run.c.specimen.name; }},
-      {{"hardness_HRC", "HRC", "the specimen's hardness (Table 5-1; 0 when not given)"},
+      {{col::hardness_HRC, "HRC", "the specimen's hardness (Table 5-1; 0 when not given)"},
        [](const RowSource& r) { return fmt::format("{:g}", r.run.c.specimen.hardness_HRC); }},
-      {{"load_N", "N", "normal load of the wheel"},
+      {{col::load_N, "N", "normal load of the wheel"},
        [](const RowSource& r) { return fmt::format("{:g}", r.run.c.load_N); }},
-      {{"relative_load", "", "the thesis preset's load L"},
+      {{col::relative_load, "", "the thesis preset's load L"},
        [](const RowSource& r) { return fmt::format("{:g}", r.run.c.relative_load); }},
-      {{"speed_m_s", "m/s", "sliding speed of the wheel rim"},
+      {{col::speed_m_s, "m/s", "sliding speed of the wheel rim"},
        [](const RowSource& r) { return fmt::format("{:g}", r.run.c.speed_m_s); }},
-      {{"seed", "", "the run's random seed"},
+      {{col::seed, "", "the run's random seed"},
        [](const RowSource& r) { return std::to_string(r.run.c.seed); }},
-      {{"dt_factor", "", "factor on the chosen time step"},
+      {{col::dt_factor, "", "factor on the chosen time step"},
        [](const RowSource& r) { return fmt::format("{:g}", r.run.c.dt_factor); }},
-      {{"dt_s", "s", "the time step used"}, from_summary([](const json& s) {
+      {{col::dt_s, "s", "the time step used"}, from_summary([](const json& s) {
          return fmt::format("{:.9g}", s["time"]["dt_s"].get<double>());
        })},
-      {{"spacing_m", "m", "lattice spacing"}, from_summary([](const json& s) {
+      {{col::spacing_m, "m", "lattice spacing"}, from_summary([](const json& s) {
          return fmt::format("{:.9g}", s["lattice"]["spacing_m"].get<double>());
        })},
-      {{"worn_sites", "", "sites lost (cluster count; the replica's ed)"},
+      {{col::worn_sites, "", "sites lost (cluster count; the replica's ed)"},
        from_summary([](const json& s) { return count(s["wear"]["worn_sites"]); })},
-      {{"worn_isolated_sites", "", "the thesis's isolated-site count"},
+      {{col::worn_isolated_sites, "", "the thesis's isolated-site count"},
        from_summary([](const json& s) { return count(s["wear"]["worn_isolated_sites"]); })},
-      {{"above_surface_sites", "", "sites removed above the surface (the replica's kk)"},
+      {{col::above_surface_sites, "", "sites removed above the surface (the replica's kk)"},
        from_summary([](const json& s) { return count(s["wear"]["above_surface_sites"]); })},
-      {{"volume_loss", "mm^3", "volume lost (sites in the thesis preset)"},
+      {{col::volume_loss, "mm^3", "volume lost (sites in the thesis preset)"},
        from_summary([](const json& s) {
          return fmt::format("{:.9g}", s["wear"]["volume_loss_mm3"].get<double>());
        })},
-      {{"relative_loss", "", "volume loss over the sweep's largest (or sweep.relative_to's run)"},
+      {{col::relative_loss, "",
+        "volume loss over the sweep's largest (or sweep.relative_to's run)"},
        [](const RowSource& r) {
          if (r.summary.is_null())
            return std::string();
          const double w = r.summary["wear"]["volume_loss_mm3"].get<double>();
          return fmt::format("{:.9g}", r.reference_mm3 > 0.0 ? w / r.reference_mm3 : 0.0);
        }},
-      {{"mean_sand_damage_pct", "%", "mean damage of the sand grains"},
+      {{col::mean_sand_damage_pct, "%", "mean damage of the sand grains"},
        from_summary([](const json& s) {
          return fmt::format("{:.6g}", s["wear"]["mean_sand_damage_pct"].get<double>());
        })},
-      {{"steps", "", "time steps over all passes"},
+      {{col::steps, "", "time steps over all passes"},
        from_summary([](const json& s) { return count(s["time"]["steps"]); })},
-      {{"ke_ie_ratio", "", "specimen kinetic over internal energy (empty: not computed)"},
+      {{col::ke_ie_ratio, "", "specimen kinetic over internal energy (empty: not computed)"},
        from_summary(
            [](const json& s) { return optional_number(s["diagnostics"]["ke_ie_ratio"]); })},
-      {{"speed_over_wave_speed", "", "sliding speed over the specimen's wave speed"},
+      {{col::speed_over_wave_speed, "", "sliding speed over the specimen's wave speed"},
        from_summary([](const json& s) {
          return optional_number(s["diagnostics"]["speed_over_wave_speed"]);
        })},
-      {{"seconds", "s", "wall time of the run"}, from_summary([](const json& s) {
+      {{col::seconds, "s", "wall time of the run"}, from_summary([](const json& s) {
          return fmt::format("{:.3f}", s["timings_s"]["total"].get<double>());
        })},
-      {{"reinforcement", "", "the particles' material (empty: a plain specimen)"},
+      {{col::reinforcement, "", "the particles' material (empty: a plain specimen)"},
        from_summary(
            [](const json& s) { return s["microstructure"]["reinforcement"].get<std::string>(); })},
-      {{"fraction_asked", "", "particle area fraction asked for"}, from_summary([](const json& s) {
+      {{col::fraction_asked, "", "particle area fraction asked for"},
+       from_summary([](const json& s) {
          return fmt::format("{:g}", s["microstructure"]["fraction_asked"].get<double>());
        })},
-      {{"fraction_achieved", "", "particle area fraction placed"}, from_summary([](const json& s) {
+      {{col::fraction_achieved, "", "particle area fraction placed"},
+       from_summary([](const json& s) {
          return fmt::format("{:.6g}", s["microstructure"]["fraction_achieved"].get<double>());
        })},
-      {{"particle_sites", "", "particle edge in sites"}, from_summary([](const json& s) {
+      {{col::particle_sites, "", "particle edge in sites"}, from_summary([](const json& s) {
          return std::to_string(s["microstructure"]["particle_sites"].get<int>());
        })},
-      {{"interface_strength_Pa", "Pa", "matrix-particle interface strength (-1: none)"},
+      {{col::interface_strength_Pa, "Pa", "matrix-particle interface strength (-1: none)"},
        from_summary([](const json& s) {
          return fmt::format("{:g}", s["microstructure"]["interface_strength_Pa"].get<double>());
        })},
-      {{"failed_matrix", "", "failed matrix bonds in the specimen"},
+      {{col::failed_matrix, "", "failed matrix bonds in the specimen"},
        from_summary([](const json& s) { return count(s["wear"]["failed_bonds"]["matrix"]); })},
-      {{"failed_particle", "", "failed particle bonds"},
+      {{col::failed_particle, "", "failed particle bonds"},
        from_summary([](const json& s) { return count(s["wear"]["failed_bonds"]["particle"]); })},
-      {{"failed_interface", "", "failed matrix-particle bonds"},
+      {{col::failed_interface, "", "failed matrix-particle bonds"},
        from_summary([](const json& s) { return count(s["wear"]["failed_bonds"]["interface"]); })},
-      {{"wear_rate", "mm^3/m",
+      {{col::wear_rate, "mm^3/m",
         "steady-state wear rate (sites per length unit in the thesis preset)"},
        from_rate([](const WearRate& w) { return finite_or_empty(w.rate_mm3_per_m); })},
-      {{"wear_rate_ci95_half", "mm^3/m", "half-width of its 95 % interval (empty: too few passes)"},
+      {{col::wear_rate_ci95_half, "mm^3/m",
+        "half-width of its 95 % interval (empty: too few passes)"},
        from_rate([](const WearRate& w) { return finite_or_empty(w.ci95_half_mm3_per_m); })},
-      {{"wear_rate_u_stat", "mm^3/m",
+      {{col::wear_rate_u_stat, "mm^3/m",
         "its standard uncertainty, the batch rates' standard error (empty: too few passes)"},
        from_rate([](const WearRate& w) { return finite_or_empty(w.u_stat_mm3_per_m); })},
-      {{"wear_rate_stationary", "",
+      {{col::wear_rate_stationary, "",
         "1 when the rate is stationary after the run-in (no drift, run-in settled)"},
        from_rate([](const WearRate& w) {
          return std::string(w.stationary && w.run_in_settled ? "1" : "0");
        })},
-      {{"wear_rate_u_run_in", "mm^3/m",
+      {{col::wear_rate_u_run_in, "mm^3/m",
         "numerical uncertainty of a run-in that has not settled (0: settled; docs/g65.md)"},
        from_rate([](const WearRate& w) { return finite_or_empty(w.u_run_in_mm3_per_m); })},
-      {{"mass_scale", "", "the global factor on every site mass"},
+      {{col::mass_scale, "", "the global factor on every site mass"},
        [](const RowSource& r) { return fmt::format("{:g}", r.run.c.lattice.mass_scale); }},
-      {{"boundary", "", "the specimen's sides and bottom: fixed or absorbing"},
+      {{col::boundary, "", "the specimen's sides and bottom: fixed or absorbing"},
        [](const RowSource& r) { return std::string(to_string(r.run.c.boundary)); }},
-      {{"refine", "", "lattice refinement (spacing divided by it)"},
+      {{col::refine, "", "lattice refinement (spacing divided by it)"},
        [](const RowSource& r) { return std::to_string(r.run.c.refine); }},
-      {{"status", "", "done, or not run"},
+      {{col::status, "", "done, or not run"},
        [](const RowSource& r) { return std::string(r.summary.is_null() ? "not run" : "done"); }},
   };
   return defs;
@@ -296,9 +300,9 @@ bool is_sweep_column(std::string_view name) {
 
 std::string_view sweep_column_of_key(std::string_view key) {
   if (key == "reinforcement_fraction")
-    return "fraction_asked";
+    return col::fraction_asked;
   if (key == "reinforcement_sites")
-    return "particle_sites";
+    return col::particle_sites;
   if (!is_sweep_column(key))
     throw std::logic_error(fmt::format("sweep key '{}' has no sweep.csv column", key));
   return key;
@@ -328,7 +332,7 @@ double SweepRow::number(std::string_view column) const {
   }
   if (t.empty() || used != t.size())
     throw std::runtime_error(fmt::format("{}: run {}: column {} holds '{}', not a number", file_,
-                                         text("run"), column, t));
+                                         text(col::run), column, t));
   return v;
 }
 

@@ -25,6 +25,7 @@ namespace msdm::validation {
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
+namespace col = runner::col;
 
 namespace {
 
@@ -250,12 +251,12 @@ std::vector<LadderRow> run_ladder(const LadderSpec& spec, const LadderOptions& o
     row.rung = g.name;
     row.why = g.why;
     row.preset = to_string(f.base.preset);
-    row.across = f.base.preset == Preset::physical ? "load_N" : "relative_load";
+    row.across = f.base.preset == Preset::physical ? col::load_N : col::relative_load;
     std::map<std::string, std::map<double, double>> w;
     for (const SweepRow& r : sweep) {
       if (!r.finished())
-        throw std::runtime_error("ladder run " + r.text("run") + " did not finish");
-      w[r.text("material")][r.number(row.across)] = r.number("volume_loss");
+        throw std::runtime_error("ladder run " + r.text(col::run) + " did not finish");
+      w[r.text(col::material)][r.number(row.across)] = r.number(col::volume_loss);
     }
     for (const std::string& m : spec.materials)
       if (w.count(m))

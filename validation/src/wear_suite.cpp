@@ -19,6 +19,7 @@
 namespace msdm::validation {
 
 namespace fs = std::filesystem;
+namespace col = runner::col;
 
 WearSuiteSpec read_wear_suite(const std::string& path) {
   const toml::table root_table = parse_toml_file(path);
@@ -26,7 +27,7 @@ WearSuiteSpec read_wear_suite(const std::string& path) {
   root.allow({"sweep", "claim", "robustness", "measure", "u_num_mass_scale", "u_num_domain"});
   WearSuiteSpec s;
   s.file = path;
-  s.measure = root.choice("measure", "volume_loss", {"volume_loss", "wear_rate"});
+  s.measure = root.choice("measure", col::volume_loss, {col::volume_loss, col::wear_rate});
   s.u_num_mass_scale = root.number("u_num_mass_scale", 0.0, Range::closed(0.0, 1.0));
   s.u_num_domain = root.number("u_num_domain", 0.0, Range::closed(0.0, 2.0));
   const fs::path dir = fs::path(path).parent_path();
@@ -56,10 +57,11 @@ WearSuiteSpec read_wear_suite(const std::string& path) {
     c.check = r.choice("check", "",
                        {"ranking", "linear", "rises", "falls", "flat", "interior_max",
                         "sand_hardness", "converges"});
-    c.across = r.choice("across", "load_N",
-                        {"load_N", "speed_m_s", "relative_load", "dt_factor", "fraction_asked",
-                         "particle_sites", "interface_strength_Pa"});
-    c.series = r.choice("series", "material", {"material", "fraction_asked", "particle_sites"});
+    c.across = r.choice("across", col::load_N,
+                        {col::load_N, col::speed_m_s, col::relative_load, col::dt_factor,
+                         col::fraction_asked, col::particle_sites, col::interface_strength_Pa});
+    c.series = r.choice("series", col::material,
+                        {col::material, col::fraction_asked, col::particle_sites});
     for (const TomlReader::ArrayItem& item : r.array_items("materials"))
       c.materials.push_back(r.item_reader(item).string("materials"));
     // flat: the change over the range; linear: the curvature its uncertainty verdict allows.
@@ -89,7 +91,7 @@ mean_series(const WearClaimSpec& c, const std::vector<SweepRow>& rows, const std
     if (std::find(c.materials.begin(), c.materials.end(), m) == c.materials.end())
       continue;
     if (!r.finished())
-      throw std::runtime_error("run " + r.text("run") + " did not finish");
+      throw std::runtime_error("run " + r.text(col::run) + " did not finish");
     pts[m][r.number(c.across)].push_back(r.number(column));
   }
   std::map<std::string, MeanSeries> out;
@@ -148,7 +150,7 @@ ClaimOutcome check_claim(const WearClaimSpec& c, const std::vector<SweepRow>& ro
   o.verdict = o.holds ? Verdict::holds : Verdict::does_not_hold;
   // Nothing wore (or no sand was damaged) in any run the claim reads: an order or a trend of
   // zeros is no evidence either way.
-  const std::string column = c.check == "sand_hardness" ? "mean_sand_damage_pct" : wear_column;
+  const std::string column = c.check == "sand_hardness" ? col::mean_sand_damage_pct : wear_column;
   bool any = false;
   for (const auto& [name, se] : mean_series(c, rows, column))
     for (double v : se.y)
@@ -168,7 +170,7 @@ ClaimOutcome judge(const WearClaimSpec& c, const std::vector<SweepRow>& rows,
   o.id = c.id;
   o.check = c.check;
   o.sweep = c.sweep;
-  const std::string column = c.check == "sand_hardness" ? "mean_sand_damage_pct" : wear_column;
+  const std::string column = c.check == "sand_hardness" ? col::mean_sand_damage_pct : wear_column;
   const std::map<std::string, Series> s = mean_series(c, rows, column);
   const std::size_t nm = c.materials.size();
 
@@ -219,8 +221,8 @@ ClaimOutcome judge(const WearClaimSpec& c, const std::vector<SweepRow>& rows,
     for (const std::string& m : c.materials) {
       double h = 0;
       for (const SweepRow& r : rows)
-        if (r.text("material") == m)
-          h = r.number("hardness_HRC");
+        if (r.text(col::material) == m)
+          h = r.number(col::hardness_HRC);
       hrc.push_back(h);
       const Series& se = s.at(m);
       double sum = 0;
@@ -303,10 +305,10 @@ ClaimOutcome judge(const WearClaimSpec& c, const std::vector<SweepRow>& rows,
 bool archard_rows(const std::vector<SweepRow>& rows, std::vector<SweepRow>& out) {
   out = rows;
   for (SweepRow& r : out) {
-    const double h = r.number("hardness_HRC");
+    const double h = r.number(col::hardness_HRC);
     if (h <= 0)
       return false;
-    r.set_number("volume_loss", r.number("load_N") / h);
+    r.set_number(col::volume_loss, r.number(col::load_N) / h);
   }
   return true;
 }
@@ -591,8 +593,8 @@ WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions
       for (const SweepRow& r : data[v.folder])
         if (r.finished()) {
           ++t.runs;
-          t.run_seconds += r.number("seconds");
-          t.steps += r.number("steps");
+          t.run_seconds += r.number(col::seconds);
+          t.steps += r.number(col::steps);
           t.grain_passes += f.base.grains;
         }
       res.timings.push_back(t);
@@ -612,9 +614,9 @@ WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions
       if (v.label == "base") {
         // With uncertainty: the base and the seed variants are replicates, dt the numerics.
         const bool sand = c.check == "sand_hardness";
-        const std::string column = sand ? "mean_sand_damage_pct" : spec.measure;
-        const bool rates = !sand && spec.measure == "wear_rate";
-        const std::string u_column = rates ? "wear_rate_u_stat" : "";
+        const std::string column = sand ? col::mean_sand_damage_pct : spec.measure;
+        const bool rates = !sand && spec.measure == col::wear_rate;
+        const std::string u_column = rates ? col::wear_rate_u_stat : "";
         std::vector<const std::vector<SweepRow>*> reps{&data.at(v.folder)};
         const std::vector<SweepRow>* dt_rows = nullptr;
         if (c.robustness)
@@ -631,13 +633,13 @@ WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions
         } else {
           const auto us = uncertain_series(c, reps, dt_rows, column, u_column,
                                            sand ? 0.0 : spec.u_num_relative(),
-                                           rates ? "wear_rate_u_run_in" : "");
+                                           rates ? col::wear_rate_u_run_in : "");
           std::vector<double> hardness;
           if (sand)
             for (const std::string& m : c.materials)
               for (const SweepRow& r : data.at(v.folder))
-                if (r.text("material") == m) {
-                  hardness.push_back(r.number("hardness_HRC"));
+                if (r.text(col::material) == m) {
+                  hardness.push_back(r.number(col::hardness_HRC));
                   break;
                 }
           judge_with_uncertainty(c, us, mean_series(c, data.at(v.folder), column).begin()->second.x,
@@ -650,9 +652,9 @@ WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions
                 if (std::find(c.materials.begin(), c.materials.end(), r.text(c.series)) !=
                     c.materials.end()) {
                   ++runs;
-                  unsettled += r.text("wear_rate_stationary") == "0";
-                  long_run_in +=
-                      !r.text("wear_rate_u_run_in").empty() && r.number("wear_rate_u_run_in") > 0.0;
+                  unsettled += r.text(col::wear_rate_stationary) == "0";
+                  long_run_in += !r.text(col::wear_rate_u_run_in).empty() &&
+                                 r.number(col::wear_rate_u_run_in) > 0.0;
                 }
             o.detail_u += fmt::format("; {} of {} runs not stationary after the run-in ({} with a "
                                       "run-in past half the run: u_run_in in u_num)",
@@ -678,7 +680,7 @@ WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions
     std::vector<SweepRow> arch;
     if (c.check != "sand_hardness" && c.check != "converges" &&
         archard_rows(data.at(c.sweep), arch)) {
-      ClaimOutcome a = check_claim(c, arch, "volume_loss");
+      ClaimOutcome a = check_claim(c, arch, col::volume_loss);
       a.variant = "Archard";
       res.metrics["archard." + c.sweep + "." + c.id + ".holds"] = a.holds ? 1.0 : 0.0;
       res.archard.push_back(a);

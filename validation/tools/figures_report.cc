@@ -27,16 +27,17 @@
 namespace msdm::validation {
 
 namespace fs = std::filesystem;
+namespace col = runner::col;
 
 namespace {
 // What a series is, for the legend when the figure names no labels: a material's name, or the
 // reinforcement fraction or particle size it was run with.
 std::string default_label(const std::string& series, const std::string& value) {
-  if (series == "fraction_asked") {
+  if (series == col::fraction_asked) {
     const double f = std::stod(value);
     return f == 0.0 ? "unreinforced" : fmt::format("{:g} % reinforcement", 100.0 * f);
   }
-  if (series == "particle_sites")
+  if (series == col::particle_sites)
     return fmt::format("particles of {} sites", value);
   return value;
 }
@@ -72,8 +73,9 @@ FigureSuiteSpec read_figure_suite(const std::string& path) {
     s.sweeps.push_back(w);
   }
   const std::initializer_list<const char*> columns = {
-      "load_N",         "speed_m_s",   "relative_load", "dt_factor",           "fraction_asked",
-      "particle_sites", "volume_loss", "relative_loss", "mean_sand_damage_pct"};
+      col::load_N,      col::speed_m_s,      col::relative_load,
+      col::dt_factor,   col::fraction_asked, col::particle_sites,
+      col::volume_loss, col::relative_loss,  col::mean_sand_damage_pct};
   for (const toml::table* t : tables("figure")) {
     TomlReader r(*t, path, "figure", int(t->source().begin.line));
     r.allow({"id", "kind", "sweep", "case", "x", "y", "series", "values", "labels", "title",
@@ -90,8 +92,9 @@ FigureSuiteSpec read_figure_suite(const std::string& path) {
       if (!sweeps.count(f.sweep))
         r.fail("sweep", "\"" + f.sweep + "\"", "not the name of a [[sweep]] above");
       f.x = r.choice("x", "", columns);
-      f.y = r.choice("y", "volume_loss", columns);
-      f.series = r.choice("series", "material", {"material", "fraction_asked", "particle_sites"});
+      f.y = r.choice("y", col::volume_loss, columns);
+      f.series = r.choice("series", col::material,
+                          {col::material, col::fraction_asked, col::particle_sites});
       for (const TomlReader::ArrayItem& item : r.array_items("values"))
         f.values.push_back(r.item_reader(item).string("values"));
       if (r.has("labels")) {
@@ -192,7 +195,7 @@ void check_claims(const FigureSpec& f, const std::vector<WearClaimSpec>& claims,
     if (!found)
       throw std::runtime_error(fmt::format(
           "figure {}: no claim {} across {} by {} in the claims file", f.id, id, f.x, f.series));
-    const ClaimOutcome o = check_claim(*found, rows, "volume_loss");
+    const ClaimOutcome o = check_claim(*found, rows, col::volume_loss);
     res.claims.push_back({id, found->check, o.holds, o.verdict, o.detail});
   }
 }
@@ -434,7 +437,7 @@ void pass_movie(const FigureSpec& f, bool draw, FigureResult& res, const fs::pat
   res.got = fmt::format("pass {} of {} on {} at {:g} N: {} frames in {} (ParaView: open it, colour "
                         "by body, press play); whole run: {} sites worn, sand damage {:.1f} %",
                         c.movie_pass, c.grains, c.specimen.name, c.load_N, frames.size(), res.extra,
-                        row.number("worn_sites"), row.number("mean_sand_damage_pct"));
+                        row.number(col::worn_sites), row.number(col::mean_sand_damage_pct));
   if (draw) {
     res.png = "fig" + f.id + ".png";
     reports::render_frame_strip(out / res.png, f.title, pick, captions);

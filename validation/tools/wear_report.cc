@@ -115,7 +115,7 @@ int write_wear_report(const WearSuiteSpec& spec, const WearSuiteResult& res,
       "{} of its sweep (sand damage for sand_hardness); robustness re-runs the sweep with other "
       "seeds and a smaller dt; Archard is wear ~ load / hardness (HRC of Table 5-1).\n\n"
       "Calibration (one global set, docs/g65.md):\n\n",
-      spec.measure == "wear_rate"
+      spec.measure == runner::col::wear_rate
           ? "the steady-state wear rate (mm^3/m, after the run-in; each run's batch-means "
             "standard error is its statistical uncertainty)"
           : "the volume loss");

@@ -15,6 +15,50 @@
 
 namespace msdm::runner {
 
+// sweep.csv's column names, each spelled once: the declaration (sweep_table.cpp) and every
+// reader in code name a column through these, so a dropped or renamed column is a compile
+// error, not a failure inside a long suite. A column a suite file names is checked against the
+// declaration when the file is read.
+namespace col {
+inline constexpr const char* run = "run";
+inline constexpr const char* material = "material";
+inline constexpr const char* hardness_HRC = "hardness_HRC";
+inline constexpr const char* load_N = "load_N";
+inline constexpr const char* relative_load = "relative_load";
+inline constexpr const char* speed_m_s = "speed_m_s";
+inline constexpr const char* seed = "seed";
+inline constexpr const char* dt_factor = "dt_factor";
+inline constexpr const char* dt_s = "dt_s";
+inline constexpr const char* spacing_m = "spacing_m";
+inline constexpr const char* worn_sites = "worn_sites";
+inline constexpr const char* worn_isolated_sites = "worn_isolated_sites";
+inline constexpr const char* above_surface_sites = "above_surface_sites";
+inline constexpr const char* volume_loss = "volume_loss";
+inline constexpr const char* relative_loss = "relative_loss";
+inline constexpr const char* mean_sand_damage_pct = "mean_sand_damage_pct";
+inline constexpr const char* steps = "steps";
+inline constexpr const char* ke_ie_ratio = "ke_ie_ratio";
+inline constexpr const char* speed_over_wave_speed = "speed_over_wave_speed";
+inline constexpr const char* seconds = "seconds";
+inline constexpr const char* reinforcement = "reinforcement";
+inline constexpr const char* fraction_asked = "fraction_asked";
+inline constexpr const char* fraction_achieved = "fraction_achieved";
+inline constexpr const char* particle_sites = "particle_sites";
+inline constexpr const char* interface_strength_Pa = "interface_strength_Pa";
+inline constexpr const char* failed_matrix = "failed_matrix";
+inline constexpr const char* failed_particle = "failed_particle";
+inline constexpr const char* failed_interface = "failed_interface";
+inline constexpr const char* wear_rate = "wear_rate";
+inline constexpr const char* wear_rate_ci95_half = "wear_rate_ci95_half";
+inline constexpr const char* wear_rate_u_stat = "wear_rate_u_stat";
+inline constexpr const char* wear_rate_stationary = "wear_rate_stationary";
+inline constexpr const char* wear_rate_u_run_in = "wear_rate_u_run_in";
+inline constexpr const char* mass_scale = "mass_scale";
+inline constexpr const char* boundary = "boundary";
+inline constexpr const char* refine = "refine";
+inline constexpr const char* status = "status";
+} // namespace col
+
 struct SweepColumn {
   std::string_view name;
   std::string_view unit; // "" for a count, a name or a ratio
@@ -41,7 +85,7 @@ public:
   // Throws std::runtime_error naming the file, the run and the column for an empty cell or one
   // that is not a number.
   double number(std::string_view column) const;
-  bool finished() const { return text("status") == "done"; }
+  bool finished() const { return text(col::status) == "done"; }
   // Archard's rows put the law's prediction in place of the model's volume loss.
   void set_number(std::string_view column, double value);
   void set_text(std::string_view column, std::string value);

@@ -26,13 +26,13 @@ struct WearClaimSpec {
   std::string sweep; // WearSweepSpec::name
   std::string check; // ranking | linear | rises | falls | flat | interior_max | sand_hardness |
                      // converges (along dt_factor)
-  std::string across = "load_N";      // the swept column
+  std::string across = runner::col::load_N; // the swept column
   std::vector<std::string> materials; // the series' values (material names by default), in the
                                       // claimed order for 'ranking' (most wear first)
   double tolerance = 0.0;             // 'flat': largest relative change; 'interior_max': margin
   bool robustness = false;            // re-check with the suite's seeds and halved dt
   bool monotone = false;              // 'rises'/'falls': every step of the means, not the trend
-  std::string series = "material";    // the column that tells the series (curves) apart
+  std::string series = runner::col::material; // the column that tells the series apart
 };
 
 struct WearSuiteSpec {
@@ -45,7 +45,7 @@ struct WearSuiteSpec {
   // (the steady-state rate after the run-in, mm^3/m, with each run's batch-means standard error
   // as its statistical uncertainty; msdm/wear_rate.hpp). Sand damage for sand_hardness either
   // way.
-  std::string measure = "volume_loss";
+  std::string measure = runner::col::volume_loss;
   // The mass scale's share of u_num, relative to each judged wear value (not sand damage):
   // measured by the mass-scaling study (docs/g65.md), one global number; 0: not counted.
   double u_num_mass_scale = 0.0;
