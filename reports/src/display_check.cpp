@@ -23,10 +23,9 @@ bool can_render(std::string& why) {
   return false;
 }
 
-bool display_is_broken() {
+bool display_is_broken(bool could_render) {
   const char* d = std::getenv("DISPLAY");
-  std::string why;
-  return d && *d && !can_render(why);
+  return d && *d && !could_render;
 }
 
 } // namespace msdm::reports

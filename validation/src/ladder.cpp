@@ -412,7 +412,8 @@ int write_ladder_report(const LadderSpec& spec, const std::vector<LadderRow>& ro
   }
   std::string why;
   std::vector<std::string> files = {"ladder.md", "ladder.csv", "ladder.json"};
-  if (reports::can_render(why)) {
+  const bool drew = reports::can_render(why);
+  if (drew) {
     reports::render_verdict_grid(dir / "ladder.png",
                                  "Ladder: thesis program -> physical model (chapter 3 claims)",
                                  row_labels, col_labels, grid, text);
@@ -427,7 +428,7 @@ int write_ladder_report(const LadderSpec& spec, const std::vector<LadderRow>& ro
   summary.update({{"ladder", spec.file}, {"seconds", seconds}, {"rungs", j}, {"files", files}});
   reports::write_text_atomically(dir / "ladder.json", summary.dump(2) + "\n");
   fmt::print("ladder: {} rungs in {:.0f} s; report {}/ladder.md\n", rows.size(), seconds, out);
-  if (reports::display_is_broken()) {
+  if (reports::display_is_broken(drew)) {
     fmt::print(stderr, "msdm-validate ladder: no heat map: {}\n", why);
     return 1;
   }

@@ -616,7 +616,7 @@ int run_figures(const FigureSuiteSpec& spec, const FigureOptions& opt) {
       fmt::print(stderr, "msdm-validate figures: figure {}: {}\n", r.spec->id, r.problem);
   say(opt, fmt::format("wrote {}/figures.md ({} figures, {:.0f} s)", opt.out.string(),
                        results.size(), secs));
-  if (reports::display_is_broken()) { // everything else is written; the pictures are not
+  if (reports::display_is_broken(draw)) { // everything else is written; the pictures are not
     fmt::print(stderr, "msdm-validate figures: no PNG figures: {}\n", why);
     return 1;
   }

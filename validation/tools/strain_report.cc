@@ -157,7 +157,8 @@ int write_strain_report(const StrainReport& rep, const fs::path& out, const std:
 
   std::vector<std::string> pictures;
   std::string why;
-  if (figures && reports::can_render(why)) {
+  const bool drew = figures && reports::can_render(why);
+  if (drew) {
     for (std::size_t k = 0; k < rep.comparisons.size(); ++k) {
       const Comparison& c = rep.comparisons[k];
       const std::string f = fmt::format("map_{}_{}.png", c.name, role(c.constants));
@@ -323,7 +324,7 @@ int write_strain_report(const StrainReport& rep, const fs::path& out, const std:
     unmet += g.status == GateStatus::goal_not_met;
   fmt::print("{} passed, {} failed, {} goals not met ({:.0f} s)\n",
              int(results.size()) - failed - unmet, failed, unmet, seconds);
-  if (figures && reports::display_is_broken()) { // everything else is written
+  if (figures && reports::display_is_broken(drew)) { // everything else is written
     fmt::print(stderr, "msdm-validate: no PNG figures: {}\n", why);
     return 1;
   }

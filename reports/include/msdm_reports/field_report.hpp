@@ -29,7 +29,10 @@ void write_multiblock(const std::filesystem::path& path, const std::vector<Field
 // An unset DISPLAY is a headless machine (pictures skipped with a note); a DISPLAY that is set
 // but cannot be opened is a broken environment: the tools write everything else and exit 1.
 bool can_render(std::string& why);
-bool display_is_broken();
+// Whether the pictures were asked for (DISPLAY is set) but could not be made, from the answer
+// can_render() gave the caller before it drew. Not a second connection: an X server can refuse
+// one after the pictures were made (seen once in CI under load), which is no broken display.
+bool display_is_broken(bool could_render);
 
 // A colour scale of a map: diverging (blue below zero, white at zero, red above, symmetric
 // about zero over [-hi, hi]: tr(eps) is compressive or tensile) or categorical (one colour per
