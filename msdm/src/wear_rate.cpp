@@ -31,27 +31,22 @@ double mser(const std::vector<double>& y, std::size_t d) {
   return ss / (n * n);
 }
 
-// Running median over 2 h + 1 passes, the window cut short at the ends: it removes a burst of
-// up to h passes and keeps a step (Tukey's smoother).
-std::vector<double> running_median(const std::vector<double>& y, std::size_t h) {
-  std::vector<double> out(y.size()), window;
-  for (std::size_t k = 0; k < y.size(); ++k) {
-    const std::size_t lo = k >= h ? k - h : 0, hi = std::min(y.size(), k + h + 1);
-    window.assign(y.begin() + long(lo), y.begin() + long(hi));
-    const auto mid = window.begin() + long(window.size() / 2);
-    std::nth_element(window.begin(), mid, window.end());
-    double m = *mid;
-    if (window.size() % 2 == 0) // the two middle values' mean, as for a median of an even count
-      m = 0.5 * (m + *std::max_element(window.begin(), mid));
-    out[k] = m;
-  }
-  return out;
-}
-
 double median_of(std::vector<double> v) {
   const auto mid = v.begin() + long(v.size() / 2);
   std::nth_element(v.begin(), mid, v.end());
+  // An even count: the mean of the two middle values (the lower one is the largest before mid).
   return v.size() % 2 == 1 ? *mid : 0.5 * (*mid + *std::max_element(v.begin(), mid));
+}
+
+// Running median over 2 h + 1 passes, the window cut short at the ends: it removes a burst of
+// up to h passes and keeps a step (Tukey's smoother).
+std::vector<double> running_median(const std::vector<double>& y, std::size_t h) {
+  std::vector<double> out(y.size());
+  for (std::size_t k = 0; k < y.size(); ++k) {
+    const std::size_t lo = k >= h ? k - h : 0, hi = std::min(y.size(), k + h + 1);
+    out[k] = median_of({y.begin() + long(lo), y.begin() + long(hi)});
+  }
+  return out;
 }
 
 // Hampel's identifier: a pass whose wear lies more than kBurstThreshold robust standard
