@@ -72,7 +72,7 @@ TEST(WearRate, IntervalCoversTheTrueSlopeAtAbout95Percent) {
   EXPECT_GT(coverage, 0.92);
   EXPECT_LT(coverage, 0.98);
   EXPECT_GT(double(stationary) / trials, 0.9);
-  // A stationary run is almost never called too short (0.998 settled here).
+  // A stationary run is almost never called too short (0.997 settled here).
   EXPECT_GT(double(settled) / trials, 0.98);
   // Expected half-width: t(7) 0.6 rate / sqrt(n - run-in); about 2.1 mm^3/m here.
   EXPECT_GT(width, 1.5);
