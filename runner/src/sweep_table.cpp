@@ -29,6 +29,8 @@ struct RowSource {
   const SweepRun& run;
   const json& summary;
   double reference_mm3; // the loss relative_loss divides by (0: none)
+  // The row's rate, found once for the five rate columns (current_rate).
+  mutable std::optional<std::optional<WearRate>> rate = std::nullopt;
 };
 
 using Cell = std::function<std::string(const RowSource&)>;
@@ -100,7 +102,7 @@ WearRate stored_rate(const json& w) {
 // again on the summary's passes, so a run folder from an earlier rule (MSER on the raw wear,
 // or before the run-length check) gets the numbers a new run writes. None before the run
 // finished or without a rate.
-std::optional<WearRate> current_rate(const RowSource& r) {
+std::optional<WearRate> find_rate(const RowSource& r) {
   if (r.summary.is_null() || wear_rate_of(r.summary).is_null())
     return std::nullopt;
   const json& w = wear_rate_of(r.summary);
@@ -110,10 +112,16 @@ std::optional<WearRate> current_rate(const RowSource& r) {
   return stored_rate(w);
 }
 
+const std::optional<WearRate>& current_rate(const RowSource& r) {
+  if (!r.rate)
+    r.rate = find_rate(r);
+  return *r.rate;
+}
+
 // A cell from the row's rate, empty before the run finished or without a rate.
 Cell from_rate(std::function<std::string(const WearRate&)> get) {
   return [get](const RowSource& r) {
-    const std::optional<WearRate> w = current_rate(r);
+    const std::optional<WearRate>& w = current_rate(r);
     return w ? get(*w) : std::string();
   };
 }
