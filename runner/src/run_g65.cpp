@@ -1,4 +1,5 @@
 #include "msdm_runner/run_g65.hpp"
+#include "msdm_runner/run_record.hpp"
 #include "msdm_runner/sweep_table.hpp"
 
 #include "msdm/wear_rate.hpp"
@@ -10,7 +11,6 @@
 #include "msdm_reports/frame_vtu.hpp"
 #include "msdm_reports/lattice_vtu.hpp"
 #include "msdm_reports/output_folder.hpp"
-#include "msdm_reports/summary_header.hpp"
 #include "read_text.hpp"
 #include "run_log.hpp"
 #include "run_tables.hpp"
@@ -40,27 +40,6 @@ namespace {
 std::atomic<bool> g_stop{false};
 extern "C" void on_signal(int) {
   g_stop.store(true);
-}
-
-json calibration_json(const G65Case& c) {
-  // The one global calibration set (docs/g65.md), printed in every run and report.
-  if (c.preset == Preset::thesis)
-    return {{"preset", "thesis"},
-            {"units", "normalized: l0 = t = 1, stresses / 100 GPa, site mass 0.07547 rho[g/cm3]"},
-            {"grain_load", "1.2 sqrt(L)/5 x sqrt(1 - X^2/a^2) x 4/9, a = round(29 sqrt(L))"},
-            {"speed_l0_per_time", c.speed_m_s},
-            {"dt", c.dt_s},
-            {"sand", material_json(c.sand)}};
-  return {{"preset", "physical"},
-          {"load_sharing", c.load_sharing},
-          {"mass_scale", c.lattice.mass_scale},
-          {"wheel_radius_m", c.wheel_radius_m},
-          {"wheel_width_m", c.wheel_width_m},
-          {"rubber_E_Pa", c.rubber_E_Pa},
-          {"dt_safety", c.dt_safety},
-          {"depth_limit", to_string(c.depth_limit)},
-          {"boundary", to_string(c.boundary)},
-          {"sand", material_json(c.sand)}};
 }
 
 // The resolved case a run folder was written for, one canonical field per line: a finished run
@@ -164,6 +143,102 @@ private:
   std::map<std::string, double> frames_; // names sort by pass and step
 };
 
+// The one global calibration set (docs/g65.md), printed in every run and report.
+CalibrationRecord calibration_of(const G65Case& c) {
+  CalibrationRecord k;
+  k.sand = c.sand;
+  if (c.preset == Preset::thesis) {
+    k.units = "normalized: l0 = t = 1, stresses / 100 GPa, site mass 0.07547 rho[g/cm3]";
+    k.grain_load = "1.2 sqrt(L)/5 x sqrt(1 - X^2/a^2) x 4/9, a = round(29 sqrt(L))";
+    k.speed_l0_per_time = c.speed_m_s;
+    k.dt = c.dt_s;
+    return k;
+  }
+  k.load_sharing = c.load_sharing;
+  k.mass_scale = c.lattice.mass_scale;
+  k.wheel_radius_m = c.wheel_radius_m;
+  k.wheel_width_m = c.wheel_width_m;
+  k.rubber_E_Pa = c.rubber_E_Pa;
+  k.dt_safety = c.dt_safety;
+  k.depth_limit = c.depth_limit;
+  k.boundary = c.boundary;
+  return k;
+}
+
+// The run's record once it has finished: inputs, totals, passes and the steady-state rate
+// (msdm/include/msdm/wear_rate.hpp).
+RunRecord g65_record(const SweepRun& run, const AbrasionSim& sim, double seconds) {
+  const G65Case& c = run.c;
+  const AbrasionTotals t = sim.totals();
+  RunRecord r = record_of_case(run);
+  r.calibration = calibration_of(c);
+  r.lattice = {c.lattice.stencil, c.lattice.plane, c.lattice.surface,
+               c.lattice.l0_m,    c.lattice.t_m,   c.lattice.mass_scale,
+               {c.nx, c.ny},      c.grain_n,       c.grains};
+  r.wheel = {c.load_N,
+             c.relative_load,
+             c.speed_m_s,
+             sim.hertz().half_width_m,
+             sim.hertz().p_max_Pa,
+             sim.grain_load_N(0.0),
+             c.depth_limit};
+  r.time = {sim.dt_s(), sim.stable_step().dt_critical_s, c.dt_factor, sim.steps_per_pass_estimate(),
+            t.steps};
+  r.diagnostics = {t.ke_ie_ratio, sim.wave_speed_m_s(), c.speed_m_s / sim.wave_speed_m_s()};
+  r.wear.count = c.wear_count == WearCount::clusters ? "clusters" : "isolated_sites";
+  r.wear.worn_sites = t.worn_sites;
+  r.wear.worn_isolated_sites = t.worn_isolated_sites;
+  r.wear.above_surface_sites = t.above_surface_sites;
+  r.wear.volume_loss_mm3 = t.volume_loss_mm3;
+  r.wear.volume_unit = c.preset == Preset::thesis ? "sites (l0^2 t = 1)" : "mm^3";
+  r.wear.mean_sand_damage_pct = t.mean_sand_damage_pct;
+  r.wear.failed_matrix = t.failed_matrix_bonds;
+  r.wear.failed_particle = t.failed_particle_bonds;
+  r.wear.failed_interface = t.failed_interface_bonds;
+  r.microstructure.reinforcement = c.reinforcement_fraction > 0.0 ? c.reinforcement.name : "";
+  r.microstructure.fraction_asked = c.reinforcement_fraction;
+  r.microstructure.fraction_achieved = sim.achieved_reinforcement_fraction();
+  r.microstructure.particle_sites = c.reinforcement_sites;
+  // JSON has no infinity: -1 stands for "no interface criterion".
+  r.microstructure.interface_strength_Pa =
+      c.lattice.interface_strength_Pa == kNever ? -1.0 : c.lattice.interface_strength_Pa;
+  r.microstructure.seed = microstructure_seed(c);
+  for (const PassResult& p : sim.passes())
+    r.passes.push_back({p.steps, p.worn_sites, p.worn_isolated_sites, p.above_surface_sites,
+                        p.sand_damage_pct, p.ke_ie_ratio(), p.broken_bonds});
+  r.seed = c.seed;
+
+  // The steady-state rate, and the grains convergence check (issue 14): the rate a run of N
+  // grains would give is the estimator on the first N passes (same seed, same passes), at N = 6,
+  // 12, 18, 24, 36, 48, 60, 72, 96, 120, then every 48, and the whole run last.
+  const PassSeries s = pass_series(r);
+  RateRecord& w = r.wear_rate.emplace();
+  w.rate = steady_wear_rate(s.loss, s.distance);
+  w.unit = c.preset == Preset::thesis ? "sites per length unit" : "mm^3/m";
+  w.method = std::string(kWearRateMethod);
+  auto entry = [](const WearRate& x) {
+    return RateRecord::AtPasses{x.passes, x.run_in_passes, x.rate_mm3_per_m, x.ci95_half_mm3_per_m,
+                                x.stationary};
+  };
+  const std::size_t n_all = s.loss.size();
+  for (std::size_t n = 6; n < n_all; n = n < 24    ? n + 6
+                                         : n < 72  ? n + 12
+                                         : n < 120 ? n + 24
+                                                   : n + 48)
+    w.by_passes.push_back(
+        entry(steady_wear_rate({s.loss.begin(), s.loss.begin() + long(n)},
+                               {s.distance.begin(), s.distance.begin() + long(n)})));
+  w.by_passes.push_back(entry(w.rate));
+  r.total_s = seconds;
+  r.per_pass_s = seconds / double(std::max(1, c.grains));
+  r.files = {"summary.json", "passes.csv", "final.vtu", kCaseRecord, kHistoryFile, kLogFile};
+  if (c.movie_pass > 0) {
+    r.files.push_back(fmt::format("pass{}.pvd", c.movie_pass));
+    r.files.push_back("movie/");
+  }
+  return r;
+}
+
 // One run into 'dir'. Completion is marked by summary.json, written last.
 RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool quiet,
                    bool show_progress) {
@@ -172,7 +247,7 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
   reports::write_text_atomically(dir / kCaseRecord, case_record(run.c));
   if (run.c.preset == Preset::thesis_code) { // seconds per run: no checkpoints, no progress bar
     const ReplicaRun r = run_thesis_code(run, dir);
-    return {true, r.seconds, r.summary["wear"]["worn_sites"].get<std::size_t>()};
+    return {true, r.seconds, r.record.wear.worn_sites};
   }
   const auto t0 = Clock::now();
   AbrasionSim sim(run.c);
@@ -245,135 +320,10 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
   log.passes_done(sim);
   history.write();
 
+  const RunRecord rec = g65_record(run, sim, out.seconds);
   const G65Case& c = run.c;
-  json passes = json::array();
-  for (const PassResult& p : sim.passes())
-    passes.push_back({{"steps", p.steps},
-                      {"worn_sites", p.worn_sites},
-                      {"worn_isolated_sites", p.worn_isolated_sites},
-                      {"above_surface_sites", p.above_surface_sites},
-                      {"sand_damage_pct", p.sand_damage_pct},
-                      {"ke_ie_ratio", p.ke_ie_ratio()},
-                      {"broken_bonds", p.broken_bonds}});
-  json values = json::object();
-  for (const auto& [k, v] : run.values)
-    values[k] = v;
-  const double v_over_c = c.speed_m_s / sim.wave_speed_m_s();
-  // The steady-state wear rate over the passes (msdm/include/msdm/wear_rate.hpp): each pass
-  // slides the distance the wheel carried its grain.
+  const WearRate& rate = rec.wear_rate->rate;
   const bool thesis_units = c.preset == Preset::thesis;
-  const double site_volume =
-      thesis_units ? 1.0 : c.lattice.l0_m * c.lattice.l0_m * c.lattice.t_m * 1e9; // mm^3
-  std::vector<double> loss, distance;
-  for (const PassResult& p : sim.passes()) {
-    loss.push_back(double(p.worn_sites) * site_volume);
-    distance.push_back(double(p.steps) * sim.dt_s() * c.speed_m_s);
-  }
-  const WearRate rate = steady_wear_rate(loss, distance);
-  auto finite_or_null = [](double v) { return std::isfinite(v) ? json(v) : json(); };
-  // The grains convergence check (issue 14): the rate a run of N grains would give is the
-  // estimator on the first N passes (same seed, same passes), at N = 6, 12, 18, 24, 36, 48, 60,
-  // 72, 96, 120, then every 48, and the whole run last.
-  json by_passes = json::array();
-  auto entry = [&](const WearRate& r) {
-    return json{{"passes", r.passes},
-                {"rate", r.rate_mm3_per_m},
-                {"ci95_half", finite_or_null(r.ci95_half_mm3_per_m)},
-                {"run_in_passes", r.run_in_passes},
-                {"stationary", r.stationary}};
-  };
-  for (std::size_t n = 6; n < loss.size(); n = n < 24    ? n + 6
-                                               : n < 72  ? n + 12
-                                               : n < 120 ? n + 24
-                                                         : n + 48)
-    by_passes.push_back(entry(steady_wear_rate({loss.begin(), loss.begin() + long(n)},
-                                               {distance.begin(), distance.begin() + long(n)})));
-  by_passes.push_back(entry(rate));
-  const json rate_json = {{"rate", rate.rate_mm3_per_m},
-                          {"ci95_half", finite_or_null(rate.ci95_half_mm3_per_m)},
-                          {"u_stat", finite_or_null(rate.u_stat_mm3_per_m)},
-                          {"unit", thesis_units ? "sites per length unit" : "mm^3/m"},
-                          {"passes", rate.passes},
-                          {"run_in_passes", rate.run_in_passes},
-                          {"batches", rate.batches},
-                          {"stationary", rate.stationary},
-                          {"run_in_settled", rate.run_in_settled},
-                          {"late_run_in_passes", rate.late_run_in_passes},
-                          {"u_run_in", rate.u_run_in_mm3_per_m},
-                          {"method", std::string(kWearRateMethod)},
-                          {"by_passes", by_passes}};
-  json summary = {
-      {"problem", "g65"},
-      {"preset", to_string(c.preset)},
-      {"case_file", c.file},
-      {"materials_file", c.materials_file},
-      {"run", run.name},
-      {"swept", values},
-      {"inputs", json::parse(*c.toml_json)},
-      {"calibration", calibration_json(c)},
-      {"threads", max_threads()},
-      {"specimen", material_json(c.specimen)},
-      {"lattice",
-       {{"stencil", std::string(to_string(c.lattice.stencil))},
-        {"plane", std::string(to_string(c.lattice.plane))},
-        {"surface", std::string(to_string(c.lattice.surface))},
-        {"spacing_m", c.lattice.l0_m},
-        {"thickness_m", c.lattice.t_m},
-        {"mass_scale", c.lattice.mass_scale},
-        {"specimen_sites", {c.nx, c.ny}},
-        {"grain_sites", c.grain_n},
-        {"grains", c.grains}}},
-      {"wheel",
-       {{"load_N", c.load_N},
-        {"relative_load", c.relative_load},
-        {"speed_m_s", c.speed_m_s},
-        {"hertz_half_width_m", sim.hertz().half_width_m},
-        {"hertz_p_max_Pa", sim.hertz().p_max_Pa},
-        {"peak_grain_load_N", sim.grain_load_N(0.0)},
-        {"depth_limit", to_string(c.depth_limit)}}},
-      {"time",
-       {{"dt_s", sim.dt_s()},
-        {"dt_critical_s", sim.stable_step().dt_critical_s},
-        {"dt_factor", c.dt_factor},
-        {"steps_per_pass_estimate", sim.steps_per_pass_estimate()},
-        {"steps", t.steps}}},
-      {"diagnostics",
-       {{"ke_ie_ratio", t.ke_ie_ratio},
-        {"wave_speed_m_s", sim.wave_speed_m_s()},
-        {"speed_over_wave_speed", v_over_c}}},
-      {"wear",
-       {{"count", c.wear_count == WearCount::clusters ? "clusters" : "isolated_sites"},
-        {"worn_sites", t.worn_sites},
-        {"worn_isolated_sites", t.worn_isolated_sites},
-        {"above_surface_sites", t.above_surface_sites},
-        {"volume_loss_mm3", t.volume_loss_mm3},
-        {"volume_unit", c.preset == Preset::thesis ? "sites (l0^2 t = 1)" : "mm^3"},
-        {"mean_sand_damage_pct", t.mean_sand_damage_pct},
-        {"failed_bonds",
-         {{"matrix", t.failed_matrix_bonds},
-          {"particle", t.failed_particle_bonds},
-          {"interface", t.failed_interface_bonds}}}}},
-      {"microstructure",
-       {{"reinforcement", c.reinforcement_fraction > 0.0 ? c.reinforcement.name : ""},
-        {"fraction_asked", c.reinforcement_fraction},
-        {"fraction_achieved", sim.achieved_reinforcement_fraction()},
-        {"particle_sites", c.reinforcement_sites},
-        // JSON has no infinity: -1 stands for "no interface criterion".
-        {"interface_strength_Pa",
-         c.lattice.interface_strength_Pa == kNever ? -1.0 : c.lattice.interface_strength_Pa},
-        {"seed", microstructure_seed(c)}}},
-      {"passes", passes},
-      {"seed", c.seed},
-      {"wear_rate", rate_json},
-      {"timings_s",
-       {{"total", out.seconds}, {"per_pass", out.seconds / double(std::max(1, c.grains))}}},
-      {"files", {"summary.json", "passes.csv", "final.vtu", kCaseRecord, kHistoryFile, kLogFile}},
-  };
-  summary.update(reports::summary_header("msdm run"));
-  if (c.movie_pass > 0) {
-    summary["files"].push_back(fmt::format("pass{}.pvd", c.movie_pass));
-    summary["files"].push_back("movie/");
-  }
   log.line(fmt::format("done: worn {} sites ({:.6g} {}), wear rate {:.6g} {}{}, sand damage "
                        "{:.1f} %, KE/IE {:.3g}, {} steps",
                        t.worn_sites, thesis_units ? double(t.worn_sites) : t.volume_loss_mm3,
@@ -389,7 +339,7 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
   log.line(fmt::format("seconds: {:.2f} this invocation, {:.2f} per pass", out.seconds,
                        out.seconds / double(std::max(1, c.grains))));
   log.write(); // before summary.json, which marks the run complete
-  reports::write_text_atomically(dir / "summary.json", summary.dump(2) + "\n");
+  write_run_record(dir, rec);
   std::error_code ec;
   fs::remove(ckpt, ec);
   out.finished = true;
@@ -442,9 +392,9 @@ int run_g65(const G65File& f, const G65RunOptions& opt) {
                  (opt.out / "checkpoint.bin").string());
       return 130;
     }
-    const json s = json::parse(read_text(opt.out / "summary.json"));
+    const RunRecord s = *read_run_record(opt.out);
     if (r.c.preset == Preset::thesis_code) {
-      const json& tc = s["thesis_code"];
+      const json& tc = s.thesis_code;
       fmt::print("thesis-code replica on {} at relative load {:g} (switches {}): ed {}, kk {}, "
                  "{} sand steps, {} metal sub-steps, {} particles, ended by {}; isolated sites "
                  "anywhere {}, cut-off sites {}; {:.1f} s\n",
@@ -461,14 +411,11 @@ int run_g65(const G65File& f, const G65RunOptions& opt) {
     fmt::print("g65 ({} preset): {} on {}, {} grains: worn {} sites ({:.6g} {}), thesis count {}, "
                "sand damage {:.1f} %\n",
                to_string(r.c.preset), r.c.sand.name, r.c.specimen.name, r.c.grains, o.worn_sites,
-               s["wear"]["volume_loss_mm3"].get<double>(),
-               s["wear"]["volume_unit"].get<std::string>(),
-               s["wear"]["worn_isolated_sites"].get<std::size_t>(),
-               s["wear"]["mean_sand_damage_pct"].get<double>());
+               s.wear.volume_loss_mm3, s.wear.volume_unit, s.wear.worn_isolated_sites,
+               s.wear.mean_sand_damage_pct);
     fmt::print("  dt {:.4g} (limit {:.4g}), {} steps, KE/IE {:.3g}, v/c {:.3g}, {:.1f} s\n",
-               s["time"]["dt_s"].get<double>(), s["time"]["dt_critical_s"].get<double>(),
-               s["time"]["steps"].get<std::size_t>(), s["diagnostics"]["ke_ie_ratio"].get<double>(),
-               s["diagnostics"]["speed_over_wave_speed"].get<double>(), o.seconds);
+               s.time.dt_s, s.time.dt_critical_s, s.time.steps, s.diagnostics.ke_ie_ratio,
+               s.diagnostics.speed_over_wave_speed, o.seconds);
     fmt::print("  wrote {}/{{summary.json, passes.csv, final.vtu, history.csv, log.txt{}}}\n",
                opt.out.string(),
                r.c.movie_pass > 0 ? fmt::format(", pass{}.pvd", r.c.movie_pass) : "");

@@ -1,14 +1,12 @@
 #include "run_thesis_code.hpp"
 
 #include "msdm/lattice.hpp"
-#include "msdm/parallel.hpp"
 #include "msdm/strain.hpp"
 #include "msdm/thesis_code.hpp"
 #include "msdm/version.hpp"
 #include "msdm_reports/atomic_file.hpp"
 #include "msdm_reports/frame_vtu.hpp"
 #include "msdm_reports/lattice_vtu.hpp"
-#include "msdm_reports/summary_header.hpp"
 #include "summary_json.hpp"
 
 #include <cmath>
@@ -173,84 +171,59 @@ ReplicaRun run_thesis_code(const SweepRun& run, const fs::path& dir) {
 
   ReplicaRun out;
   out.seconds = seconds_since(t0);
-  json values = json::object();
-  for (const auto& [k, v] : run.values)
-    values[k] = v;
-  json files = {"summary.json", "final.vtu", "resolved_case.txt"};
+  RunRecord& r = out.record = record_of_case(run);
+  r.calibration.units = "the program's: l0 = 1, moduli / 100 GPa, dt = 1/400";
+  r.calibration.input_line = in.text;
+  r.calibration.note = "a replica of the thesis's program (shared/spec/thesis_code.md)";
+  r.thesis_code = {{"input_line", in.text},
+                   {"Eem", in.Eem},
+                   {"Epm", in.Epm},
+                   {"Km", in.Km},
+                   {"Kmf", in.Kmf},
+                   {"Ro", in.Ro},
+                   {"relative_load", c.relative_load},
+                   {"ad", replica.ad()},
+                   {"qq", replica.qq()},
+                   {"qq1", replica.qq1()},
+                   {"peak_load", replica.peak_load()},
+                   {"switches", switches_json(c.thesis_code)},
+                   {"ed", res.ed},
+                   {"kk", res.kk},
+                   {"sand_steps", res.sand_steps},
+                   {"metal_substeps", res.metal_substeps},
+                   {"particles_released", res.particles_released},
+                   {"t", res.t},
+                   {"end", res.end},
+                   {"isolated_sites_whole_specimen", res.isolated_whole},
+                   {"cluster_sites", res.cluster_sites}};
+  r.lattice.stencil = Stencil::von_neumann;
+  r.lattice.spacing_m = 1.0;
+  r.lattice.specimen_sites = {R::NXm, R::NYm};
+  r.lattice.grain_sites = 3;
+  r.lattice.grains = replica.particles();
+  r.wheel.relative_load = c.relative_load;
+  r.wheel.speed_m_s = 8.0;
+  r.time.dt_s = 1.0 / 400.0;
+  r.time.steps = std::size_t(res.sand_steps);
+  // The replica computes no energies; the engine's diagnostics do not apply.
+  r.diagnostics = {std::nan(""), std::nan(""), std::nan("")};
+  r.wear.count = "ed (the program's count, switch Q5)";
+  r.wear.worn_sites = std::size_t(res.ed);
+  r.wear.worn_isolated_sites = std::size_t(res.isolated_whole);
+  r.wear.above_surface_sites = std::size_t(res.kk);
+  r.wear.cluster_sites = std::size_t(res.cluster_sites);
+  r.wear.volume_loss_mm3 = double(res.ed);
+  r.wear.volume_unit = "sites (the program's ed)";
+  r.wear.mean_sand_damage_pct = damage;
+  r.wear.failed_matrix = broken_bonds;
+  r.seed = 0;
+  r.total_s = out.seconds;
+  r.files = {"summary.json", "final.vtu", "resolved_case.txt"};
   if (c.movie_pass > 0) {
-    files.push_back("run.pvd");
-    files.push_back("movie/");
+    r.files.push_back("run.pvd");
+    r.files.push_back("movie/");
   }
-  out.summary = {
-      {"problem", "g65"},
-      {"preset", "thesis_code"},
-      {"case_file", c.file},
-      {"materials_file", c.materials_file},
-      {"run", run.name},
-      {"swept", values},
-      {"inputs", json::parse(*c.toml_json)},
-      {"calibration",
-       {{"preset", "thesis_code"},
-        {"units", "the program's: l0 = 1, moduli / 100 GPa, dt = 1/400"},
-        {"input_line", in.text},
-        {"note", "a replica of the thesis's program (shared/spec/thesis_code.md)"}}},
-      {"threads", max_threads()},
-      {"specimen", material_json(c.specimen)},
-      {"thesis_code",
-       {{"input_line", in.text},
-        {"Eem", in.Eem},
-        {"Epm", in.Epm},
-        {"Km", in.Km},
-        {"Kmf", in.Kmf},
-        {"Ro", in.Ro},
-        {"relative_load", c.relative_load},
-        {"ad", replica.ad()},
-        {"qq", replica.qq()},
-        {"qq1", replica.qq1()},
-        {"peak_load", replica.peak_load()},
-        {"switches", switches_json(c.thesis_code)},
-        {"ed", res.ed},
-        {"kk", res.kk},
-        {"sand_steps", res.sand_steps},
-        {"metal_substeps", res.metal_substeps},
-        {"particles_released", res.particles_released},
-        {"t", res.t},
-        {"end", res.end},
-        {"isolated_sites_whole_specimen", res.isolated_whole},
-        {"cluster_sites", res.cluster_sites}}},
-      {"lattice",
-       {{"stencil", "von_neumann"},
-        {"spacing_m", 1.0},
-        {"specimen_sites", {R::NXm, R::NYm}},
-        {"grain_sites", 3},
-        {"grains", replica.particles()}}},
-      {"wheel", {{"relative_load", c.relative_load}, {"speed_m_s", 8.0}}},
-      {"time", {{"dt_s", 1.0 / 400.0}, {"steps", res.sand_steps}}},
-      // The replica computes no energies; the engine's diagnostics do not apply.
-      {"diagnostics", {{"ke_ie_ratio", nullptr}, {"speed_over_wave_speed", nullptr}}},
-      {"wear",
-       {{"count", "ed (the program's count, switch Q5)"},
-        {"worn_sites", res.ed},
-        {"worn_isolated_sites", res.isolated_whole},
-        {"above_surface_sites", res.kk},
-        {"cluster_sites", res.cluster_sites},
-        {"volume_loss_mm3", double(res.ed)},
-        {"volume_unit", "sites (the program's ed)"},
-        {"mean_sand_damage_pct", damage},
-        {"failed_bonds", {{"matrix", broken_bonds}, {"particle", 0}, {"interface", 0}}}}},
-      {"microstructure",
-       {{"reinforcement", ""},
-        {"fraction_asked", 0.0},
-        {"fraction_achieved", 0.0},
-        {"particle_sites", 0},
-        {"interface_strength_Pa", -1.0},
-        {"seed", 0}}},
-      {"seed", 0},
-      {"timings_s", {{"total", out.seconds}}},
-      {"files", files},
-  };
-  out.summary.update(reports::summary_header("msdm run"));
-  reports::write_text_atomically(dir / "summary.json", out.summary.dump(2) + "\n");
+  write_run_record(dir, r);
   return out;
 }
 

@@ -3,6 +3,7 @@
 // (written last: it marks the run complete), final.vtu and, when asked, a movie of the run.
 
 #include "msdm/g65_case.hpp"
+#include "msdm_runner/run_record.hpp"
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -11,7 +12,7 @@ namespace msdm::runner {
 
 struct ReplicaRun {
   double seconds = 0.0;
-  nlohmann::json summary;
+  RunRecord record; // what its summary.json holds
 };
 
 ReplicaRun run_thesis_code(const SweepRun& run, const std::filesystem::path& dir);

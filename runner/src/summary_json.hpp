@@ -4,6 +4,7 @@
 #include "msdm/bond_law.hpp"
 #include "msdm/calibration.hpp"
 #include "msdm/material.hpp"
+#include "msdm_runner/run_record.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -18,18 +19,7 @@ inline double seconds_since(Clock::time_point t) {
 }
 
 inline json material_json(const Material& m) {
-  return {{"name", m.name},
-          {"E_Pa", m.E_Pa},
-          {"sigma_y_Pa", m.sigma_y_Pa},
-          {"sigma_T_Pa", m.sigma_T_Pa},
-          {"eps_y", m.eps_y()},
-          {"eps_T", m.eps_T},
-          {"eps_f", m.eps_f},
-          {"Ep_Pa", m.Ep_Pa()},
-          {"rho_kg_m3", m.rho_kg_m3},
-          {"poisson", m.poisson},
-          {"brittle", m.brittle},
-          {"source", m.source}};
+  return material_summary_json(m);
 }
 
 inline json constants_json(const ElasticConstants& c) {

@@ -31,6 +31,7 @@ void add_material(std::vector<JsonKey>& keys, const std::string& prefix) {
   key("rho_kg_m3", kNumber, "kg/m^3", "density");
   key("poisson", kNumber, "", "Poisson ratio");
   key("brittle", kBoolean, "", "breaks without yielding");
+  key("hardness_HRC", kNumber, "HRC", "hardness (reported, never a model input; 0: not given)");
   key("source", kString, "", "where the values come from");
 }
 
@@ -144,6 +145,11 @@ std::vector<JsonKey> declare() {
       {"wear_rate.batches", kInteger, "", "batches of the batch-means interval"},
       {"wear_rate.stationary", kBoolean, "",
        "whether the passes after run-in look stationary (no drift, run-in settled)"},
+      {"wear_rate.drift_per_batch", kNumberOrNull, "mm^3/m (thesis: sites/length)",
+       "slope of the batch rates after the run-in (per batch; stationary when its interval holds "
+       "0)"},
+      {"wear_rate.drift_ci95_half", kNumberOrNull, "mm^3/m (thesis: sites/length)",
+       "half-width of that slope's 95 % interval"},
       {"wear_rate.run_in_settled", kBoolean, "",
        "false when MSER over 3/4 of the run cuts past its half: the run is too short"},
       {"wear_rate.late_run_in_passes", kInteger, "", "that search's cut"},

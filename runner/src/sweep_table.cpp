@@ -3,7 +3,7 @@
 #include "msdm/wear_rate.hpp"
 #include "msdm_reports/atomic_file.hpp"
 #include "msdm_runner/run_g65.hpp"
-#include "read_text.hpp"
+#include "msdm_runner/run_record.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +11,6 @@
 #include <fstream>
 #include <functional>
 #include <limits>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -19,15 +18,14 @@
 namespace msdm::runner {
 
 namespace fs = std::filesystem;
-using json = nlohmann::json;
 
 namespace {
 
 // What the writer knows about one row: the run's resolved case and, once the run finished,
-// its summary.json (null before).
+// its record (none before).
 struct RowSource {
   const SweepRun& run;
-  const json& summary;
+  const std::optional<RunRecord>& record;
   double reference_mm3; // the loss relative_loss divides by (0: none)
   // The row's rate, found once for the five rate columns (current_rate).
   mutable std::optional<std::optional<WearRate>> rate = std::nullopt;
@@ -40,76 +38,29 @@ struct ColumnDef {
   Cell cell;
 };
 
-// A cell from the summary is empty for a run that has not finished.
-Cell from_summary(std::function<std::string(const json&)> get) {
-  return [get](const RowSource& r) { return r.summary.is_null() ? std::string() : get(r.summary); };
+// A cell from the record is empty for a run that has not finished.
+Cell from_record(std::function<std::string(const RunRecord&)> get) {
+  return [get](const RowSource& r) { return r.record ? get(*r.record) : std::string(); };
 }
 
-// A diagnostic that a run kind does not compute (null in its summary) is an empty cell.
-std::string optional_number(const json& v) {
-  return v.is_number() ? fmt::format("{:.6g}", v.get<double>()) : std::string();
+// A diagnostic that a run kind does not compute (NaN in its record) is an empty cell.
+std::string optional_number(double v) {
+  return std::isnan(v) ? std::string() : fmt::format("{:.6g}", v);
 }
 
-std::string count(const json& v) {
-  return std::to_string(v.get<std::size_t>());
-}
-
-// Summaries written before the rate existed have none: empty cells.
-const json& wear_rate_of(const json& s) {
-  static const json none;
-  return s.contains("wear_rate") ? s["wear_rate"] : none;
-}
-
-// The estimator again on a summary's passes, with the loss and distance run_g65 gives it. None
-// for a summary without its passes.
-std::optional<WearRate> rate_from_passes(const RowSource& r) {
-  if (!r.summary.contains("passes") || !r.summary.contains("time"))
-    return std::nullopt;
-  const G65Case& c = r.run.c;
-  const bool thesis_units = c.preset == Preset::thesis;
-  const double site_volume =
-      thesis_units ? 1.0 : c.lattice.l0_m * c.lattice.l0_m * c.lattice.t_m * 1e9; // mm^3
-  const double dt_s = r.summary["time"]["dt_s"].get<double>();
-  std::vector<double> loss, distance;
-  for (const json& p : r.summary["passes"]) {
-    loss.push_back(p["worn_sites"].get<double>() * site_volume);
-    distance.push_back(p["steps"].get<double>() * dt_s * c.speed_m_s);
-  }
-  return steady_wear_rate(loss, distance);
-}
-
-// The rate as the summary stores it. Keys older summaries lack: u_stat from the half-width
-// (t(0.975, B - 1) u_stat), the run-in settled, u_run_in unknown (NaN: an empty cell).
-WearRate stored_rate(const json& w) {
-  constexpr double none = std::numeric_limits<double>::infinity();
-  const auto number_or_none = [&](const char* key) {
-    return w.contains(key) && w[key].is_number() ? w[key].get<double>() : none;
-  };
-  WearRate out;
-  out.rate_mm3_per_m = w["rate"].is_number() ? w["rate"].get<double>() : none;
-  out.ci95_half_mm3_per_m = number_or_none("ci95_half");
-  out.batches = w.value("batches", std::size_t(0));
-  out.u_stat_mm3_per_m = number_or_none("u_stat");
-  if (!w.contains("u_stat") && std::isfinite(out.ci95_half_mm3_per_m) && out.batches >= 2)
-    out.u_stat_mm3_per_m = out.ci95_half_mm3_per_m / t_quantile_975(double(out.batches - 1));
-  out.stationary = w["stationary"].get<bool>();
-  out.run_in_settled = w.value("run_in_settled", true);
-  out.u_run_in_mm3_per_m = w.value("u_run_in", std::numeric_limits<double>::quiet_NaN());
-  return out;
-}
-
-// The rate a row shows: the summary's when this build's estimator wrote it, else the estimator
-// again on the summary's passes, so a run folder from an earlier rule (MSER on the raw wear,
-// or before the run-length check) gets the numbers a new run writes. None before the run
-// finished or without a rate.
+// The rate a row shows: the record's when this build's estimator wrote it, else the estimator
+// again on the record's passes, so a run folder from an earlier rule (MSER on the raw wear, or
+// before the run-length check) gets the numbers a new run writes. None before the run finished
+// or without a rate (the replica's).
 std::optional<WearRate> find_rate(const RowSource& r) {
-  if (r.summary.is_null() || wear_rate_of(r.summary).is_null())
+  if (!r.record || !r.record->wear_rate)
     return std::nullopt;
-  const json& w = wear_rate_of(r.summary);
-  if (w.value("method", std::string()) != kWearRateMethod)
-    if (std::optional<WearRate> again = rate_from_passes(r))
-      return again;
-  return stored_rate(w);
+  const RateRecord& w = *r.record->wear_rate;
+  if (w.method != kWearRateMethod && !r.record->passes.empty()) {
+    const PassSeries s = pass_series(*r.record);
+    return steady_wear_rate(s.loss, s.distance);
+  }
+  return w.rate;
 }
 
 const std::optional<WearRate>& current_rate(const RowSource& r) {
@@ -150,70 +101,63 @@ const std::vector<ColumnDef>& column_defs() {
        [](const RowSource& r) { return std::to_string(r.run.c.seed); }},
       {{col::dt_factor, "", "factor on the chosen time step"},
        [](const RowSource& r) { return fmt::format("{:g}", r.run.c.dt_factor); }},
-      {{col::dt_s, "s", "the time step used"}, from_summary([](const json& s) {
-         return fmt::format("{:.9g}", s["time"]["dt_s"].get<double>());
-       })},
-      {{col::spacing_m, "m", "lattice spacing"}, from_summary([](const json& s) {
-         return fmt::format("{:.9g}", s["lattice"]["spacing_m"].get<double>());
-       })},
+      {{col::dt_s, "s", "the time step used"},
+       from_record([](const RunRecord& s) { return fmt::format("{:.9g}", s.time.dt_s); })},
+      {{col::spacing_m, "m", "lattice spacing"},
+       from_record([](const RunRecord& s) { return fmt::format("{:.9g}", s.lattice.spacing_m); })},
       {{col::worn_sites, "", "sites lost (cluster count; the replica's ed)"},
-       from_summary([](const json& s) { return count(s["wear"]["worn_sites"]); })},
+       from_record([](const RunRecord& s) { return std::to_string(s.wear.worn_sites); })},
       {{col::worn_isolated_sites, "", "the thesis's isolated-site count"},
-       from_summary([](const json& s) { return count(s["wear"]["worn_isolated_sites"]); })},
+       from_record([](const RunRecord& s) { return std::to_string(s.wear.worn_isolated_sites); })},
       {{col::above_surface_sites, "", "sites removed above the surface (the replica's kk)"},
-       from_summary([](const json& s) { return count(s["wear"]["above_surface_sites"]); })},
+       from_record([](const RunRecord& s) { return std::to_string(s.wear.above_surface_sites); })},
       {{col::volume_loss, "mm^3", "volume lost (sites in the thesis preset)"},
-       from_summary([](const json& s) {
-         return fmt::format("{:.9g}", s["wear"]["volume_loss_mm3"].get<double>());
-       })},
+       from_record(
+           [](const RunRecord& s) { return fmt::format("{:.9g}", s.wear.volume_loss_mm3); })},
       {{col::relative_loss, "",
         "volume loss over the sweep's largest (or sweep.relative_to's run)"},
        [](const RowSource& r) {
-         if (r.summary.is_null())
+         if (!r.record)
            return std::string();
-         const double w = r.summary["wear"]["volume_loss_mm3"].get<double>();
+         const double w = r.record->wear.volume_loss_mm3;
          return fmt::format("{:.9g}", r.reference_mm3 > 0.0 ? w / r.reference_mm3 : 0.0);
        }},
       {{col::mean_sand_damage_pct, "%", "mean damage of the sand grains"},
-       from_summary([](const json& s) {
-         return fmt::format("{:.6g}", s["wear"]["mean_sand_damage_pct"].get<double>());
-       })},
+       from_record(
+           [](const RunRecord& s) { return fmt::format("{:.6g}", s.wear.mean_sand_damage_pct); })},
       {{col::steps, "", "time steps over all passes"},
-       from_summary([](const json& s) { return count(s["time"]["steps"]); })},
+       from_record([](const RunRecord& s) { return std::to_string(s.time.steps); })},
       {{col::ke_ie_ratio, "", "specimen kinetic over internal energy (empty: not computed)"},
-       from_summary(
-           [](const json& s) { return optional_number(s["diagnostics"]["ke_ie_ratio"]); })},
+       from_record([](const RunRecord& s) { return optional_number(s.diagnostics.ke_ie_ratio); })},
       {{col::speed_over_wave_speed, "", "sliding speed over the specimen's wave speed"},
-       from_summary([](const json& s) {
-         return optional_number(s["diagnostics"]["speed_over_wave_speed"]);
+       from_record([](const RunRecord& s) {
+         return optional_number(s.diagnostics.speed_over_wave_speed);
        })},
-      {{col::seconds, "s", "wall time of the run"}, from_summary([](const json& s) {
-         return fmt::format("{:.3f}", s["timings_s"]["total"].get<double>());
-       })},
+      {{col::seconds, "s", "wall time of the run"},
+       from_record([](const RunRecord& s) { return fmt::format("{:.3f}", s.total_s); })},
       {{col::reinforcement, "", "the particles' material (empty: a plain specimen)"},
-       from_summary(
-           [](const json& s) { return s["microstructure"]["reinforcement"].get<std::string>(); })},
+       from_record([](const RunRecord& s) { return s.microstructure.reinforcement; })},
       {{col::fraction_asked, "", "particle area fraction asked for"},
-       from_summary([](const json& s) {
-         return fmt::format("{:g}", s["microstructure"]["fraction_asked"].get<double>());
+       from_record([](const RunRecord& s) {
+         return fmt::format("{:g}", s.microstructure.fraction_asked);
        })},
       {{col::fraction_achieved, "", "particle area fraction placed"},
-       from_summary([](const json& s) {
-         return fmt::format("{:.6g}", s["microstructure"]["fraction_achieved"].get<double>());
+       from_record([](const RunRecord& s) {
+         return fmt::format("{:.6g}", s.microstructure.fraction_achieved);
        })},
-      {{col::particle_sites, "", "particle edge in sites"}, from_summary([](const json& s) {
-         return std::to_string(s["microstructure"]["particle_sites"].get<int>());
+      {{col::particle_sites, "", "particle edge in sites"}, from_record([](const RunRecord& s) {
+         return std::to_string(s.microstructure.particle_sites);
        })},
       {{col::interface_strength_Pa, "Pa", "matrix-particle interface strength (-1: none)"},
-       from_summary([](const json& s) {
-         return fmt::format("{:g}", s["microstructure"]["interface_strength_Pa"].get<double>());
+       from_record([](const RunRecord& s) {
+         return fmt::format("{:g}", s.microstructure.interface_strength_Pa);
        })},
       {{col::failed_matrix, "", "failed matrix bonds in the specimen"},
-       from_summary([](const json& s) { return count(s["wear"]["failed_bonds"]["matrix"]); })},
+       from_record([](const RunRecord& s) { return std::to_string(s.wear.failed_matrix); })},
       {{col::failed_particle, "", "failed particle bonds"},
-       from_summary([](const json& s) { return count(s["wear"]["failed_bonds"]["particle"]); })},
+       from_record([](const RunRecord& s) { return std::to_string(s.wear.failed_particle); })},
       {{col::failed_interface, "", "failed matrix-particle bonds"},
-       from_summary([](const json& s) { return count(s["wear"]["failed_bonds"]["interface"]); })},
+       from_record([](const RunRecord& s) { return std::to_string(s.wear.failed_interface); })},
       {{col::wear_rate, "mm^3/m",
         "steady-state wear rate (sites per length unit in the thesis preset)"},
        from_rate([](const WearRate& w) { return finite_or_empty(w.rate_mm3_per_m); })},
@@ -238,7 +182,7 @@ const std::vector<ColumnDef>& column_defs() {
       {{col::refine, "", "lattice refinement (spacing divided by it)"},
        [](const RowSource& r) { return std::to_string(r.run.c.refine); }},
       {{col::status, "", "done, or not run"},
-       [](const RowSource& r) { return std::string(r.summary.is_null() ? "not run" : "done"); }},
+       [](const RowSource& r) { return std::string(r.record ? "done" : "not run"); }},
   };
   return defs;
 }
@@ -275,11 +219,6 @@ std::vector<std::string> row_cells(const RowSource& src) {
   for (const ColumnDef& d : column_defs())
     cells.push_back(d.cell(src));
   return cells;
-}
-
-// A run's summary.json, null when the run has not finished.
-json read_summary(const fs::path& p) {
-  return fs::exists(p) ? json::parse(read_text(p)) : json();
 }
 
 } // namespace
@@ -387,22 +326,20 @@ std::vector<SweepRow> run_sweep(const G65File& f, const fs::path& out, const Sui
 }
 
 SweepRow read_run_row(const SweepRun& run, const fs::path& run_folder) {
-  const fs::path p = run_folder / "summary.json";
-  const json summary = read_summary(p);
+  const std::optional<RunRecord> record = read_run_record(run_folder);
   // A run on its own is its sweep's largest loss, as write_sweep_table has it for one run.
-  const double own = summary.is_null() ? 0.0 : summary["wear"]["volume_loss_mm3"].get<double>();
-  return SweepRow(p.string(), row_cells({run, summary, own}));
+  const double own = record ? record->wear.volume_loss_mm3 : 0.0;
+  return SweepRow((run_folder / "summary.json").string(), row_cells({run, record, own}));
 }
 
 void write_sweep_table(const G65File& f, const fs::path& out) {
-  std::vector<json> summaries;
+  std::vector<std::optional<RunRecord>> records;
   double reference = 0.0;
   for (const SweepRun& r : f.runs) {
-    const fs::path p = out / "runs" / r.name / "summary.json";
-    summaries.push_back(read_summary(p));
-    if (summaries.back().is_null())
+    records.push_back(read_run_record(out / "runs" / r.name));
+    if (!records.back())
       continue;
-    const double w = summaries.back()["wear"]["volume_loss_mm3"].get<double>();
+    const double w = records.back()->wear.volume_loss_mm3;
     if (f.relative_to == "max")
       reference = std::max(reference, w);
     else if (r.name == f.relative_to)
@@ -410,7 +347,7 @@ void write_sweep_table(const G65File& f, const fs::path& out) {
   }
   std::string csv = header_line() + "\n";
   for (std::size_t i = 0; i < f.runs.size(); ++i) {
-    const std::vector<std::string> cells = row_cells({f.runs[i], summaries[i], reference});
+    const std::vector<std::string> cells = row_cells({f.runs[i], records[i], reference});
     for (std::size_t k = 0; k < cells.size(); ++k)
       csv.append(k == 0 ? "" : ",").append(cells[k]);
     csv += "\n";

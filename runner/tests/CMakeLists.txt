@@ -1,4 +1,4 @@
-add_executable(msdm_runner_tests test_sweep_table.cpp test_summary_schema.cpp)
+add_executable(msdm_runner_tests test_sweep_table.cpp test_summary_schema.cpp test_run_record.cpp)
 target_link_libraries(msdm_runner_tests PRIVATE msdm_runner GTest::gtest GTest::gtest_main
                                               msdm_build_flags)
 target_compile_definitions(msdm_runner_tests PRIVATE MSDM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

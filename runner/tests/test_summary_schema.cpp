@@ -6,6 +6,8 @@
 #include "msdm_runner/run_pressed_sand.hpp"
 #include "msdm_runner/summary_schema.hpp"
 
+#include "fresh_run.hpp"
+
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
@@ -19,16 +21,7 @@ namespace fs = std::filesystem;
 
 // Runs 'case_text' (materials path filled in) in a fresh folder and returns its summary.json.
 nlohmann::json run_summary(const std::string& name, const std::string& case_text) {
-  const fs::path dir = fs::temp_directory_path() / fmt::format("msdm_summary_schema_{}", name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  std::ofstream(dir / "case.toml") << fmt::format(
-      fmt::runtime(case_text), fmt::arg("materials", MSDM_SOURCE_DIR "/cases/materials.toml"));
-  G65RunOptions opt;
-  opt.out = dir / "run";
-  opt.quiet = true;
-  EXPECT_EQ(run_g65(read_g65_case((dir / "case.toml").string()), opt), 0);
-  std::ifstream in(opt.out / "summary.json");
+  std::ifstream in(test::run_case_text("summary_schema_" + name, case_text) / "summary.json");
   std::ostringstream s;
   s << in.rdbuf();
   return nlohmann::json::parse(s.str());
@@ -40,25 +33,6 @@ std::string joined(const std::vector<std::string>& v) {
     s += line + "\n";
   return s;
 }
-
-const char* kPhysicalCase = R"(problem = "g65"
-materials = "{materials}"
-[lattice]
-spacing_m = 100e-6
-[specimen]
-material = "Al6061"
-nx = 31
-ny = 15
-reinforcement = "SiC"
-reinforcement_fraction = 0.1
-reinforcement_sites = 2
-[sand]
-material = "silica_sand"
-grain_sites = 3
-grains = 2
-[wheel]
-load_N = 80.0
-)";
 
 const char* kThesisCase = R"(problem = "g65"
 preset = "thesis"
@@ -72,7 +46,7 @@ relative_load = 0.25
 )";
 
 TEST(SummarySchema, PhysicalRunWritesTheDeclaredKeys) {
-  const nlohmann::json s = run_summary("physical", kPhysicalCase);
+  const nlohmann::json s = run_summary("physical", test::kSmallPhysicalCase);
   EXPECT_EQ(joined(check_summary_keys(s, Preset::physical)), "");
 }
 
@@ -113,7 +87,7 @@ TEST(SummarySchema, ThesisPresetRunWritesTheDeclaredKeys) {
 }
 
 TEST(SummarySchema, FindsUndeclaredMissingAndMistypedKeys) {
-  nlohmann::json s = run_summary("physical_edit", kPhysicalCase);
+  nlohmann::json s = run_summary("physical_edit", test::kSmallPhysicalCase);
   ASSERT_TRUE(check_summary_keys(s, Preset::physical).empty());
   nlohmann::json extra = s, missing = s, mistyped = s, in_array = s;
   extra["wheel"]["slip"] = 0.1;

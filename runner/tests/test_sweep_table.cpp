@@ -1,12 +1,16 @@
 // sweep.csv: the declared columns are what the writer writes and the reader reads, once each.
 #include "msdm_runner/sweep_table.hpp"
 
+#include "msdm_runner/run_record.hpp"
+
 #include "msdm/wear_rate.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -57,26 +61,40 @@ mass_scale = [1000.0]
   return read_g65_case((dir / "case.toml").string());
 }
 
-nlohmann::json finished_summary() {
-  return {{"time", {{"dt_s", 1.25e-8}, {"steps", 4000}}},
-          {"lattice", {{"spacing_m", 1e-4}}},
-          {"wear",
-           {{"worn_sites", 12},
-            {"worn_isolated_sites", 7},
-            {"above_surface_sites", 0},
-            {"volume_loss_mm3", 0.012},
-            {"mean_sand_damage_pct", 44.5},
-            {"failed_bonds", {{"matrix", 30}, {"particle", 0}, {"interface", 0}}}}},
-          {"diagnostics", {{"ke_ie_ratio", 0.25}, {"speed_over_wave_speed", nullptr}}},
-          {"timings_s", {{"total", 1.5}}},
-          {"microstructure",
-           {{"reinforcement", ""},
-            {"fraction_asked", 0.0},
-            {"fraction_achieved", 0.0},
-            {"particle_sites", 2},
-            {"interface_strength_Pa", -1.0}}},
-          {"wear_rate",
-           {{"rate", 0.5}, {"ci95_half", nullptr}, {"u_stat", nullptr}, {"stationary", false}}}};
+// A finished run of case 'c' as run_g65 records it: 12 sites worn, no energy wave speed, a rate
+// without an interval, written before the estimator was named (no passes to estimate it from).
+RunRecord finished_record(const G65Case& c) {
+  RunRecord r;
+  r.tool = "msdm run";
+  r.version = "test";
+  r.run = "test";
+  r.inputs = nlohmann::json::object();
+  r.calibration.sand = c.sand;
+  r.specimen = c.specimen;
+  r.lattice.spacing_m = 1e-4;
+  r.lattice.thickness_m = c.lattice.t_m;
+  r.wheel.speed_m_s = c.speed_m_s;
+  r.time.dt_s = 1.25e-8;
+  r.time.steps = 4000;
+  r.diagnostics = {0.25, 300.0, std::nan("")}; // v/c not computed
+  r.wear.worn_sites = 12;
+  r.wear.worn_isolated_sites = 7;
+  r.wear.volume_loss_mm3 = 0.012;
+  r.wear.mean_sand_damage_pct = 44.5;
+  r.wear.failed_matrix = 30;
+  r.microstructure.particle_sites = 2;
+  RateRecord& w = r.wear_rate.emplace();
+  w.rate.rate_mm3_per_m = 0.5;
+  w.rate.ci95_half_mm3_per_m = std::numeric_limits<double>::infinity();
+  w.rate.u_stat_mm3_per_m = std::numeric_limits<double>::infinity();
+  w.rate.u_run_in_mm3_per_m = std::nan("");
+  w.rate.stationary = false;
+  r.total_s = 1.5;
+  return r;
+}
+
+void write_record(const fs::path& run_folder, const RunRecord& r) {
+  write(run_folder / "summary.json", to_summary_json(r).dump());
 }
 
 TEST(SweepTable, ColumnsAreUniqueAndEverySweepKeyHasOne) {
@@ -95,7 +113,7 @@ TEST(SweepTable, WrittenAndReadBackCellByCell) {
   const fs::path dir = fresh_dir("round_trip");
   const G65File f = two_load_sweep(dir);
   ASSERT_EQ(f.runs.size(), 2u);
-  write(dir / "out" / "runs" / f.runs[0].name / "summary.json", finished_summary().dump());
+  write_record(dir / "out" / "runs" / f.runs[0].name, finished_record(f.runs[0].c));
   write_sweep_table(f, dir / "out");
 
   const std::string text = read(dir / "out" / "sweep.csv");
@@ -151,7 +169,7 @@ TEST(SweepTable, OneRunsFolderReadsAsItsRow) {
   const fs::path dir = fresh_dir("one_run");
   const G65File f = two_load_sweep(dir);
   const fs::path run0 = dir / "out" / "runs" / f.runs[0].name;
-  write(run0 / "summary.json", finished_summary().dump());
+  write_record(run0, finished_record(f.runs[0].c));
   write_sweep_table(f, dir / "out");
   const std::vector<SweepRow> rows = read_sweep_table(dir / "out" / "sweep.csv");
   const SweepRow one = read_run_row(f.runs[0], run0);
@@ -169,9 +187,12 @@ TEST(SweepTable, OneRunsFolderReadsAsItsRow) {
 TEST(SweepTable, RateUncertaintyFromTheSummaryOrItsInterval) {
   const fs::path dir = fresh_dir("rate_u");
   const G65File f = two_load_sweep(dir);
-  nlohmann::json with = finished_summary();
-  with["wear_rate"] = {
-      {"rate", 0.5}, {"ci95_half", 0.1}, {"u_stat", 0.03}, {"batches", 5}, {"stationary", true}};
+  RunRecord r = finished_record(f.runs[0].c);
+  r.wear_rate->rate.ci95_half_mm3_per_m = 0.1;
+  r.wear_rate->rate.u_stat_mm3_per_m = 0.03;
+  r.wear_rate->rate.batches = 5;
+  r.wear_rate->rate.stationary = true;
+  const nlohmann::json with = to_summary_json(r);
   nlohmann::json before = with;
   before["wear_rate"].erase("u_stat");
   write(dir / "out" / "runs" / f.runs[0].name / "summary.json", with.dump());
@@ -191,16 +212,17 @@ TEST(SweepTable, RateColumnsFromTheSummaryOrItsPasses) {
   const fs::path dir = fresh_dir("run_in");
   const G65File f = two_load_sweep(dir);
   // 40 passes: the first 26 wear 10 sites, the rest 2, so the run-in outlasts half the run.
-  nlohmann::json before = finished_summary();
   const G65Case& c = f.runs[1].c;
+  RunRecord r = finished_record(c);
   const double site_mm3 = c.lattice.l0_m * c.lattice.l0_m * c.lattice.t_m * 1e9;
   std::vector<double> loss, distance;
   for (int k = 0; k < 40; ++k) {
-    const int worn = (k < 26 ? 10 : 2) + k % 3;
-    before["passes"].push_back({{"worn_sites", worn}, {"steps", 1000}});
-    loss.push_back(worn * site_mm3);
+    const std::size_t worn = (k < 26 ? 10 : 2) + k % 3;
+    r.passes.push_back({1000, worn, 0, 0, 0.0, 0.0, 0});
+    loss.push_back(double(worn) * site_mm3);
     distance.push_back(1000 * 1.25e-8 * c.speed_m_s);
   }
+  nlohmann::json before = to_summary_json(r);
   const WearRate expected = steady_wear_rate(loss, distance);
   ASSERT_FALSE(expected.run_in_settled);
   before["wear_rate"]["method"] = "MSER run-in, batch means (floor(sqrt(n)) batches), Student t "

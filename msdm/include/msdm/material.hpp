@@ -23,6 +23,7 @@ struct Material {
   double eps_y() const { return sigma_y_Pa / E_Pa; }
   // Plastic (hardening) slope of the bilinear curve, (sigma_T - sigma_y)/(eps_T - eps_y).
   double Ep_Pa() const { return brittle ? 0.0 : (sigma_T_Pa - sigma_y_Pa) / (eps_T - eps_y()); }
+  bool operator==(const Material&) const = default;
 };
 
 } // namespace msdm

@@ -57,6 +57,7 @@ struct WearRate {
   bool run_in_settled = true;         // MSER over 3/4 of the run finds its cut in the first half
   std::size_t late_run_in_passes = 0; // that cut
   double u_run_in_mm3_per_m = 0.0;    // |rate - rate after the late cut| when not settled
+  bool operator==(const WearRate&) const = default;
 };
 
 // loss_mm3[k], distance_m[k]: volume lost and distance slid in pass k (distance > 0).
