@@ -221,6 +221,32 @@ std::vector<std::string> row_cells(const RowSource& src) {
   return cells;
 }
 
+// A sweep's runs' records (none for a run that has not finished) and the loss relative_loss
+// divides by: the largest, or sweep.relative_to's run's.
+struct SweepRecords {
+  std::vector<std::optional<RunRecord>> records;
+  double reference_mm3 = 0.0;
+};
+
+SweepRecords sweep_records(const G65File& f, const fs::path& out) {
+  SweepRecords s;
+  for (const SweepRun& r : f.runs) {
+    s.records.push_back(read_run_record(out / "runs" / r.name));
+    if (!s.records.back())
+      continue;
+    const double w = s.records.back()->wear.volume_loss_mm3;
+    if (f.relative_to == "max")
+      s.reference_mm3 = std::max(s.reference_mm3, w);
+    else if (r.name == f.relative_to)
+      s.reference_mm3 = w;
+  }
+  return s;
+}
+
+std::shared_ptr<const RunRecord> shared(std::optional<RunRecord>& r) {
+  return r ? std::make_shared<const RunRecord>(std::move(*r)) : nullptr;
+}
+
 } // namespace
 
 const std::vector<SweepColumn>& sweep_columns() {
@@ -255,8 +281,9 @@ std::string_view sweep_column_of_key(std::string_view key) {
   return key;
 }
 
-SweepRow::SweepRow(std::string file, std::vector<std::string> cells)
-    : file_(std::move(file)), cells_(std::move(cells)) {}
+SweepRow::SweepRow(std::string file, std::vector<std::string> cells,
+                   std::shared_ptr<const RunRecord> record)
+    : file_(std::move(file)), cells_(std::move(cells)), record_(std::move(record)) {}
 
 SweepRow::SweepRow(std::initializer_list<std::pair<std::string_view, std::string>> named)
     : file_("(a table in memory)"), cells_(column_defs().size()) {
@@ -322,32 +349,32 @@ std::vector<SweepRow> run_sweep(const G65File& f, const fs::path& out, const Sui
   ro.jobs = o.jobs;
   if (const int rc = run_g65(f, ro); rc != 0)
     throw std::runtime_error(fmt::format("{} stopped with exit code {}", what, rc));
-  return read_sweep_table(out / "sweep.csv");
+  return read_sweep_rows(f, out);
 }
 
 SweepRow read_run_row(const SweepRun& run, const fs::path& run_folder) {
-  const std::optional<RunRecord> record = read_run_record(run_folder);
+  std::optional<RunRecord> record = read_run_record(run_folder);
   // A run on its own is its sweep's largest loss, as write_sweep_table has it for one run.
   const double own = record ? record->wear.volume_loss_mm3 : 0.0;
-  return SweepRow((run_folder / "summary.json").string(), row_cells({run, record, own}));
+  std::vector<std::string> cells = row_cells({run, record, own});
+  return SweepRow((run_folder / "summary.json").string(), std::move(cells), shared(record));
+}
+
+std::vector<SweepRow> read_sweep_rows(const G65File& f, const fs::path& out) {
+  SweepRecords s = sweep_records(f, out);
+  std::vector<SweepRow> rows;
+  for (std::size_t i = 0; i < f.runs.size(); ++i) {
+    std::vector<std::string> cells = row_cells({f.runs[i], s.records[i], s.reference_mm3});
+    rows.emplace_back((out / "sweep.csv").string(), std::move(cells), shared(s.records[i]));
+  }
+  return rows;
 }
 
 void write_sweep_table(const G65File& f, const fs::path& out) {
-  std::vector<std::optional<RunRecord>> records;
-  double reference = 0.0;
-  for (const SweepRun& r : f.runs) {
-    records.push_back(read_run_record(out / "runs" / r.name));
-    if (!records.back())
-      continue;
-    const double w = records.back()->wear.volume_loss_mm3;
-    if (f.relative_to == "max")
-      reference = std::max(reference, w);
-    else if (r.name == f.relative_to)
-      reference = w;
-  }
+  const SweepRecords s = sweep_records(f, out);
   std::string csv = header_line() + "\n";
   for (std::size_t i = 0; i < f.runs.size(); ++i) {
-    const std::vector<std::string> cells = row_cells({f.runs[i], records[i], reference});
+    const std::vector<std::string> cells = row_cells({f.runs[i], s.records[i], s.reference_mm3});
     for (std::size_t k = 0; k < cells.size(); ++k)
       csv.append(k == 0 ? "" : ",").append(cells[k]);
     csv += "\n";

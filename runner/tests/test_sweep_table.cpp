@@ -250,6 +250,27 @@ TEST(SweepTable, RateColumnsFromTheSummaryOrItsPasses) {
   EXPECT_EQ(rows[1].text("wear_rate_stationary"), "0");
 }
 
+// A suite's rows come from the runs' folders with their records: the same cells as the sweep.csv
+// written beside them, and the record (passes included) for a finished run.
+TEST(SweepTable, RowsFromTheFoldersCarryTheirRecords) {
+  const fs::path dir = fresh_dir("records");
+  const G65File f = two_load_sweep(dir);
+  RunRecord r = finished_record(f.runs[0].c);
+  r.passes.push_back({1000, 12, 7, 0, 44.5, 0.25, 30});
+  write_record(dir / "out" / "runs" / f.runs[0].name, r);
+  write_sweep_table(f, dir / "out");
+  const std::vector<SweepRow> file = read_sweep_table(dir / "out" / "sweep.csv");
+  const std::vector<SweepRow> rows = read_sweep_rows(f, dir / "out");
+  ASSERT_EQ(rows.size(), 2u);
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    for (const SweepColumn& c : sweep_columns())
+      EXPECT_EQ(rows[i].text(c.name), file[i].text(c.name)) << i << " " << c.name;
+  ASSERT_NE(rows[0].record(), nullptr);
+  EXPECT_TRUE(rows[0].record()->passes == r.passes);
+  EXPECT_EQ(rows[1].record(), nullptr); // not run
+  EXPECT_EQ(file[0].record(), nullptr); // a row of a file has cells only
+}
+
 TEST(SweepTable, AnotherHeaderIsRefused) {
   const fs::path dir = fresh_dir("old_header");
   write(dir / "sweep.csv", "run,load_N,material,load_N,status\nx,1,D2,1,done\n");

@@ -5,9 +5,11 @@
 // inside a long suite. Every sweep key (G65 sweep_keys()) has its own column, none twice.
 
 #include "msdm/g65_case.hpp"
+#include "msdm_runner/run_record.hpp"
 
 #include <filesystem>
 #include <initializer_list>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -74,10 +76,12 @@ bool is_sweep_column(std::string_view name);
 // The column a sweep key's value lands in (reinforcement_fraction -> fraction_asked, ...).
 std::string_view sweep_column_of_key(std::string_view sweep_key);
 
-// One row read back from a sweep.csv.
+// One row of a sweep's table: its declared cells, and the run's record when the row was made
+// from the run's folder (run_sweep, read_sweep_rows, read_run_row).
 class SweepRow {
 public:
-  SweepRow(std::string file, std::vector<std::string> cells);
+  SweepRow(std::string file, std::vector<std::string> cells,
+           std::shared_ptr<const RunRecord> record = nullptr);
   // A row from named cells (the others empty), for tests and for tables built in memory.
   SweepRow(std::initializer_list<std::pair<std::string_view, std::string>> named);
   // A column that is not declared is a programming error (std::logic_error, naming it).
@@ -89,10 +93,14 @@ public:
   // Archard's rows put the law's prediction in place of the model's volume loss.
   void set_number(std::string_view column, double value);
   void set_text(std::string_view column, std::string value);
+  // The run's record, with its per-pass rows; none for a row read from a sweep.csv or a run
+  // that has not finished.
+  const RunRecord* record() const { return record_.get(); }
 
 private:
   std::string file_;
   std::vector<std::string> cells_; // by declared column index
+  std::shared_ptr<const RunRecord> record_;
 };
 
 // Throws std::runtime_error when the file cannot be read or its header is not the declared one
@@ -106,7 +114,11 @@ struct SuiteRunOptions {
   int jobs = 1;        // runs at once
 };
 
-// Runs the sweep of a g65 case into 'out' (run_g65) and returns its sweep.csv rows. Throws
+// The rows of a sweep run into 'out', from its runs' folders: the cells write_sweep_table writes,
+// each with its run's record.
+std::vector<SweepRow> read_sweep_rows(const G65File& f, const std::filesystem::path& out);
+
+// Runs the sweep of a g65 case into 'out' (run_g65) and returns its rows (read_sweep_rows). Throws
 // std::runtime_error naming 'what' and the exit code when the sweep stops (130: interrupted).
 std::vector<SweepRow> run_sweep(const G65File& f, const std::filesystem::path& out,
                                 const SuiteRunOptions& o, const std::string& what);
