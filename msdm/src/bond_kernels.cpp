@@ -80,6 +80,25 @@ BondClassTable::BondClassTable(const Lattice& lat) {
         } else
           merged.push_back(run);
       }
+      // A mixed run's classes, when they are few.
+      for (ClassRun& run : merged) {
+        if (run.cls >= 0)
+          continue;
+        for (std::size_t p = run.begin; p < run.end && run.nlocal >= 0; ++p) {
+          const std::size_t k = std::size_t(slot) * n + p;
+          if (!(lat.bond_flags[k] & kBondPresent))
+            continue;
+          const std::uint8_t c = lat.bond_class[k];
+          if (std::find(run.local, run.local + std::max(run.nlocal, 0), c) !=
+              run.local + std::max(run.nlocal, 0))
+            continue;
+          if (run.nlocal == kMaxLocalClasses)
+            run.nlocal = -1; // too many: gathered
+          else
+            run.local[run.nlocal++] = c;
+        }
+        run.nlocal = std::max(run.nlocal, 0);
+      }
       runs.push_back(std::move(merged));
     }
 }
@@ -168,12 +187,66 @@ namespace {
 // doubles and 64-bit integers in it the loop runs four (or eight) bonds per vector.
 inline constexpr std::size_t kBondBlock = 256;
 
-template <bool Symmetric, bool Uniform, bool Thesis, bool Unlike>
+// A mixed run's parameters, one entry per class it holds (ClassRun::local), in the order of
+// BondClassTable's arrays.
+struct LocalClasses {
+  double ke[kMaxLocalClasses], H[kMaxLocalClasses], fy0[kMaxLocalClasses], L[kMaxLocalClasses],
+      efL[kMaxLocalClasses], inv[kMaxLocalClasses], th[kMaxLocalClasses], kc[kMaxLocalClasses],
+      ecf[kMaxLocalClasses], efh[kMaxLocalClasses], fi[kMaxLocalClasses];
+};
+
+LocalClasses local_classes(const BondClassTable& t, const ClassRun& run) {
+  LocalClasses l{};
+  for (int k = 0; k < kMaxLocalClasses; ++k) {
+    // Unused entries repeat the first class: a select never picks them.
+    const std::size_t c = run.local[k < run.nlocal ? k : 0];
+    l.ke[k] = t.k_e[c];
+    l.H[k] = t.H[c];
+    l.fy0[k] = t.f_y0[c];
+    l.L[k] = t.L[c];
+    l.efL[k] = t.eps_f_L[c];
+    l.inv[k] = t.inv_ke_plus_H[c];
+    l.th[k] = t.thesis_hardening[c];
+    l.kc[k] = t.k_c[c];
+    l.ecf[k] = t.eps_cf_half[c];
+    l.efh[k] = t.eps_f_half[c];
+    l.fi[k] = t.f_interface[c];
+  }
+  return l;
+}
+
+// A bond's parameter: the uniform run's constant (NL = 1), one of a mixed run's NL classes by
+// selects on its local index (NL = 2..4), or gathered from the table by its class (NL = 0). The
+// value is the same double either way.
+template <int NL>
+inline double param(double uniform, const double* __restrict table, const double* local,
+                    std::int64_t c) {
+  if constexpr (NL == 1)
+    return uniform;
+  else if constexpr (NL == 0)
+    return table[c];
+  else {
+    double v = local[0];
+    v = c == 1 ? local[1] : v;
+    if constexpr (NL > 2)
+      v = c == 2 ? local[2] : v;
+    if constexpr (NL > 3)
+      v = c == 3 ? local[3] : v;
+    return v;
+  }
+}
+
+template <bool Symmetric, int NL, bool Thesis, bool Unlike>
 void bond_block(std::size_t begin, std::size_t end, std::size_t off, const double* __restrict x,
                 const double* __restrict y, double* __restrict rest, double* __restrict alpha,
                 double* __restrict coef, const std::int64_t* __restrict live_b,
                 const std::int64_t* __restrict cls_b, std::int64_t* __restrict breaks_b,
-                const BondClassTable& t, int uc) {
+                const BondClassTable& t, int uc, const LocalClasses& local) {
+  constexpr bool Uniform = NL == 1;
+  LocalClasses
+      lc; // on this frame, so the loop's loads cannot alias its stores; only NL >= 2 reads it
+  if constexpr (NL >= 2)
+    lc = local;
   const double* __restrict ke_t = t.k_e.data();
   const double* __restrict H_t = t.H.data();
   const double* __restrict fy0_t = t.f_y0.data();
@@ -198,13 +271,13 @@ void bond_block(std::size_t begin, std::size_t end, std::size_t off, const doubl
     const double dy = y[q] - y[p];
     const double l = std::sqrt(dx * dx + dy * dy);
     const std::int64_t c = Uniform ? 0 : cls_b[i];
-    const double ke = Uniform ? ke_u : ke_t[c];
-    const double H = Uniform ? H_u : H_t[c];
-    const double fy0 = Uniform ? fy0_u : fy0_t[c];
-    const double L = Uniform ? L_u : L_t[c];
-    const double efL = Uniform ? efL_u : efL_t[c];
-    const double inv = Uniform ? inv_u : inv_t[c];
-    const double th = Uniform ? th_u : th_t[c];
+    const double ke = param<NL>(ke_u, ke_t, lc.ke, c);
+    const double H = param<NL>(H_u, H_t, lc.H, c);
+    const double fy0 = param<NL>(fy0_u, fy0_t, lc.fy0, c);
+    const double L = param<NL>(L_u, L_t, lc.L, c);
+    const double efL = param<NL>(efL_u, efL_t, lc.efL, c);
+    const double inv = param<NL>(inv_u, inv_t, lc.inv, c);
+    const double th = param<NL>(th_u, th_t, lc.th, c);
     const double r0 = rest[p], a0 = alpha[p];
     const bool live = live_b[i] != 0;
     double f = ke * (l - r0);
@@ -232,10 +305,10 @@ void bond_block(std::size_t begin, std::size_t end, std::size_t off, const doubl
     if constexpr (Unlike) {
       // Unlike bond: the split of the stretch between the elastic half c and the half m
       // follows from the force (bond_law.hpp); either half or the interface may fail.
-      const double kc = Uniform ? kc_u : kc_t[c];
-      const double ecf = Uniform ? ecf_u : ecf_t[c];
-      const double efh = Uniform ? efh_u : efh_t[c];
-      const double fi = Uniform ? fi_u : fi_t[c];
+      const double kc = param<NL>(kc_u, kc_t, lc.kc, c);
+      const double ecf = param<NL>(ecf_u, ecf_t, lc.ecf, c);
+      const double efh = param<NL>(efh_u, efh_t, lc.efh, c);
+      const double fi = param<NL>(fi_u, fi_t, lc.fi, c);
       const double dl_c = f / kc;
       const double dl_m = (l - L) - dl_c;
       breaks = breaks | (dl_c >= ecf) | (dl_m >= efh) | (f >= fi);
@@ -257,26 +330,35 @@ void bond_block(std::size_t begin, std::size_t end, std::size_t off, const doubl
 // Default law (return mapping, total-strain fracture, like bonds): branch-free form of
 // update_bond(). With dgamma = 0 the updates add exact zeros, so the values are the same bits
 // as update_bond's branches produce.
-// Uniform: every bond of the range has class 'uc', so its parameters are loop constants
-// instead of gathers.
+// NL = 1: every bond of the range has class 'uc', so its parameters are loop constants
+// instead of gathers; NL = 2..4: the run's few classes (run.local) picked by selects; NL = 0:
+// gathered per bond.
 // Thesis: the thesis code's update (Plasticity::thesis) instead of the return mapping.
-template <bool Symmetric, bool Uniform, bool Thesis, bool Unlike>
-std::size_t
-slot_chunk_default(std::size_t begin, std::size_t end, std::size_t off, const double* __restrict x,
-                   const double* __restrict y, double* __restrict rest, double* __restrict alpha,
-                   double* __restrict coef, std::uint8_t* __restrict flags,
-                   const std::uint8_t* __restrict cls, const BondClassTable& t, int uc) {
+template <bool Symmetric, int NL, bool Thesis, bool Unlike>
+std::size_t slot_chunk_default(std::size_t begin, std::size_t end, std::size_t off,
+                               const double* __restrict x, const double* __restrict y,
+                               double* __restrict rest, double* __restrict alpha,
+                               double* __restrict coef, std::uint8_t* __restrict flags,
+                               const std::uint8_t* __restrict cls, const BondClassTable& t,
+                               const ClassRun& run) {
+  LocalClasses lc; // only NL >= 2 reads it
+  if constexpr (NL >= 2)
+    lc = local_classes(t, run);
+  const std::uint8_t l1 = run.local[1], l2 = run.local[2], l3 = run.local[3];
   std::int64_t live_b[kBondBlock], cls_b[kBondBlock], breaks_b[kBondBlock];
   std::size_t broken = 0;
   for (std::size_t b = begin; b < end; b += kBondBlock) {
     const std::size_t e = end - b < kBondBlock ? end : b + kBondBlock;
     for (std::size_t p = b; p < e; ++p) {
       live_b[p - b] = flags[p] == kBondLive;
-      if constexpr (!Uniform)
+      if constexpr (NL == 0)
         cls_b[p - b] = cls[p];
+      else if constexpr (NL >= 2) // the local index; an absent bond's (any) takes entry 0
+        cls_b[p - b] = std::int64_t(cls[p] == l1) + (NL > 2 ? 2 * std::int64_t(cls[p] == l2) : 0) +
+                       (NL > 3 ? 3 * std::int64_t(cls[p] == l3) : 0);
     }
-    bond_block<Symmetric, Uniform, Thesis, Unlike>(b, e, off, x, y, rest, alpha, coef, live_b,
-                                                   cls_b, breaks_b, t, uc);
+    bond_block<Symmetric, NL, Thesis, Unlike>(b, e, off, x, y, rest, alpha, coef, live_b, cls_b,
+                                              breaks_b, t, run.cls, lc);
     for (std::size_t p = b; p < e; ++p) {
       // Arithmetic, not a select: GCC turns 'c ? f | broken : f' into a conditional byte
       // store, which AVX2 cannot mask, and then leaves the loop scalar.
@@ -308,17 +390,29 @@ std::size_t slot_pass_default(Lattice& lat, const BondClassTable& t, int slot,
                                [](std::size_t p, const ClassRun& run) { return p < run.end; });
     for (; it != runs.end() && it->begin < e; ++it) {
       const std::size_t pb = std::max(b, it->begin), pe = std::min(e, it->end);
-      auto piece = [&](auto uniform, auto unlike) {
-        constexpr bool U = decltype(uniform)::value, Un = decltype(unlike)::value;
-        return slot_chunk_default<Symmetric, U, Thesis, Un>(pb, pe, r.off, x, y, rest, alpha, coef,
-                                                            flags, cls, t, it->cls);
+      auto piece = [&](auto nl, auto unlike) {
+        constexpr int NL = decltype(nl)::value;
+        constexpr bool Un = decltype(unlike)::value;
+        return slot_chunk_default<Symmetric, NL, Thesis, Un>(pb, pe, r.off, x, y, rest, alpha, coef,
+                                                             flags, cls, t, *it);
       };
-      using T = std::true_type;
-      using F = std::false_type;
-      if (it->cls >= 0)
-        count += it->unlike ? piece(T{}, T{}) : piece(T{}, F{});
-      else
-        count += it->unlike ? piece(F{}, T{}) : piece(F{}, F{});
+      auto kind = [&](auto unlike) {
+        if (it->cls >= 0)
+          return piece(std::integral_constant<int, 1>{}, unlike);
+        // A short mixed run (a grain's row) does not repay setting up the selects.
+        switch (it->end - it->begin < kBondBlock / 4 ? 0 : it->nlocal) {
+        case 1: // one class in a short run: the two-class select, both entries alike
+        case 2:
+          return piece(std::integral_constant<int, 2>{}, unlike);
+        case 3:
+          return piece(std::integral_constant<int, 3>{}, unlike);
+        case 4:
+          return piece(std::integral_constant<int, 4>{}, unlike);
+        default:
+          return piece(std::integral_constant<int, 0>{}, unlike);
+        }
+      };
+      count += it->unlike ? kind(std::true_type{}) : kind(std::false_type{});
     }
     return count;
   });

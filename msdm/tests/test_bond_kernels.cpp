@@ -6,8 +6,10 @@
 #include "msdm/parallel.hpp"
 #include "support/test_materials.hpp"
 
+#include <algorithm>
 #include <gtest/gtest.h>
 #include <random>
+#include <set>
 
 namespace msdm {
 namespace {
@@ -157,6 +159,48 @@ TEST(BondClassRuns, CoverEachSlotAndHoldOneClass) {
     // Most of the plate is matrix with one class per slot, so most bonds are in uniform runs.
     EXPECT_GT(uniform_sites, 4 * mixed_sites) << to_string(surface);
   }
+}
+
+// A mixed run lists the classes of its present bonds when they are at most kMaxLocalClasses
+// (the kernel then picks parameters by selects), and none when there are more (gathered). A
+// random two-phase plate with node-based edges has runs of both kinds, so the bit-for-bit test
+// above covers both paths.
+TEST(BondClassRuns, MixedRunsListTheirFewClasses) {
+  LatticeSpec spec;
+  spec.stencil = Stencil::moore;
+  spec.l0_m = 1e-5;
+  spec.t_m = 1e-5;
+  spec.surface = SurfaceRule::node_based;
+  spec.interface_strength_Pa = 150e6;
+  BodyLayout a;
+  const int nx = 23, ny = 11;
+  a.body = {"a", nx, ny, 0, 0.0, 0.0, true};
+  std::mt19937 rng(3);
+  for (int k = 0; k < nx * ny; ++k)
+    a.phase.push_back(std::uint8_t(rng() % 2));
+  const Lattice lat = build_lattice(spec, {metal("m1", 200e9, 400e6), testing::ceramic()}, {a});
+  const BondClassTable table(lat);
+  std::size_t listed = 0, gathered = 0;
+  for (int slot = 0; slot < 4; ++slot)
+    for (const ClassRun& run : table.runs[std::size_t(slot)]) {
+      if (run.cls >= 0)
+        continue;
+      (run.nlocal > 0 ? listed : gathered) += 1;
+      std::set<int> classes;
+      for (std::size_t p = run.begin; p < run.end; ++p)
+        if (lat.bond_flags[lat.bond(p, slot)] & kBondPresent)
+          classes.insert(lat.bond_class[lat.bond(p, slot)]);
+      if (run.nlocal == 0) {
+        EXPECT_GT(classes.size(), std::size_t(kMaxLocalClasses)) << "slot " << slot;
+        continue;
+      }
+      EXPECT_EQ(classes.size(), std::size_t(run.nlocal)) << "slot " << slot;
+      for (int c : classes)
+        EXPECT_NE(std::find(run.local, run.local + run.nlocal, c), run.local + run.nlocal)
+            << "slot " << slot << " class " << c;
+    }
+  EXPECT_GT(listed, 0u);
+  EXPECT_GT(gathered, 0u);
 }
 
 BondLawOptions law(Plasticity p, YieldMode y, FractureCriterion f) {

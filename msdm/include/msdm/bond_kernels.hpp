@@ -11,6 +11,7 @@
 #include "msdm/lattice.hpp"
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace msdm {
@@ -18,12 +19,19 @@ namespace msdm {
 enum class BondKernel { fast, reference };
 
 // A stretch of consecutive sites of one (body, slot) range whose present bonds all have class
-// 'cls' (absent bonds match any class), or, with cls = -1, a mixed stretch whose parameters the
-// kernel gathers per bond. 'unlike': some bond of the stretch is an unlike-site bond.
+// 'cls' (absent bonds match any class), or, with cls = -1, a mixed stretch. 'unlike': some bond
+// of the stretch is an unlike-site bond.
+// A mixed stretch's present bonds have at most kMaxLocalClasses classes in a composite (matrix,
+// particle, their interface): 'local' lists them (nlocal of them) and the kernel picks a bond's
+// parameters from those few with selects; an x86 gather per parameter costs several times more
+// (issue 18). nlocal = 0: more classes than that, gathered per bond.
+inline constexpr int kMaxLocalClasses = 4;
 struct ClassRun {
   std::size_t begin = 0, end = 0;
   int cls = -1;
   bool unlike = false;
+  int nlocal = 0;
+  std::uint8_t local[kMaxLocalClasses] = {0, 0, 0, 0};
 };
 
 // Bond-class parameters as arrays, indexed by class, for the vectorized kernel.
