@@ -18,10 +18,6 @@ inline double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-inline json material_json(const Material& m) {
-  return material_summary_json(m);
-}
-
 inline json constants_json(const ElasticConstants& c) {
   return {{"C11_Pa", c.C11_Pa}, {"C12_Pa", c.C12_Pa}, {"C44_Pa", c.C44_Pa},
           {"E_Pa", c.E_Pa},     {"nu", c.nu},         {"isotropy_ratio", c.isotropy_ratio()}};

@@ -14,7 +14,7 @@ using json = nlohmann::json;
 
 using namespace json_types;
 
-// material_json()'s keys under 'prefix'.
+// material_summary_json()'s keys (run_record.cpp) under 'prefix'.
 void add_material(std::vector<JsonKey>& keys, const std::string& prefix) {
   auto key = [&](const char* name, std::string_view type, std::string_view unit,
                  std::string_view meaning) {
