@@ -64,7 +64,8 @@ namespace {
 // One chart into 'view', filling it or the rectangle 'rect' (pixels, from the lower left).
 void add_chart(vtkContextView* view, const vtkRectf* rect, const std::string& title,
                const std::string& x_label, const std::string& y_label,
-               const std::vector<ChartSeries>& series, bool log_x, bool log_y) {
+               const std::vector<ChartSeries>& series, bool log_x, bool log_y,
+               LegendAt legend = LegendAt::top_right) {
   auto chart = Ptr<vtkChartXY>::New();
   view->GetScene()->AddItem(chart);
   if (rect) {
@@ -108,7 +109,8 @@ void add_chart(vtkContextView* view, const vtkRectf* rect, const std::string& ti
   else
     chart->GetAxis(vtkAxis::LEFT)->SetRange(ylo, yhi + 0.08 * dy);
   chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
-  chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+  chart->GetLegend()->SetVerticalAlignment(legend == LegendAt::top_right ? vtkChartLegend::TOP
+                                                                         : vtkChartLegend::BOTTOM);
   const unsigned char colours[6][3] = {{31, 119, 180}, {214, 39, 40},   {44, 160, 44},
                                        {0, 0, 0},      {148, 103, 189}, {255, 127, 14}};
   for (std::size_t k = 0; k < series.size(); ++k) {
@@ -142,12 +144,12 @@ void add_chart(vtkContextView* view, const vtkRectf* rect, const std::string& ti
 
 void render_line_chart(const fs::path& png, const std::string& title, const std::string& x_label,
                        const std::string& y_label, const std::vector<ChartSeries>& series,
-                       bool log_x, bool log_y) {
+                       bool log_x, bool log_y, LegendAt legend) {
   auto view = Ptr<vtkContextView>::New();
   view->GetRenderer()->SetBackground(1, 1, 1);
   view->GetRenderWindow()->SetOffScreenRendering(1);
   view->GetRenderWindow()->SetSize(760, 520);
-  add_chart(view, nullptr, title, x_label, y_label, series, log_x, log_y);
+  add_chart(view, nullptr, title, x_label, y_label, series, log_x, log_y, legend);
   write_png(view->GetRenderWindow(), png);
 }
 

@@ -389,7 +389,7 @@ void render_loglog(const fs::path& png, const std::string& title, const std::str
   std::vector<ChartSeries> chart;
   for (const Series& s : series)
     chart.push_back({s.name, s.x, s.y, {}});
-  render_line_chart(png, title, x_label, y_label, chart, true, true);
+  render_line_chart(png, title, x_label, y_label, chart, true, true, LegendAt::bottom_right);
 }
 
 namespace {

@@ -64,16 +64,15 @@ SuiteSpec read_suite(const std::string& path) {
   };
   items("comparison", spec.comparisons);
   items("dynamic", spec.dynamic);
-  if (root.contains("convergence")) {
-    const toml::table& t = *root["convergence"].as_table();
-    TomlReader r = top.table("convergence", true);
-    r.allow({"name", "case", "constants", "refine", "fem_refine"});
-    spec.has_convergence = true;
-    spec.convergence = {r.string("name"),
-                        resolve(r.string("case")),
-                        {fem_choice<FemConstants>(
-                            r.choice("constants", "lattice", fem_choice_names<FemConstants>()))}};
-    spec.refine.clear();
+  // One study per table: [convergence] (one) or [[convergence]] (several).
+  auto convergence = [&](const TomlReader& r, const toml::table& t) {
+    r.allow({"name", "case", "constants", "refine", "fem_refine", "load_factor"});
+    ConvergenceSpec c;
+    c.name = r.string("name");
+    c.case_file = resolve(r.string("case"));
+    c.constants = fem_choice<FemConstants>(
+        r.choice("constants", "lattice", fem_choice_names<FemConstants>()));
+    c.refine.clear();
     const toml::array* a = t["refine"].as_array();
     if (!a || a->size() < 3)
       r.fail("refine", "(array)", "at least three refinement levels, e.g. [1, 2, 4]");
@@ -81,12 +80,29 @@ SuiteSpec read_suite(const std::string& path) {
       auto i = v.value<int64_t>();
       if (!i || *i < 1 || *i > 16)
         r.fail("refine", "(array)", "integers in [1, 16]");
-      spec.refine.push_back(int(*i));
+      c.refine.push_back(int(*i));
     }
-    spec.fem_refine =
-        int(r.integer("fem_refine", 8, 2, 32, "even, so the grain edges fall on nodes"));
-    if (spec.fem_refine % 2 != 0)
-      r.fail("fem_refine", std::to_string(spec.fem_refine), "must be even");
+    c.fem_refine = int(r.integer("fem_refine", 8, 2, 32, "even, so the grain edges fall on nodes"));
+    if (c.fem_refine % 2 != 0)
+      r.fail("fem_refine", std::to_string(c.fem_refine), "must be even");
+    c.load_factor = r.number("load_factor", 1.0,
+                             Range::open_closed(0.0, 1.0, "the grain's force times this factor"));
+    for (const ConvergenceSpec& other : spec.convergence)
+      if (other.name == c.name)
+        r.fail("name", c.name, "a name no other convergence study of this suite has");
+    spec.convergence.push_back(std::move(c));
+  };
+  if (root["convergence"].is_table()) {
+    convergence(top.table("convergence", true), *root["convergence"].as_table());
+  } else if (const toml::array* arr = root["convergence"].as_array()) {
+    for (std::size_t k = 0; k < arr->size(); ++k) {
+      const toml::table* t = (*arr)[k].as_table();
+      if (!t)
+        top.fail("convergence", "(array)", "tables: [convergence] or [[convergence]]");
+      convergence(TomlReader(*t, path, fmt::format("convergence[{}]", k),
+                             int((*arr)[k].source().begin.line)),
+                  *t);
+    }
   }
   return spec;
 }
@@ -194,9 +210,11 @@ std::vector<double> lattice_estimator(const Lattice& solved,
 // Cell averages of tr(eps) over the window's lattice cells: MSDM's area change of each cell,
 // and the continuum's exact average, the flux of u through the cell's edges over its area
 // (Gauss-Legendre, three points on each of the 'segments' element edges an edge spans, exact
-// for the FEM's polynomial u). Cell centres in 'at'.
+// for the FEM's polynomial u). Cell centres in 'at'; 'away' marks the cells none of whose
+// sites lies in a corner disk.
 void cell_averages(const SiteField& f, const fem::ContactProblem& fine, int segments,
-                   std::vector<double>& msdm, std::vector<double>& cont, std::vector<Point2>& at) {
+                   std::vector<double>& msdm, std::vector<double>& cont, std::vector<Point2>& at,
+                   std::vector<bool>& away) {
   const Lattice& lat = *f.lattice;
   const Body& b = lat.bodies[PressedSandProblem::kBlock];
   const CellStrain cs = cell_volumetric_strain(lat);
@@ -224,9 +242,11 @@ void cell_averages(const SiteField& f, const fem::ContactProblem& fine, int segm
     const auto& q = cs.corners[k];
     if (q[0] < b.first_site || q[0] >= b.first_site + b.size())
       continue;
-    bool inside = true;
-    for (std::size_t s : q)
+    bool inside = true, clear = true;
+    for (std::size_t s : q) {
       inside = inside && f.window[s - b.first_site];
+      clear = clear && f.window_no_corners[s - b.first_site];
+    }
     if (!inside)
       continue;
     double x0 = INFINITY, y0 = INFINITY;
@@ -239,6 +259,7 @@ void cell_averages(const SiteField& f, const fem::ContactProblem& fine, int segm
     msdm.push_back(cs.area_change[k]);
     cont.push_back(flux / (h * h));
     at.push_back({x0 + 0.5 * h, y0 + 0.5 * h});
+    away.push_back(clear);
   }
 }
 
@@ -376,20 +397,23 @@ Comparison run_dynamic_snapshot(const std::string& name, const std::string& g65_
   return c;
 }
 
-ConvergenceStudy run_convergence(const SuiteSpec& spec, Progress progress) {
+ConvergenceStudy run_convergence(const ConvergenceSpec& spec, Progress progress) {
   ConvergenceStudy s;
-  s.name = spec.convergence.name;
-  s.case_file = spec.convergence.case_file;
-  s.constants = spec.convergence.constants.front();
+  s.name = spec.name;
+  s.case_file = spec.case_file;
+  s.constants = spec.constants;
   s.refine = spec.refine;
   s.fem_refine = spec.fem_refine;
+  s.load_factor = spec.load_factor;
   PressedSandCase base = read_case(s.case_file).pressed_sand;
   if (base.refine != 1)
     throw InputError({s.case_file, 0}, "lattice.refine", std::to_string(base.refine),
                      "must be 1 for a convergence study (the study refines it)");
   base.fem.constants = s.constants;
+  base.force_N *= s.load_factor;
+  s.force_N = base.force_N;
   if (progress)
-    progress(fmt::format("convergence: fine FEM (refine {})", s.fem_refine));
+    progress(fmt::format("convergence {}: fine FEM (refine {})", s.name, s.fem_refine));
   fem::ContactProblem fine(continuum_setup(base, s.fem_refine));
   const fem::SolveReport rep = fine.run();
   if (!rep.converged)
@@ -397,14 +421,15 @@ ConvergenceStudy run_convergence(const SuiteSpec& spec, Progress progress) {
   s.fem_dofs = rep.n_dofs;
   for (int r : s.refine) {
     if (progress)
-      progress(fmt::format("convergence: msdm at refine {}", r));
+      progress(fmt::format("convergence {}: msdm at refine {}", s.name, r));
     const PressedSandCase c = refined(base, r);
     std::size_t its;
     double secs;
     // The window and the corner disks fixed in physical units at every level.
     SiteField f = run_msdm(c, {base.grain_n * r, (base.grain_n - 1) * r, 4 * r}, its, secs);
     if (progress)
-      progress(fmt::format("convergence: sampling the fine FEM at {} sites", f.at.size()));
+      progress(
+          fmt::format("convergence {}: sampling the fine FEM at {} sites", s.name, f.at.size()));
     std::vector<double> fem = fine.volumetric_strain_at(to_points(f.at));
     const std::vector<bool> all(f.at.size(), true);
     s.whole.push_back(compare_fields(f.tr_eps, fem, f.at, all));
@@ -418,8 +443,10 @@ ConvergenceStudy run_convergence(const SuiteSpec& spec, Progress progress) {
           s.fem_refine, r));
     std::vector<double> cm, cc;
     std::vector<Point2> centres;
-    cell_averages(f, fine, s.fem_refine / r, cm, cc, centres);
+    std::vector<bool> away;
+    cell_averages(f, fine, s.fem_refine / r, cm, cc, centres, away);
     s.cells.push_back(compare_fields(cm, cc, centres, std::vector<bool>(cm.size(), true)));
+    s.cells_no_corners.push_back(compare_fields(cm, cc, centres, away));
     s.h_m.push_back(c.lattice.l0_m);
     s.min_tr_eps.push_back(s.window.back().min_a);
     double sum = 0;
@@ -444,6 +471,7 @@ ConvergenceStudy run_convergence(const SuiteSpec& spec, Progress progress) {
   s.order_whole = order(s.whole);
   s.order_window_no_corners = order(s.window_no_corners);
   s.order_cells = order(s.cells);
+  s.order_cells_no_corners = order(s.cells_no_corners);
   const std::size_t n = s.refine.size();
   s.gci_mean_tr_eps =
       grid_convergence_index(s.mean_tr_eps[n - 1], s.mean_tr_eps[n - 2], s.mean_tr_eps[n - 3],
@@ -482,10 +510,12 @@ void add_metrics(std::map<std::string, double>& out, const ConvergenceStudy& s) 
     out[p + "window_no_corners.rel_l2." + r] = s.window_no_corners[k].rel_l2;
     out[p + "corners.rel_l2." + r] = s.corners[k].rel_l2;
     out[p + "cells.rel_l2." + r] = s.cells[k].rel_l2;
+    out[p + "cells_no_corners.rel_l2." + r] = s.cells_no_corners[k].rel_l2;
   }
   out[p + "window.order"] = s.order_window;
   out[p + "window_no_corners.order"] = s.order_window_no_corners;
   out[p + "cells.order"] = s.order_cells;
+  out[p + "cells_no_corners.order"] = s.order_cells_no_corners;
   out[p + "whole.order"] = s.order_whole;
   if (s.gci_mean_tr_eps.valid)
     out[p + "gci_mean_tr_eps"] = s.gci_mean_tr_eps.gci_fine;

@@ -28,7 +28,7 @@ execute_process(COMMAND ${TOOL} compare ${SRC}/cases/pressed_sand.toml --constan
 if(NOT rc EQUAL 0 OR NOT EXISTS ${OUT}/one_case/summary.md)
   message(FATAL_ERROR "compare without --gates: exit ${rc}\n${out}${err}")
 endif()
-# One case's report has the suite's keys but the convergence study (declared optional).
+# One case's report has the suite's keys, its list of convergence studies empty.
 include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/declared_header.cmake)
 expect_as_declared(${TOOL} strain/summary.json ${OUT}/one_case/summary.json)
 expect_as_declared(${TOOL} report.vtm ${OUT}/one_case/report.vtm)
@@ -48,6 +48,24 @@ execute_process(COMMAND ${TOOL} compare ${SRC}/cases/pressed_sand.toml --gates $
                 --out ${OUT}/bad --quiet RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
 if(NOT rc EQUAL 2 OR EXISTS ${OUT}/bad OR NOT err MATCHES "gate\\[0\\].metric")
   message(FATAL_ERROR "bad gates file: exit ${rc}\n${err}")
+endif()
+
+# A suite's convergence studies: a load factor outside (0, 1] and two studies of one name are
+# refused (exit 2, file and key named, nothing written).
+set(study "case = \"${SRC}/cases/pressed_sand.toml\"\nrefine = [1, 2, 4]\n")
+file(WRITE ${OUT}/suite_bad_load.toml "[[convergence]]\nname = \"a\"\n${study}load_factor = 1.5\n")
+execute_process(COMMAND ${TOOL} suite --suite ${OUT}/suite_bad_load.toml --out ${OUT}/bad_load
+                --quiet RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR EXISTS ${OUT}/bad_load OR NOT err MATCHES "suite_bad_load.toml"
+   OR NOT err MATCHES "convergence\\[0\\]\\.load_factor" OR NOT err MATCHES "1.5")
+  message(FATAL_ERROR "load_factor 1.5: exit ${rc}\n${err}")
+endif()
+file(WRITE ${OUT}/suite_twice.toml
+     "[[convergence]]\nname = \"a\"\n${study}\n[[convergence]]\nname = \"a\"\n${study}")
+execute_process(COMMAND ${TOOL} suite --suite ${OUT}/suite_twice.toml --out ${OUT}/twice --quiet
+                RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR EXISTS ${OUT}/twice OR NOT err MATCHES "convergence\\[1\\]\\.name")
+  message(FATAL_ERROR "two convergence studies named a: exit ${rc}\n${err}")
 endif()
 
 # figures: an unknown figure id and an unknown key in a figure file are refused (exit 2, the id

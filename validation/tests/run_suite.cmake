@@ -10,6 +10,16 @@ foreach(f summary.md summary.json report.vtm junit.xml)
     message(FATAL_ERROR "missing ${OUT}/${f}")
   endif()
 endforeach()
+# The linear-limit study ran at the case's force times its load factor.
+file(READ ${OUT}/summary.json summary)
+string(JSON name GET "${summary}" convergence 1 name)
+string(JSON factor GET "${summary}" convergence 1 load_factor)
+string(JSON force GET "${summary}" convergence 1 force_N)
+if(NOT name STREQUAL "moore_elastic_linear" OR NOT factor MATCHES "^0\\.01(0*1?)?$"
+   OR NOT force MATCHES "^0\\.0002(0*1?)?$")
+  message(FATAL_ERROR "convergence[1]: ${name}, load factor ${factor}, force ${force} N "
+                      "(expected moore_elastic_linear, 0.01, 0.0002 N)")
+endif()
 # summary.json holds exactly the declared keys (msdm-validate schema strain/summary.json).
 include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/declared_header.cmake)
 expect_as_declared(${TOOL} strain/summary.json ${OUT}/summary.json)

@@ -86,25 +86,32 @@ std::vector<JsonKey> declare_strain_summary() {
       {"comparisons[].msdm_seconds", kNumber, "s", "MSDM's wall time"},
       {"comparisons[].fem_seconds", kNumber, "s", "the FEM's wall time"},
       {"comparisons[].fem_dofs", kInteger, "", "the FEM's degrees of freedom"},
-      {"convergence", kObject, "", "the suite's lattice-refinement study", KeyScope::optional},
-      {"convergence.name", kString, "", "its comparison"},
-      {"convergence.case_file", kString, "", "its case"},
-      {"convergence.fem_constants", kString, "", "lattice or material"},
-      {"convergence.fem_refine", kInteger, "", "the fine FEM's elements per coarsest spacing"},
-      {"convergence.fem_dofs", kInteger, "", "the fine FEM's degrees of freedom"},
-      {"convergence.levels", kObjects, "", "one entry per lattice refinement"},
-      {"convergence.levels[].refine", kInteger, "", "lattice refinement"},
-      {"convergence.levels[].spacing_m", kNumber, "m", "lattice spacing"},
-      {"convergence.levels[].window", kObject, "", "metrics in the contact window"},
+      {"convergence", kObjects, "", "the suite's lattice-refinement studies (none: empty)"},
+      {"convergence[].name", kString, "", "its comparison"},
+      {"convergence[].case_file", kString, "", "its case"},
+      {"convergence[].load_factor", kNumber, "", "the case's grain force times this"},
+      {"convergence[].force_N", kNumber, "N", "the grain force it ran with"},
+      {"convergence[].fem_constants", kString, "", "lattice or material"},
+      {"convergence[].fem_refine", kInteger, "", "the fine FEM's elements per coarsest spacing"},
+      {"convergence[].fem_dofs", kInteger, "", "the fine FEM's degrees of freedom"},
+      {"convergence[].levels", kObjects, "", "one entry per lattice refinement"},
+      {"convergence[].levels[].refine", kInteger, "", "lattice refinement"},
+      {"convergence[].levels[].spacing_m", kNumber, "m", "lattice spacing"},
+      {"convergence[].levels[].window", kObject, "", "metrics in the contact window"},
   };
   k.insert(k.end(), more.begin(), more.end());
-  add_field_metrics(k, "convergence.levels[].window");
-  k.push_back({"convergence.levels[].whole", kObject, "", "metrics over the whole block"});
-  add_field_metrics(k, "convergence.levels[].whole");
+  add_field_metrics(k, "convergence[].levels[].window");
+  k.push_back({"convergence[].levels[].whole", kObject, "", "metrics over the whole block"});
+  add_field_metrics(k, "convergence[].levels[].whole");
   const std::vector<JsonKey> rest = {
-      {"convergence.order_window", kNumber, "", "observed order of the window's rel_l2"},
-      {"convergence.order_whole", kNumber, "", "observed order of the whole block's rel_l2"},
-      {"convergence.gci_mean_tr_eps", kNumberOrNull, "",
+      {"convergence[].order_window", kNumber, "", "observed order of the window's rel_l2"},
+      {"convergence[].order_whole", kNumber, "", "observed order of the whole block's rel_l2"},
+      {"convergence[].order_window_no_corners", kNumber, "",
+       "observed order of the window's rel_l2 without the corner disks"},
+      {"convergence[].order_cells", kNumber, "", "observed order of the cell averages' rel_l2"},
+      {"convergence[].order_cells_no_corners", kNumber, "",
+       "the same without the cells that touch a corner disk"},
+      {"convergence[].gci_mean_tr_eps", kNumberOrNull, "",
        "grid convergence index of the mean tr(eps), finest level (null: not monotone)"},
       {"notes", kStrings, "", "comparisons that could not be made, and why; other remarks"},
       {"gates", kObjects, "", "one entry per gate of the gates file"},
@@ -132,8 +139,8 @@ int write_strain_report(const StrainReport& rep, const fs::path& out, const std:
   std::map<std::string, double> metrics;
   for (const Comparison& c : rep.comparisons)
     add_metrics(metrics, c);
-  if (rep.has_convergence)
-    add_metrics(metrics, rep.convergence);
+  for (const ConvergenceStudy& s : rep.convergence)
+    add_metrics(metrics, s);
   const std::vector<Gate> gates = gates_file.empty() ? std::vector<Gate>{} : read_gates(gates_file);
   const std::vector<GateResult> results = evaluate_gates(gates, metrics);
 
@@ -143,12 +150,10 @@ int write_strain_report(const StrainReport& rep, const fs::path& out, const std:
   for (const Comparison& c : rep.comparisons)
     blocks.push_back(
         strain_block(c.name + "_" + role(c.constants), c.msdm, c.fem, c.whole, c.window));
-  if (rep.has_convergence)
-    for (std::size_t k = 0; k < rep.convergence.refine.size(); ++k)
-      blocks.push_back(strain_block(
-          fmt::format("convergence_{}_r{}", rep.convergence.name, rep.convergence.refine[k]),
-          rep.convergence.fields[k], rep.convergence.fem[k], rep.convergence.whole[k],
-          rep.convergence.window[k]));
+  for (const ConvergenceStudy& s : rep.convergence)
+    for (std::size_t k = 0; k < s.refine.size(); ++k)
+      blocks.push_back(strain_block(fmt::format("convergence_{}_r{}", s.name, s.refine[k]),
+                                    s.fields[k], s.fem[k], s.whole[k], s.window[k]));
   std::vector<std::pair<std::string, double>> numbers(metrics.begin(), metrics.end());
   std::vector<std::pair<std::string, std::string>> texts;
   for (const GateResult& g : results)
@@ -168,20 +173,29 @@ int write_strain_report(const StrainReport& rep, const fs::path& out, const std:
                    blocks[k]);
       pictures.push_back(f);
     }
-    if (rep.has_convergence) {
-      const ConvergenceStudy& s = rep.convergence;
-      reports::Series w{"contact window", {}, {}}, a{"whole block", {}, {}};
-      for (std::size_t k = 0; k < s.refine.size(); ++k) {
-        w.x.push_back(s.h_m[k] * 1e6);
-        w.y.push_back(s.window[k].rel_l2);
-        a.x.push_back(s.h_m[k] * 1e6);
-        a.y.push_back(s.whole[k].rel_l2);
+    for (const ConvergenceStudy& s : rep.convergence) {
+      const std::vector<std::pair<const char*, const std::vector<FieldMetrics>*>> curves = {
+          {"window, corners in (old)", &s.window},
+          {"window without corners", &s.window_no_corners},
+          {"cell averages", &s.cells},
+          {"cell averages without corners", &s.cells_no_corners},
+          {"whole block", &s.whole}};
+      std::vector<reports::Series> series;
+      for (const auto& [label, m] : curves) {
+        reports::Series c{label, {}, {}};
+        for (std::size_t k = 0; k < s.refine.size(); ++k) {
+          c.x.push_back(s.h_m[k] * 1e6);
+          c.y.push_back((*m)[k].rel_l2);
+        }
+        series.push_back(std::move(c));
       }
-      reports::render_loglog(out / "convergence.png",
-                             fmt::format("MSDM vs fine FEM ({}): observed order {:.2f} (window)",
-                                         s.name, s.order_window),
-                             "lattice spacing [um]", "relative L2 error of tr(eps)", {w, a});
-      pictures.push_back("convergence.png");
+      const std::string f = fmt::format("convergence_{}.png", s.name);
+      reports::render_loglog(
+          out / f,
+          fmt::format("MSDM vs fine FEM ({}, load x {:g}): order {:.2f} without corners", s.name,
+                      s.load_factor, s.order_window_no_corners),
+          "lattice spacing [um]", "relative L2 error of tr(eps)", series);
+      pictures.push_back(f);
     }
   } else if (figures) {
     fmt::print(stderr, "msdm-validate: figures skipped: {}\n", why);
@@ -203,25 +217,30 @@ int write_strain_report(const StrainReport& rep, const fs::path& out, const std:
                                 {"msdm_seconds", c.msdm_seconds},
                                 {"fem_seconds", c.fem_seconds},
                                 {"fem_dofs", c.fem_dofs}});
-  if (rep.has_convergence) {
-    const ConvergenceStudy& s = rep.convergence;
+  j["convergence"] = json::array();
+  for (const ConvergenceStudy& s : rep.convergence) {
     json levels = json::array();
     for (std::size_t k = 0; k < s.refine.size(); ++k)
       levels.push_back({{"refine", s.refine[k]},
                         {"spacing_m", s.h_m[k]},
                         {"window", metrics_json(s.window[k])},
                         {"whole", metrics_json(s.whole[k])}});
-    j["convergence"] = {{"name", s.name},
-                        {"case_file", s.case_file},
-                        {"fem_constants", to_string(s.constants)},
-                        {"fem_refine", s.fem_refine},
-                        {"fem_dofs", s.fem_dofs},
-                        {"levels", levels},
-                        {"order_window", s.order_window},
-                        {"order_whole", s.order_whole},
-                        {"gci_mean_tr_eps", s.gci_mean_tr_eps.valid
-                                                ? json(s.gci_mean_tr_eps.gci_fine)
-                                                : json(nullptr)}};
+    j["convergence"].push_back(
+        {{"name", s.name},
+         {"case_file", s.case_file},
+         {"load_factor", s.load_factor},
+         {"force_N", s.force_N},
+         {"fem_constants", to_string(s.constants)},
+         {"fem_refine", s.fem_refine},
+         {"fem_dofs", s.fem_dofs},
+         {"levels", levels},
+         {"order_window", s.order_window},
+         {"order_whole", s.order_whole},
+         {"order_window_no_corners", s.order_window_no_corners},
+         {"order_cells", s.order_cells},
+         {"order_cells_no_corners", s.order_cells_no_corners},
+         {"gci_mean_tr_eps",
+          s.gci_mean_tr_eps.valid ? json(s.gci_mean_tr_eps.gci_fine) : json(nullptr)}});
   }
   j["notes"] = rep.notes;
   j["gates"] = json::array();
@@ -268,27 +287,35 @@ int write_strain_report(const StrainReport& rep, const fs::path& out, const std:
         "at the surface).\n";
   for (const std::string& n : rep.notes)
     md += "\n- " + n;
-  if (rep.has_convergence) {
-    const ConvergenceStudy& s = rep.convergence;
+  for (const ConvergenceStudy& s : rep.convergence) {
     md += fmt::format("\n\n## Convergence: {} ({}), against one FEM solution at {} elements per "
                       "spacing ({} dofs), continuum-limit geometry\n\n",
                       s.name, role(s.constants), s.fem_refine, s.fem_dofs);
-    md +=
-        "| refine | spacing (um) | window rel. L2 (old, corners in) | window without corners | "
-        "cell averages | corner disks alone | whole rel. L2 | window sign agreement | min "
-        "tr(eps) in window | mean tr(eps) in window |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    md += s.load_factor == 1.0
+              ? fmt::format("At the case's load ({:g} N on the grain).\n\n", s.force_N)
+              : fmt::format("At {:g} times the case's load ({:g} N on the grain): the linear "
+                            "limit, where the lattice's contact springs barely tilt "
+                            "(docs/validation.md, \"The linear limit\").\n\n",
+                            s.load_factor, s.force_N);
+    md += "| refine | spacing (um) | window rel. L2 (old, corners in) | window without corners | "
+          "cell averages | cell averages without corners | corner disks alone | whole rel. L2 | "
+          "window sign agreement | min tr(eps) in window | mean tr(eps) in window "
+          "|\n|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (std::size_t k = 0; k < s.refine.size(); ++k)
       md += fmt::format("| {} | {:.3g} | {:.2f} % | {:.2f} % | {:.2f} % | {:.2f} % | {:.2f} % | "
-                        "{:.1f} % | {:.4e} | {:.4e} |\n",
+                        "{:.2f} % | {:.1f} % | {:.4e} | {:.4e} |\n",
                         s.refine[k], s.h_m[k] * 1e6, 100 * s.window[k].rel_l2,
                         100 * s.window_no_corners[k].rel_l2, 100 * s.cells[k].rel_l2,
-                        100 * s.corners[k].rel_l2, 100 * s.whole[k].rel_l2,
-                        100 * s.window[k].sign_agreement, s.min_tr_eps[k], s.mean_tr_eps[k]);
+                        100 * s.cells_no_corners[k].rel_l2, 100 * s.corners[k].rel_l2,
+                        100 * s.whole[k].rel_l2, 100 * s.window[k].sign_agreement, s.min_tr_eps[k],
+                        s.mean_tr_eps[k]);
     md += fmt::format("\nObserved order (least squares over the levels): window {:.2f} (old), "
-                      "window without corners {:.2f}, cell averages {:.2f}, whole {:.2f}. "
+                      "window without corners {:.2f}, cell averages {:.2f} (without corners "
+                      "{:.2f}), whole {:.2f}. "
                       "Refinements nest ((nx - 1) r + 1 sites); the continuum is the region the "
                       "sites span. ",
-                      s.order_window, s.order_window_no_corners, s.order_cells, s.order_whole);
+                      s.order_window, s.order_window_no_corners, s.order_cells,
+                      s.order_cells_no_corners, s.order_whole);
     if (s.gci_mean_tr_eps.valid)
       md += fmt::format("GCI (Roache/Celik, Fs = 1.25) of the mean tr(eps) in the window on the "
                         "finest lattice: {:.2f} % (apparent order {:.2f}, extrapolated {:.4e}). "
@@ -369,10 +396,8 @@ int run_strain_suite(const std::string& suite_file, const std::string& gates_fil
         "against the FEM of the same grain pressed statically with the wheel's load there",
         item.name, item.case_file));
   }
-  if (spec.has_convergence) {
-    rep.convergence = run_convergence(spec, progress);
-    rep.has_convergence = true;
-  }
+  for (const ConvergenceSpec& c : spec.convergence)
+    rep.convergence.push_back(run_convergence(c, progress));
   return write_strain_report(rep, out, gates_file, figures, seconds_since(t0));
 }
 

@@ -15,8 +15,7 @@ namespace msdm::validation {
 
 struct StrainReport {
   std::vector<Comparison> comparisons;
-  bool has_convergence = false;
-  ConvergenceStudy convergence;
+  std::vector<ConvergenceStudy> convergence;
   std::vector<std::string> notes; // comparisons that could not be made, and why
 };
 

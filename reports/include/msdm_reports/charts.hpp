@@ -15,12 +15,16 @@ struct ChartSeries {
   std::vector<double> sd; // error bar half-heights (empty or 0: none)
 };
 
+// Where a chart's legend goes: top right, or bottom right for data that rise to the right (a
+// convergence plot's errors against the spacing), which leave that corner empty.
+enum class LegendAt { top_right, bottom_right };
+
 // A line chart with markers, a legend, axis titles (with units, or "relative"), and vertical
 // error bars of +-sd where given; linear axes (y from 0 for data >= 0) or logarithmic ones.
 void render_line_chart(const std::filesystem::path& png, const std::string& title,
                        const std::string& x_label, const std::string& y_label,
                        const std::vector<ChartSeries>& series, bool log_x = false,
-                       bool log_y = false);
+                       bool log_y = false, LegendAt legend = LegendAt::top_right);
 
 // Several such charts side by side in one PNG under one title, each with its own axes (the
 // panels may show different models in different units).

@@ -62,7 +62,8 @@ struct Series {
   std::string name;
   std::vector<double> x, y;
 };
-// A log-log line chart with markers.
+// A log-log line chart with markers, the legend at the bottom right (errors against spacing
+// rise to the right and leave that corner empty).
 void render_loglog(const std::filesystem::path& png, const std::string& title,
                    const std::string& x_label, const std::string& y_label,
                    const std::vector<Series>& series);

@@ -48,18 +48,34 @@ struct Comparison {
   std::size_t fem_dofs = 0;
 };
 
+// A lattice-refinement study: the case at refine 1, 2, 4, ... against one fine FEM. The load
+// factor scales the grain's force: a small factor is the linear limit, where the lattice's
+// geometric nonlinearity (its contact springs tilt as the surfaces slide, docs/validation.md)
+// is negligible and lattice and FEM solve the same linear problem.
+struct ConvergenceSpec {
+  std::string name, case_file;
+  FemConstants constants = FemConstants::lattice;
+  std::vector<int> refine{1, 2, 4};
+  int fem_refine = 8;
+  double load_factor = 1.0;
+};
+
 struct ConvergenceStudy {
   std::string name, case_file;
   FemConstants constants = FemConstants::lattice;
+  double load_factor = 1.0, force_N = 0.0;
   std::vector<int> refine;
   std::vector<double> h_m;
   std::vector<FieldMetrics> whole, window;
   double order_whole = 0, order_window = 0;
   // Well posed: the window without the grain-corner disks (sites), and cell averages of the
   // window's lattice cells against the continuum's exact cell averages (flux of u through the
-  // cell's edges over its area); the corner disks alone, reported, not a goal.
-  std::vector<FieldMetrics> window_no_corners, corners, cells;
-  double order_window_no_corners = 0, order_cells = 0;
+  // cell's edges over its area); the corner disks alone, reported, not a goal. Cell averages
+  // converge no faster than the corner singularity allows (tr(eps) ~ d^-0.24 bounds an L2 norm
+  // that includes the corners at order about 0.76), so they are also reported without the
+  // cells that touch a corner disk.
+  std::vector<FieldMetrics> window_no_corners, corners, cells, cells_no_corners;
+  double order_window_no_corners = 0, order_cells = 0, order_cells_no_corners = 0;
   int fem_refine = 0;
   std::size_t fem_dofs = 0;
   // GCI of the mean tr(eps) over the window (the peak strain sits at the grain's corner
@@ -76,11 +92,8 @@ struct SuiteSpec {
     std::vector<FemConstants> constants;
   };
   std::vector<Item> comparisons;
-  std::vector<Item> dynamic; // rubber-wheel snapshots: g65 case files
-  bool has_convergence = false;
-  Item convergence;
-  std::vector<int> refine{1, 2, 4};
-  int fem_refine = 8;
+  std::vector<Item> dynamic;                // rubber-wheel snapshots: g65 case files
+  std::vector<ConvergenceSpec> convergence; // [convergence] or [[convergence]]
 };
 SuiteSpec read_suite(const std::string& path); // paths resolved relative to the suite file
 
@@ -88,7 +101,7 @@ using Progress = void (*)(const std::string& what);
 
 Comparison run_comparison(const std::string& name, const std::string& case_file,
                           FemConstants constants, Progress progress);
-ConvergenceStudy run_convergence(const SuiteSpec& spec, Progress progress);
+ConvergenceStudy run_convergence(const ConvergenceSpec& spec, Progress progress);
 
 // Dynamic against static (issue 5): the specimen's volumetric strain at the moment the first
 // grain of a rubber-wheel pass (g65 case, physical preset, a load low enough to stay elastic)
