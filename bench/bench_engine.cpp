@@ -52,18 +52,22 @@ Lattice make_lattice(int nx, int ny, Plate kind = Plate::plain) {
   return lat;
 }
 
+// Steps 'lat' at half its stable step for the benchmark's iterations; the rate in site-steps.
+void time_steps(benchmark::State& state, Lattice& lat, ForceField& ff) {
+  ff.evaluate(lat, {});
+  SymplecticEuler integ(0.5 * estimate_stable_step(lat, false).dt_critical_s);
+  for (auto _ : state)
+    integ.step(lat, ff, {});
+  state.counters["site_steps_per_s"] = benchmark::Counter(
+      double(lat.size()) * double(state.iterations()), benchmark::Counter::kIsRate);
+}
+
 void BM_MooreStep(benchmark::State& state) {
   const int nx = int(state.range(0)), ny = int(state.range(1));
   set_threads(int(state.range(2)));
   Lattice lat = make_lattice(nx, ny);
   ForceField ff(lat);
-  ff.evaluate(lat, {});
-  SymplecticEuler integ(0.5 * estimate_stable_step(lat, false).dt_critical_s);
-  for (auto _ : state)
-    integ.step(lat, ff, {});
-  const double sites = double(lat.size());
-  state.counters["site_steps_per_s"] =
-      benchmark::Counter(sites * double(state.iterations()), benchmark::Counter::kIsRate);
+  time_steps(state, lat, ff);
   state.counters["bytes_per_site"] = bytes_per_site(lat);
 }
 
@@ -76,6 +80,26 @@ BENCHMARK(BM_MooreStep)
     ->Unit(benchmark::kMicrosecond)
     ->UseRealTime();
 
+// The same step on one thread with the integrator's update and the bond passes fused into one
+// sweep (1) or apart, three sweeps over the lattice (0), whatever the lattice's size: their
+// ratio is what the fusion buys at each size, measured in one run (issue 18).
+void BM_MooreStepFusion(benchmark::State& state) {
+  const int nx = int(state.range(0)), ny = int(state.range(1));
+  set_threads(1);
+  Lattice lat = make_lattice(nx, ny);
+  ForceField ff(lat);
+  ff.set_fusion(state.range(2) ? ForceField::Fusion::always : ForceField::Fusion::never);
+  time_steps(state, lat, ff);
+}
+BENCHMARK(BM_MooreStepFusion)
+    ->ArgNames({"nx", "ny", "fused"})
+    ->Args({200, 50, 0})
+    ->Args({200, 50, 1})
+    ->Args({2000, 500, 0})
+    ->Args({2000, 500, 1})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
+
 // The same step on the wear suite's specimens at 200 x 50, one thread: plain (as above),
 // node-based free surfaces (edge bond classes), the composite. Their ratios to the plain
 // plate are the unlike-site and mixed-class kernels' cost (issue 18: composite as fast as plain).
@@ -83,12 +107,7 @@ void BM_SpecimenStep(benchmark::State& state) {
   set_threads(1);
   Lattice lat = make_lattice(200, 50, Plate(state.range(0)));
   ForceField ff(lat);
-  ff.evaluate(lat, {});
-  SymplecticEuler integ(0.5 * estimate_stable_step(lat, false).dt_critical_s);
-  for (auto _ : state)
-    integ.step(lat, ff, {});
-  state.counters["site_steps_per_s"] = benchmark::Counter(
-      double(lat.size()) * double(state.iterations()), benchmark::Counter::kIsRate);
+  time_steps(state, lat, ff);
 }
 BENCHMARK(BM_SpecimenStep)
     ->ArgNames({"plate"}) // 0 plain, 1 node_based, 2 composite

@@ -484,49 +484,106 @@ void gather_interior(Lattice& lat, std::size_t begin, std::size_t end, std::size
 
 } // namespace
 
-std::size_t update_bonds_fast(Lattice& lat, const BondClassTable& table) {
+namespace {
+
+// Pass 1 for the bonds owned by sites [lo, hi) of body 'bi': each slot's range clipped to it.
+std::size_t update_body_bonds(Lattice& lat, const BondClassTable& table, std::size_t bi,
+                              std::size_t lo, std::size_t hi) {
   const int nown = lat.nown();
   const bool default_law = lat.spec.law.fracture == FractureCriterion::total_strain;
   const bool thesis = lat.spec.law.plasticity == Plasticity::thesis;
   const bool symmetric = lat.spec.law.yield == YieldMode::symmetric;
   std::size_t broken = 0;
-  for (std::size_t bi = 0; bi < lat.bodies.size(); ++bi) {
-    for (int slot = 0; slot < nown; ++slot) {
-      const SlotRange r = slot_range(lat.bodies[bi], slot, nown);
-      if (r.lo == r.hi)
-        continue;
-      if (!default_law) {
-        broken += slot_pass_general(lat, slot, r.lo, r.hi, r.off);
-        continue;
-      }
-      const std::vector<ClassRun>& runs = table.runs[bi * 4 + std::size_t(slot)];
-      if (thesis)
-        broken += symmetric ? slot_pass_default<true, true>(lat, table, slot, runs, r)
-                            : slot_pass_default<false, true>(lat, table, slot, runs, r);
-      else
-        broken += symmetric ? slot_pass_default<true, false>(lat, table, slot, runs, r)
-                            : slot_pass_default<false, false>(lat, table, slot, runs, r);
+  for (int slot = 0; slot < nown; ++slot) {
+    SlotRange r = slot_range(lat.bodies[bi], slot, nown);
+    r.lo = std::max(r.lo, lo);
+    r.hi = std::min(r.hi, hi);
+    if (r.lo >= r.hi)
+      continue;
+    if (!default_law) {
+      broken += slot_pass_general(lat, slot, r.lo, r.hi, r.off);
+      continue;
     }
+    const std::vector<ClassRun>& runs = table.runs[bi * 4 + std::size_t(slot)];
+    if (thesis)
+      broken += symmetric ? slot_pass_default<true, true>(lat, table, slot, runs, r)
+                          : slot_pass_default<false, true>(lat, table, slot, runs, r);
+    else
+      broken += symmetric ? slot_pass_default<true, false>(lat, table, slot, runs, r)
+                          : slot_pass_default<false, false>(lat, table, slot, runs, r);
   }
-  // Pass 2: interior sites by grid offsets, the first and last nx + 1 sites of each body
-  // through the neighbour table.
+  return broken;
+}
+
+// Pass 2 for sites [lo, hi) of body b: interior sites by grid offsets, the first and last
+// nx + 1 sites of the body through the neighbour table.
+void gather_body(Lattice& lat, const Body& b, std::size_t lo, std::size_t hi) {
+  const std::size_t first = b.first_site, last = b.first_site + b.size();
+  const std::size_t nx = std::size_t(b.nx);
+  std::size_t inner_lo = first + nx + 1;
+  std::size_t inner_hi = last > nx + 1 ? last - nx - 1 : first;
+  if (!(b.ny >= 3 && b.nx >= 2 && inner_lo < inner_hi))
+    inner_lo = inner_hi = last;
+  const std::size_t a = std::clamp(inner_lo, lo, hi), e = std::clamp(inner_hi, lo, hi);
+  for (std::size_t p = lo; p < a; ++p)
+    gather_site(lat, p);
+  if (a < e) {
+    if (lat.ndir() == 8)
+      gather_interior<8>(lat, a, e, nx);
+    else
+      gather_interior<4>(lat, a, e, nx);
+  }
+  for (std::size_t p = std::max(a, e); p < hi; ++p)
+    gather_site(lat, p);
+}
+
+} // namespace
+
+std::size_t update_bonds_fast(Lattice& lat, const BondClassTable& table) {
+  std::size_t broken = 0;
+  for (std::size_t bi = 0; bi < lat.bodies.size(); ++bi) {
+    const Body& b = lat.bodies[bi];
+    broken += update_body_bonds(lat, table, bi, b.first_site, b.first_site + b.size());
+  }
+  for (const Body& b : lat.bodies)
+    gather_body(lat, b, b.first_site, b.first_site + b.size());
+  return broken;
+}
+
+bool bodies_tile_sites(const Lattice& lat) {
+  std::size_t next = 0;
   for (const Body& b : lat.bodies) {
+    if (b.first_site != next)
+      return false;
+    next += b.size();
+  }
+  return next == lat.size();
+}
+
+std::size_t move_and_update_bonds(Lattice& lat, const BondClassTable& table, const SiteMove& move,
+                                  double& largest_move2) {
+  std::size_t broken = 0;
+  largest_move2 = 0.0;
+  for (std::size_t bi = 0; bi < lat.bodies.size(); ++bi) {
+    const Body& b = lat.bodies[bi];
     const std::size_t first = b.first_site, last = b.first_site + b.size();
     const std::size_t nx = std::size_t(b.nx);
-    const std::size_t inner_lo = first + nx + 1;
-    const std::size_t inner_hi = last > nx + 1 ? last - nx - 1 : first;
-    if (b.ny >= 3 && b.nx >= 2 && inner_lo < inner_hi) {
-      if (lat.ndir() == 8)
-        gather_interior<8>(lat, inner_lo, inner_hi, nx);
-      else
-        gather_interior<4>(lat, inner_lo, inner_hi, nx);
-      for (std::size_t p = first; p < inner_lo; ++p)
-        gather_site(lat, p);
-      for (std::size_t p = inner_hi; p < last; ++p)
-        gather_site(lat, p);
-    } else {
-      for (std::size_t p = first; p < last; ++p)
-        gather_site(lat, p);
+    // A bond's partner is at most nx + 1 sites past its owner, and a site's gather reads
+    // positions as far and coefficients of owners up to itself: sites more than nx + 1 behind
+    // the moved front have everything they need.
+    const std::size_t lag = nx + 1;
+    const std::size_t strip = std::max<std::size_t>(kFusedStripRows * nx, 2 * lag);
+    std::size_t done = first;
+    for (std::size_t a = first; a < last;) {
+      const std::size_t e = std::min(last, a + strip);
+      largest_move2 = std::max(largest_move2, move(a, e));
+      const std::size_t ready = e == last ? last : (e - first > lag ? e - lag : first);
+      if (ready > done) {
+        broken += update_body_bonds(lat, table, bi, done, ready);
+        gather_body(lat, b, done, ready);
+        done = ready;
+      }
+      a = e;
     }
   }
   return broken;

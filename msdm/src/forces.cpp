@@ -58,7 +58,8 @@ void CellList::build_from(const Lattice& lat, double cell_m, std::vector<std::ui
 }
 
 ForceField::ForceField(const Lattice& lat, BondKernel kernel, double skin_fraction)
-    : kernel_(kernel), classes_(lat), skin_m_(skin_fraction * lat.spec.l0_m) {
+    : kernel_(kernel), classes_(lat), skin_m_(skin_fraction * lat.spec.l0_m),
+      tiles_(bodies_tile_sites(lat)), tiled_size_(lat.size()) {
   std::size_t contact_bodies = 0;
   for (const Body& b : lat.bodies)
     contact_bodies += b.contact ? 1 : 0;
@@ -180,11 +181,32 @@ void ForceField::rebuild_contact_list(const Lattice& lat) {
 
 ForceStats ForceField::evaluate(Lattice& lat, const std::vector<PointLoad>& loads,
                                 double largest_move_m) {
-  moved_bound_m_ += largest_move_m;
   ForceStats stats;
   stats.newly_broken =
       kernel_ == BondKernel::fast ? update_bonds_fast(lat, classes_) : update_bonds_reference(lat);
+  add_contact_and_loads(lat, loads, largest_move_m, stats);
+  return stats;
+}
 
+bool ForceField::fuses_moves(const Lattice& lat) const {
+  if (fusion_ == Fusion::never || kernel_ != BondKernel::fast || max_threads() != 1 || !tiles_ ||
+      lat.size() != tiled_size_)
+    return false;
+  return fusion_ == Fusion::always || lat.size() >= kFuseMinSites;
+}
+
+ForceStats ForceField::move_and_evaluate(Lattice& lat, const std::vector<PointLoad>& loads,
+                                         const SiteMove& move) {
+  ForceStats stats;
+  double largest_move2 = 0.0;
+  stats.newly_broken = move_and_update_bonds(lat, classes_, move, largest_move2);
+  add_contact_and_loads(lat, loads, std::sqrt(largest_move2), stats);
+  return stats;
+}
+
+void ForceField::add_contact_and_loads(Lattice& lat, const std::vector<PointLoad>& loads,
+                                       double largest_move_m, ForceStats& stats) {
+  moved_bound_m_ += largest_move_m;
   if (contact_) {
     if (contact_list_stale(lat))
       rebuild_contact_list(lat);
@@ -222,7 +244,6 @@ ForceStats ForceField::evaluate(Lattice& lat, const std::vector<PointLoad>& load
     lat.fx[pl.site] += pl.fx_N;
     lat.fy[pl.site] += pl.fy_N;
   }
-  return stats;
 }
 
 double bond_energy(const Lattice& lat, std::size_t first, std::size_t count) {

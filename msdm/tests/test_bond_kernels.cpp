@@ -3,6 +3,7 @@
 // bond-law option: same forces and same bond states, to the bit.
 
 #include "msdm/forces.hpp"
+#include "msdm/integrator.hpp"
 #include "msdm/parallel.hpp"
 #include "support/test_materials.hpp"
 
@@ -43,20 +44,28 @@ struct KernelCase {
   int threads = 1;
 };
 
-class BondKernels : public ::testing::TestWithParam<KernelCase> {};
+bool has_ceramic(const KernelCase& kc) {
+  return kc.phases == Phases::metal_and_ceramic || kc.phases == Phases::particles;
+}
 
-TEST_P(BondKernels, FastMatchesReferenceBitForBit) {
-  const KernelCase kc = GetParam();
+LatticeSpec spec_of(const KernelCase& kc) {
   LatticeSpec spec;
   spec.stencil = kc.stencil;
   spec.l0_m = 1e-5;
   spec.t_m = 1e-5;
   spec.law = kc.law;
   spec.surface = kc.surface;
-  const bool ceramic_phase =
-      kc.phases == Phases::metal_and_ceramic || kc.phases == Phases::particles;
-  if (ceramic_phase)
+  if (has_ceramic(kc))
     spec.interface_strength_Pa = 150e6;
+  return spec;
+}
+
+class BondKernels : public ::testing::TestWithParam<KernelCase> {};
+
+TEST_P(BondKernels, FastMatchesReferenceBitForBit) {
+  const KernelCase kc = GetParam();
+  const LatticeSpec spec = spec_of(kc);
+  const bool ceramic_phase = has_ceramic(kc);
   BodyLayout a, b, c;
   const int anx = kc.nx > 0 ? kc.nx : kc.phases == Phases::particles ? 70 : 23, any = 11;
   set_threads(kc.threads);
@@ -110,6 +119,97 @@ TEST_P(BondKernels, FastMatchesReferenceBitForBit) {
     yielded += al > 0.0;
   EXPECT_GT(broken_total, 0u); // the comparison covered fracture
   EXPECT_GT(yielded, 0u);      // and plasticity
+  set_threads(1);
+}
+
+// The integrator's update fused with the fast kernel (move_and_update_bonds, one thread) gives
+// the bits of the separate passes: the same lattices and laws, 150 steps of a ringing, yielding,
+// breaking, partly fixed and partly damped specimen, every position, velocity, force and bond
+// state compared.
+TEST_P(BondKernels, FusedStepMatchesSeparatePassesBitForBit) {
+  const KernelCase kc = GetParam();
+  const LatticeSpec spec = spec_of(kc);
+  const bool ceramic_phase = has_ceramic(kc);
+  set_threads(1);
+  const int anx = kc.nx > 0 ? kc.nx : 37, any = 29; // several strips of rows
+  BodyLayout a, b;
+  a.body = {"a", anx, any, 0, 0.0, 0.0, true};
+  a.phase.resize(std::size_t(anx * any));
+  std::mt19937 rng(5);
+  for (std::uint8_t& ph : a.phase)
+    ph = kc.phases != Phases::one ? std::uint8_t(rng() % 4 == 0) : 0;
+  b.body = {"b", 3, 3, 0, 1000.0, 0.0, true}; // a grain, far away
+  b.phase.assign(9, 0);
+  const Material second = ceramic_phase ? testing::ceramic() : metal("m2", 70e9, 200e6);
+  Lattice start = build_lattice(spec, {metal("m1", 200e9, 400e6), second}, {a, b});
+  std::uniform_real_distribution<double> u(-0.012 * spec.l0_m, 0.012 * spec.l0_m);
+  std::uniform_real_distribution<double> v(-2.0, 2.0);
+  start.damping_1_s.assign(start.size(), 0.0);
+  for (std::size_t s = 0; s < start.size(); ++s) {
+    start.x[s] += u(rng);
+    start.y[s] += u(rng);
+    start.vx[s] = v(rng);
+    start.vy[s] = v(rng);
+    if (s < std::size_t(anx))
+      start.fix[s] = kFixXY; // the bottom row
+    if (s % std::size_t(anx) < 3)
+      start.damping_1_s[s] = 1e7; // a damped strip along the left side
+  }
+  const double dt = 0.5 * estimate_stable_step(start, true).dt_critical_s;
+  auto run = [&](bool fused, std::size_t& broken) {
+    Lattice lat = start;
+    ForceField ff(lat);
+    ff.set_fusion(fused ? ForceField::Fusion::always : ForceField::Fusion::never);
+    EXPECT_EQ(ff.fuses_moves(lat), fused);
+    SymplecticEuler step(dt);
+    broken = ff.evaluate(lat, {}).newly_broken;
+    for (int k = 0; k < 150; ++k)
+      broken += step.step(lat, ff, {}).newly_broken;
+    return lat;
+  };
+  std::size_t broken_fused = 0, broken_apart = 0;
+  const Lattice f = run(true, broken_fused);
+  const Lattice g = run(false, broken_apart);
+  EXPECT_EQ(broken_fused, broken_apart);
+  EXPECT_GT(broken_fused, 0u);
+  for (std::size_t s = 0; s < f.size(); ++s) {
+    ASSERT_EQ(f.x[s], g.x[s]) << "site " << s;
+    ASSERT_EQ(f.y[s], g.y[s]) << "site " << s;
+    ASSERT_EQ(f.vx[s], g.vx[s]) << "site " << s;
+    ASSERT_EQ(f.vy[s], g.vy[s]) << "site " << s;
+    ASSERT_EQ(f.fx[s], g.fx[s]) << "site " << s;
+    ASSERT_EQ(f.fy[s], g.fy[s]) << "site " << s;
+  }
+  for (std::size_t k = 0; k < f.rest_m.size(); ++k) {
+    ASSERT_EQ(f.rest_m[k], g.rest_m[k]) << k;
+    ASSERT_EQ(f.alpha_m[k], g.alpha_m[k]) << k;
+    ASSERT_EQ(f.bond_flags[k], g.bond_flags[k]) << k;
+  }
+}
+
+// By default the fused sweep runs on one thread for lattices of at least kFuseMinSites sites
+// and not below, nor on two threads (the three passes are shared there).
+TEST(FusedStep, AutomaticFusesLargeLatticesOnOneThreadOnly) {
+  LatticeSpec spec;
+  spec.l0_m = 1e-5;
+  spec.t_m = 1e-5;
+  auto plate = [&](int nx, int ny) {
+    BodyLayout a;
+    a.body = {"a", nx, ny, 0, 0.0, 0.0, true};
+    a.phase.assign(std::size_t(nx * ny), 0);
+    return build_lattice(spec, {metal("m1", 200e9, 400e6)}, {a});
+  };
+  const Lattice small = plate(200, 50);
+  const Lattice large = plate(512, 256);
+  ASSERT_LT(small.size(), kFuseMinSites);
+  ASSERT_GE(large.size(), kFuseMinSites);
+  set_threads(1);
+  EXPECT_FALSE(ForceField(small).fuses_moves(small));
+  EXPECT_TRUE(ForceField(large).fuses_moves(large));
+  ForceField reference(large, BondKernel::reference);
+  EXPECT_FALSE(reference.fuses_moves(large));
+  set_threads(2);
+  EXPECT_FALSE(ForceField(large).fuses_moves(large));
   set_threads(1);
 }
 

@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace msdm {
@@ -54,5 +55,27 @@ inline constexpr std::size_t kMinUniformRun = 16;
 // Return the number of bonds that broke in this update.
 std::size_t update_bonds_reference(Lattice& lat);
 std::size_t update_bonds_fast(Lattice& lat, const BondClassTable& table);
+
+// The integrator's update fused with the fast kernel (issue 18), for one thread: per body, a
+// sweep over strips of rows that moves a strip's sites (move(begin, end) advances sites
+// [begin, end) and returns their largest squared move), then updates the bonds and gathers the
+// forces of the sites whose neighbours have all moved. Each site and bond sees the operations
+// of move() followed by update_bonds_fast() in the same order, so the bits are the same; a
+// strip's data is used while it is in cache instead of being streamed three times per step.
+// Needs the bodies to tile the sites in order (bodies_tile_sites). Returns the bonds broken;
+// 'largest_move2' gets the largest squared move of any site.
+using SiteMove = std::function<double(std::size_t begin, std::size_t end)>;
+bool bodies_tile_sites(const Lattice& lat);
+std::size_t move_and_update_bonds(Lattice& lat, const BondClassTable& table, const SiteMove& move,
+                                  double& largest_move2);
+// Rows per strip of the fused sweep: a strip of a 109-wide specimen's rows and its bonds is
+// about 150 kB, which stays in the second-level cache between the three uses. (2, 4 or 8 rows
+// made no measurable difference at 2000 x 500.)
+inline constexpr std::size_t kFusedStripRows = 8;
+// Lattices with fewer sites keep the three passes: their state (about 212 B per site) stays in
+// the last-level cache between passes, and there the fused sweep measured 9 % slower (200 x 50,
+// one thread) while at 10^6 sites it was 1.16x faster (bench/README.md, issue 18). Between the
+// two the crossing was not mapped; 2^17 sites is about 28 MB of state.
+inline constexpr std::size_t kFuseMinSites = std::size_t(1) << 17;
 
 } // namespace msdm

@@ -66,6 +66,17 @@ public:
   // can have left it, so the scan over every contact site is skipped. Same decision, same
   // bits; the scan's cost then follows the list's rebuilds, not the steps.
   ForceStats evaluate(Lattice& lat, const std::vector<PointLoad>& loads, double largest_move_m);
+  // The integrator's update and evaluate() in one sweep (move_and_update_bonds): the same bits
+  // as move(0, n) followed by evaluate() with its largest move. Only where fuses_moves() says:
+  // the fast kernel on one thread (the sweep is serial; on several threads the three passes
+  // are shared among them instead) and, by default, at least kFuseMinSites sites.
+  enum class Fusion { automatic, always, never };
+  bool fuses_moves(const Lattice& lat) const;
+  ForceStats move_and_evaluate(Lattice& lat, const std::vector<PointLoad>& loads,
+                               const SiteMove& move);
+  // always / never: regardless of the lattice's size (the tests and the bench compare the two
+  // paths); one thread and the fast kernel are still needed.
+  void set_fusion(Fusion f) { fusion_ = f; }
   // Contact is only searched between different bodies, and only if there are several.
   bool has_contact() const { return contact_; }
   // Energy stored in contact overlaps, 1/2 k (l0 - r)^2 per pair (J).
@@ -80,6 +91,8 @@ public:
   void use_move_bound(bool on) { use_move_bound_ = on; }
 
 private:
+  void add_contact_and_loads(Lattice& lat, const std::vector<PointLoad>& loads,
+                             double largest_move_m, ForceStats& stats);
   bool contact_list_stale(const Lattice& lat);
   void rebuild_contact_list(const Lattice& lat);
 
@@ -99,6 +112,9 @@ private:
   std::size_t builds_ = 0, scans_ = 0;
   double moved_bound_m_ = 0.0; // sum of the evaluations' largest moves since the last build
   bool use_move_bound_ = true;
+  Fusion fusion_ = Fusion::automatic;
+  bool tiles_ = false;                    // the bodies tile the sites in order (bodies_tile_sites)
+  std::size_t tiled_size_ = 0;            // the lattice's size when that was checked
   std::vector<double> built_x_, built_y_; // positions of contact_sites_ at the last build
   std::vector<std::uint32_t> near_sites_, near_start_, near_q_;
   std::vector<std::uint64_t> pairs_;    // rebuild scratch
