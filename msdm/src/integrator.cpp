@@ -120,37 +120,24 @@ double kick_drift_chunk(std::size_t begin, std::size_t end, double dt, double* _
 
 ForceStats SymplecticEuler::step(Lattice& lat, ForceField& ff,
                                  const std::vector<PointLoad>& loads) {
-  if (!lat.damping_1_s.empty() && keep_.size() != lat.size()) {
+  const bool damped = !lat.damping_1_s.empty();
+  if (damped && keep_.size() != lat.size()) {
     keep_.resize(lat.size());
     for (std::size_t p = 0; p < lat.size(); ++p)
       keep_[p] = std::exp(-lat.damping_1_s[p] * dt_);
   }
-  if (ff.fuses_moves(lat)) {
-    const bool damped = !lat.damping_1_s.empty();
-    return ff.move_and_evaluate(lat, loads, [&](std::size_t b, std::size_t e) {
-      return damped ? kick_drift_chunk<true>(b, e, dt_, lat.x.data(), lat.y.data(), lat.vx.data(),
-                                             lat.vy.data(), lat.fx.data(), lat.fy.data(),
-                                             lat.mass.data(), lat.fix.data(), keep_.data())
-                    : kick_drift_chunk<false>(b, e, dt_, lat.x.data(), lat.y.data(), lat.vx.data(),
-                                              lat.vy.data(), lat.fx.data(), lat.fy.data(),
-                                              lat.mass.data(), lat.fix.data(), nullptr);
-    });
-  }
-  double largest_move2 = 0.0;
-  if (lat.damping_1_s.empty()) {
-    largest_move2 = chunked_max(0, lat.size(), [&](std::size_t b, std::size_t e) {
-      return kick_drift_chunk<false>(b, e, dt_, lat.x.data(), lat.y.data(), lat.vx.data(),
-                                     lat.vy.data(), lat.fx.data(), lat.fy.data(), lat.mass.data(),
-                                     lat.fix.data(), nullptr);
-    });
-  } else {
-    largest_move2 = chunked_max(0, lat.size(), [&](std::size_t b, std::size_t e) {
-      return kick_drift_chunk<true>(b, e, dt_, lat.x.data(), lat.y.data(), lat.vx.data(),
-                                    lat.vy.data(), lat.fx.data(), lat.fy.data(), lat.mass.data(),
-                                    lat.fix.data(), keep_.data());
-    });
-  }
-  return ff.evaluate(lat, loads, std::sqrt(largest_move2));
+  // Moves sites [b, e); the largest squared move among them.
+  auto move = [&](std::size_t b, std::size_t e) {
+    return damped ? kick_drift_chunk<true>(b, e, dt_, lat.x.data(), lat.y.data(), lat.vx.data(),
+                                           lat.vy.data(), lat.fx.data(), lat.fy.data(),
+                                           lat.mass.data(), lat.fix.data(), keep_.data())
+                  : kick_drift_chunk<false>(b, e, dt_, lat.x.data(), lat.y.data(), lat.vx.data(),
+                                            lat.vy.data(), lat.fx.data(), lat.fy.data(),
+                                            lat.mass.data(), lat.fix.data(), nullptr);
+  };
+  if (ff.fuses_moves(lat))
+    return ff.move_and_evaluate(lat, loads, move);
+  return ff.evaluate(lat, loads, std::sqrt(chunked_max(0, lat.size(), move)));
 }
 
 void check_stable_step(const StableStep& limit, const Lattice& lat, const InputLocation& where) {
