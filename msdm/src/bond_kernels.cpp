@@ -152,13 +152,39 @@ inline std::size_t update_one_bond(Lattice& lat, const BondLawOptions& law, std:
 
 } // namespace
 
+bool body_has_active_site(const Lattice& lat, const Body& b) {
+  const std::uint8_t* a = lat.active.data() + b.first_site;
+  return std::find(a, a + b.size(), std::uint8_t(1)) != a + b.size();
+}
+
+namespace {
+
+// Per site: 1 when its body takes part in the force evaluation (body_has_active_site).
+std::vector<std::uint8_t> site_takes_part(const Lattice& lat) {
+  std::vector<std::uint8_t> part(lat.size(), 1);
+  for (const Body& b : lat.bodies)
+    if (!body_has_active_site(lat, b))
+      std::fill_n(part.begin() + std::ptrdiff_t(b.first_site), b.size(), std::uint8_t(0));
+  return part;
+}
+
+void zero_forces(Lattice& lat, std::size_t lo, std::size_t hi) {
+  std::fill(lat.fx.begin() + std::ptrdiff_t(lo), lat.fx.begin() + std::ptrdiff_t(hi), 0.0);
+  std::fill(lat.fy.begin() + std::ptrdiff_t(lo), lat.fy.begin() + std::ptrdiff_t(hi), 0.0);
+}
+
+} // namespace
+
 std::size_t update_bonds_reference(Lattice& lat) {
   const std::size_t n = lat.size();
   const int nown = lat.nown();
   const int ndir = lat.ndir();
   const BondLawOptions law = lat.spec.law;
+  const std::vector<std::uint8_t> part = site_takes_part(lat);
   auto site = [&](std::size_t p) {
     std::size_t b = 0;
+    if (!part[p])
+      return b;
     for (int slot = 0; slot < nown; ++slot) {
       // An absent bond has no partner: its flags are not live, so q is not used.
       const std::int32_t q = lat.neighbour[p * ndir + kSlotDirection[slot]];
@@ -175,7 +201,12 @@ std::size_t update_bonds_reference(Lattice& lat) {
     for (std::size_t p = 0; p < n; ++p)
       broken += site(p);
   }
-  parallel_for(n, [&](std::size_t p) { gather_site(lat, p); });
+  parallel_for(n, [&](std::size_t p) {
+    if (part[p])
+      gather_site(lat, p);
+    else
+      lat.fx[p] = lat.fy[p] = 0.0;
+  });
   return broken;
 }
 
@@ -515,6 +546,46 @@ std::size_t update_body_bonds(Lattice& lat, const BondClassTable& table, std::si
   return broken;
 }
 
+// Pass 2 for sites [lo, hi) through the neighbour table: the fast kernel's path for a body's
+// first and last nx + 1 sites. The same sums as gather_site() (absent bonds add exact +0), but
+// with the direction loop unrolled and the arrays read through local pointers: gather_site()'s
+// out-of-line bond_index() call and partial-store reloads made these few rows cost more than
+// the whole vectorised interior of a wear specimen (16 % of a run against 11 %).
+template <int NDIR> void gather_edge_sites(Lattice& lat, std::size_t lo, std::size_t hi) {
+  const std::size_t n = lat.size();
+  const double* __restrict x = lat.x.data();
+  const double* __restrict y = lat.y.data();
+  const double* __restrict coef = lat.coef.data();
+  const std::int32_t* __restrict nb = lat.neighbour.data();
+  double* __restrict fx = lat.fx.data();
+  double* __restrict fy = lat.fy.data();
+  for (std::size_t p = lo; p < hi; ++p) {
+    const double xp = x[p], yp = y[p];
+    double gx[NDIR], gy[NDIR];
+#pragma GCC unroll 8
+    for (int d = 0; d < NDIR; ++d) {
+      const std::int32_t q = nb[p * NDIR + std::size_t(d)];
+      // An absent neighbour reads the site's own entries; the product is then replaced by 0.
+      const std::size_t qs = q == kNoSite ? p : std::size_t(q);
+      const std::size_t owner = kOwns[std::size_t(d)] ? p : qs;
+      const double c = coef[std::size_t(kOwnedSlot[std::size_t(d)]) * n + owner];
+      gx[d] = q == kNoSite ? 0.0 : c * (x[qs] - xp);
+      gy[d] = q == kNoSite ? 0.0 : c * (y[qs] - yp);
+    }
+    fx[p] = pair_sum(gx, NDIR);
+    fy[p] = pair_sum(gy, NDIR);
+  }
+}
+
+void gather_edge_sites(Lattice& lat, std::size_t lo, std::size_t hi) {
+  if (lo >= hi)
+    return;
+  if (lat.ndir() == 8)
+    gather_edge_sites<8>(lat, lo, hi);
+  else
+    gather_edge_sites<4>(lat, lo, hi);
+}
+
 // Pass 2 for sites [lo, hi) of body b: interior sites by grid offsets, the first and last
 // nx + 1 sites of the body through the neighbour table.
 void gather_body(Lattice& lat, const Body& b, std::size_t lo, std::size_t hi) {
@@ -525,28 +596,32 @@ void gather_body(Lattice& lat, const Body& b, std::size_t lo, std::size_t hi) {
   if (!(b.ny >= 3 && b.nx >= 2 && inner_lo < inner_hi))
     inner_lo = inner_hi = last;
   const std::size_t a = std::clamp(inner_lo, lo, hi), e = std::clamp(inner_hi, lo, hi);
-  for (std::size_t p = lo; p < a; ++p)
-    gather_site(lat, p);
+  gather_edge_sites(lat, lo, a);
   if (a < e) {
     if (lat.ndir() == 8)
       gather_interior<8>(lat, a, e, nx);
     else
       gather_interior<4>(lat, a, e, nx);
   }
-  for (std::size_t p = std::max(a, e); p < hi; ++p)
-    gather_site(lat, p);
+  gather_edge_sites(lat, std::max(a, e), hi);
 }
 
 } // namespace
 
 std::size_t update_bonds_fast(Lattice& lat, const BondClassTable& table) {
   std::size_t broken = 0;
+  // The check is a few byte reads per body (it stops at the first active site).
   for (std::size_t bi = 0; bi < lat.bodies.size(); ++bi) {
     const Body& b = lat.bodies[bi];
-    broken += update_body_bonds(lat, table, bi, b.first_site, b.first_site + b.size());
+    if (body_has_active_site(lat, b))
+      broken += update_body_bonds(lat, table, bi, b.first_site, b.first_site + b.size());
   }
-  for (const Body& b : lat.bodies)
-    gather_body(lat, b, b.first_site, b.first_site + b.size());
+  for (const Body& b : lat.bodies) {
+    if (body_has_active_site(lat, b))
+      gather_body(lat, b, b.first_site, b.first_site + b.size());
+    else
+      zero_forces(lat, b.first_site, b.first_site + b.size());
+  }
   return broken;
 }
 
@@ -568,6 +643,11 @@ std::size_t move_and_update_bonds(Lattice& lat, const BondClassTable& table, con
     const Body& b = lat.bodies[bi];
     const std::size_t first = b.first_site, last = b.first_site + b.size();
     const std::size_t nx = std::size_t(b.nx);
+    if (!body_has_active_site(lat, b)) {
+      largest_move2 = std::max(largest_move2, move(first, last));
+      zero_forces(lat, first, last);
+      continue;
+    }
     // A bond's partner is at most nx + 1 sites past its owner, and a site's gather reads
     // positions as far and coefficients of owners up to itself: sites more than nx + 1 behind
     // the moved front have everything they need.

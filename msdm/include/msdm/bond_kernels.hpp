@@ -52,6 +52,14 @@ struct BondClassTable {
 // vector epilogue, which short stretches do not repay.
 inline constexpr std::size_t kMinUniformRun = 16;
 
+// A body none of whose sites is active (a grain waiting for its pass, or one that has left)
+// takes no part: its bonds are neither updated nor gathered, and its sites' forces are set to
+// zero. Such a body's sites are fixed and ignored by contact, and its bonds are within itself,
+// so skipping it changes no other site's force; its bond states stay as they were, which for a
+// body at rest or with its bonds broken is what an update would leave (issue 18: a wear run
+// keeps all of its grains as bodies, 240 of them in a long run, one of them active).
+bool body_has_active_site(const Lattice& lat, const Body& b);
+
 // Return the number of bonds that broke in this update.
 std::size_t update_bonds_reference(Lattice& lat);
 std::size_t update_bonds_fast(Lattice& lat, const BondClassTable& table);
