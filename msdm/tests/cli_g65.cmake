@@ -116,7 +116,9 @@ foreach(script rates_table.py pass_blocks.py run_in_check.py)
     message(FATAL_ERROR "scripts/${script}: exit ${rc}, ${nrows} rows\n${table}${err}")
   endif()
 endforeach()
-execute_process(COMMAND timeout --preserve-status -s INT 1 ${MSDM} run ${OUT}/sweep.toml --out ${OUT}/resumed
+# Interrupted after half a second: inside the first or second of the three runs (each about
+# 0.4-0.8 s of one core since the grains waiting for their pass cost nothing, issue 18).
+execute_process(COMMAND timeout --preserve-status -s INT 0.5 ${MSDM} run ${OUT}/sweep.toml --out ${OUT}/resumed
                         --jobs 1 --quiet RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 130)
   message(FATAL_ERROR "interrupted sweep: exit code ${rc}, expected 130\n${out}${err}")
@@ -132,10 +134,11 @@ execute_process(COMMAND ${MSDM} run ${OUT}/sweep_edited.toml --out ${OUT}/resume
 if(NOT rc EQUAL 2 OR NOT err MATCHES "another case \\(inputs that differ: grains\\)")
   message(FATAL_ERROR "resume with an edited case: exit code ${rc}, expected 2\n${out}${err}")
 endif()
-# A killed writer's temporary file is cleaned when the run starts again.
-file(GLOB partial_dirs LIST_DIRECTORIES true ${OUT}/resumed/runs/*)
-list(GET partial_dirs 0 first_dir)
-file(WRITE ${first_dir}/final.vtu.tmp-99999-0 "left by a SIGKILL")
+# A killed writer's temporary file is cleaned when the run starts again: left in the folder of
+# a run the interrupt cut short (the first run may have finished within the second).
+list(GET partial 0 partial_checkpoint)
+get_filename_component(partial_dir ${partial_checkpoint} DIRECTORY)
+file(WRITE ${partial_dir}/final.vtu.tmp-99999-0 "left by a SIGKILL")
 run_ok(${MSDM} run ${OUT}/sweep.toml --out ${OUT}/resumed --jobs 1 --quiet --resume)
 expect_same_runs(resumed "the resumed sweep")
 file(GLOB_RECURSE stale ${OUT}/resumed/*.tmp-*)
