@@ -48,8 +48,13 @@ add_test(NAME msdm_cli_g65
   COMMAND ${CMAKE_COMMAND} -DMSDM=$<TARGET_FILE:msdm> -DSRC=${PROJECT_SOURCE_DIR}
           -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_g65
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_g65.cmake)
+# scripts/mass_scale_rule.py on constructed sweeps.
+add_test(NAME msdm_script_mass_scale_rule
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/mass_scale_rule
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/mass_scale_rule.cmake)
 set_tests_properties(msdm_cli_bad_input_exit_code msdm_cli_run_pressed_sand
-  PROPERTIES LABELS unit)
+                     msdm_script_mass_scale_rule PROPERTIES LABELS unit)
 set_tests_properties(msdm_cli_g65 PROPERTIES LABELS unit PROCESSORS 2)
 set_tests_properties(msdm_cli_thesis_code PROPERTIES LABELS verification PROCESSORS 2)
 

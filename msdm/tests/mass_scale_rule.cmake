@@ -1,0 +1,39 @@
+# scripts/mass_scale_rule.py on constructed sweeps (issue 14's mass-scale rule): the default is
+# the largest scale within its uncertainty of the next smaller, and a scale's uncertainty is
+# the larger of its runs' own standard errors and its seeds' scatter.
+# 1000: 0.50, 0.52 - far above 250 (0.30, 0.32): the rule does not hold.
+# 250 -> 125 (0.22, 0.34, mean 0.28): difference 0.03. The runs' own standard errors (0.005)
+# alone would give an uncertainty of 0.005 and fail it; the seeds' scatter at 125 (0.06) lets it
+# hold, so 250 is the default only when the scatter is used.
+find_program(PYTHON3 python3 REQUIRED)
+set(header "run,material,load_N,speed_m_s,seed,mass_scale,wear_rate,wear_rate_u_stat,wear_rate_u_run_in")
+file(MAKE_DIRECTORY ${OUT}/a ${OUT}/b ${OUT}/other)
+file(WRITE ${OUT}/a/sweep.csv "${header}
+r1,Al6061,100,2.39,1,1000,0.50,0.005,0
+r2,Al6061,100,2.39,2,1000,0.52,0.005,0
+r3,Al6061,100,2.39,1,250,0.30,0.005,0
+")
+file(WRITE ${OUT}/b/sweep.csv "${header}
+r4,Al6061,100,2.39,2,250,0.32,0.005,0
+r5,Al6061,100,2.39,1,125,0.22,0.005,0.01
+r6,Al6061,100,2.39,2,125,0.34,0.005,0
+")
+execute_process(COMMAND ${PYTHON3} ${SRC}/scripts/mass_scale_rule.py ${OUT}/a ${OUT}/b
+                RESULT_VARIABLE rc OUTPUT_VARIABLE table ERROR_VARIABLE err)
+foreach(expected
+    "\\| 250 \\| 1, 2 \\| 0.300, 0.320 \\| 0.310 \\| 0.004 \\| 0.010 \\| 0.010 \\| 0 \\|"
+    "\\| 125 \\| 1, 2 \\| 0.220, 0.340 \\| 0.280 \\| 0.004 \\| 0.060 \\| 0.060 \\| 1 \\|"
+    "\\| 1000 -> 250 \\| 0.200 \\| [0-9.]+ \\| [0-9.]+ \\| does not hold \\|"
+    "\\| 250 -> 125 \\| 0.030 \\| 0.061 \\| 0.49 \\| holds \\|"
+    "default: 250 ")
+  if(NOT rc EQUAL 0 OR NOT table MATCHES "${expected}")
+    message(FATAL_ERROR "mass_scale_rule.py: exit ${rc}, expected '${expected}' in\n${table}${err}")
+  endif()
+endforeach()
+# Runs of another point mixed in are refused.
+file(WRITE ${OUT}/other/sweep.csv "${header}\nr7,D2,100,2.39,1,250,0.30,0.005,0\n")
+execute_process(COMMAND ${PYTHON3} ${SRC}/scripts/mass_scale_rule.py ${OUT}/a ${OUT}/other
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "2 material/load/speed points")
+  message(FATAL_ERROR "mixed points: exit ${rc}\n${out}${err}")
+endif()

@@ -1,0 +1,100 @@
+#!/usr/bin/env python3
+"""Issue 14's mass-scale rule on steady-state wear rates over seeds (docs/g65.md, "The quasi-static
+limit"): the default mass scale is the largest one whose rate differs from the next smaller
+one's by less than the statistical uncertainty.
+
+Usage: scripts/mass_scale_rule.py SWEEP_FOLDER [SWEEP_FOLDER ...]
+Each folder holds a sweep.csv (`msdm run CASE --out FOLDER`); rows are grouped by mass scale
+(all rows must be one material, load and speed). Per scale it prints the seeds, their rates,
+the mean, two standard errors of the mean and the one used:
+- within: the runs' own batch-means standard errors, sqrt(sum u_stat^2) / n;
+- between: the seeds' scatter, sd / sqrt(n) (two or more seeds);
+- u: the larger of the two. A run's batch means see only its own passes; where seeds scatter
+  more than that (a different grain-lattice registration wears a different scar), the seeds'
+  scatter is the uncertainty of the scale's rate, and one seed alone cannot show it.
+Then each scale against the next smaller: the difference, its uncertainty sqrt(u1^2 + u2^2),
+their ratio, and whether the rule holds (difference below that uncertainty); and the default.
+u_run_in (a run whose run-in outlasts half of it) is a numerical share and not used here; the
+count of such runs is shown.
+"""
+import csv
+import math
+import os
+import statistics
+import sys
+
+
+def read_rows(folders):
+    rows = []
+    for folder in folders:
+        path = os.path.join(folder, "sweep.csv")
+        if not os.path.isfile(path):
+            sys.exit(f"mass_scale_rule.py: {path} does not exist (a sweep's folder holds one)")
+        with open(path, newline="") as f:
+            rows.extend(csv.DictReader(f))
+    if not rows:
+        sys.exit("mass_scale_rule.py: no runs in " + ", ".join(folders))
+    points = {(r["material"], r["load_N"], r["speed_m_s"]) for r in rows}
+    if len(points) != 1:
+        sys.exit(f"mass_scale_rule.py: the runs are of {len(points)} material/load/speed points; "
+                 "give folders of one point")
+    return rows
+
+
+def by_scale(rows):
+    scales = {}
+    for r in rows:
+        scales.setdefault(float(r["mass_scale"]), []).append(r)
+    out = []
+    for scale in sorted(scales, reverse=True):
+        runs = sorted(scales[scale], key=lambda r: int(r["seed"]))
+        rates = [float(r["wear_rate"]) for r in runs]
+        u_stats = [float(r["wear_rate_u_stat"] or 0.0) for r in runs]
+        n = len(rates)
+        within = math.sqrt(sum(u * u for u in u_stats)) / n
+        between = statistics.stdev(rates) / math.sqrt(n) if n > 1 else float("nan")
+        u = within if n == 1 else max(within, between)
+        unsettled = sum(1 for r in runs if float(r["wear_rate_u_run_in"] or 0.0) > 0.0)
+        out.append({"scale": scale, "seeds": [int(r["seed"]) for r in runs], "rates": rates,
+                    "mean": statistics.fmean(rates), "within": within, "between": between,
+                    "u": u, "unsettled": unsettled})
+    return out
+
+
+def main(folders):
+    rows = read_rows(folders)
+    scales = by_scale(rows)
+    r0 = rows[0]
+    print(f"{r0['material']} at {float(r0['load_N']):g} N and {float(r0['speed_m_s']):g} m/s, "
+          f"{len(rows)} runs")
+    print()
+    print("| mass scale | seeds | rates (mm^3/m) | mean | within | between | u | runs unsettled |")
+    print("|---|---|---|---|---|---|---|---|")
+    for s in scales:
+        between = "-" if math.isnan(s["between"]) else f"{s['between']:.3f}"
+        print(f"| {s['scale']:g} | {', '.join(map(str, s['seeds']))} | "
+              f"{', '.join(f'{x:.3f}' for x in s['rates'])} | {s['mean']:.3f} | "
+              f"{s['within']:.3f} | {between} | {s['u']:.3f} | {s['unsettled']} |")
+    print()
+    print("| scale -> next smaller | difference | its uncertainty | ratio | rule |")
+    print("|---|---|---|---|---|")
+    default = None
+    for a, b in zip(scales, scales[1:]):
+        diff = abs(a["mean"] - b["mean"])
+        u = math.hypot(a["u"], b["u"])
+        holds = diff < u
+        if holds and default is None:
+            default = a["scale"]
+        print(f"| {a['scale']:g} -> {b['scale']:g} | {diff:.3f} | {u:.3f} | {diff / u:.2f} | "
+              f"{'holds' if holds else 'does not hold'} |")
+    print()
+    if default is None:
+        print("default: none of the measured scales (no pair within its uncertainty)")
+    else:
+        print(f"default: {default:g} (the largest scale within its uncertainty of the next smaller)")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) < 2:
+        sys.exit(__doc__)
+    main(sys.argv[1:])
