@@ -5,6 +5,7 @@
 #include "msdm/forces.hpp"
 #include "msdm/integrator.hpp"
 #include "msdm/parallel.hpp"
+#include "msdm/wear.hpp"
 #include "support/test_materials.hpp"
 
 #include <algorithm>
@@ -185,6 +186,131 @@ TEST_P(BondKernels, FusedStepMatchesSeparatePassesBitForBit) {
     ASSERT_EQ(f.alpha_m[k], g.alpha_m[k]) << k;
     ASSERT_EQ(f.bond_flags[k], g.bond_flags[k]) << k;
   }
+}
+
+// Bodies with no active site (a grain waiting for its pass, one that has left) take no part in
+// the force evaluation (issue 18): the other bodies move exactly as in a lattice without them,
+// for both kernels and the fused sweep; the idle sites get zero force and keep their bond
+// states; a waiting body activated later is updated from then on, the kernels still agreeing.
+TEST(IdleBodies, TakeNoPartAndChangeNothingElse) {
+  set_threads(1);
+  LatticeSpec spec;
+  spec.l0_m = 1e-5;
+  spec.t_m = 1e-5;
+  const int nx = 23, ny = 11;
+  BodyLayout block, grain, waiting, spent;
+  block.body = {"block", nx, ny, 0, 0.0, 0.0, true};
+  block.phase.assign(std::size_t(nx * ny), 0);
+  grain.body = {"grain", 3, 3, 0, 100.0, 0.0, true};
+  grain.phase.assign(9, 0);
+  waiting = grain;
+  waiting.body.name = "waiting";
+  waiting.body.i0 = 200.0;
+  spent = grain;
+  spent.body.name = "spent";
+  spent.body.i0 = 300.0;
+  const std::vector<Material> phases = {metal("m1", 200e9, 400e6)};
+  const Lattice alone = build_lattice(spec, phases, {block, grain});
+  Lattice with_idle = build_lattice(spec, phases, {block, grain, waiting, spent});
+  ASSERT_EQ(with_idle.bodies[2].first_site, alone.size()); // the idle bodies come after
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-0.01 * spec.l0_m, 0.01 * spec.l0_m);
+  std::uniform_real_distribution<double> v(-2.0, 2.0);
+  for (std::size_t s = 0; s < with_idle.size(); ++s) {
+    with_idle.x[s] += u(rng); // the idle grains' bonds are strained too: an update would load them
+    with_idle.y[s] += u(rng);
+    if (s < alone.size()) {
+      with_idle.vx[s] = v(rng);
+      with_idle.vy[s] = v(rng);
+    }
+  }
+  for (std::size_t s = 0; s < std::size_t(nx); ++s)
+    with_idle.fix[s] = kFixXY;
+  const Body& w = with_idle.bodies[2];
+  for (std::size_t s = w.first_site; s < w.first_site + w.size(); ++s) {
+    with_idle.active[s] = 0; // as a grain waits for its pass (abrasion.cpp)
+    with_idle.fix[s] = kFixXY;
+  }
+  const Body& sp = with_idle.bodies[3];
+  std::vector<std::size_t> gone;
+  for (std::size_t s = sp.first_site; s < sp.first_site + sp.size(); ++s)
+    gone.push_back(s);
+  remove_sites(with_idle, gone);
+  Lattice start_alone = alone;
+  for (std::size_t s = 0; s < alone.size(); ++s) {
+    start_alone.x[s] = with_idle.x[s];
+    start_alone.y[s] = with_idle.y[s];
+    start_alone.vx[s] = with_idle.vx[s];
+    start_alone.vy[s] = with_idle.vy[s];
+    start_alone.fix[s] = with_idle.fix[s];
+  }
+  const double dt = 0.5 * estimate_stable_step(start_alone, true).dt_critical_s;
+  auto run = [&](Lattice lat, BondKernel kernel, ForceField::Fusion fusion, int steps) {
+    ForceField ff(lat, kernel);
+    ff.set_fusion(fusion);
+    SymplecticEuler step(dt);
+    ff.evaluate(lat, {});
+    for (int k = 0; k < steps; ++k)
+      step.step(lat, ff, {});
+    return lat;
+  };
+  const Lattice ref_alone = run(start_alone, BondKernel::reference, ForceField::Fusion::never, 100);
+  struct Path {
+    BondKernel kernel;
+    ForceField::Fusion fusion;
+  };
+  for (const Path path : {Path{BondKernel::fast, ForceField::Fusion::never},
+                          Path{BondKernel::fast, ForceField::Fusion::always},
+                          Path{BondKernel::reference, ForceField::Fusion::never}}) {
+    const Lattice got = run(with_idle, path.kernel, path.fusion, 100);
+    for (std::size_t s = 0; s < alone.size(); ++s) {
+      ASSERT_EQ(got.x[s], ref_alone.x[s]) << "site " << s;
+      ASSERT_EQ(got.y[s], ref_alone.y[s]) << "site " << s;
+      ASSERT_EQ(got.vx[s], ref_alone.vx[s]) << "site " << s;
+      ASSERT_EQ(got.fx[s], ref_alone.fx[s]) << "site " << s;
+      ASSERT_EQ(got.fy[s], ref_alone.fy[s]) << "site " << s;
+    }
+    for (std::size_t s = alone.size(); s < got.size(); ++s) {
+      EXPECT_EQ(got.fx[s], 0.0) << "idle site " << s;
+      EXPECT_EQ(got.fy[s], 0.0) << "idle site " << s;
+      EXPECT_EQ(got.x[s], with_idle.x[s]) << "idle site " << s;
+    }
+    for (std::size_t k = 0; k < got.rest_m.size(); ++k) {
+      const std::size_t owner = k % got.size();
+      if (owner < alone.size())
+        continue;
+      EXPECT_EQ(got.rest_m[k], with_idle.rest_m[k]) << k;
+      EXPECT_EQ(got.bond_flags[k], with_idle.bond_flags[k]) << k;
+    }
+  }
+  // The waiting grain activated after 100 steps: from then on its strained bonds push its sites,
+  // the fast kernel (apart and fused) and the reference kernel alike.
+  auto activate = [&](Lattice lat) {
+    for (std::size_t s = w.first_site; s < w.first_site + w.size(); ++s) {
+      lat.active[s] = 1;
+      lat.fix[s] = 0;
+    }
+    return lat;
+  };
+  const Lattice fast =
+      run(activate(run(with_idle, BondKernel::fast, ForceField::Fusion::never, 100)),
+          BondKernel::fast, ForceField::Fusion::never, 20);
+  const Lattice fused =
+      run(activate(run(with_idle, BondKernel::fast, ForceField::Fusion::always, 100)),
+          BondKernel::fast, ForceField::Fusion::always, 20);
+  const Lattice ref =
+      run(activate(run(with_idle, BondKernel::reference, ForceField::Fusion::never, 100)),
+          BondKernel::reference, ForceField::Fusion::never, 20);
+  double moved = 0.0;
+  for (std::size_t s = 0; s < ref.size(); ++s) {
+    ASSERT_EQ(fast.x[s], ref.x[s]) << "site " << s;
+    ASSERT_EQ(fast.fx[s], ref.fx[s]) << "site " << s;
+    ASSERT_EQ(fused.x[s], ref.x[s]) << "site " << s;
+    ASSERT_EQ(fused.fy[s], ref.fy[s]) << "site " << s;
+    if (s >= w.first_site && s < w.first_site + w.size())
+      moved = std::max(moved, std::abs(ref.x[s] - with_idle.x[s]));
+  }
+  EXPECT_GT(moved, 0.0);
 }
 
 // By default the fused sweep runs on one thread for lattices of at least kFuseMinSites sites
