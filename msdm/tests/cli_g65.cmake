@@ -7,15 +7,18 @@ file(MAKE_DIRECTORY ${OUT})
 set(head "problem = \"g65\"\nmaterials = \"${SRC}/cases/materials.toml\"\n[lattice]\nstencil = \"moore\"\nplane = \"strain\"\nspacing_m = 100e-6\n[specimen]\nmaterial = \"Al6061\"\nnx = 30\nny = 12\n[wheel]\nload_N = 130.0\n")
 
 # Every run of sweep folder 'b' must match the uninterrupted serial sweep bit for bit.
-function(expect_same_runs b what)
+function(expect_same_runs_as ref b what)
   foreach(s 1 2 3)
     execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files
-                            ${OUT}/straight/runs/seed-${s}/passes.csv
+                            ${OUT}/${ref}/runs/seed-${s}/passes.csv
                             ${OUT}/${b}/runs/seed-${s}/passes.csv RESULT_VARIABLE diff)
     if(NOT diff EQUAL 0)
       message(FATAL_ERROR "seed ${s}: ${what} differs from the uninterrupted serial sweep")
     endif()
   endforeach()
+endfunction()
+function(expect_same_runs b what)
+  expect_same_runs_as(straight ${b} "${what}")
 endfunction()
 
 include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake)
@@ -188,15 +191,18 @@ if(MPIEXEC)
          --jobs 1 --quiet)
   expect_same_runs(mpi "the 2-rank MPI sweep")
   # Interrupted on every rank (what Ctrl-C in a terminal does): 130, and a resume completes it
-  # bit-identically (issue 19 #12).
-  execute_process(COMMAND sh -c "${MPIEXEC} --oversubscribe -np 2 ${MSDM} run ${OUT}/sweep.toml --out ${OUT}/mpi_intr --jobs 1 --quiet & m=$!; sleep 1.5; pkill -INT -f '^${MSDM} run .*mpi_intr'; wait $m"
+  # bit-identically (issue 19 #12). On the movie case's larger lattice, so that the interrupt
+  # after 1.5 s lands inside the runs (the sweep above takes 0.3 s per run).
+  file(WRITE ${OUT}/sweep_long.toml "${movie_head}[sand]\ngrains = 4\n[sweep]\nseed = [1, 2, 3]\n")
+  run_ok(${MSDM} run ${OUT}/sweep_long.toml --out ${OUT}/straight_long --jobs 1 --quiet)
+  execute_process(COMMAND sh -c "${MPIEXEC} --oversubscribe -np 2 ${MSDM} run ${OUT}/sweep_long.toml --out ${OUT}/mpi_intr --jobs 1 --quiet & m=$!; sleep 1.5; pkill -INT -f '^${MSDM} run .*mpi_intr'; wait $m"
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL 130)
     message(FATAL_ERROR "interrupted MPI sweep: exit code ${rc}, expected 130\n${out}${err}")
   endif()
-  run_ok(${MPIEXEC} --oversubscribe -np 2 ${MSDM} run ${OUT}/sweep.toml --out ${OUT}/mpi_intr
+  run_ok(${MPIEXEC} --oversubscribe -np 2 ${MSDM} run ${OUT}/sweep_long.toml --out ${OUT}/mpi_intr
          --jobs 1 --quiet --resume)
-  expect_same_runs(mpi_intr "the interrupted and resumed MPI sweep")
+  expect_same_runs_as(straight_long mpi_intr "the interrupted and resumed MPI sweep")
   file(READ ${OUT}/mpi/sweep.csv table)
   string(REGEX MATCHALL ",done\n" done "${table}")
   list(LENGTH done ndone)
