@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <random>
 #include <set>
+#include <string>
 
 namespace msdm {
 namespace {
@@ -59,6 +60,16 @@ LatticeSpec spec_of(const KernelCase& kc) {
   if (has_ceramic(kc))
     spec.interface_strength_Pa = 150e6;
   return spec;
+}
+
+// The first of sites [0, count) whose position, velocity or force differs in the last bit
+// between a and b, as a message; empty when all agree.
+std::string first_site_difference(const Lattice& a, const Lattice& b, std::size_t count) {
+  for (std::size_t s = 0; s < count; ++s)
+    if (a.x[s] != b.x[s] || a.y[s] != b.y[s] || a.vx[s] != b.vx[s] || a.vy[s] != b.vy[s] ||
+        a.fx[s] != b.fx[s] || a.fy[s] != b.fy[s])
+      return "site " + std::to_string(s);
+  return "";
 }
 
 class BondKernels : public ::testing::TestWithParam<KernelCase> {};
@@ -173,14 +184,7 @@ TEST_P(BondKernels, FusedStepMatchesSeparatePassesBitForBit) {
   const Lattice g = run(false, broken_apart);
   EXPECT_EQ(broken_fused, broken_apart);
   EXPECT_GT(broken_fused, 0u);
-  for (std::size_t s = 0; s < f.size(); ++s) {
-    ASSERT_EQ(f.x[s], g.x[s]) << "site " << s;
-    ASSERT_EQ(f.y[s], g.y[s]) << "site " << s;
-    ASSERT_EQ(f.vx[s], g.vx[s]) << "site " << s;
-    ASSERT_EQ(f.vy[s], g.vy[s]) << "site " << s;
-    ASSERT_EQ(f.fx[s], g.fx[s]) << "site " << s;
-    ASSERT_EQ(f.fy[s], g.fy[s]) << "site " << s;
-  }
+  ASSERT_EQ(first_site_difference(f, g, f.size()), "");
   for (std::size_t k = 0; k < f.rest_m.size(); ++k) {
     ASSERT_EQ(f.rest_m[k], g.rest_m[k]) << k;
     ASSERT_EQ(f.alpha_m[k], g.alpha_m[k]) << k;
@@ -263,13 +267,7 @@ TEST(IdleBodies, TakeNoPartAndChangeNothingElse) {
                           Path{BondKernel::fast, ForceField::Fusion::always},
                           Path{BondKernel::reference, ForceField::Fusion::never}}) {
     const Lattice got = run(with_idle, path.kernel, path.fusion, 100);
-    for (std::size_t s = 0; s < alone.size(); ++s) {
-      ASSERT_EQ(got.x[s], ref_alone.x[s]) << "site " << s;
-      ASSERT_EQ(got.y[s], ref_alone.y[s]) << "site " << s;
-      ASSERT_EQ(got.vx[s], ref_alone.vx[s]) << "site " << s;
-      ASSERT_EQ(got.fx[s], ref_alone.fx[s]) << "site " << s;
-      ASSERT_EQ(got.fy[s], ref_alone.fy[s]) << "site " << s;
-    }
+    ASSERT_EQ(first_site_difference(got, ref_alone, alone.size()), "");
     for (std::size_t s = alone.size(); s < got.size(); ++s) {
       EXPECT_EQ(got.fx[s], 0.0) << "idle site " << s;
       EXPECT_EQ(got.fy[s], 0.0) << "idle site " << s;
