@@ -278,9 +278,9 @@ TEST(WearChecks, SuiteMeasureIsReadAndChecked) {
   const std::string src = MSDM_SOURCE_DIR;
   EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_final.toml").measure, "wear_rate");
   EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_ci.toml").measure, "volume_loss");
-  EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_final.toml").u_num_mass_scale, 0.64);
+  EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_final.toml").u_num_mass_scale, 0.14);
   EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_ci.toml").u_num_mass_scale, 0.0);
-  EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_final.toml").u_num_domain, 0.91);
+  EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_final.toml").u_num_domain, 0.12);
   EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_ci.toml").u_num_relative(), 0.0);
   // The two shares combine as a root sum of squares.
   WearSuiteSpec both;
