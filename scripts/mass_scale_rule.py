@@ -3,9 +3,13 @@
 limit"): the default mass scale is the largest one whose rate differs from the next smaller
 one's by less than the statistical uncertainty.
 
-Usage: scripts/mass_scale_rule.py SWEEP_FOLDER [SWEEP_FOLDER ...]
+Usage: scripts/mass_scale_rule.py [--by mass_scale|dt_factor] [--only KEY=VALUE ...]
+                                  SWEEP_FOLDER [SWEEP_FOLDER ...]
 Each folder holds a sweep.csv (`msdm run CASE --out FOLDER`); rows are grouped by mass scale
-(all rows must be one material, load and speed). Per scale it prints the seeds, their rates,
+(all rows must be one material, load, speed and dt factor) or, with `--by dt_factor`, by the
+time step's factor (one material, load, speed and mass scale: the same rule under halving dt,
+and no default is named). `--only mass_scale=250` keeps the rows whose column has that value
+(a folder that also holds other scales). Per value it prints the seeds, their rates,
 the mean, two standard errors of the mean and the one used:
 - within: the runs' own batch-means standard errors, sqrt(sum u_stat^2) / n;
 - between: the seeds' scatter, sd / sqrt(n) (two or more seeds);
@@ -24,7 +28,16 @@ import statistics
 import sys
 
 
-def read_rows(folders):
+KEYS = {"mass_scale": ("mass scale", "dt_factor"), "dt_factor": ("dt factor", "mass_scale")}
+
+
+def column(row, key):
+    # Sweeps written before a column existed hold its default.
+    value = row.get(key)
+    return float(value) if value not in (None, "") else 1.0
+
+
+def read_rows(folders, by, only):
     rows = []
     for folder in folders:
         path = os.path.join(folder, "sweep.csv")
@@ -32,19 +45,22 @@ def read_rows(folders):
             sys.exit(f"mass_scale_rule.py: {path} does not exist (a sweep's folder holds one)")
         with open(path, newline="") as f:
             rows.extend(csv.DictReader(f))
+    for key, value in only:
+        rows = [r for r in rows if key in r and column(r, key) == value]
     if not rows:
         sys.exit("mass_scale_rule.py: no runs in " + ", ".join(folders))
-    points = {(r["material"], r["load_N"], r["speed_m_s"]) for r in rows}
+    held = KEYS[by][1]
+    points = {(r["material"], r["load_N"], r["speed_m_s"], column(r, held)) for r in rows}
     if len(points) != 1:
-        sys.exit(f"mass_scale_rule.py: the runs are of {len(points)} material/load/speed points; "
-                 "give folders of one point")
+        sys.exit(f"mass_scale_rule.py: the runs are of {len(points)} material/load/speed/"
+                 f"{held} points; give folders of one point")
     return rows
 
 
-def by_scale(rows):
+def by_scale(rows, by):
     scales = {}
     for r in rows:
-        scales.setdefault(float(r["mass_scale"]), []).append(r)
+        scales.setdefault(column(r, by), []).append(r)
     out = []
     for scale in sorted(scales, reverse=True):
         runs = sorted(scales[scale], key=lambda r: int(r["seed"]))
@@ -61,14 +77,15 @@ def by_scale(rows):
     return out
 
 
-def main(folders):
-    rows = read_rows(folders)
-    scales = by_scale(rows)
+def main(folders, by, only):
+    rows = read_rows(folders, by, only)
+    scales = by_scale(rows, by)
     r0 = rows[0]
+    name, held = KEYS[by]
     print(f"{r0['material']} at {float(r0['load_N']):g} N and {float(r0['speed_m_s']):g} m/s, "
-          f"{len(rows)} runs")
+          f"{KEYS[held][0]} {column(r0, held):g}, {len(rows)} runs")
     print()
-    print("| mass scale | seeds | rates (mm^3/m) | mean | within | between | u | runs unsettled |")
+    print(f"| {name} | seeds | rates (mm^3/m) | mean | within | between | u | runs unsettled |")
     print("|---|---|---|---|---|---|---|---|")
     for s in scales:
         between = "-" if math.isnan(s["between"]) else f"{s['between']:.3f}"
@@ -76,7 +93,7 @@ def main(folders):
               f"{', '.join(f'{x:.3f}' for x in s['rates'])} | {s['mean']:.3f} | "
               f"{s['within']:.3f} | {between} | {s['u']:.3f} | {s['unsettled']} |")
     print()
-    print("| scale -> next smaller | difference | its uncertainty | ratio | rule |")
+    print(f"| {name} -> next smaller | difference | its uncertainty | ratio | rule |")
     print("|---|---|---|---|---|")
     default = None
     for a, b in zip(scales, scales[1:]):
@@ -88,6 +105,13 @@ def main(folders):
         print(f"| {a['scale']:g} -> {b['scale']:g} | {diff:.3f} | {u:.3f} | {diff / u:.2f} | "
               f"{'holds' if holds else 'does not hold'} |")
     print()
+    if by == "dt_factor":
+        if len(scales) > 1:
+            a, b = scales[-2], scales[-1]
+            holds = abs(a["mean"] - b["mean"]) < math.hypot(a["u"], b["u"])
+            print(f"invariance under the last halving ({a['scale']:g} -> {b['scale']:g}): "
+                  f"{'holds' if holds else 'does not hold'}")
+        return
     if default is None:
         print("default: none of the measured scales (no pair within its uncertainty)")
     else:
@@ -95,6 +119,22 @@ def main(folders):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) < 2:
+    args = sys.argv[1:]
+    by = "mass_scale"
+    if args[:1] == ["--by"]:
+        if len(args) < 2 or args[1] not in KEYS:
+            sys.exit(f"mass_scale_rule.py: --by takes one of {', '.join(KEYS)}")
+        by, args = args[1], args[2:]
+    only = []
+    while args[:1] == ["--only"]:
+        key, sep, value = args[1].partition("=") if len(args) > 1 else ("", "", "")
+        try:
+            only.append((key, float(value)))
+        except ValueError:
+            sep = ""
+        if not sep or not key:
+            sys.exit("mass_scale_rule.py: --only takes KEY=NUMBER, e.g. --only mass_scale=250")
+        args = args[2:]
+    if not args:
         sys.exit(__doc__)
-    main(sys.argv[1:])
+    main(args, by, only)

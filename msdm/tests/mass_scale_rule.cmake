@@ -34,6 +34,65 @@ endforeach()
 file(WRITE ${OUT}/other/sweep.csv "${header}\nr7,D2,100,2.39,1,250,0.30,0.005,0\n")
 execute_process(COMMAND ${PYTHON3} ${SRC}/scripts/mass_scale_rule.py ${OUT}/a ${OUT}/other
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(rc EQUAL 0 OR NOT err MATCHES "2 material/load/speed points")
+if(rc EQUAL 0 OR NOT err MATCHES "2 material/load/speed/dt_factor points")
   message(FATAL_ERROR "mixed points: exit ${rc}\n${out}${err}")
+endif()
+# The same rule under halving dt (--by dt_factor): 1 (0.30, 0.32) -> 0.5 (0.31, 0.37, mean
+# 0.34): difference 0.03 within the seeds' scatter at 0.5 (0.03) and 1 (0.01), so the rate is
+# invariant; at 0.5 with 0.40, 0.44 (mean 0.42) it is not. Rows of another mass scale are
+# refused, and an unknown --by key is an error.
+set(dt_header "run,material,load_N,speed_m_s,seed,dt_factor,mass_scale,wear_rate,wear_rate_u_stat,wear_rate_u_run_in")
+file(MAKE_DIRECTORY ${OUT}/dt_full ${OUT}/dt_half ${OUT}/dt_far ${OUT}/dt_other)
+file(WRITE ${OUT}/dt_full/sweep.csv "${dt_header}
+r1,Al6061,100,2.39,1,1,250,0.30,0.005,0
+r2,Al6061,100,2.39,2,1,250,0.32,0.005,0
+")
+file(WRITE ${OUT}/dt_half/sweep.csv "${dt_header}
+r3,Al6061,100,2.39,1,0.5,250,0.31,0.005,0
+r4,Al6061,100,2.39,2,0.5,250,0.37,0.005,0
+")
+file(WRITE ${OUT}/dt_far/sweep.csv "${dt_header}
+r5,Al6061,100,2.39,1,0.5,250,0.40,0.005,0
+r6,Al6061,100,2.39,2,0.5,250,0.44,0.005,0
+")
+file(WRITE ${OUT}/dt_other/sweep.csv "${dt_header}\nr7,Al6061,100,2.39,1,0.5,125,0.30,0.005,0\n")
+execute_process(COMMAND ${PYTHON3} ${SRC}/scripts/mass_scale_rule.py --by dt_factor
+                        ${OUT}/dt_full ${OUT}/dt_half
+                RESULT_VARIABLE rc OUTPUT_VARIABLE table ERROR_VARIABLE err)
+foreach(expected
+    "mass scale 250, 4 runs"
+    "\\| 0.5 \\| 1, 2 \\| 0.310, 0.370 \\| 0.340 \\| 0.004 \\| 0.030 \\| 0.030 \\| 0 \\|"
+    "\\| 1 -> 0.5 \\| 0.030 \\| 0.032 \\| 0.95 \\| holds \\|"
+    "invariance under the last halving \\(1 -> 0.5\\): holds")
+  if(NOT rc EQUAL 0 OR NOT table MATCHES "${expected}")
+    message(FATAL_ERROR "--by dt_factor: exit ${rc}, expected '${expected}' in\n${table}${err}")
+  endif()
+endforeach()
+if(table MATCHES "default:")
+  message(FATAL_ERROR "--by dt_factor names a default:\n${table}")
+endif()
+execute_process(COMMAND ${PYTHON3} ${SRC}/scripts/mass_scale_rule.py --by dt_factor
+                        ${OUT}/dt_full ${OUT}/dt_far
+                RESULT_VARIABLE rc OUTPUT_VARIABLE table ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT table MATCHES "invariance under the last halving \\(1 -> 0.5\\): does not hold")
+  message(FATAL_ERROR "--by dt_factor, far: exit ${rc}\n${table}${err}")
+endif()
+execute_process(COMMAND ${PYTHON3} ${SRC}/scripts/mass_scale_rule.py --by dt_factor
+                        ${OUT}/dt_full ${OUT}/dt_other
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "2 material/load/speed/mass_scale points")
+  message(FATAL_ERROR "mixed mass scales under --by dt_factor: exit ${rc}\n${out}${err}")
+endif()
+execute_process(COMMAND ${PYTHON3} ${SRC}/scripts/mass_scale_rule.py --by seed ${OUT}/dt_full
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "--by takes one of mass_scale, dt_factor")
+  message(FATAL_ERROR "--by seed: exit ${rc}\n${out}${err}")
+endif()
+# --only keeps one mass scale's rows of folders that hold others: the same 4 runs as above.
+execute_process(COMMAND ${PYTHON3} ${SRC}/scripts/mass_scale_rule.py --by dt_factor
+                        --only mass_scale=250 ${OUT}/dt_full ${OUT}/dt_half ${OUT}/dt_other
+                RESULT_VARIABLE rc OUTPUT_VARIABLE table ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT table MATCHES "mass scale 250, 4 runs"
+   OR NOT table MATCHES "\\(1 -> 0.5\\): holds")
+  message(FATAL_ERROR "--only mass_scale=250: exit ${rc}\n${table}${err}")
 endif()

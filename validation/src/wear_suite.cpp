@@ -24,12 +24,14 @@ namespace col = runner::col;
 WearSuiteSpec read_wear_suite(const std::string& path) {
   const toml::table root_table = parse_toml_file(path);
   TomlReader root(root_table, path, "", 1);
-  root.allow({"sweep", "claim", "robustness", "measure", "u_num_mass_scale", "u_num_domain"});
+  root.allow(
+      {"sweep", "claim", "robustness", "measure", "u_num_mass_scale", "u_num_domain", "u_num_dt"});
   WearSuiteSpec s;
   s.file = path;
   s.measure = root.choice("measure", col::volume_loss, {col::volume_loss, col::wear_rate});
   s.u_num_mass_scale = root.number("u_num_mass_scale", 0.0, Range::closed(0.0, 1.0));
   s.u_num_domain = root.number("u_num_domain", 0.0, Range::closed(0.0, 2.0));
+  s.u_num_dt = root.number("u_num_dt", 0.0, Range::closed(0.0, 1.0));
   const fs::path dir = fs::path(path).parent_path();
   auto tables = [&](const char* key) { return array_of_tables(root_table, root, key); };
   std::set<std::string> sweep_names;

@@ -282,11 +282,15 @@ TEST(WearChecks, SuiteMeasureIsReadAndChecked) {
   EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_ci.toml").u_num_mass_scale, 0.0);
   EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_final.toml").u_num_domain, 0.12);
   EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_ci.toml").u_num_relative(), 0.0);
-  // The two shares combine as a root sum of squares.
+  // The shares combine as a root sum of squares.
   WearSuiteSpec both;
   both.u_num_mass_scale = 0.6;
   both.u_num_domain = 0.8;
   EXPECT_DOUBLE_EQ(both.u_num_relative(), 1.0);
+  both.u_num_mass_scale = 0.2;
+  both.u_num_domain = 0.4;
+  both.u_num_dt = 0.4;
+  EXPECT_DOUBLE_EQ(both.u_num_relative(), 0.6);
   // A suite whose first line is 'line' is refused with an error naming each of 'names'.
   auto expect_refused = [&](const std::string& line, const std::vector<std::string>& names) {
     const std::filesystem::path bad =
@@ -306,6 +310,7 @@ TEST(WearChecks, SuiteMeasureIsReadAndChecked) {
   // A mass-scale share outside [0, 1]: the key, the value and the range.
   expect_refused("u_num_mass_scale = 1.5", {"u_num_mass_scale", "1.5"});
   expect_refused("u_num_domain = -0.1", {"u_num_domain", "-0.1"});
+  expect_refused("u_num_dt = 1.2", {"u_num_dt", "1.2"});
 }
 
 } // namespace

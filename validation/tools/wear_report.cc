@@ -68,6 +68,8 @@ const std::vector<runner::JsonKey>& wear_summary_keys() {
        "the mass scale's share of u_num, relative to each wear value (0: not counted)"},
       {"u_num_domain", kNumber, "",
        "the domain's share of u_num, relative to each wear value (0: not counted)"},
+      {"u_num_dt", kNumber, "",
+       "the time step's share of u_num, relative to each wear value (0: not counted)"},
       {"calibration", kStrings, "", "the global calibration, one line per preset"},
       {"seconds", kNumber, "s", "wall time of the suite"},
       {"claims", kObjects, "", "one entry per claim and variant, as claims.csv's MSDM rows"},
@@ -126,9 +128,10 @@ int write_wear_report(const WearSuiteSpec& spec, const WearSuiteResult& res,
       "the base sweep and its seed variants; numerics: the dt variant{}; holds or does not hold "
       "at 95 %, otherwise unresolved; docs/validation.md, \"Verdicts\").\n",
       spec.u_num_relative() > 0
-          ? fmt::format(" and the mass scale and domain, {:g} % and {:g} % of each wear value "
-                        "(u_num_mass_scale, u_num_domain: the checks in docs/g65.md)",
-                        100 * spec.u_num_mass_scale, 100 * spec.u_num_domain)
+          ? fmt::format(" and the mass scale, domain and time step, {:g} %, {:g} % and {:g} % "
+                        "of each wear value (u_num_mass_scale, u_num_domain, u_num_dt: the "
+                        "checks in docs/g65.md)",
+                        100 * spec.u_num_mass_scale, 100 * spec.u_num_domain, 100 * spec.u_num_dt)
           : "");
   md += "\n| claim | check | sweep | variant | MSDM | with uncertainty | P(claim) | numbers | "
         "with uncertainty: numbers |\n|---|---|---|---|---|---|---|---|---|\n";
@@ -138,6 +141,7 @@ int write_wear_report(const WearSuiteSpec& spec, const WearSuiteResult& res,
              {"measure", spec.measure},
              {"u_num_mass_scale", spec.u_num_mass_scale},
              {"u_num_domain", spec.u_num_domain},
+             {"u_num_dt", spec.u_num_dt},
              {"calibration", res.calibration_lines},
              {"seconds", seconds}});
   nlohmann::json claims = nlohmann::json::array();

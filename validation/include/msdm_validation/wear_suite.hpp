@@ -52,8 +52,12 @@ struct WearSuiteSpec {
   // The domain's share, the same way: the change of a wear rate when the specimen doubles in
   // width and depth (docs/g65.md, "Run length"); 0: not counted.
   double u_num_domain = 0.0;
-  // Both, combined as a root sum of squares: the relative u_num every judged wear value carries.
-  double u_num_relative() const { return std::hypot(u_num_mass_scale, u_num_domain); }
+  // The time step's share, the same way: the change of a wear rate when dt halves, for a suite
+  // that prices dt from a study instead of a dt variant of its own sweeps; 0: not counted.
+  double u_num_dt = 0.0;
+  // All three, combined as a root sum of squares: the relative u_num every judged wear value
+  // carries.
+  double u_num_relative() const { return std::hypot(u_num_mass_scale, u_num_domain, u_num_dt); }
 };
 
 WearSuiteSpec read_wear_suite(const std::string& path); // throws msdm::InputError
