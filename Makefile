@@ -7,7 +7,7 @@ OUT   ?= $(BUILD)/runs/validation
 XVFB  := $(shell command -v xvfb-run >/dev/null 2>&1 && [ -z "$$DISPLAY" ] && echo "xvfb-run -a")
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DMSDM_WERROR=ON -DMSDM_NATIVE=ON
 
-.PHONY: deps configure build test test-all demo figures robustness wear-final bench format clean
+.PHONY: deps configure build test test-all demo figures robustness wear-final wear-final-ch3 wear-final-ch4 bench format clean
 
 deps:
 	@scripts/install-deps.sh
@@ -46,9 +46,19 @@ robustness: build
 	$(BUILD)/validation/msdm-validate wear --suite validation/wear_suite_robust.toml \
 	  --gates validation/wear_gates_robust.toml --out $(OUT)/robustness
 
+# Opt-in: issue 14's reruns on the final numerics (docs/g65.md), each resumable after Ctrl-C:
+# chapter 5 (about 29 core-hours), chapters 2 and 3 (about 7.5), chapter 4 (about 80).
 wear-final: build
 	$(BUILD)/validation/msdm-validate wear --suite validation/wear_suite_final.toml \
 	  --gates validation/wear_gates_final.toml --out $(OUT)/wear_final --jobs 2 --resume
+
+wear-final-ch3: build
+	$(BUILD)/validation/msdm-validate wear --suite validation/wear_suite_final_ch3.toml \
+	  --gates validation/wear_gates_final_ch3.toml --out $(OUT)/wear_final_ch3 --jobs 2 --resume
+
+wear-final-ch4: build
+	$(BUILD)/validation/msdm-validate wear --suite validation/wear_suite_final_ch4.toml \
+	  --gates validation/wear_gates_final_ch4.toml --out $(OUT)/wear_final_ch4 --jobs 2 --resume
 
 bench: build
 	bench/run_engine_bench.sh $(BUILD)
