@@ -129,11 +129,17 @@ double AbrasionSim::specimen_width_m() const {
 }
 
 double AbrasionSim::achieved_reinforcement_fraction() const {
+  // Over the specimen proper: an absorbing layer (matrix only, beyond the sides and the bottom)
+  // is not part of the composite the fraction describes.
   const Body& sp = lat_.bodies[kSpecimen];
-  std::size_t n = 0;
-  for (std::size_t p = sp.first_site; p < sp.first_site + sp.size(); ++p)
-    n += lat_.phase[p] == 2 ? 1 : 0;
-  return double(n) / double(sp.size());
+  const int L = c_.absorbing_layer_sites;
+  std::size_t n = 0, sites = 0;
+  for (int j = L; j < sp.ny; ++j)
+    for (int i = L; i < sp.nx - L; ++i) {
+      n += lat_.phase[sp.site(i, j)] == 2 ? 1 : 0;
+      ++sites;
+    }
+  return double(n) / double(sites);
 }
 
 double AbrasionSim::wave_speed_m_s() const {

@@ -148,10 +148,12 @@ void read_key(const char* name, const TomlReader& r, G65Case& c, std::string& ma
 void read_physical(const TomlReader& root, G65Case& c, std::string& material) {
   root.allow({"problem", "title", "preset", "materials", "lattice", "bond_law", "specimen", "sand",
               "wheel", "wear", "run", "output", "sweep"});
-  // Mass scaling default: the one global time-compression factor (docs/g65.md).
-  // uniform until the wear claims are rerun on the final numerics (issue 14); node_based is
-  // there to be asked for (docs/g65.md).
-  read_lattice_section(root, c.lattice, c.refine, 4000.0, SurfaceRule::uniform);
+  // The physical preset's defaults are the numerics the issue-14 studies chose (docs/g65.md,
+  // "The quasi-static limit"): mass scale 250 (the largest whose steady wear rate the next
+  // halving leaves within its uncertainty), node-based surfaces (issue 17), the absorbing
+  // boundary and the load reference on the worn surface. Cases that keep the thesis-era
+  // numerics (the main job's screening sweeps) name them.
+  read_lattice_section(root, c.lattice, c.refine, 250.0, SurfaceRule::node_based);
   read_bond_law_section(root, c.lattice.law);
 
   TomlReader sp = root.table("specimen", true);
@@ -160,6 +162,8 @@ void read_physical(const TomlReader& root, G65Case& c, std::string& material) {
   read_key("material", sp, c, material);
   c.nx = int(sp.integer("nx", 109, 8, 100000));
   c.ny = int(sp.integer("ny", 57, 4, 100000));
+  c.boundary = SpecimenBoundary::absorbing;
+  c.absorbing_layer_sites = AbsorbingLayerShape{}.sites;
   read_key("boundary", sp, c, material);
   c.reinforcement.name = sp.string("reinforcement", "");
   read_key("reinforcement_fraction", sp, c, material);
@@ -189,7 +193,7 @@ void read_physical(const TomlReader& root, G65Case& c, std::string& material) {
   c.load_sharing = w.number("load_sharing", c.load_sharing,
                             Range::closed(1e-3, 1e9, "grain footprints of pressure per grain"));
   const std::string depth =
-      w.choice("depth_limit", "surface", {"surface", "none", "bands", "worn_surface"});
+      w.choice("depth_limit", "worn_surface", {"surface", "none", "bands", "worn_surface"});
   for (DepthLimit d :
        {DepthLimit::surface, DepthLimit::none, DepthLimit::bands, DepthLimit::worn_surface})
     if (depth == to_string(d))

@@ -4,7 +4,9 @@
 # Invoked by ctest with -DMSDM=<tool> -DSRC=<source dir> -DOUT=<scratch dir> [-DMPIEXEC=...].
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
-set(head "problem = \"g65\"\nmaterials = \"${SRC}/cases/materials.toml\"\n[lattice]\nstencil = \"moore\"\nplane = \"strain\"\nspacing_m = 100e-6\n[specimen]\nmaterial = \"Al6061\"\nnx = 30\nny = 12\n[wheel]\nload_N = 130.0\n")
+# The thesis-era numerics (mass scale 4000, uniform surfaces, the fixed boundary, the `surface`
+# depth limit), named: the interrupt tests below rely on runs of about the lengths they had.
+set(head "problem = \"g65\"\nmaterials = \"${SRC}/cases/materials.toml\"\n[lattice]\nstencil = \"moore\"\nplane = \"strain\"\nspacing_m = 100e-6\nmass_scale = 4000.0\nsurface = \"uniform\"\n[specimen]\nmaterial = \"Al6061\"\nnx = 30\nny = 12\nboundary = \"fixed\"\n[wheel]\nload_N = 130.0\ndepth_limit = \"surface\"\n")
 
 # Every run of sweep folder 'b' must match the uninterrupted serial sweep bit for bit.
 function(expect_same_runs_as ref b what)

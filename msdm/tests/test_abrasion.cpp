@@ -3,6 +3,7 @@
 // refused), determinism for any thread count, and the g65 case reader's errors.
 
 #include "msdm/abrasion.hpp"
+#include "msdm/absorbing_layer.hpp"
 #include "msdm/g65_case.hpp"
 #include "msdm/input_error.hpp"
 #include "msdm/parallel.hpp"
@@ -191,7 +192,10 @@ TEST(Wear, ConnectedComponentsAndIsolatedSites) {
 // The worn surface at the wheel's scale: uniform wear of two rows lowers it two spacings; a
 // grain-wide groove four rows deep lowers it by 4 x 3 / (columns in the window) spacings only.
 TEST(Wear, WornSurfaceFollowsTheScarNotAGroove) {
-  const G65Case c = load("worn_surface", small_case());
+  // The fixed boundary: the columns below are the specimen's own, with no layer beside them.
+  std::string text = small_case();
+  text.replace(text.find("ny = 12\n"), 8, "ny = 12\nboundary = \"fixed\"\n");
+  const G65Case c = load("worn_surface", text);
   Lattice lat = build_g65_lattice(c);
   const Body& b = lat.bodies[AbrasionSim::kSpecimen];
   const double l0 = c.lattice.l0_m, top = (c.ny - 1) * l0;
@@ -216,13 +220,37 @@ TEST(Wear, WornSurfaceFollowsTheScarNotAGroove) {
               top - 2.0 * l0 - 2.0 * 3.0 / b.nx * l0, 1e-15);
 }
 
+// A physical-preset case that names none of them gets the numerics issue 14's studies chose:
+// mass scale 250, node-based surfaces, the absorbing layer, the load reference on the worn
+// surface; the thesis preset keeps the thesis's set-up. (Fails if a default reverts.)
+TEST(G65Case, PhysicalPresetDefaultsAreTheFinalNumerics) {
+  const G65Case c = load("defaults", small_case());
+  EXPECT_EQ(c.preset, Preset::physical);
+  EXPECT_EQ(c.lattice.mass_scale, 250.0);
+  EXPECT_EQ(c.lattice.surface, SurfaceRule::node_based);
+  EXPECT_EQ(c.boundary, SpecimenBoundary::absorbing);
+  EXPECT_EQ(c.absorbing_layer_sites, AbsorbingLayerShape{}.sites);
+  EXPECT_EQ(c.depth_limit, DepthLimit::worn_surface);
+  const G65Case t = load("thesis_defaults", std::string("problem = \"g65\"\npreset = \"thesis\"\n"
+                                                        "materials = \"") +
+                                                MSDM_SOURCE_DIR +
+                                                "/cases/materials.toml\"\n"
+                                                "[specimen]\nmaterial = \"HR_steel\"\n");
+  EXPECT_EQ(t.lattice.mass_scale, 1.0);
+  EXPECT_EQ(t.lattice.surface, SurfaceRule::uniform);
+  EXPECT_EQ(t.boundary, SpecimenBoundary::fixed);
+  EXPECT_EQ(t.depth_limit, DepthLimit::bands);
+}
+
 // An absorbing boundary adds the layer around the specimen and leaves the specimen where it was:
 // same surface height, same columns under the grain, damping only in the layer, growing
 // outwards.
 TEST(G65Case, AbsorbingLayerSurroundsTheSpecimen) {
   std::string text = small_case();
+  text.replace(text.find("ny = 12\n"), 8, "ny = 12\nboundary = \"fixed\"\n");
   const G65Case fixed = load("fixed_bc", text);
-  text.replace(text.find("ny = 12\n"), 8, "ny = 12\nboundary = \"absorbing\"\n");
+  ASSERT_EQ(fixed.boundary, SpecimenBoundary::fixed);
+  text.replace(text.find("boundary = \"fixed\""), 18, "boundary = \"absorbing\"");
   const G65Case absorbing = load("absorbing_bc", text);
   ASSERT_EQ(absorbing.boundary, SpecimenBoundary::absorbing);
   const int L = absorbing.absorbing_layer_sites;

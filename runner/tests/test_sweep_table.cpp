@@ -130,7 +130,7 @@ TEST(SweepTable, WrittenAndReadBackCellByCell) {
   EXPECT_EQ(done.text("material"), "D2");
   EXPECT_DOUBLE_EQ(done.number("load_N"), 50.0);
   EXPECT_DOUBLE_EQ(done.number("mass_scale"), 1000.0);
-  EXPECT_EQ(done.text("boundary"), "fixed");
+  EXPECT_EQ(done.text("boundary"), "absorbing"); // the physical preset's default
   EXPECT_DOUBLE_EQ(done.number("refine"), 1.0);
   EXPECT_DOUBLE_EQ(done.number("dt_s"), 1.25e-8);
   EXPECT_DOUBLE_EQ(done.number("worn_sites"), 12.0);

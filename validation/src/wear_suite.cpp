@@ -567,9 +567,11 @@ WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions
       robust_sweeps.insert(c.sweep);
 
   std::map<std::string, std::vector<Variant>> variants;
+  std::map<std::string, bool> mass_scaled; // sweep -> physical preset (its runs mass-scaled)
   bool calibration_done = false;
   for (const WearSweepSpec& sw : spec.sweeps) {
     const G65File f = read_g65_case(sw.case_file);
+    mass_scaled[sw.name] = f.base.preset == Preset::physical;
     if (!calibration_done) {
       const G65Case& c = f.base;
       res.calibration_lines.push_back(fmt::format(
@@ -619,6 +621,9 @@ WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions
         const std::string column = sand ? col::mean_sand_damage_pct : spec.measure;
         const bool rates = !sand && spec.measure == col::wear_rate;
         const std::string u_column = rates ? col::wear_rate_u_stat : "";
+        // The suite's shares were measured on the physical preset's numerics; the thesis
+        // presets reproduce the thesis's own set-up, whose findings are the claim.
+        const double u_num_share = mass_scaled.at(c.sweep) ? spec.u_num_relative() : 0.0;
         std::vector<const std::vector<SweepRow>*> reps{&data.at(v.folder)};
         const std::vector<SweepRow>* dt_rows = nullptr;
         if (c.robustness)
@@ -633,9 +638,9 @@ WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions
           o.p_claim = NAN;
           o.detail_u = "nothing wore";
         } else {
-          const auto us = uncertain_series(c, reps, dt_rows, column, u_column,
-                                           sand ? 0.0 : spec.u_num_relative(),
-                                           rates ? col::wear_rate_u_run_in : "");
+          const auto us =
+              uncertain_series(c, reps, dt_rows, column, u_column, sand ? 0.0 : u_num_share,
+                               rates ? col::wear_rate_u_run_in : "");
           std::vector<double> hardness;
           if (sand)
             for (const std::string& m : c.materials)

@@ -279,9 +279,9 @@ TEST(WearChecks, SuiteMeasureIsReadAndChecked) {
   EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_final.toml").measure, "wear_rate");
   EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_ci.toml").measure, "volume_loss");
   EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_final.toml").u_num_mass_scale, 0.14);
-  EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_ci.toml").u_num_mass_scale, 0.0);
+  EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_ci.toml").u_num_mass_scale, 1.0);
   EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_final.toml").u_num_domain, 0.12);
-  EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_ci.toml").u_num_relative(), 0.0);
+  EXPECT_EQ(read_wear_suite(src + "/validation/wear_suite_ci.toml").u_num_relative(), 1.0);
   // The shares combine as a root sum of squares.
   WearSuiteSpec both;
   both.u_num_mass_scale = 0.6;

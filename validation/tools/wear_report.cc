@@ -129,8 +129,8 @@ int write_wear_report(const WearSuiteSpec& spec, const WearSuiteResult& res,
       "at 95 %, otherwise unresolved; docs/validation.md, \"Verdicts\").\n",
       spec.u_num_relative() > 0
           ? fmt::format(" and the mass scale, domain and time step, {:g} %, {:g} % and {:g} % "
-                        "of each wear value (u_num_mass_scale, u_num_domain, u_num_dt: the "
-                        "checks in docs/g65.md)",
+                        "of each wear value of the physical-preset sweeps (u_num_mass_scale, "
+                        "u_num_domain, u_num_dt: the checks in docs/g65.md)",
                         100 * spec.u_num_mass_scale, 100 * spec.u_num_domain, 100 * spec.u_num_dt)
           : "");
   md += "\n| claim | check | sweep | variant | MSDM | with uncertainty | P(claim) | numbers | "

@@ -54,6 +54,9 @@ struct G65Case {
   int refine = 1;
   Material specimen, sand;
   int nx = 109, ny = 57; // specimen sites (after refinement)
+  // The members' defaults are the thesis-era numerics (fixed boundary, the `surface` depth limit;
+  // LatticeSpec's own). A case file of the physical preset defaults to the final numerics
+  // instead (read_physical in g65_case.cpp, docs/case-files.md).
   SpecimenBoundary boundary = SpecimenBoundary::fixed;
   int absorbing_layer_sites = 0; // extra sites beyond each side and the bottom (after refinement)
   int grain_n = 3;               // grain edge in sites (after refinement)

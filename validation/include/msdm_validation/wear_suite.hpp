@@ -55,8 +55,8 @@ struct WearSuiteSpec {
   // The time step's share, the same way: the change of a wear rate when dt halves, for a suite
   // that prices dt from a study instead of a dt variant of its own sweeps; 0: not counted.
   double u_num_dt = 0.0;
-  // All three, combined as a root sum of squares: the relative u_num every judged wear value
-  // carries.
+  // All three, combined as a root sum of squares: the relative u_num every judged wear value of
+  // a physical-preset sweep carries (the thesis presets' numerics are the thesis's own).
   double u_num_relative() const { return std::hypot(u_num_mass_scale, u_num_domain, u_num_dt); }
 };
 
