@@ -47,6 +47,11 @@ def read_rows(folders, by, only):
             rows.extend(csv.DictReader(f))
     for key, value in only:
         rows = [r for r in rows if key in r and column(r, key) == value]
+    # A sweep interrupted mid-run lists its unfinished runs without a rate: left out, counted.
+    unfinished = sum(1 for r in rows if not r.get("wear_rate"))
+    rows = [r for r in rows if r.get("wear_rate")]
+    if unfinished:
+        print(f"({unfinished} unfinished run{'s' if unfinished > 1 else ''} left out)")
     if not rows:
         sys.exit("mass_scale_rule.py: no runs in " + ", ".join(folders))
     held = KEYS[by][1]

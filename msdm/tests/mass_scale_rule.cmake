@@ -50,6 +50,7 @@ r2,Al6061,100,2.39,2,1,250,0.32,0.005,0
 file(WRITE ${OUT}/dt_half/sweep.csv "${dt_header}
 r3,Al6061,100,2.39,1,0.5,250,0.31,0.005,0
 r4,Al6061,100,2.39,2,0.5,250,0.37,0.005,0
+r4b,Al6061,100,2.39,3,0.5,250,,,
 ")
 file(WRITE ${OUT}/dt_far/sweep.csv "${dt_header}
 r5,Al6061,100,2.39,1,0.5,250,0.40,0.005,0
@@ -60,6 +61,7 @@ execute_process(COMMAND ${PYTHON3} ${SRC}/scripts/mass_scale_rule.py --by dt_fac
                         ${OUT}/dt_full ${OUT}/dt_half
                 RESULT_VARIABLE rc OUTPUT_VARIABLE table ERROR_VARIABLE err)
 foreach(expected
+    "\\(1 unfinished run left out\\)"
     "mass scale 250, 4 runs"
     "\\| 0.5 \\| 1, 2 \\| 0.310, 0.370 \\| 0.340 \\| 0.004 \\| 0.030 \\| 0.030 \\| 0 \\|"
     "\\| 1 -> 0.5 \\| 0.030 \\| 0.032 \\| 0.95 \\| holds \\|"
