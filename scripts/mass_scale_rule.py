@@ -32,9 +32,14 @@ KEYS = {"mass_scale": ("mass scale", "dt_factor"), "dt_factor": ("dt factor", "m
 
 
 def column(row, key):
-    # Sweeps written before a column existed hold its default.
+    # Sweeps written before the dt_factor column existed ran at the full step; any other
+    # column must be there.
     value = row.get(key)
-    return float(value) if value not in (None, "") else 1.0
+    if value in (None, ""):
+        if key != "dt_factor":
+            sys.exit(f"mass_scale_rule.py: a sweep.csv row has no {key} column")
+        return 1.0
+    return float(value)
 
 
 def read_rows(folders, by, only):
