@@ -124,6 +124,13 @@ AbrasionSim::AbrasionSim(const G65Case& c) : c_(c), lat_(build_g65_lattice(c)), 
   steps_estimate_ = std::size_t(std::ceil(path / (c.speed_m_s * dt_)));
 }
 
+double AbrasionSim::wheel_force_N() const {
+  double f = 0.0;
+  for (const PointLoad& l : loads_)
+    f -= l.fy_N;
+  return f;
+}
+
 double AbrasionSim::specimen_width_m() const {
   return c_.nx * c_.lattice.l0_m;
 }
@@ -171,6 +178,11 @@ void AbrasionSim::apply_wheel() {
   xc /= double(driven_.size());
   yc /= double(driven_.size());
   double F = grain_load_N(xc);
+  // The specimen is a window of the contact, narrower than it: a grain enters it already deep
+  // in the contact, so its load is raised over the first stretch of travel instead of being
+  // switched on at once (docs/g65.md, "Grain entry and the time step").
+  F *= entry_ramp_factor(double(step_in_pass_) * dt_ * c_.speed_m_s,
+                         c_.entry_ramp_spacings * c_.lattice.l0_m);
   if (c_.depth_limit == DepthLimit::surface && yc < surface_y_)
     F = 0.0;
   if (c_.depth_limit == DepthLimit::worn_surface) {

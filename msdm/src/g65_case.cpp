@@ -183,8 +183,8 @@ void read_physical(const TomlReader& root, G65Case& c, std::string& material) {
   c.sand.name = sa.string("material", "silica_sand");
 
   TomlReader w = root.table("wheel", false);
-  w.allow(
-      {"radius_m", "width_m", "rubber_E_Pa", "load_N", "speed_m_s", "load_sharing", "depth_limit"});
+  w.allow({"radius_m", "width_m", "rubber_E_Pa", "load_N", "speed_m_s", "load_sharing",
+           "depth_limit", "entry_ramp_spacings"});
   c.wheel_radius_m = w.number("radius_m", c.wheel_radius_m, Range::closed(1e-3, 10.0));
   c.wheel_width_m = w.number("width_m", c.wheel_width_m, Range::closed(1e-4, 1.0));
   c.rubber_E_Pa = w.number("rubber_E_Pa", c.rubber_E_Pa, Range::closed(1e5, 1e9));
@@ -198,6 +198,9 @@ void read_physical(const TomlReader& root, G65Case& c, std::string& material) {
        {DepthLimit::surface, DepthLimit::none, DepthLimit::bands, DepthLimit::worn_surface})
     if (depth == to_string(d))
       c.depth_limit = d;
+  c.entry_ramp_spacings = w.number(
+      "entry_ramp_spacings", c.entry_ramp_spacings,
+      Range::closed(0.0, 1e4, "wheel travel, in spacings, over which a grain's load rises"));
 }
 
 void read_thesis(const TomlReader& root, G65Case& c, std::string& material) {
@@ -442,7 +445,7 @@ std::string canonical_case_text(const G65Case& c) {
   // Reminders that a new field needs a place below (sizes on this platform, x86-64 libstdc++).
   static_assert(sizeof(Material) == 136, "Material changed: update material_text()");
   static_assert(sizeof(LatticeSpec) == 56, "LatticeSpec changed: update canonical_case_text()");
-  static_assert(sizeof(G65Case) == 832, "G65Case changed: update canonical_case_text()");
+  static_assert(sizeof(G65Case) == 848, "G65Case changed: update canonical_case_text()");
   const LatticeSpec& l = c.lattice;
   const ThesisCodeSwitches& q = c.thesis_code;
   std::string switches;
@@ -452,7 +455,7 @@ std::string canonical_case_text(const G65Case& c) {
       "preset={}|lattice={},{},{:a},{:a},{:a},{},{},{},{:a},{}|refine={}|specimen={}|sand={}|"
       "reinforcement={}|sites={}x{}|grain={}|grains={}|fraction={:a}|particle_sites={}|"
       "microstructure_seed={}|wheel={:a},{:a},{:a},{:a},{:a},{:a},{:a}|depth={}|wear={},{},{}|"
-      "dt={:a},{:a},{:a}|seed={}|max_steps={}|thesis_code={}{:a},{}|boundary={},{}",
+      "dt={:a},{:a},{:a}|seed={}|max_steps={}|thesis_code={}{:a},{}|boundary={},{}{}",
       to_string(c.preset), int(l.stencil), int(l.plane), l.l0_m, l.t_m, l.mass_scale,
       int(l.law.plasticity), int(l.law.yield), int(l.law.fracture), l.interface_strength_Pa,
       int(l.surface), c.refine, material_text(c.specimen), material_text(c.sand),
@@ -462,7 +465,10 @@ std::string canonical_case_text(const G65Case& c) {
       c.speed_m_s, c.load_sharing, c.relative_load, int(c.depth_limit), int(c.wear_count),
       int(c.remove_above_surface), c.wear_interval_steps, c.dt_s, c.dt_safety, c.dt_factor, c.seed,
       c.max_steps_per_pass, switches, q.q6_threshold, q.particles, int(c.boundary),
-      c.absorbing_layer_sites);
+      c.absorbing_layer_sites,
+      // Only when set, so a case without a ramp keeps the text (and checkpoints) it had before.
+      c.entry_ramp_spacings > 0.0 ? fmt::format("|entry_ramp={:a}", c.entry_ramp_spacings)
+                                  : std::string());
 }
 
 std::uint64_t microstructure_seed(const G65Case& c) {

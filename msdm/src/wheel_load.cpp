@@ -1,6 +1,7 @@
 #include "msdm/wheel_load.hpp"
 
 #include <cmath>
+#include <numbers>
 
 namespace msdm {
 
@@ -20,6 +21,14 @@ double grain_load_N(const G65Case& c, const HertzLineContact& h, double x_m) {
     return 1.2 * std::sqrt(c.relative_load) / 5.0 * std::sqrt(1.0 - s * s) * (4.0 / 9.0);
   }
   return h.pressure_Pa(x_m) * (c.grain_n * l0) * c.lattice.t_m * c.load_sharing;
+}
+
+double entry_ramp_factor(double travel_m, double ramp_m) {
+  if (!(ramp_m > 0.0) || travel_m >= ramp_m)
+    return 1.0;
+  if (travel_m <= 0.0)
+    return 0.0;
+  return 0.5 * (1.0 - std::cos(std::numbers::pi * travel_m / ramp_m));
 }
 
 } // namespace msdm

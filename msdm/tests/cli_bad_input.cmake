@@ -77,3 +77,9 @@ file(READ ${OUT}/a_file kept)
 if(NOT kept STREQUAL "keep me\n")
   message(FATAL_ERROR "--out onto a file changed the file")
 endif()
+
+# A rubber-wheel key's range: the entry ramp (wheel travel in spacings) cannot be negative.
+file(READ ${SRC}/cases/g65/single_D2.toml g65)
+string(REPLACE "../materials.toml" "materials.toml" g65 "${g65}")
+string(REPLACE "[wheel]" "[wheel]\nentry_ramp_spacings = -1.0" bad_ramp "${g65}")
+expect_refused(negative_entry_ramp "${bad_ramp}" "key 'wheel.entry_ramp_spacings' = -1: must be in [0, ")

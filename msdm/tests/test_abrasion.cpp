@@ -9,9 +9,12 @@
 #include "msdm/parallel.hpp"
 #include "msdm/wear.hpp"
 #include "msdm/wheel.hpp"
+#include "msdm/wheel_load.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -303,6 +306,89 @@ TEST(Abrasion, WearsAndReportsDiagnostics) {
   EXPECT_EQ(t.steps, 2 * sim.steps_per_pass_estimate());
   EXPECT_GT(t.ke_ie_ratio, 0.0);
   EXPECT_NEAR(t.volume_loss_mm3, double(t.worn_sites) * 1e-3, 1e-12); // (100 um)^3 per site
+}
+
+// The entry ramp's share of the load: a half cosine from 0 to 1 over the ramp, flat (zero
+// slope) at both ends, 1 beyond the ramp and without one.
+TEST(Hertz, EntryRampIsASmoothHalfCosine) {
+  const double ramp = 2e-3;
+  EXPECT_EQ(entry_ramp_factor(0.0, ramp), 0.0);
+  EXPECT_NEAR(entry_ramp_factor(0.5 * ramp, ramp), 0.5, 1e-15);
+  EXPECT_NEAR(entry_ramp_factor(0.25 * ramp, ramp), 0.5 * (1.0 - std::sqrt(0.5)), 1e-15);
+  EXPECT_EQ(entry_ramp_factor(ramp, ramp), 1.0);
+  EXPECT_EQ(entry_ramp_factor(3.0 * ramp, ramp), 1.0);
+  EXPECT_EQ(entry_ramp_factor(0.0, 0.0), 1.0); // no ramp: the load at once
+  const double h = 1e-6 * ramp;
+  EXPECT_LT(entry_ramp_factor(h, ramp) / h, 1e-3 / ramp);                // slope 0 at the start
+  EXPECT_LT((1.0 - entry_ramp_factor(ramp - h, ramp)) / h, 1e-3 / ramp); // and at the end
+  for (int k = 1; k < 100; ++k)
+    EXPECT_GT(entry_ramp_factor(k * ramp / 100, ramp),
+              entry_ramp_factor((k - 1) * ramp / 100, ramp));
+}
+
+// The wheel's force on a grain follows the entry ramp: over the first ramp_spacings of the
+// wheel's travel it is the Hertz load at the grain's position times the half cosine, then the
+// Hertz load; without a ramp the Hertz load from the first step.
+void expect_ramped_load(const std::string& name, double ramp_spacings) {
+  G65Case c = load(name, small_case());
+  c.grains = 1;
+  c.entry_ramp_spacings = ramp_spacings;
+  c.checkpoint_every = 1; // the callback below sees every step
+  AbrasionSim sim(c);
+  const Body& g = sim.lattice().bodies[1];
+  const double ramp_m = ramp_spacings * c.lattice.l0_m;
+  std::size_t checked = 0;
+  AbrasionCallbacks cb;
+  cb.checkpoint = [&] {
+    const std::size_t k = sim.total_steps() - 1; // the step the force was applied in
+    const double travel = double(k) * sim.dt_s() * c.speed_m_s;
+    if (travel > 2.0 * ramp_m + 5.0 * c.lattice.l0_m)
+      return;
+    for (std::size_t p = g.first_site; p < g.first_site + g.size(); ++p)
+      if (!sim.lattice().active[p])
+        return; // a broken grain carries its share on what is left of its top row
+    double xc = 0.0;
+    for (int i = 0; i < g.nx; ++i)
+      xc += sim.lattice().x[g.site(i, g.ny - 1)] / g.nx;
+    // The grain moved one step since the force was applied: 1e-5 of the Hertz load's scale.
+    EXPECT_NEAR(sim.wheel_force_N(), sim.grain_load_N(xc) * entry_ramp_factor(travel, ramp_m),
+                1e-4 * sim.grain_load_N(0.0))
+        << "step " << k;
+    ++checked;
+  };
+  EXPECT_TRUE(sim.run(cb));
+  EXPECT_GT(checked, 1000u); // until the grain breaks: two thirds of the 5-spacing ramp
+}
+
+TEST(Abrasion, WheelForceFollowsTheEntryRamp) {
+  expect_ramped_load("ramp_none", 0.0);
+  expect_ramped_load("ramp_5", 5.0);
+  // The ramp shapes the run, so it is in the checkpoint's fingerprint; no ramp leaves the case's
+  // text as it was before the option existed (checkpoints of such runs still resume).
+  G65Case c = load("ramp_fp", small_case());
+  const std::string plain = canonical_case_text(c);
+  EXPECT_EQ(plain.find("entry_ramp"), std::string::npos);
+  const std::uint64_t none = AbrasionSim(c).fingerprint();
+  c.entry_ramp_spacings = 5.0;
+  EXPECT_NE(AbrasionSim(c).fingerprint(), none);
+  EXPECT_NE(canonical_case_text(c).find("entry_ramp"), std::string::npos);
+}
+
+// What the ramp is for: a grain loaded at once under the calibrated load (Al 6061, 130 N) is
+// crushed on entry by its own overshoot; raised over 20 spacings, the same load leaves it whole
+// (docs/g65.md, "Grain entry": on the thesis-size specimen 89 % against 0 % sand damage).
+TEST(Abrasion, GrainLoadedAtOnceIsCrushedLoadedSmoothlySurvives) {
+  G65Case c = load("crush_step", small_case());
+  c.grains = 1;
+  AbrasionSim step(c);
+  ASSERT_TRUE(step.run({}));
+  c.entry_ramp_spacings = 20.0;
+  AbrasionSim ramp(c);
+  ASSERT_TRUE(ramp.run({}));
+  std::printf("sand damage: load at once %.1f %%, 20-spacing ramp %.1f %%\n",
+              step.totals().mean_sand_damage_pct, ramp.totals().mean_sand_damage_pct);
+  EXPECT_GT(step.totals().mean_sand_damage_pct, 50.0);
+  EXPECT_EQ(ramp.totals().mean_sand_damage_pct, 0.0);
 }
 
 // A state that turns non-finite mid-run (here: one velocity set to NaN behind the engine's

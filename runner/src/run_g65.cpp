@@ -160,6 +160,7 @@ CalibrationRecord calibration_of(const G65Case& c) {
   k.wheel_width_m = c.wheel_width_m;
   k.rubber_E_Pa = c.rubber_E_Pa;
   k.dt_safety = c.dt_safety;
+  k.entry_ramp_spacings = c.entry_ramp_spacings;
   k.depth_limit = c.depth_limit;
   k.boundary = c.boundary;
   return k;

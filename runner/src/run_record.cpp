@@ -226,6 +226,8 @@ template <class Io, class R> void calibration_fields(Io& io, R& r) {
       o.value("wheel_width_m", c.wheel_width_m);
       o.value("rubber_E_Pa", c.rubber_E_Pa);
       o.value("dt_safety", c.dt_safety);
+      // Added 2026-12-22: a summary written before has no ramp (0).
+      o.later_number_or_null("entry_ramp_spacings", c.entry_ramp_spacings, 0.0);
       o.choice("depth_limit", c.depth_limit);
       o.choice("boundary", c.boundary);
     } else if (p == Preset::thesis) {

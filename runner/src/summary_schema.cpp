@@ -57,6 +57,8 @@ std::vector<JsonKey> declare() {
        S::physical},
       {"calibration.dt_safety", kNumber, "", "time step as a fraction of the stable limit",
        S::physical},
+      {"calibration.entry_ramp_spacings", kNumber, "spacings",
+       "wheel travel over which a new grain's load rises (0: switched on at once)", S::physical},
       {"calibration.depth_limit", kString, "", "the load reference: `surface` or `worn_surface`",
        S::physical},
       {"calibration.boundary", kString, "", "specimen sides and bottom: `fixed` or `absorbing`",

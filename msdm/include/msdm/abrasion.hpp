@@ -103,6 +103,9 @@ public:
   // limit (N); the wheel contact (physical preset).
   double grain_load_N(double x_m) const;
   const HertzLineContact& hertz() const { return hertz_; }
+  // The downward force the wheel applied to the grain in the last step (N): grain_load_N at
+  // the grain's position times the entry ramp, zero below the depth limit.
+  double wheel_force_N() const;
   double wave_speed_m_s() const; // 1D bar wave speed of the specimen, with mass scaling
   double surface_y_m() const { return surface_y_; }
   double specimen_width_m() const;

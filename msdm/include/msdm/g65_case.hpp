@@ -78,6 +78,10 @@ struct G65Case {
   // Thesis preset: relative load L; half-width round(29 sqrt(L)) sites, peak 1.2 sqrt(L)/5.
   double relative_load = 1.0;
   DepthLimit depth_limit = DepthLimit::surface;
+  // The wheel's load on a new grain rises smoothly (half cosine) over this much of the wheel's
+  // travel, in lattice spacings; 0: switched on at once (docs/g65.md, "Grain entry and the time
+  // step").
+  double entry_ramp_spacings = 0.0;
 
   // Wear.
   WearCount wear_count = WearCount::clusters;

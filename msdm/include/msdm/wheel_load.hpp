@@ -16,4 +16,9 @@ HertzLineContact wheel_contact(const G65Case& c);
 // thesis code's profile 1.2 sqrt(L)/5 sqrt(1 - s^2) 4/9 over round(29 sqrt(L)) sites (thesis).
 double grain_load_N(const G65Case& c, const HertzLineContact& h, double x_m);
 
+// The share of that load a grain carries after the wheel has carried it travel_m into the
+// specimen: a half cosine from 0 to 1 over ramp_m (smooth at both ends, so the grain is loaded
+// without a jolt), 1 beyond it and for ramp_m = 0 (wheel.entry_ramp_spacings; docs/g65.md).
+double entry_ramp_factor(double travel_m, double ramp_m);
+
 } // namespace msdm

@@ -39,7 +39,7 @@ struct PassRecord {
 struct CalibrationRecord {
   // physical
   double load_sharing = 0.0, mass_scale = 0.0, wheel_radius_m = 0.0, wheel_width_m = 0.0;
-  double rubber_E_Pa = 0.0, dt_safety = 0.0;
+  double rubber_E_Pa = 0.0, dt_safety = 0.0, entry_ramp_spacings = 0.0;
   DepthLimit depth_limit = DepthLimit::surface;
   SpecimenBoundary boundary = SpecimenBoundary::fixed;
   // thesis and thesis_code: the normalised units in words
