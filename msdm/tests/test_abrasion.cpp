@@ -1,6 +1,7 @@
-// Rubber-wheel abrasion: the Hertz loader against its closed form, wear by connected
-// components on hand-made damage, checkpoints (resume bit-identical, damaged or foreign files
-// refused), determinism for any thread count, and the g65 case reader's errors.
+// Rubber-wheel abrasion: the Hertz loader against its closed form, the entry ramp of a grain's
+// load, wear by connected components on hand-made damage, checkpoints (resume bit-identical,
+// damaged or foreign files refused), determinism for any thread count, and the g65 case
+// reader's errors.
 
 #include "msdm/abrasion.hpp"
 #include "msdm/absorbing_layer.hpp"
@@ -11,7 +12,6 @@
 #include "msdm/wheel.hpp"
 #include "msdm/wheel_load.hpp"
 
-#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
