@@ -376,7 +376,8 @@ TEST(Abrasion, WheelForceFollowsTheEntryRamp) {
 
 // What the ramp is for: a grain loaded at once under the calibrated load (Al 6061, 130 N) is
 // crushed on entry by its own overshoot; raised over 20 spacings, the same load leaves it whole
-// (docs/g65.md, "Grain entry": on the thesis-size specimen 89 % against 0 % sand damage).
+// (docs/g65.md, "Grain entry and the time step": on the thesis-size specimen 89 % against 0 %
+// sand damage).
 TEST(Abrasion, GrainLoadedAtOnceIsCrushedLoadedSmoothlySurvives) {
   G65Case c = load("crush_step", small_case());
   c.grains = 1;
