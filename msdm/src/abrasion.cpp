@@ -204,6 +204,55 @@ void AbrasionSim::apply_wheel() {
     loads_.push_back({s, 0.0, per_site});
 }
 
+double AbrasionSim::apply_drag() {
+  const double V = c_.speed_m_s;
+  if (c_.drive == GrainDrive::velocity_reset) {
+    for (std::size_t s : driven_)
+      lat_.vx[s] = V;
+    return 0.0;
+  }
+  // Held: the step's horizontal force on the top row is the wheel's reaction, not an
+  // acceleration, so the row advances by exactly V dt.
+  auto hold = [&] {
+    for (std::size_t s : driven_) {
+      lat_.vx[s] = V;
+      lat_.fx[s] = 0.0;
+    }
+    return 0.0;
+  };
+  if (c_.drive == GrainDrive::kinematic || driven_.empty())
+    return hold();
+  // Friction: a row moving with the wheel (every site exactly at V) stays held while the force
+  // that takes, -R, is within the friction limit; otherwise it slides, the rubber pulling it
+  // towards the wheel's speed with the sliding force mu N, shared among its sites.
+  bool with_wheel = true;
+  double R = 0.0, v = 0.0;
+  for (std::size_t s : driven_) {
+    with_wheel = with_wheel && lat_.vx[s] == V;
+    R += lat_.fx[s];
+    v += lat_.vx[s];
+  }
+  v /= double(driven_.size());
+  const double limit = c_.drag_friction * wheel_force_N();
+  if (with_wheel && std::abs(R) <= limit)
+    return hold();
+  const double towards = with_wheel ? (R < 0.0 ? 1.0 : -1.0) : (v < V ? 1.0 : -1.0);
+  for (std::size_t s : driven_)
+    lat_.fx[s] += towards * limit / double(driven_.size());
+  return towards;
+}
+
+void AbrasionSim::end_slip(double towards) {
+  // A sliding row that has reached the wheel's speed during the step moves with it again.
+  double v = 0.0;
+  for (std::size_t s : driven_)
+    v += lat_.vx[s];
+  v /= double(driven_.size());
+  if ((towards > 0.0 && v >= c_.speed_m_s) || (towards < 0.0 && v <= c_.speed_m_s))
+    for (std::size_t s : driven_)
+      lat_.vx[s] = c_.speed_m_s;
+}
+
 void AbrasionSim::start_pass() {
   const Body& g = lat_.bodies[grain_body()];
   const double l0 = c_.lattice.l0_m;
@@ -328,10 +377,11 @@ bool AbrasionSim::run(const AbrasionCallbacks& cb) {
     while (in_pass_) {
       if (cb.stop && cb.stop->load())
         return false;
-      for (std::size_t s : driven_)
-        lat_.vx[s] = c_.speed_m_s;
       apply_wheel();
+      const double slip = apply_drag();
       const ForceStats st = integrator.step(lat_, ff_, loads_);
+      if (slip != 0.0)
+        end_slip(slip);
       current_.broken_bonds += st.newly_broken;
       current_.max_contacts = std::max(current_.max_contacts, st.contacts);
       ++step_in_pass_;

@@ -184,7 +184,7 @@ void read_physical(const TomlReader& root, G65Case& c, std::string& material) {
 
   TomlReader w = root.table("wheel", false);
   w.allow({"radius_m", "width_m", "rubber_E_Pa", "load_N", "speed_m_s", "load_sharing",
-           "depth_limit", "entry_ramp_spacings"});
+           "depth_limit", "entry_ramp_spacings", "drive", "friction"});
   c.wheel_radius_m = w.number("radius_m", c.wheel_radius_m, Range::closed(1e-3, 10.0));
   c.wheel_width_m = w.number("width_m", c.wheel_width_m, Range::closed(1e-4, 1.0));
   c.rubber_E_Pa = w.number("rubber_E_Pa", c.rubber_E_Pa, Range::closed(1e5, 1e9));
@@ -201,6 +201,17 @@ void read_physical(const TomlReader& root, G65Case& c, std::string& material) {
   c.entry_ramp_spacings = w.number(
       "entry_ramp_spacings", c.entry_ramp_spacings,
       Range::closed(0.0, 1e4, "wheel travel, in spacings, over which a grain's load rises"));
+  const std::string drive =
+      w.choice("drive", "velocity_reset", {"velocity_reset", "kinematic", "friction"});
+  for (GrainDrive d : {GrainDrive::velocity_reset, GrainDrive::kinematic, GrainDrive::friction})
+    if (drive == to_string(d))
+      c.drive = d;
+  if (w.has("friction") && c.drive != GrainDrive::friction)
+    w.fail("friction", "(set)",
+           "applies to drive = \"friction\" only; this case's drive is \"" + drive + "\"");
+  if (c.drive == GrainDrive::friction) // read (and dumped) with its drag only
+    c.drag_friction = w.number("friction", c.drag_friction,
+                               Range::closed(0.0, 10.0, "rubber-on-grain friction coefficient"));
 }
 
 void read_thesis(const TomlReader& root, G65Case& c, std::string& material) {
@@ -404,6 +415,18 @@ std::string material_text(const Material& m) {
 }
 } // namespace
 
+const char* to_string(GrainDrive d) {
+  switch (d) {
+  case GrainDrive::kinematic:
+    return "kinematic";
+  case GrainDrive::friction:
+    return "friction";
+  case GrainDrive::velocity_reset:
+    break;
+  }
+  return "velocity_reset";
+}
+
 const char* to_string(DepthLimit d) {
   switch (d) {
   case DepthLimit::surface:
@@ -445,7 +468,7 @@ std::string canonical_case_text(const G65Case& c) {
   // Reminders that a new field needs a place below (sizes on this platform, x86-64 libstdc++).
   static_assert(sizeof(Material) == 136, "Material changed: update material_text()");
   static_assert(sizeof(LatticeSpec) == 56, "LatticeSpec changed: update canonical_case_text()");
-  static_assert(sizeof(G65Case) == 848, "G65Case changed: update canonical_case_text()");
+  static_assert(sizeof(G65Case) == 856, "G65Case changed: update canonical_case_text()");
   const LatticeSpec& l = c.lattice;
   const ThesisCodeSwitches& q = c.thesis_code;
   std::string switches;
@@ -455,7 +478,7 @@ std::string canonical_case_text(const G65Case& c) {
       "preset={}|lattice={},{},{:a},{:a},{:a},{},{},{},{:a},{}|refine={}|specimen={}|sand={}|"
       "reinforcement={}|sites={}x{}|grain={}|grains={}|fraction={:a}|particle_sites={}|"
       "microstructure_seed={}|wheel={:a},{:a},{:a},{:a},{:a},{:a},{:a}|depth={}|wear={},{},{}|"
-      "dt={:a},{:a},{:a}|seed={}|max_steps={}|thesis_code={}{:a},{}|boundary={},{}{}",
+      "dt={:a},{:a},{:a}|seed={}|max_steps={}|thesis_code={}{:a},{}|boundary={},{}{}{}",
       to_string(c.preset), int(l.stencil), int(l.plane), l.l0_m, l.t_m, l.mass_scale,
       int(l.law.plasticity), int(l.law.yield), int(l.law.fracture), l.interface_strength_Pa,
       int(l.surface), c.refine, material_text(c.specimen), material_text(c.sand),
@@ -468,7 +491,10 @@ std::string canonical_case_text(const G65Case& c) {
       c.absorbing_layer_sites,
       // Only when set, so a case without a ramp keeps the text (and checkpoints) it had before.
       c.entry_ramp_spacings > 0.0 ? fmt::format("|entry_ramp={:a}", c.entry_ramp_spacings)
-                                  : std::string());
+                                  : std::string(),
+      c.drive == GrainDrive::velocity_reset ? std::string()
+      : c.drive == GrainDrive::friction     ? fmt::format("|drive=friction,{:a}", c.drag_friction)
+                                            : fmt::format("|drive={}", to_string(c.drive)));
 }
 
 std::uint64_t microstructure_seed(const G65Case& c) {

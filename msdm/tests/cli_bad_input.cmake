@@ -83,3 +83,12 @@ file(READ ${SRC}/cases/g65/single_D2.toml g65)
 string(REPLACE "../materials.toml" "materials.toml" g65 "${g65}")
 string(REPLACE "[wheel]" "[wheel]\nentry_ramp_spacings = -1.0" bad_ramp "${g65}")
 expect_refused(negative_entry_ramp "${bad_ramp}" "key 'wheel.entry_ramp_spacings' = -1: must be in [0, ")
+
+# The wheel's drag is one of three rules, named.
+string(REPLACE "[wheel]" "[wheel]\ndrive = \"rolling\"" bad_drive "${g65}")
+expect_refused(unknown_drive "${bad_drive}" "key 'wheel.drive' = \"rolling\": must be one of \"velocity_reset\", \"kinematic\", \"friction\"")
+# A friction coefficient belongs to the friction drag only, and is not negative.
+string(REPLACE "[wheel]" "[wheel]\nfriction = 0.5" stray_friction "${g65}")
+expect_refused(friction_without_its_drive "${stray_friction}" "key 'wheel.friction' = (set): applies to drive = \"friction\" only")
+string(REPLACE "[wheel]" "[wheel]\ndrive = \"friction\"\nfriction = -0.5" bad_friction "${g65}")
+expect_refused(negative_friction "${bad_friction}" "key 'wheel.friction' = -0.5: must be in [0, 10]")

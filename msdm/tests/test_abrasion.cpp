@@ -392,6 +392,144 @@ TEST(Abrasion, GrainLoadedAtOnceIsCrushedLoadedSmoothlySurvives) {
   EXPECT_EQ(ramp.totals().mean_sand_damage_pct, 0.0);
 }
 
+// The wheel's drag on the grain's top row (docs/g65.md, "The drag"). velocity_reset: each step
+// starts the row at the wheel speed and integrates the step's force, so a site advances by
+// (V + fx dt / m) dt and a row pushed back by the specimen lags the wheel by fx dt^2 / m per
+// step, a compliance that vanishes only as dt -> 0. kinematic: the row advances by exactly V dt
+// whatever the force. Checked at every step of a pass while the grain's top row is whole.
+double drag_lag_m(const std::string& name, GrainDrive drive, std::size_t& checked) {
+  // Raised over 20 spacings the load leaves the grain whole for the pass (the test below).
+  G65Case c = load(name, small_case("", std::string("entry_ramp_spacings = 20.0\ndrive = \"") +
+                                            to_string(drive) + "\"\n"));
+  c.grains = 1;
+  EXPECT_EQ(c.drive, drive);
+  c.checkpoint_every = 1; // the callback below sees every step
+  AbrasionSim sim(c);
+  const Lattice& lat = sim.lattice();
+  const Body& g = lat.bodies[1];
+  const std::size_t s = g.site(1, g.ny - 1); // the middle of the top row
+  const double V = c.speed_m_s, dt = sim.dt_s();
+  double x_before = 0.0, fx_before = 0.0, lag = 0.0;
+  bool have_before = false;
+  AbrasionCallbacks cb;
+  cb.checkpoint = [&] {
+    bool whole = true;
+    for (int i = 0; i < g.nx; ++i)
+      whole = whole && lat.active[g.site(i, g.ny - 1)];
+    if (have_before && whole && sim.current_pass() == 0) {
+      const double pushed = drive == GrainDrive::kinematic ? 0.0 : fx_before * dt / lat.mass[s];
+      EXPECT_NEAR(lat.x[s] - x_before, (V + pushed) * dt, 1e-15) << "step " << sim.total_steps();
+      lag += V * dt - (lat.x[s] - x_before);
+      ++checked;
+    }
+    have_before = whole && sim.current_pass() == 0;
+    x_before = lat.x[s];
+    fx_before = lat.fx[s];
+  };
+  EXPECT_TRUE(sim.run(cb));
+  return lag;
+}
+
+TEST(Abrasion, KinematicDragMovesTheTopRowAtExactlyTheWheelSpeed) {
+  std::size_t reset_steps = 0, kinematic_steps = 0;
+  const double reset_lag = drag_lag_m("drag_reset", GrainDrive::velocity_reset, reset_steps);
+  const double kinematic_lag = drag_lag_m("drag_kinematic", GrainDrive::kinematic, kinematic_steps);
+  std::printf("top row's lag behind the wheel: velocity_reset %.3g m over %zu steps, kinematic "
+              "%.3g m over %zu steps\n",
+              reset_lag, reset_steps, kinematic_lag, kinematic_steps);
+  EXPECT_GT(reset_steps, 1000u);
+  EXPECT_GT(kinematic_steps, 1000u);
+  EXPECT_GT(std::abs(reset_lag), 1e-9); // the specimen pushes the row back: it lags
+  EXPECT_LT(std::abs(kinematic_lag), 1e-12 * double(kinematic_steps));
+  // The drag is in the checkpoint's fingerprint; the thesis's rule leaves the case text as it
+  // was before the option existed.
+  G65Case c = load("drag_fp", small_case());
+  EXPECT_EQ(canonical_case_text(c).find("drive"), std::string::npos);
+  const std::uint64_t reset = AbrasionSim(c).fingerprint();
+  c.drive = GrainDrive::kinematic;
+  EXPECT_NE(AbrasionSim(c).fingerprint(), reset);
+  EXPECT_NE(canonical_case_text(c).find("drive=kinematic"), std::string::npos);
+}
+
+// The friction drive is Coulomb's law between the rubber and the grain's top row, checked at
+// every step of a pass (the grain whole): a row moving with the wheel stays with it (advances by
+// exactly V dt) while the force that takes is within mu N, N the wheel's load on the grain;
+// otherwise every site's velocity changes by dt (f + mu N / n towards the wheel's speed) / m,
+// Newton with the sliding force, until the row is back at the wheel's speed. Both happen.
+TEST(Abrasion, FrictionDriveHoldsWithinTheFrictionLimitAndSlidesBeyond) {
+  const double mu = 0.5;
+  G65Case c = load("drag_friction", small_case("", "entry_ramp_spacings = 20.0\n"
+                                                   "drive = \"friction\"\nfriction = 0.5\n"));
+  c.grains = 1;
+  ASSERT_EQ(c.drive, GrainDrive::friction);
+  ASSERT_EQ(c.drag_friction, mu);
+  c.checkpoint_every = 1;
+  AbrasionSim sim(c);
+  const Lattice& lat = sim.lattice();
+  const Body& g = lat.bodies[1];
+  const double V = c.speed_m_s, dt = sim.dt_s();
+  std::vector<std::size_t> row;
+  for (int i = 0; i < g.nx; ++i)
+    row.push_back(g.site(i, g.ny - 1));
+  std::vector<double> x0(row.size()), vx0(row.size()), fx0(row.size());
+  bool have_before = false;
+  std::size_t held = 0, sliding = 0, caught_up = 0;
+  AbrasionCallbacks cb;
+  cb.checkpoint = [&] {
+    bool whole = sim.current_pass() == 0;
+    for (std::size_t s : row)
+      whole = whole && lat.active[s];
+    if (have_before && whole) {
+      const double N = sim.wheel_force_N(); // the load of the step just taken
+      bool with_wheel = true;
+      double R = 0.0, v = 0.0;
+      for (std::size_t k = 0; k < row.size(); ++k) {
+        with_wheel = with_wheel && vx0[k] == V;
+        R += fx0[k];
+        v += vx0[k] / double(row.size());
+      }
+      if (with_wheel && std::abs(R) <= mu * N) {
+        ++held;
+        for (std::size_t k = 0; k < row.size(); ++k) {
+          EXPECT_EQ(lat.vx[row[k]], V);
+          EXPECT_NEAR(lat.x[row[k]] - x0[k], V * dt, 1e-15);
+        }
+      } else {
+        ++sliding;
+        const double towards = with_wheel ? (R < 0.0 ? 1.0 : -1.0) : (v < V ? 1.0 : -1.0);
+        bool back_with_wheel = true;
+        for (std::size_t s : row)
+          back_with_wheel = back_with_wheel && lat.vx[s] == V;
+        double v_newton = 0.0;
+        for (std::size_t k = 0; k < row.size(); ++k) {
+          const double expected =
+              vx0[k] + dt * (fx0[k] + towards * mu * N / double(row.size())) / lat.mass[row[k]];
+          v_newton += expected / double(row.size());
+          if (!back_with_wheel) {
+            EXPECT_NEAR(lat.vx[row[k]], expected, 1e-9 * V) << "step " << sim.total_steps();
+          }
+        }
+        if (back_with_wheel) { // only once the sliding force has brought it to the wheel speed
+          ++caught_up;
+          EXPECT_TRUE(towards > 0.0 ? v_newton >= V : v_newton <= V);
+        }
+      }
+    }
+    have_before = whole;
+    for (std::size_t k = 0; k < row.size(); ++k) {
+      x0[k] = lat.x[row[k]];
+      vx0[k] = lat.vx[row[k]];
+      fx0[k] = lat.fx[row[k]];
+    }
+  };
+  ASSERT_TRUE(sim.run(cb));
+  std::printf("friction drive, mu %.2g: held %zu steps, sliding %zu (caught up %zu times)\n", mu,
+              held, sliding, caught_up);
+  EXPECT_GT(held, 100u);
+  EXPECT_GT(sliding, 100u);
+  EXPECT_GT(caught_up, 0u);
+}
+
 // A state that turns non-finite mid-run (here: one velocity set to NaN behind the engine's
 // back) stops the run at the next wear check with the quantity and the site named, instead of
 // counting wear on it and finishing with exit 0 (issue 19 #1).

@@ -161,6 +161,9 @@ CalibrationRecord calibration_of(const G65Case& c) {
   k.rubber_E_Pa = c.rubber_E_Pa;
   k.dt_safety = c.dt_safety;
   k.entry_ramp_spacings = c.entry_ramp_spacings;
+  k.drive = c.drive;
+  if (c.drive == GrainDrive::friction)
+    k.drag_friction = c.drag_friction;
   k.depth_limit = c.depth_limit;
   k.boundary = c.boundary;
   return k;

@@ -31,6 +31,8 @@ constexpr std::array kBoundaries = {SpecimenBoundary::fixed, SpecimenBoundary::a
 constexpr std::array kStencils = {Stencil::von_neumann, Stencil::moore};
 constexpr std::array kPlanes = {PlaneMode::stress, PlaneMode::strain};
 constexpr std::array kSurfaces = {SurfaceRule::uniform, SurfaceRule::node_based};
+constexpr std::array kDrives = {GrainDrive::velocity_reset, GrainDrive::kinematic,
+                                GrainDrive::friction};
 
 template <class E> const auto& values_of() {
   if constexpr (std::is_same_v<E, Preset>)
@@ -43,6 +45,8 @@ template <class E> const auto& values_of() {
     return kStencils;
   else if constexpr (std::is_same_v<E, PlaneMode>)
     return kPlanes;
+  else if constexpr (std::is_same_v<E, GrainDrive>)
+    return kDrives;
   else
     return kSurfaces;
 }
@@ -66,6 +70,7 @@ public:
   template <class E> void choice(const char* key, const E& e) {
     j_[key] = std::string(to_string(e));
   }
+  template <class E> void later_choice(const char* key, const E& e) { choice(key, e); }
   // Written for the reader's sake (eps_y from sigma_y and E), not read back.
   void derived(const char* key, double v) { j_[key] = v; }
   template <class F> void object(const char* key, F&& fields) {
@@ -136,6 +141,11 @@ public:
         return;
       }
     fail(key, fmt::format("holds '{}', which this version does not know", name));
+  }
+  // A choice earlier versions did not write: absent keeps the default.
+  template <class E> void later_choice(const char* key, E& e) {
+    if (j_.contains(key))
+      choice(key, e);
   }
   void derived(const char*, double) {}
   template <class F> void object(const char* key, F&& fields) {
@@ -228,6 +238,9 @@ template <class Io, class R> void calibration_fields(Io& io, R& r) {
       o.value("dt_safety", c.dt_safety);
       // Added 2026-12-22: a summary written before has no ramp (0).
       o.later_number_or_null("entry_ramp_spacings", c.entry_ramp_spacings, 0.0);
+      // Added 2026-12-22: a summary written before used the velocity reset.
+      o.later_choice("drive", c.drive);
+      o.later_number_or_null("drag_friction", c.drag_friction, kNaN); // friction drive only
       o.choice("depth_limit", c.depth_limit);
       o.choice("boundary", c.boundary);
     } else if (p == Preset::thesis) {

@@ -1,9 +1,11 @@
 #pragma once
 // Rubber-wheel abrasion (model.md section 3): sand grains, square clusters of sand sites, cross
 // the specimen one after another under the wheel. Per step:
-// - the wheel drags each grain: the horizontal velocity of the grain's top surviving row is
-//   reset to the wheel speed before the step, so after it that row moves at the wheel speed
-//   plus the deviation its interaction with the specimen caused in that step;
+// - the wheel drags each grain by its top surviving row (wheel.drive): velocity_reset (the
+//   thesis preset) resets the row's horizontal velocity to the wheel speed before the step, so
+//   after it the row moves at the wheel speed plus the deviation its interaction with the
+//   specimen caused in that step; kinematic holds it at the wheel speed; friction holds it
+//   while the force that takes is within the rubber's friction limit and lets it slide beyond;
 // - the wheel presses it: the Hertz pressure at the grain's position times its footprint and
 //   the load-sharing factor (thesis preset: the code's load profile), a grain_n-th of it on
 //   each site of that row (a broken grain carries the pressure on what is left of its top),
@@ -126,6 +128,10 @@ private:
   void wear_check();
   void update_driven_row();
   void apply_wheel();
+  // The wheel's drag on the top row before a step (wheel.drive); for the friction drive, the
+  // direction of the sliding force (0: the row is held) for end_slip after the step.
+  double apply_drag();
+  void end_slip(double towards);
   std::size_t grain_body() const { return std::size_t(pass_) + 1; }
 
   G65Case c_;

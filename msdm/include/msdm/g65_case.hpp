@@ -24,6 +24,19 @@ enum class WearCount : std::uint8_t {
   clusters,      // whatever is cut off from the fixed boundary (default)
   isolated_sites // the thesis code: only sites with every bond broken
 };
+// How the wheel drags a grain along (model.md section 3: "the wheel keeps dragging it").
+enum class GrainDrive : std::uint8_t {
+  velocity_reset, // the top row's horizontal velocity is reset to the wheel speed before each
+                  // step and then integrated with the step's forces: a drag whose compliance
+                  // (a row lags by F dt^2 / m per step) shrinks with the step (thesis preset)
+  kinematic,      // the top row moves at exactly the wheel speed horizontally, whatever the
+                  // step: the limit of velocity_reset as dt -> 0 (docs/g65.md, "The drag")
+  friction,       // the rubber holds the top row at the wheel speed while the horizontal force
+                  // that takes is at most drag_friction x the wheel's load on the grain, and
+                  // slides on it with that force beyond (Coulomb stick-slip)
+};
+const char* to_string(GrainDrive d);
+
 enum class DepthLimit : std::uint8_t {
   surface,     // load only while the grain's top row is above the original surface (default): the
                // rubber cannot follow a grain into its own groove
@@ -78,6 +91,8 @@ struct G65Case {
   // Thesis preset: relative load L; half-width round(29 sqrt(L)) sites, peak 1.2 sqrt(L)/5.
   double relative_load = 1.0;
   DepthLimit depth_limit = DepthLimit::surface;
+  GrainDrive drive = GrainDrive::velocity_reset;
+  double drag_friction = 1.0; // rubber-on-grain friction coefficient of the friction drive
   // The wheel's load on a new grain rises smoothly (half cosine) over this much of the wheel's
   // travel, in lattice spacings; 0: switched on at once (docs/g65.md, "Grain entry and the time
   // step").

@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -41,6 +42,8 @@ struct CalibrationRecord {
   double load_sharing = 0.0, mass_scale = 0.0, wheel_radius_m = 0.0, wheel_width_m = 0.0;
   double rubber_E_Pa = 0.0, dt_safety = 0.0, entry_ramp_spacings = 0.0;
   DepthLimit depth_limit = DepthLimit::surface;
+  GrainDrive drive = GrainDrive::velocity_reset;
+  double drag_friction = std::numeric_limits<double>::quiet_NaN(); // friction drive only
   SpecimenBoundary boundary = SpecimenBoundary::fixed;
   // thesis and thesis_code: the normalised units in words
   std::string units;
