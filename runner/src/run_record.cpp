@@ -240,7 +240,11 @@ template <class Io, class R> void calibration_fields(Io& io, R& r) {
       o.later_number_or_null("entry_ramp_spacings", c.entry_ramp_spacings, 0.0);
       // Added 2026-12-22: a summary written before used the velocity reset.
       o.later_choice("drive", c.drive);
-      o.later_number_or_null("drag_friction", c.drag_friction, kNaN); // friction drive only
+      // The friction drag's coefficient; null (read back as 0) for the other drags.
+      double mu = c.drive == GrainDrive::friction ? c.drag_friction : kNaN;
+      o.later_number_or_null("drag_friction", mu, kNaN);
+      if constexpr (Io::reading)
+        c.drag_friction = std::isfinite(mu) ? mu : 0.0;
       o.choice("depth_limit", c.depth_limit);
       o.choice("boundary", c.boundary);
     } else if (p == Preset::thesis) {

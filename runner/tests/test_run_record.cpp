@@ -111,6 +111,29 @@ TEST(RunRecord, WrittenAndReadBackFieldByField) {
   EXPECT_EQ(back.inputs, r.inputs);
 }
 
+// The wheel's drag and the friction drag's coefficient: written and read back; null (0 in the
+// record) for the other drags; a summary written before the drag was recorded reads as the
+// velocity reset.
+TEST(RunRecord, TheDragAndItsFrictionCoefficientRoundTrip) {
+  RunRecord r = physical_record();
+  r.calibration.drive = GrainDrive::friction;
+  r.calibration.drag_friction = 0.7;
+  json j = to_summary_json(r);
+  EXPECT_EQ(j["calibration"]["drive"], "friction");
+  EXPECT_EQ(j["calibration"]["drag_friction"], 0.7);
+  EXPECT_TRUE(round_trip(r) == r);
+  r.calibration.drive = GrainDrive::kinematic;
+  r.calibration.drag_friction = 0.0;
+  j = to_summary_json(r);
+  EXPECT_TRUE(j["calibration"]["drag_friction"].is_null());
+  EXPECT_TRUE(round_trip(r) == r);
+  j["calibration"].erase("drive");
+  j["calibration"].erase("drag_friction");
+  const RunRecord old = from_summary_json(j, "old_summary.json");
+  EXPECT_EQ(old.calibration.drive, GrainDrive::velocity_reset);
+  EXPECT_EQ(old.calibration.drag_friction, 0.0);
+}
+
 TEST(RunRecord, TheReplicasRecordHasItsOwnKeys) {
   RunRecord r = physical_record();
   r.preset = Preset::thesis_code;

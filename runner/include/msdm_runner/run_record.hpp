@@ -14,7 +14,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
-#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -43,7 +42,7 @@ struct CalibrationRecord {
   double rubber_E_Pa = 0.0, dt_safety = 0.0, entry_ramp_spacings = 0.0;
   DepthLimit depth_limit = DepthLimit::surface;
   GrainDrive drive = GrainDrive::velocity_reset;
-  double drag_friction = std::numeric_limits<double>::quiet_NaN(); // friction drive only
+  double drag_friction = 0.0; // the friction drag's coefficient (0: another drag)
   SpecimenBoundary boundary = SpecimenBoundary::fixed;
   // thesis and thesis_code: the normalised units in words
   std::string units;
