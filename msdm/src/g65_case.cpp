@@ -202,12 +202,12 @@ void read_physical(const TomlReader& root, G65Case& c, std::string& material) {
       "entry_ramp_spacings", c.entry_ramp_spacings,
       Range::closed(0.0, 1e4, "wheel travel, in spacings, over which a grain's load rises"));
   const std::string drive =
-      w.choice("drive", "velocity_reset", {"velocity_reset", "kinematic", "friction"});
+      w.choice("drive", "friction", {"velocity_reset", "kinematic", "friction"});
   for (GrainDrive d : {GrainDrive::velocity_reset, GrainDrive::kinematic, GrainDrive::friction})
     if (drive == to_string(d))
       c.drive = d;
   if (w.has("friction") && c.drive != GrainDrive::friction)
-    w.fail("friction", "(set)",
+    w.fail("friction", w.shown("friction"),
            "applies to drive = \"friction\" only; this case's drive is \"" + drive + "\"");
   if (c.drive == GrainDrive::friction) // read (and dumped) with its drag only
     c.drag_friction = w.number("friction", c.drag_friction,

@@ -83,6 +83,11 @@ std::string show(const toml::node& n) {
 }
 } // namespace
 
+std::string TomlReader::shown(const char* key) const {
+  const toml::node* n = table_.get(key);
+  return n ? show(*n) : "(absent)";
+}
+
 template <class T> void TomlReader::record(const char* key, T value) const {
   if (!resolved_)
     return;

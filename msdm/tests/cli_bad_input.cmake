@@ -84,11 +84,13 @@ string(REPLACE "../materials.toml" "materials.toml" g65 "${g65}")
 string(REPLACE "[wheel]" "[wheel]\nentry_ramp_spacings = -1.0" bad_ramp "${g65}")
 expect_refused(negative_entry_ramp "${bad_ramp}" "key 'wheel.entry_ramp_spacings' = -1: must be in [0, ")
 
-# The wheel's drag is one of three rules, named.
+# The wheel's drag is one of three rules, named (the case's own drive line dropped first).
+string(REGEX REPLACE "\ndrive = [^\n]*" "" g65 "${g65}")
 string(REPLACE "[wheel]" "[wheel]\ndrive = \"rolling\"" bad_drive "${g65}")
 expect_refused(unknown_drive "${bad_drive}" "key 'wheel.drive' = \"rolling\": must be one of \"velocity_reset\", \"kinematic\", \"friction\"")
-# A friction coefficient belongs to the friction drag only, and is not negative.
-string(REPLACE "[wheel]" "[wheel]\nfriction = 0.5" stray_friction "${g65}")
-expect_refused(friction_without_its_drive "${stray_friction}" "key 'wheel.friction' = (set): applies to drive = \"friction\" only")
+# A friction coefficient belongs to the friction drag (the physical default) only, and is not
+# negative.
+string(REPLACE "[wheel]" "[wheel]\ndrive = \"kinematic\"\nfriction = 0.5" stray_friction "${g65}")
+expect_refused(friction_without_its_drive "${stray_friction}" "key 'wheel.friction' = 0.5: applies to drive = \"friction\" only; this case's drive is \"kinematic\"")
 string(REPLACE "[wheel]" "[wheel]\ndrive = \"friction\"\nfriction = -0.5" bad_friction "${g65}")
 expect_refused(negative_friction "${bad_friction}" "key 'wheel.friction' = -0.5: must be in [0, 10]")

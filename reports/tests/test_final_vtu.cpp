@@ -121,7 +121,7 @@ TEST(FinalVtu, CompositePhasesAndFailedBondsByKind) {
       const vtkIdType a = g->GetCell(k)->GetPointId(0), b = g->GetCell(k)->GetPointId(1);
       line_of[{std::min(a, b), std::max(a, b)}] = k;
     }
-  std::size_t nan_cells = 0, finite_cells = 0;
+  std::size_t nan_cells = 0, finite_cells = 0, braced_cells = 0;
   double max_abs = 0.0;
   for (vtkIdType q = 0; q < cell->GetNumberOfTuples(); ++q) {
     if (kinds->GetTuple1(q) != 0)
@@ -132,18 +132,32 @@ TEST(FinalVtu, CompositePhasesAndFailedBondsByKind) {
       const vtkIdType line = line_of.at({std::min(a, b), std::max(a, b)});
       intact = intact && broken->GetValue(line) == 0 && cut->GetValue(line) == 0;
     }
+    // A square whose diagonals failed is a mechanism: its edges can fold it flat (a hard grain
+    // held by the rubber's friction does so at this load: area strain -1.84 with all four
+    // edges whole), and its area strain is then true but not small.
+    bool braced = intact;
+    for (int e = 0; e < 2; ++e) {
+      const vtkIdType a = g->GetCell(q)->GetPointId(e), b = g->GetCell(q)->GetPointId(e + 2);
+      const auto line = line_of.find({std::min(a, b), std::max(a, b)});
+      braced = braced && line != line_of.end() && broken->GetValue(line->second) == 0 &&
+               cut->GetValue(line->second) == 0;
+    }
     const double v = cell->GetTuple1(q);
     EXPECT_EQ(std::isnan(v), !intact) << "square " << q;
     if (std::isnan(v))
       ++nan_cells;
     else {
       ++finite_cells;
-      max_abs = std::max(max_abs, std::abs(v));
+      if (braced) {
+        ++braced_cells;
+        max_abs = std::max(max_abs, std::abs(v));
+      }
     }
   }
   EXPECT_GT(nan_cells, 0u);
-  EXPECT_GT(finite_cells, 0u);
-  EXPECT_LT(max_abs, 0.5) << "an intact square's area strain stays small";
+  EXPECT_GT(braced_cells, 0u);
+  EXPECT_GE(finite_cells, braced_cells);
+  EXPECT_LT(max_abs, 0.5) << "a square with every bond whole keeps a small area strain";
 
   // Site ids: final.vtu's are the lattice indices; a movie frame holds the active sites only,
   // each with its lattice index and at that site's current position.

@@ -33,7 +33,8 @@ enum class GrainDrive : std::uint8_t {
                   // step: the limit of velocity_reset as dt -> 0 (docs/g65.md, "The drag")
   friction,       // the rubber holds the top row at the wheel speed while the horizontal force
                   // that takes is at most drag_friction x the wheel's load on the grain, and
-                  // slides on it with that force beyond (Coulomb stick-slip)
+                  // slides on it with that force beyond (Coulomb stick-slip; the physical
+                  // preset's default, read_physical)
 };
 const char* to_string(GrainDrive d);
 
@@ -91,7 +92,7 @@ struct G65Case {
   // Thesis preset: relative load L; half-width round(29 sqrt(L)) sites, peak 1.2 sqrt(L)/5.
   double relative_load = 1.0;
   DepthLimit depth_limit = DepthLimit::surface;
-  GrainDrive drive = GrainDrive::velocity_reset;
+  GrainDrive drive = GrainDrive::velocity_reset; // the thesis presets; physical: friction
   double drag_friction = 1.0; // rubber-on-grain friction coefficient of the friction drive
   // The wheel's load on a new grain rises smoothly (half cosine) over this much of the wheel's
   // travel, in lattice spacings; 0: switched on at once (docs/g65.md, "Grain entry and the time

@@ -51,6 +51,9 @@ public:
   void allow(const std::vector<const char*>& keys) const;
 
   bool has(const char* key) const { return table_.contains(key); }
+  // The value under 'key' as an error message shows it (for a key refused by another key's
+  // value, where no getter reads it); "(absent)" when it is not there.
+  std::string shown(const char* key) const;
   double number(const char* key, const Range& r) const;
   double number(const char* key, double fallback, const Range& r) const;
   long integer(const char* key, long lo, long hi, const std::string& why = {}) const;
