@@ -121,7 +121,7 @@ TEST(FinalVtu, CompositePhasesAndFailedBondsByKind) {
       const vtkIdType a = g->GetCell(k)->GetPointId(0), b = g->GetCell(k)->GetPointId(1);
       line_of[{std::min(a, b), std::max(a, b)}] = k;
     }
-  std::size_t nan_cells = 0, finite_cells = 0, braced_cells = 0;
+  std::size_t nan_cells = 0, braced_cells = 0;
   double max_abs = 0.0;
   for (vtkIdType q = 0; q < cell->GetNumberOfTuples(); ++q) {
     if (kinds->GetTuple1(q) != 0)
@@ -146,17 +146,13 @@ TEST(FinalVtu, CompositePhasesAndFailedBondsByKind) {
     EXPECT_EQ(std::isnan(v), !intact) << "square " << q;
     if (std::isnan(v))
       ++nan_cells;
-    else {
-      ++finite_cells;
-      if (braced) {
-        ++braced_cells;
-        max_abs = std::max(max_abs, std::abs(v));
-      }
+    else if (braced) {
+      ++braced_cells;
+      max_abs = std::max(max_abs, std::abs(v));
     }
   }
   EXPECT_GT(nan_cells, 0u);
   EXPECT_GT(braced_cells, 0u);
-  EXPECT_GE(finite_cells, braced_cells);
   EXPECT_LT(max_abs, 0.5) << "a square with every bond whole keeps a small area strain";
 
   // Site ids: final.vtu's are the lattice indices; a movie frame holds the active sites only,
