@@ -5,8 +5,9 @@
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
 # The thesis-era numerics (mass scale 4000, uniform surfaces, the fixed boundary, the `surface`
-# depth limit), named: the interrupt tests below rely on runs of about the lengths they had.
-set(head "problem = \"g65\"\nmaterials = \"${SRC}/cases/materials.toml\"\n[lattice]\nstencil = \"moore\"\nplane = \"strain\"\nspacing_m = 100e-6\nmass_scale = 4000.0\nsurface = \"uniform\"\n[specimen]\nmaterial = \"Al6061\"\nnx = 30\nny = 12\nboundary = \"fixed\"\n[wheel]\nload_N = 130.0\ndepth_limit = \"surface\"\n")
+# depth limit, the velocity-reset drag), named: the interrupt tests below rely on runs of about
+# the lengths they had.
+set(head "problem = \"g65\"\nmaterials = \"${SRC}/cases/materials.toml\"\n[lattice]\nstencil = \"moore\"\nplane = \"strain\"\nspacing_m = 100e-6\nmass_scale = 4000.0\nsurface = \"uniform\"\n[specimen]\nmaterial = \"Al6061\"\nnx = 30\nny = 12\nboundary = \"fixed\"\n[wheel]\ndrive = \"velocity_reset\"\nload_N = 130.0\ndepth_limit = \"surface\"\n")
 
 # Every run of sweep folder 'b' must match the uninterrupted serial sweep bit for bit.
 function(expect_same_runs_as ref b what)
@@ -159,8 +160,9 @@ if(NOT rc EQUAL 2 OR NOT err MATCHES "inputs that differ: grains")
 endif()
 
 # A run interrupted inside its movie pass and resumed lists every frame, as a straight run does
-# (issue 19 #9). The lattice is large enough that the interrupt lands inside pass 1.
-string(REPLACE "nx = 30\nny = 12" "nx = 150\nny = 30" movie_head "${head}")
+# (issue 19 #9). The lattice is large enough that the interrupt lands inside pass 1 (about
+# 2.5 s of the run on an idle 2-core machine; at 150 x 30 the whole run took 1.3 s there).
+string(REPLACE "nx = 30\nny = 12" "nx = 300\nny = 30" movie_head "${head}")
 file(WRITE ${OUT}/movie.toml "${movie_head}[sand]\ngrains = 2\n[output]\nmovie_pass = 1\nframes_per_pass = 20\n")
 run_ok(${MSDM} run ${OUT}/movie.toml --out ${OUT}/movie_straight --quiet)
 execute_process(COMMAND timeout --preserve-status -s INT 1.5 ${MSDM} run ${OUT}/movie.toml
