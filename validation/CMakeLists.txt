@@ -2,7 +2,7 @@
 # unit that sees deal.II, through fem_reference), and the msdm-validate tool.
 add_library(msdm_validation src/field_metrics.cpp src/gates.cpp src/rank_stats.cpp
   src/wear_suite.cpp src/strain_suite.cc src/ladder.cpp src/verdict.cpp
-  src/claim_verdicts.cpp src/strain_blocks.cpp)
+  src/claim_verdicts.cpp src/strain_blocks.cpp src/grain_frame.cpp)
 target_include_directories(msdm_validation PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(msdm_validation PUBLIC msdm_core msdm_fem msdm_runner msdm_reports GSL::gsl

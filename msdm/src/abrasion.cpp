@@ -222,6 +222,15 @@ double AbrasionSim::apply_drag() {
   };
   if (c_.drive == GrainDrive::kinematic || driven_.empty())
     return hold();
+  if (c_.drive == GrainDrive::guided) {
+    const Body& g = lat_.bodies[grain_body()];
+    for (std::size_t s = g.first_site; s < g.first_site + g.size(); ++s)
+      if (lat_.active[s]) {
+        lat_.vx[s] = V;
+        lat_.fx[s] = 0.0;
+      }
+    return 0.0;
+  }
   // Friction: a row moving with the wheel (every site exactly at V) stays held while the force
   // that takes, -R, is within the friction limit; otherwise it slides, the rubber pulling it
   // towards the wheel's speed with the sliding force mu N, shared among its sites.

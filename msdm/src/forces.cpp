@@ -246,6 +246,16 @@ void ForceField::add_contact_and_loads(Lattice& lat, const std::vector<PointLoad
   }
 }
 
+NetForce body_net_force(const Lattice& lat, std::size_t body) {
+  const Body& b = lat.bodies[body];
+  NetForce f;
+  for (std::size_t s = b.first_site; s < b.first_site + b.size(); ++s) {
+    f.fx_N += lat.fx[s];
+    f.fy_N += lat.fy[s];
+  }
+  return f;
+}
+
 double bond_energy(const Lattice& lat, std::size_t first, std::size_t count) {
   const int nown = lat.nown();
   const int ndir = lat.ndir();

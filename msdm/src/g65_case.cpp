@@ -201,9 +201,11 @@ void read_physical(const TomlReader& root, G65Case& c, std::string& material) {
   c.entry_ramp_spacings = w.number(
       "entry_ramp_spacings", c.entry_ramp_spacings,
       Range::closed(0.0, 1e4, "wheel travel, in spacings, over which a grain's load rises"));
-  const std::string drive =
-      w.choice("drive", "friction", {"velocity_reset", "kinematic", "friction"});
-  for (GrainDrive d : {GrainDrive::velocity_reset, GrainDrive::kinematic, GrainDrive::friction})
+  std::vector<const char*> drives;
+  for (GrainDrive d : kGrainDrives)
+    drives.push_back(to_string(d));
+  const std::string drive = w.choice("drive", "friction", drives);
+  for (GrainDrive d : kGrainDrives)
     if (drive == to_string(d))
       c.drive = d;
   if (w.has("friction") && c.drive != GrainDrive::friction)
@@ -421,6 +423,8 @@ const char* to_string(GrainDrive d) {
     return "kinematic";
   case GrainDrive::friction:
     return "friction";
+  case GrainDrive::guided:
+    return "guided";
   case GrainDrive::velocity_reset:
     break;
   }

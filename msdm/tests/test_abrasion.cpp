@@ -461,6 +461,49 @@ TEST(Abrasion, KinematicDragMovesTheTopRowAtExactlyTheWheelSpeed) {
   EXPECT_NE(canonical_case_text(c).find("drive=kinematic"), std::string::npos);
 }
 
+// The guided drive moves every site of the grain, not only its top row, at exactly the wheel
+// speed horizontally, so the grain cannot shear or tip (the dynamic-versus-static check's
+// counterpart of the static problem's guided grain); vertically it is free and pressed.
+TEST(Abrasion, GuidedDriveMovesEveryGrainSiteAtExactlyTheWheelSpeed) {
+  G65Case c =
+      load("drag_guided", small_case("", "entry_ramp_spacings = 20.0\ndrive = \"guided\"\n"));
+  c.grains = 1;
+  ASSERT_EQ(c.drive, GrainDrive::guided);
+  c.checkpoint_every = 1;
+  AbrasionSim sim(c);
+  const Lattice& lat = sim.lattice();
+  const Body& g = lat.bodies[1];
+  const double V = c.speed_m_s, dt = sim.dt_s();
+  std::vector<double> x_before(g.size()), y_start(g.size());
+  for (std::size_t k = 0; k < g.size(); ++k)
+    y_start[k] = lat.y[g.first_site + k];
+  bool have_before = false;
+  std::size_t checked = 0;
+  double largest_dy = 0.0;
+  AbrasionCallbacks cb;
+  cb.checkpoint = [&] {
+    bool whole = true;
+    for (std::size_t k = 0; k < g.size(); ++k)
+      whole = whole && lat.active[g.first_site + k];
+    if (have_before && whole && sim.current_pass() == 0) {
+      for (std::size_t k = 0; k < g.size(); ++k) {
+        EXPECT_NEAR(lat.x[g.first_site + k] - x_before[k], V * dt, 1e-15) << "site " << k;
+        largest_dy = std::max(largest_dy, std::abs(lat.y[g.first_site + k] - y_start[k]));
+      }
+      ++checked;
+    }
+    have_before = whole && sim.current_pass() == 0;
+    for (std::size_t k = 0; k < g.size(); ++k)
+      x_before[k] = lat.x[g.first_site + k];
+  };
+  EXPECT_TRUE(sim.run(cb));
+  EXPECT_GT(checked, 1000u);
+  EXPECT_GT(largest_dy, 0.0); // pressed: it moves vertically
+  const std::uint64_t guided = sim.fingerprint();
+  c.drive = GrainDrive::kinematic;
+  EXPECT_NE(AbrasionSim(c).fingerprint(), guided);
+}
+
 // The friction drive is Coulomb's law between the rubber and the grain's top row, checked at
 // every step of a pass (the grain whole): a row moving with the wheel stays with it (advances by
 // exactly V dt) while the force that takes is within mu N, N the wheel's load on the grain;

@@ -3,6 +3,7 @@
 // for 1 and 2 threads.
 
 #include "msdm/case_spec.hpp"
+#include "msdm/forces.hpp"
 #include "msdm/parallel.hpp"
 #include "msdm/pressed_sand.hpp"
 
@@ -44,6 +45,15 @@ TEST_P(PressedSand, ConvergedBalancedAndMirrorSymmetric) {
   EXPECT_NEAR(s.res.reaction_N, s.c.force_N, 1e-4 * s.c.force_N);
 
   const Lattice& lat = s.prob.lattice;
+  // The forces the bodies' sites hold sum to what acts on each body from outside it: the grain
+  // pushes the block down with the whole load and straight down (the problem is mirror
+  // symmetric); the grain, loaded and pushed back, is in balance (the residual bounds both).
+  const NetForce on_block = body_net_force(lat, PressedSandProblem::kBlock);
+  EXPECT_NEAR(on_block.fy_N, -s.c.force_N, 1e-4 * s.c.force_N);
+  EXPECT_NEAR(on_block.fx_N, 0.0, 1e-9 * s.c.force_N);
+  const NetForce on_grain = body_net_force(lat, PressedSandProblem::kGrain);
+  EXPECT_NEAR(on_grain.fy_N, 0.0, 1e-4 * s.c.force_N);
+  EXPECT_NEAR(on_grain.fx_N, 0.0, 1e-9 * s.c.force_N);
   const Body& b = lat.bodies[PressedSandProblem::kBlock];
   double worst = 0.0, scale = 0.0;
   for (int j = 0; j < b.ny; ++j)

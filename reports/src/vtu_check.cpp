@@ -118,7 +118,7 @@ void compare(const std::vector<Found>& found, const std::vector<VtuArray>& decla
                                      to_string(d->where), d->type, d->components));
   }
   for (const VtuArray& a : declared)
-    if (!is_pattern(a.name) && !seen.count(a.name))
+    if (!is_pattern(a.name) && !a.optional && !seen.count(a.name))
       problems.push_back(fmt::format("{}{} data '{}': declared but not written", prefix(what),
                                      to_string(a.where), a.name));
 }

@@ -62,6 +62,16 @@ TEST(VtuSchema, AMultiblockIsCheckedBlockByBlockWithNamePatterns) {
   EXPECT_EQ(check_vtm_arrays(dir / "r.vtm", root, other),
             (std::vector<std::string>{"block 'one': point data 'f': not declared",
                                       "block 'one': point data 'g': declared but not written"}));
+  // An optional array need not be written, but is checked where it is.
+  const std::vector<VtuArray> optional = {
+      {"f", VtuData::point, 1, "float64", "-", "a field"},
+      {"g", VtuData::point, 1, "float64", "-", "some blocks only", true},
+      {"m.{metric}", VtuData::field, 1, "float64", "-", "m"}};
+  EXPECT_EQ(check_vtm_arrays(dir / "r.vtm", root, optional), std::vector<std::string>{});
+  const std::vector<VtuArray> optional_f = {
+      {"f", VtuData::point, 2, "float64", "-", "a field", true},
+      {"m.{metric}", VtuData::field, 1, "float64", "-", "m"}};
+  EXPECT_EQ(check_vtm_arrays(dir / "r.vtm", root, optional_f).size(), 1u);
   // A pattern matches only names with text in its braces' place.
   const std::vector<VtuArray> strict = {{"gate.{name}", VtuData::field, 1, "string", "-", "g"}};
   EXPECT_EQ(check_vtm_arrays(dir / "r.vtm", strict, block),

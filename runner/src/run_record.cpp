@@ -31,8 +31,7 @@ constexpr std::array kBoundaries = {SpecimenBoundary::fixed, SpecimenBoundary::a
 constexpr std::array kStencils = {Stencil::von_neumann, Stencil::moore};
 constexpr std::array kPlanes = {PlaneMode::stress, PlaneMode::strain};
 constexpr std::array kSurfaces = {SurfaceRule::uniform, SurfaceRule::node_based};
-constexpr std::array kDrives = {GrainDrive::velocity_reset, GrainDrive::kinematic,
-                                GrainDrive::friction};
+constexpr auto kDrives = kGrainDrives;
 
 template <class E> const auto& values_of() {
   if constexpr (std::is_same_v<E, Preset>)

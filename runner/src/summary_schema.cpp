@@ -60,7 +60,8 @@ std::vector<JsonKey> declare() {
       {"calibration.entry_ramp_spacings", kNumber, "spacings",
        "wheel travel over which a new grain's load rises (0: switched on at once)", S::physical},
       {"calibration.drive", kString, "",
-       "the wheel's drag on the grain's top row: `velocity_reset`, `kinematic` or `friction`",
+       "the wheel's drag on the grain: `velocity_reset`, `kinematic`, `friction` (its top row) or "
+       "`guided` (the whole grain)",
        S::physical},
       {"calibration.drag_friction", kNumberOrNull, "",
        "rubber-on-grain friction coefficient of the friction drive (null for the others)",

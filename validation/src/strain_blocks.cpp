@@ -22,8 +22,12 @@ const std::vector<reports::VtuArray>& report_vtm_root_arrays() {
        "observed orders)"},
       {"{comparison}.{constants}.{part}.{metric}", field, 1, kFloat, "-",
        "a comparison's metric as in summary.json (part: whole, window, window_no_corners, "
-       "corners, like_estimator.window...; metric: rel_l2, pearson_r, sign_agreement, "
-       "max_abs_error, min_distance_m)"},
+       "corners, like_estimator.window..., and for snapshots grain_frame.window..., "
+       "time_window.window..., against_at_rest.window..., at_rest.window...; metric: rel_l2, "
+       "pearson_r, "
+       "sign_agreement, max_abs_error, min_distance_m; snapshots' part grain_contact: "
+       "fy_instant_over_load, fy_mean_over_load, fy_min_over_load, fy_max_over_load, "
+       "fy_time_window_over_load, fx_instant_over_load, fx_mean_over_load)"},
       {"gate.{name}", field, 1, kText, "-", "a gate's status and message"},
   };
   return arrays;
@@ -38,6 +42,16 @@ const std::vector<reports::VtuArray>& strain_block_arrays() {
         {"tr_eps_fem", point, 1, kFloat, "-", "the FEM's, projected, at the same site"},
         {"difference", point, 1, kFloat, "-", "MSDM minus FEM (NaN where either is not finite)"},
         {"in_window", point, 1, kFloat, "-", "1 inside the contact window, else 0"},
+        {"tr_eps_msdm_grain_frame", point, 1, kFloat, "-",
+         "rubber-wheel snapshots only: MSDM's field averaged in the grain's frame (summary.md)",
+         true},
+        {"tr_eps_msdm_time_window", point, 1, kFloat, "-",
+         "rubber-wheel snapshots only: MSDM's field averaged over the time window (summary.md)",
+         true},
+        {"tr_eps_msdm_at_rest", point, 1, kFloat, "-",
+         "rubber-wheel snapshots only: MSDM's field of the static counterpart on the same "
+         "lattice, at rest (summary.md)",
+         true},
     };
     // The block's own metrics, whole block and window.
     static const std::string names[] = {"whole.rel_l2",          "whole.pearson_r",
@@ -55,7 +69,9 @@ const std::vector<reports::VtuArray>& strain_block_arrays() {
 
 reports::FieldBlock strain_block(const std::string& name, const SiteField& f,
                                  const std::vector<double>& fem, const FieldMetrics& whole,
-                                 const FieldMetrics& window) {
+                                 const FieldMetrics& window, const std::vector<double>& grain_frame,
+                                 const std::vector<double>& time_window,
+                                 const std::vector<double>& at_rest) {
   reports::FieldBlock b;
   b.name = name;
   b.nx = f.nx;
@@ -73,6 +89,12 @@ reports::FieldBlock strain_block(const std::string& name, const SiteField& f,
               {declared("tr_eps_fem"), fem},
               {declared("difference"), diff},
               {declared("in_window"), win}};
+  if (!grain_frame.empty())
+    b.arrays.push_back({declared("tr_eps_msdm_grain_frame"), grain_frame});
+  if (!time_window.empty())
+    b.arrays.push_back({declared("tr_eps_msdm_time_window"), time_window});
+  if (!at_rest.empty())
+    b.arrays.push_back({declared("tr_eps_msdm_at_rest"), at_rest});
   for (const auto& [where, m] : {std::pair{"whole", &whole}, std::pair{"window", &window}}) {
     const std::string p = std::string(where) + ".";
     b.numbers.push_back({declared(p + "rel_l2"), m->rel_l2});

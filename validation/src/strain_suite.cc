@@ -1,12 +1,15 @@
 #include "msdm_validation/strain_suite.hpp"
 
 #include "msdm/abrasion.hpp"
+#include "msdm/forces.hpp"
 #include "msdm/input_error.hpp"
 #include "msdm/pressed_sand.hpp"
 #include "msdm/strain.hpp"
 #include "msdm/toml_reader.hpp"
 #include "msdm_fem/case_setup.hpp"
+#include "msdm_validation/grain_frame.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -310,6 +313,24 @@ void solve_and_compare(Comparison& c, const fem::ProblemSetup& setup, Progress p
   c.window = compare_fields(c.msdm.tr_eps, c.fem, c.msdm.at, c.msdm.window);
   c.window_no_corners = compare_fields(c.msdm.tr_eps, c.fem, c.msdm.at, c.msdm.window_no_corners);
   c.corners = compare_fields(c.msdm.tr_eps, c.fem, c.msdm.at, c.msdm.corners);
+  if (!c.msdm_grain_frame.empty()) {
+    c.grain_frame_window = compare_fields(c.msdm_grain_frame, c.fem, c.msdm.at, c.msdm.window);
+    c.grain_frame_window_no_corners =
+        compare_fields(c.msdm_grain_frame, c.fem, c.msdm.at, c.msdm.window_no_corners);
+  }
+  if (!c.msdm_time_window.empty()) {
+    c.time_window_window = compare_fields(c.msdm_time_window, c.fem, c.msdm.at, c.msdm.window);
+    c.time_window_window_no_corners =
+        compare_fields(c.msdm_time_window, c.fem, c.msdm.at, c.msdm.window_no_corners);
+  }
+  if (!c.msdm_at_rest.empty()) {
+    c.at_rest_window = compare_fields(c.msdm.tr_eps, c.msdm_at_rest, c.msdm.at, c.msdm.window);
+    c.at_rest_window_no_corners =
+        compare_fields(c.msdm.tr_eps, c.msdm_at_rest, c.msdm.at, c.msdm.window_no_corners);
+    c.at_rest_fem_window = compare_fields(c.msdm_at_rest, c.fem, c.msdm.at, c.msdm.window);
+    c.at_rest_fem_window_no_corners =
+        compare_fields(c.msdm_at_rest, c.fem, c.msdm.at, c.msdm.window_no_corners);
+  }
   if (c.msdm.lattice) { // a static solve: its lattice is at rest, the estimator applies
     c.fem_lattice_estimator =
         lattice_estimator(*c.msdm.lattice, prob.displacement_at(to_points(c.msdm.at)));
@@ -353,6 +374,7 @@ Comparison run_dynamic_snapshot(const std::string& name, const std::string& g65_
 
   // The static counterpart: the same specimen and grain, the wheel's load at the centre.
   pc.force_N = sim.grain_load_N(0.0);
+  c.grain_load_N = pc.force_N;
   pc.fem.constants = constants;
   const fem::ProblemSetup setup = fem::setup_from_case(pc);
 
@@ -363,6 +385,34 @@ Comparison run_dynamic_snapshot(const std::string& name, const std::string& g65_
   AbrasionCallbacks cb;
   cb.stop = &stop;
   const Body& grain = sim.lattice().bodies[1];
+  const Body& b = sim.lattice().bodies[AbrasionSim::kSpecimen];
+  const double l0 = g.lattice.l0_m;
+  // Samples for the grain-frame average: the specimen's field each time the grain's centre
+  // first reaches k spacings past the contact centre, k = -K..K, accumulated at the site k
+  // columns back (where the grain-relative point was at k = 0). The instant comparison is k = 0.
+  const int K = kGrainFrameHalfSamples;
+  int next_k = -K;
+  GrainFrameAverage frame(b.nx, b.ny);
+  std::vector<double> instant;
+  auto sample = [&](int k) {
+    const SiteStrain st = site_volumetric_strain(sim.lattice());
+    const std::vector<double> block(st.tr_eps.begin() + std::ptrdiff_t(b.first_site),
+                                    st.tr_eps.begin() + std::ptrdiff_t(b.first_site + b.size()));
+    frame.add(block, k);
+    if (k == 0)
+      instant = block;
+    // What the grain does to the specimen at this sample: its contact force (body_net_force).
+    const NetForce on_specimen = body_net_force(sim.lattice(), AbrasionSim::kSpecimen);
+    c.grain_contact_fx_N.push_back(on_specimen.fx_N);
+    c.grain_contact_fy_N.push_back(-on_specimen.fy_N);
+    c.wheel_on_grain_N.push_back(sim.wheel_force_N());
+  };
+  // The time average: every step while the grain's centre is within a window of travel centred
+  // on the contact centre (kTimeWindowSpacings long), the field and the contact force.
+  std::vector<double> window_sum(b.size(), 0.0);
+  std::size_t window_steps = 0;
+  double window_fy = 0.0;
+  const double half_window = 0.5 * kTimeWindowSpacings * l0;
   cb.checkpoint = [&] {
     double xc = 0;
     std::size_t n = 0;
@@ -371,27 +421,54 @@ Comparison run_dynamic_snapshot(const std::string& name, const std::string& g65_
         xc += sim.lattice().x[s];
         ++n;
       }
-    if (n > 0 && xc / double(n) >= 0.0)
+    if (n == 0)
+      return;
+    if (std::abs(xc / double(n)) <= half_window) {
+      const SiteStrain st = site_volumetric_strain(sim.lattice());
+      for (std::size_t k = 0; k < b.size(); ++k)
+        window_sum[k] += st.tr_eps[b.first_site + k];
+      window_fy -= body_net_force(sim.lattice(), AbrasionSim::kSpecimen).fy_N;
+      ++window_steps;
+    }
+    while (next_k <= K && xc / double(n) >= double(next_k) * l0)
+      sample(next_k++);
+    if (next_k > K)
       stop = true;
   };
   if (sim.run(cb))
-    throw std::runtime_error("the grain of " + g65_case_file + " never reached the centre");
-  const Lattice& lat = sim.lattice();
-  const SiteStrain strain = site_volumetric_strain(lat);
-  const Body& b = lat.bodies[AbrasionSim::kSpecimen];
+    throw std::runtime_error("the grain of " + g65_case_file + " never reached " +
+                             std::to_string(K) + " spacings past the centre");
   SiteField f;
   f.nx = b.nx;
   f.ny = b.ny;
   // The static counterpart's block has its bottom at y = 0 (with an absorbing layer the
   // lattice's is at -L l0; fem::static_counterpart).
-  const double y_shift = -b.j0 * g.lattice.l0_m;
-  for (std::size_t s = b.first_site; s < b.first_site + b.size(); ++s) {
+  const Lattice& lat = sim.lattice();
+  const double y_shift = -b.j0 * l0;
+  for (std::size_t s = b.first_site; s < b.first_site + b.size(); ++s)
     f.at.push_back({lat.X[s], lat.Y[s] + y_shift});
-    f.tr_eps.push_back(strain.tr_eps[s]);
-  }
+  f.tr_eps = instant;
+  c.msdm_grain_frame = frame.mean();
+  c.grain_frame_samples = frame.samples();
+  if (window_steps == 0)
+    throw std::runtime_error("the snapshot of " + g65_case_file +
+                             " took no step inside its time window");
+  for (double v : window_sum)
+    c.msdm_time_window.push_back(v / double(window_steps));
+  c.time_window_steps = window_steps;
+  c.time_window_contact_fy_N = window_fy / double(window_steps);
   mark_window(f, {g.grain_n, g.grain_n - 1, 4 * g.refine});
   c.msdm = f;
   c.msdm_seconds = seconds_since(t0);
+
+  if (progress)
+    progress(fmt::format("{} ({}): msdm at rest", name, role(constants)));
+  std::size_t its = 0;
+  double secs = 0;
+  const SiteField rest = run_msdm(pc, window_of(pc), its, secs);
+  if (rest.tr_eps.size() != c.msdm.tr_eps.size())
+    throw std::logic_error("the snapshot's static counterpart has another block than its lattice");
+  c.msdm_at_rest = rest.tr_eps;
 
   solve_and_compare(c, setup, progress);
   return c;
@@ -489,6 +566,39 @@ void add_metrics(std::map<std::string, double>& out, const Comparison& c) {
   if (!c.fem_lattice_estimator.empty()) {
     parts.push_back({"like_estimator.window", &c.like_window});
     parts.push_back({"like_estimator.window_no_corners", &c.like_window_no_corners});
+  }
+  if (!c.msdm_grain_frame.empty()) {
+    parts.push_back({"grain_frame.window", &c.grain_frame_window});
+    parts.push_back({"grain_frame.window_no_corners", &c.grain_frame_window_no_corners});
+  }
+  if (!c.msdm_time_window.empty()) {
+    parts.push_back({"time_window.window", &c.time_window_window});
+    parts.push_back({"time_window.window_no_corners", &c.time_window_window_no_corners});
+    out[p + "grain_contact.fy_time_window_over_load"] = c.time_window_contact_fy_N / c.grain_load_N;
+  }
+  if (!c.grain_contact_fy_N.empty()) {
+    // The grain's contact force at the samples over its static counterpart's load.
+    const auto& fy = c.grain_contact_fy_N;
+    const auto& fx = c.grain_contact_fx_N;
+    const double F = c.grain_load_N;
+    double sum_y = 0, sum_x = 0;
+    for (std::size_t k = 0; k < fy.size(); ++k) {
+      sum_y += fy[k];
+      sum_x += fx[k];
+    }
+    const std::string q = p + "grain_contact.";
+    out[q + "fy_instant_over_load"] = fy[fy.size() / 2] / F;
+    out[q + "fy_mean_over_load"] = sum_y / double(fy.size()) / F;
+    out[q + "fy_min_over_load"] = *std::min_element(fy.begin(), fy.end()) / F;
+    out[q + "fy_max_over_load"] = *std::max_element(fy.begin(), fy.end()) / F;
+    out[q + "fx_instant_over_load"] = fx[fx.size() / 2] / F;
+    out[q + "fx_mean_over_load"] = sum_x / double(fx.size()) / F;
+  }
+  if (!c.msdm_at_rest.empty()) {
+    parts.push_back({"against_at_rest.window", &c.at_rest_window});
+    parts.push_back({"against_at_rest.window_no_corners", &c.at_rest_window_no_corners});
+    parts.push_back({"at_rest.window", &c.at_rest_fem_window});
+    parts.push_back({"at_rest.window_no_corners", &c.at_rest_fem_window_no_corners});
   }
   for (const auto& [where, m] : parts) {
     const std::string q = p + where + ".";

@@ -3,6 +3,7 @@
 #include "msdm/input_error.hpp"
 #include "msdm_validation/field_metrics.hpp"
 #include "msdm_validation/gates.hpp"
+#include "msdm_validation/grain_frame.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -37,6 +38,34 @@ TEST(FieldMetrics, MirrorTwinMinimaPickTheSameSide) {
   EXPECT_DOUBLE_EQ(m.min_a_at.x, 1.0);
   EXPECT_DOUBLE_EQ(m.min_b_at.x, 1.0);
   EXPECT_DOUBLE_EQ(m.min_distance_m, 0.0);
+}
+
+// A field that moves with the load comes back unchanged wherever every sample reaches; a part
+// that alternates in sign from sample to sample (ringing not locked to the load) averages to
+// its mean over the samples.
+TEST(GrainFrameAverage, KeepsWhatMovesWithTheLoadAndAveragesTheRest) {
+  const int nx = 21, ny = 4, K = 3;
+  auto moving = [&](int i, int j) { return std::exp(-0.1 * (i - 10) * (i - 10)) / (1.0 + j); };
+  GrainFrameAverage locked(nx, ny), ringing(nx, ny);
+  for (int k = -K; k <= K; ++k) {
+    std::vector<double> f(std::size_t(nx * ny)), g(f.size());
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        f[std::size_t(j * nx + i)] = moving(i - k, j); // the load k columns along
+        g[std::size_t(j * nx + i)] = moving(i - k, j) + (k % 2 == 0 ? 1.0 : -1.0);
+      }
+    locked.add(f, k);
+    ringing.add(g, k);
+  }
+  EXPECT_EQ(locked.samples(), 2 * K + 1);
+  const std::vector<double> a = locked.mean(), b = ringing.mean();
+  for (int j = 0; j < ny; ++j)
+    for (int i = K; i < nx - K; ++i) { // every sample reaches these
+      EXPECT_NEAR(a[std::size_t(j * nx + i)], moving(i, j), 1e-15);
+      // Three samples of +1 (k even) and four of -1: the ringing's mean, -1/7.
+      EXPECT_NEAR(b[std::size_t(j * nx + i)], moving(i, j) - 1.0 / 7.0, 1e-14);
+    }
+  EXPECT_THROW(locked.add(std::vector<double>(3), 0), std::logic_error);
 }
 
 TEST(Convergence, ObservedOrderAndGciOfASyntheticSequence) {

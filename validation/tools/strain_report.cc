@@ -148,8 +148,9 @@ int write_strain_report(const StrainReport& rep, const fs::path& out, const std:
   // VTK multiblock: one block per comparison (and per convergence level).
   std::vector<reports::FieldBlock> blocks;
   for (const Comparison& c : rep.comparisons)
-    blocks.push_back(
-        strain_block(c.name + "_" + role(c.constants), c.msdm, c.fem, c.whole, c.window));
+    blocks.push_back(strain_block(c.name + "_" + role(c.constants), c.msdm, c.fem, c.whole,
+                                  c.window, c.msdm_grain_frame, c.msdm_time_window,
+                                  c.msdm_at_rest));
   for (const ConvergenceStudy& s : rep.convergence)
     for (std::size_t k = 0; k < s.refine.size(); ++k)
       blocks.push_back(strain_block(fmt::format("convergence_{}_r{}", s.name, s.refine[k]),
@@ -274,6 +275,23 @@ int write_strain_report(const StrainReport& rep, const fs::path& out, const std:
       parts.push_back({"window, like with like", &c.like_window});
       parts.push_back({"window without corners, like with like", &c.like_window_no_corners});
     }
+    if (!c.msdm_grain_frame.empty()) {
+      parts.push_back({"window, grain-frame average", &c.grain_frame_window});
+      parts.push_back(
+          {"window without corners, grain-frame average", &c.grain_frame_window_no_corners});
+    }
+    if (!c.msdm_time_window.empty()) {
+      parts.push_back({"window, time average", &c.time_window_window});
+      parts.push_back({"window without corners, time average", &c.time_window_window_no_corners});
+    }
+    if (!c.msdm_at_rest.empty()) {
+      parts.push_back({"window, against the lattice at rest (not the FEM)", &c.at_rest_window});
+      parts.push_back({"window without corners, against the lattice at rest (not the FEM)",
+                       &c.at_rest_window_no_corners});
+      parts.push_back({"window, the lattice at rest against the FEM", &c.at_rest_fem_window});
+      parts.push_back({"window without corners, the lattice at rest against the FEM",
+                       &c.at_rest_fem_window_no_corners});
+    }
     for (const auto& [where, m] : parts)
       md += fmt::format("| {} | {} | {} | {:.2f} % | {:.4f} | {:.1f} % | {:.3g} ({:.0f}, {:.0f}) | "
                         "{:.1f} |\n",
@@ -285,6 +303,52 @@ int write_strain_report(const StrainReport& rep, const fs::path& out, const std:
         "singular. Like with like: MSDM's own site estimator applied to the FEM's displacements "
         "at the sites, against MSDM (the same-node comparison without the estimator mismatch "
         "at the surface).\n";
+  for (const Comparison& c : rep.comparisons)
+    if (!c.msdm_grain_frame.empty()) {
+      md += fmt::format(
+          "Grain-frame average: the specimen's field sampled each time the grain's centre "
+          "reaches a site column, {} samples from {} spacings before the contact centre to {} "
+          "after, each shifted back by the columns the grain has moved, averaged; a field moving "
+          "with the grain is unchanged by it, ringing not locked to the grain averages down "
+          "(docs/validation.md). The other rows are the instant the grain's centre reaches the "
+          "contact centre.\n",
+          c.grain_frame_samples, (c.grain_frame_samples - 1) / 2, (c.grain_frame_samples - 1) / 2);
+      md += fmt::format(
+          "Time average: the snapshot's field averaged over every step while the grain's centre "
+          "is within {:g} of a spacing of the contact centre (the grain's ringing on its contact "
+          "springs, about a megahertz, averaged out; docs/g65.md).\n",
+          kTimeWindowSpacings / 2);
+      md += "The lattice at rest: the snapshot's static counterpart (the same grain pressed with "
+            "the same load at the contact centre) relaxed on the snapshot's own lattice; the "
+            "snapshot against it is what the dynamics add, it against the FEM is the lattice's "
+            "static error, which the snapshot's comparison with the FEM also holds.\n";
+      md += "The grain's contact force: what the grain does to the specimen at each sample, the "
+            "sum of the forces the specimen's sites hold (their bonds' cancel), against the "
+            "load its static counterpart's grain is pressed with.\n";
+      for (const Comparison& d : rep.comparisons) {
+        if (d.grain_contact_fy_N.empty() || d.constants != c.constants)
+          continue;
+        const auto& fy = d.grain_contact_fy_N;
+        const auto& fx = d.grain_contact_fx_N;
+        double my = 0, mx = 0;
+        for (std::size_t k = 0; k < fy.size(); ++k) {
+          my += fy[k] / double(fy.size());
+          mx += fx[k] / double(fx.size());
+        }
+        md += fmt::format("- {}: down {:.3f} N at the instant, {:.3f}-{:.3f} N over the samples "
+                          "(mean {:.3f}), against {:.3f} N at rest; along the pass {:+.3f} N at "
+                          "the instant (mean {:+.3f}); the wheel's load on the grain {:.3f} N "
+                          "at the instant, {:.3f}-{:.3f} N over the samples; the contact force's "
+                          "time average {:.3f} N over {} steps\n",
+                          d.name, fy[fy.size() / 2], *std::min_element(fy.begin(), fy.end()),
+                          *std::max_element(fy.begin(), fy.end()), my, d.grain_load_N,
+                          fx[fx.size() / 2], mx, d.wheel_on_grain_N[fy.size() / 2],
+                          *std::min_element(d.wheel_on_grain_N.begin(), d.wheel_on_grain_N.end()),
+                          *std::max_element(d.wheel_on_grain_N.begin(), d.wheel_on_grain_N.end()),
+                          d.time_window_contact_fy_N, d.time_window_steps);
+      }
+      break;
+    }
   for (const std::string& n : rep.notes)
     md += "\n- " + n;
   for (const ConvergenceStudy& s : rep.convergence) {

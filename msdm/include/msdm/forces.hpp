@@ -121,6 +121,16 @@ private:
   std::vector<std::uint32_t> touching_; // contacts per listed site, per evaluation
 };
 
+// The sum of the forces on a body's sites as the last evaluation left them (N). Each bond within
+// the body adds equal and opposite forces to its two ends, and bodies are bonded only within
+// themselves (lattice.hpp), so the sum is what the other bodies' contact and the external loads
+// do to the body. Fixed sites count with the force they keep, which leaves the supports'
+// reactions out: for a supported body at rest the sum is minus the supports' total reaction.
+struct NetForce {
+  double fx_N = 0.0, fy_N = 0.0;
+};
+NetForce body_net_force(const Lattice& lat, std::size_t body);
+
 // Elastic energy stored in live bonds, 1/2 k_e (l - l_r)^2 each (J).
 // Over sites [first, first + count) (bonds by their owner), or over the whole lattice.
 double bond_energy(const Lattice& lat, std::size_t first, std::size_t count);

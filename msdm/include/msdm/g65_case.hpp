@@ -13,6 +13,7 @@
 #include "msdm/material.hpp"
 #include "msdm/thesis_code.hpp"
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -35,8 +36,15 @@ enum class GrainDrive : std::uint8_t {
                   // that takes is at most drag_friction x the wheel's load on the grain, and
                   // slides on it with that force beyond (Coulomb stick-slip; the physical
                   // preset's default, read_physical)
+  guided,         // every site of the grain moves at exactly the wheel speed horizontally: the
+                  // grain can neither shear nor tip, only be pressed. Not a model of the rubber:
+                  // the moving counterpart of the static problem's guided grain, for the
+                  // dynamic-versus-static check of the specimen (docs/g65.md)
 };
 const char* to_string(GrainDrive d);
+// Every drive, in the order the reader lists them.
+inline constexpr std::array kGrainDrives = {GrainDrive::velocity_reset, GrainDrive::kinematic,
+                                            GrainDrive::friction, GrainDrive::guided};
 
 enum class DepthLimit : std::uint8_t {
   surface,     // load only while the grain's top row is above the original surface (default): the

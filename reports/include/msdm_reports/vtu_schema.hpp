@@ -20,6 +20,9 @@ struct VtuArray {
   VtuData where;
   int components;
   std::string_view type, unit, meaning;
+  // Written only by some blocks or files (the meaning says which); the check then does not
+  // ask for it, but still checks its kind and size where it is written.
+  bool optional = false;
 };
 
 // lattice.vtu (pressed sand) and final.vtu (rubber wheel): one layout.

@@ -14,7 +14,10 @@ namespace msdm::validation {
 
 reports::FieldBlock strain_block(const std::string& name, const SiteField& msdm_field,
                                  const std::vector<double>& fem, const FieldMetrics& whole,
-                                 const FieldMetrics& window);
+                                 const FieldMetrics& window,
+                                 const std::vector<double>& grain_frame = {},
+                                 const std::vector<double>& time_window = {},
+                                 const std::vector<double>& at_rest = {});
 
 // report.vtm's arrays, declared once (`msdm-validate schema report.vtm [--check WRITTEN]`): the
 // root's field data (the metrics and gates, named after the comparisons: patterns) and each

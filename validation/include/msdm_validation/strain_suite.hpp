@@ -43,6 +43,37 @@ struct Comparison {
   // against MSDM (the estimator mismatch at the surface removed).
   std::vector<double> fem_lattice_estimator;
   FieldMetrics like_window, like_window_no_corners;
+  // A rubber-wheel snapshot's field averaged in the grain's frame (run_dynamic_snapshot): the
+  // specimen's tr(eps) sampled each time the grain's centre crosses a site column within
+  // kGrainFrameHalfSamples spacings of the contact centre, each sample shifted by the columns
+  // the grain has moved, then averaged (at a site only over the samples that reach it). A field
+  // that moves with the grain is unchanged by it; the specimen's ringing, not locked to the
+  // grain, averages down. Empty for a static comparison.
+  std::vector<double> msdm_grain_frame;
+  int grain_frame_samples = 0;
+  // At each of those samples, k = -K..K: the force the grain presses the specimen with
+  // (downwards positive, and forwards along the pass), from the specimen's sites' forces
+  // (msdm::body_net_force); the static counterpart's grain presses with exactly grain_load_N.
+  std::vector<double> grain_contact_fx_N, grain_contact_fy_N;
+  std::vector<double> wheel_on_grain_N; // the wheel's load on the grain in that step
+  // The snapshot's field averaged over every step of a short window of travel centred on the
+  // contact centre (kTimeWindowSpacings): the grain rings on its contact springs at about a
+  // megahertz (docs/g65.md), far faster than it crosses a spacing, and an instant catches any
+  // phase of it; the window averages it out and moves the grain by a fraction of a spacing.
+  std::vector<double> msdm_time_window;
+  std::size_t time_window_steps = 0;
+  double time_window_contact_fy_N = 0.0; // the contact force's average over the window
+  FieldMetrics time_window_window, time_window_window_no_corners;
+
+  double grain_load_N = 0.0;
+  FieldMetrics grain_frame_window, grain_frame_window_no_corners;
+  // A snapshot's static counterpart solved on the lattice itself (relaxed at rest): the
+  // dynamic field against it is what the dynamics add (mass scaling, speed, drive, ringing),
+  // and it against the FEM is the lattice's own static error, which the snapshot's comparison
+  // with the FEM also contains. Empty for a static comparison.
+  std::vector<double> msdm_at_rest;
+  FieldMetrics at_rest_window, at_rest_window_no_corners;         // dynamic against at rest
+  FieldMetrics at_rest_fem_window, at_rest_fem_window_no_corners; // at rest against the FEM
   std::size_t msdm_iterations = 0;
   double msdm_seconds = 0, fem_seconds = 0;
   std::size_t fem_dofs = 0;
@@ -109,6 +140,14 @@ ConvergenceStudy run_convergence(const ConvergenceSpec& spec, Progress progress)
 // the wheel's load at the centre. Shows what mass scaling, speed and the drive do to the field.
 Comparison run_dynamic_snapshot(const std::string& name, const std::string& g65_case_file,
                                 FemConstants constants, Progress progress);
+// Samples each side of the contact centre in the grain-frame average: 2 K + 1 samples over 2 K
+// spacings of travel (at 2.39 m/s and 100 um about 250 us, several periods of the specimen's
+// lowest modes at mass scale 250).
+inline constexpr int kGrainFrameHalfSamples = 3;
+// The time window's length in spacings of travel: at 2.39 m/s and 100 um a quarter spacing is
+// 10.5 us, about 14 periods of the grain's contact ringing (0.72-0.78 us on the D2 snapshot),
+// while the grain moves at most an eighth of a spacing from the centre.
+inline constexpr double kTimeWindowSpacings = 0.25;
 
 // The contact window: |x| <= 1.5 w and within 1.5 w of the top, w the grain's width.
 // The contact window of a block of nx x ny sites (row-major), exactly by site indices: within
