@@ -231,6 +231,8 @@ double AbrasionSim::apply_drag() {
       }
     return 0.0;
   }
+  if (c_.drive == GrainDrive::friction_row)
+    return apply_row_friction();
   // Friction: a row moving with the wheel (every site exactly at V) stays held while the force
   // that takes, -R, is within the friction limit; otherwise it slides, the rubber pulling it
   // towards the wheel's speed with the sliding force mu N, shared among its sites.
@@ -251,15 +253,73 @@ double AbrasionSim::apply_drag() {
   return towards;
 }
 
-void AbrasionSim::end_slip(double towards) {
-  // A sliding row that has reached the wheel's speed during the step moves with it again.
-  double v = 0.0;
+double AbrasionSim::apply_row_friction() {
+  // The rubber grips the row as a whole: its mass-weighted velocity and force, and the share of
+  // a force that gives every site the same acceleration (m_i / M), so a grip changes the row's
+  // motion as a whole and leaves the sites' motion relative to one another to the grain.
+  const double V = c_.speed_m_s;
+  double M = 0.0, P = 0.0, R = 0.0;
+  for (std::size_t s : driven_) {
+    M += lat_.mass[s];
+    P += lat_.mass[s] * lat_.vx[s];
+    R += lat_.fx[s];
+  }
+  const double v = P / M;
+  // Held rows move at V to rounding; a slip changes a row's speed by far more in one step.
+  const bool with_wheel = std::abs(v - V) <= 1e-9 * V;
+  const double limit = c_.drag_friction * wheel_force_N();
+  if (with_wheel && std::abs(R) <= limit) {
+    for (std::size_t s : driven_) {
+      lat_.vx[s] += V - v;
+      lat_.fx[s] -= R * lat_.mass[s] / M;
+    }
+    return 0.0;
+  }
+  const double towards = with_wheel ? (R < 0.0 ? 1.0 : -1.0) : (v < V ? 1.0 : -1.0);
   for (std::size_t s : driven_)
-    v += lat_.vx[s];
-  v /= double(driven_.size());
+    lat_.fx[s] += towards * limit * lat_.mass[s] / M;
+  return towards;
+}
+
+void AbrasionSim::watch_grain(bool some_bond_broke) {
+  const Body& g = lat_.bodies[grain_body()];
+  if (some_bond_broke && std::isnan(current_.sand_first_break_spacings)) {
+    bool broke = false;
+    for (std::size_t s = g.first_site; s < g.first_site + g.size() && !broke; ++s)
+      for (int slot = 0; slot < lat_.nown(); ++slot)
+        broke = broke || (lat_.bond_flags[lat_.bond(s, slot)] & kBondBroken) != 0;
+    if (broke)
+      current_.sand_first_break_spacings =
+          double(step_in_pass_ + 1) * dt_ * c_.speed_m_s / c_.lattice.l0_m;
+  }
+  // The rows start above one another (same reference x, the same jitter), so the lean is the
+  // difference of their mean positions.
+  double top = 0.0, bottom = 0.0;
+  for (int i = 0; i < g.nx; ++i) {
+    const std::size_t t = g.site(i, g.ny - 1), b = g.site(i, 0);
+    if (!lat_.active[t] || !lat_.active[b])
+      return;
+    top += lat_.x[t];
+    bottom += lat_.x[b];
+  }
+  const double lean = std::abs(top - bottom) / double(g.nx) / c_.lattice.l0_m;
+  current_.grain_max_lean_spacings = std::max(current_.grain_max_lean_spacings, lean);
+}
+
+void AbrasionSim::end_slip(double towards) {
+  // A sliding row that has reached the wheel's speed during the step moves with it again (the
+  // row drag: its centre of mass does, its sites keep their relative motion).
+  const bool row = c_.drive == GrainDrive::friction_row;
+  double v = 0.0, M = 0.0;
+  for (std::size_t s : driven_) {
+    const double m = row ? lat_.mass[s] : 1.0;
+    v += m * lat_.vx[s];
+    M += m;
+  }
+  v /= M;
   if ((towards > 0.0 && v >= c_.speed_m_s) || (towards < 0.0 && v <= c_.speed_m_s))
     for (std::size_t s : driven_)
-      lat_.vx[s] = c_.speed_m_s;
+      lat_.vx[s] = row ? lat_.vx[s] + (c_.speed_m_s - v) : c_.speed_m_s;
 }
 
 void AbrasionSim::start_pass() {
@@ -393,6 +453,7 @@ bool AbrasionSim::run(const AbrasionCallbacks& cb) {
         end_slip(slip);
       current_.broken_bonds += st.newly_broken;
       current_.max_contacts = std::max(current_.max_contacts, st.contacts);
+      watch_grain(st.newly_broken > 0);
       ++step_in_pass_;
       ++total_steps_;
       if (step_in_pass_ % std::size_t(c_.wear_interval_steps) == 0) {
@@ -508,7 +569,8 @@ private:
   std::size_t pos_, end_;
 };
 
-constexpr char kMagic[8] = {'M', 'S', 'D', 'M', 'C', 'K', 'P', '1'};
+// Format 2 (2026-12-24): a pass's record holds the grain's first break and lean.
+constexpr char kMagic[8] = {'M', 'S', 'D', 'M', 'C', 'K', 'P', '2'};
 
 } // namespace
 
@@ -544,6 +606,10 @@ void AbrasionSim::restore_checkpoint(const std::string& bytes, const std::string
     throw InputError({source, 0}, "--resume", "\"" + source + "\"", why);
   };
   const std::size_t head = sizeof kMagic + sizeof(std::uint64_t);
+  if (bytes.size() >= 8 && std::memcmp(bytes.data(), kMagic, 7) == 0 && bytes[7] != kMagic[7])
+    refuse(fmt::format("an msdm checkpoint of format {}, this msdm reads format {} (its pass "
+                       "records changed); delete it to start the run afresh",
+                       bytes[7], kMagic[7]));
   if (bytes.size() < head + sizeof(std::uint64_t) || std::memcmp(bytes.data(), kMagic, 8) != 0)
     refuse("not an msdm checkpoint (bad header); delete it to start the run afresh");
   std::uint64_t fp = 0, sum = 0;

@@ -208,10 +208,12 @@ void read_physical(const TomlReader& root, G65Case& c, std::string& material) {
   for (GrainDrive d : kGrainDrives)
     if (drive == to_string(d))
       c.drive = d;
-  if (w.has("friction") && c.drive != GrainDrive::friction)
+  const bool frictional = c.drive == GrainDrive::friction || c.drive == GrainDrive::friction_row;
+  if (w.has("friction") && !frictional)
     w.fail("friction", w.shown("friction"),
-           "applies to drive = \"friction\" only; this case's drive is \"" + drive + "\"");
-  if (c.drive == GrainDrive::friction) // read (and dumped) with its drag only
+           "applies to drive = \"friction\" or \"friction_row\" only; this case's drive is \"" +
+               drive + "\"");
+  if (frictional) // read (and dumped) with its drag only
     c.drag_friction = w.number("friction", c.drag_friction,
                                Range::closed(0.0, 10.0, "rubber-on-grain friction coefficient"));
 }
@@ -423,6 +425,8 @@ const char* to_string(GrainDrive d) {
     return "kinematic";
   case GrainDrive::friction:
     return "friction";
+  case GrainDrive::friction_row:
+    return "friction_row";
   case GrainDrive::guided:
     return "guided";
   case GrainDrive::velocity_reset:
@@ -498,7 +502,9 @@ std::string canonical_case_text(const G65Case& c) {
                                   : std::string(),
       c.drive == GrainDrive::velocity_reset ? std::string()
       : c.drive == GrainDrive::friction     ? fmt::format("|drive=friction,{:a}", c.drag_friction)
-                                            : fmt::format("|drive={}", to_string(c.drive)));
+      : c.drive == GrainDrive::friction_row
+          ? fmt::format("|drive=friction_row,{:a}", c.drag_friction)
+          : fmt::format("|drive={}", to_string(c.drive)));
 }
 
 std::uint64_t microstructure_seed(const G65Case& c) {

@@ -91,6 +91,6 @@ expect_refused(unknown_drive "${bad_drive}" "key 'wheel.drive' = \"rolling\": mu
 # A friction coefficient belongs to the friction drag (the physical default) only, and is not
 # negative.
 string(REPLACE "[wheel]" "[wheel]\ndrive = \"kinematic\"\nfriction = 0.5" stray_friction "${g65}")
-expect_refused(friction_without_its_drive "${stray_friction}" "key 'wheel.friction' = 0.5: applies to drive = \"friction\" only; this case's drive is \"kinematic\"")
+expect_refused(friction_without_its_drive "${stray_friction}" "key 'wheel.friction' = 0.5: applies to drive = \"friction\" or \"friction_row\" only; this case's drive is \"kinematic\"")
 string(REPLACE "[wheel]" "[wheel]\ndrive = \"friction\"\nfriction = -0.5" bad_friction "${g65}")
 expect_refused(negative_friction "${bad_friction}" "key 'wheel.friction' = -0.5: must be in [0, 10]")

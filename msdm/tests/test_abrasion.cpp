@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fmt/format.h>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <limits>
@@ -400,6 +401,17 @@ TEST(Abrasion, GrainLoadedAtOnceIsCrushedLoadedSmoothlySurvives) {
               step.totals().mean_sand_damage_pct, ramp.totals().mean_sand_damage_pct);
   EXPECT_GT(step.totals().mean_sand_damage_pct, 50.0);
   EXPECT_EQ(ramp.totals().mean_sand_damage_pct, 0.0);
+  // The pass record says when the grain first broke: early in the pass loaded at once, never
+  // under the ramp. (Whole is not upright: under this drag the ramped grain turns over, a lean
+  // of two spacings, docs/g65.md.)
+  const PassResult& crushed = step.passes().front();
+  const PassResult& whole = ramp.passes().front();
+  std::printf("first break after %.3g spacings, largest lean %.3g / %.3g spacings\n",
+              crushed.sand_first_break_spacings, crushed.grain_max_lean_spacings,
+              whole.grain_max_lean_spacings);
+  EXPECT_GT(crushed.sand_first_break_spacings, 0.0);
+  EXPECT_LT(crushed.sand_first_break_spacings, 5.0);
+  EXPECT_TRUE(std::isnan(whole.sand_first_break_spacings));
 }
 
 // The wheel's drag on the grain's top row (docs/g65.md, "The drag"). velocity_reset: each step
@@ -461,6 +473,103 @@ TEST(Abrasion, KinematicDragMovesTheTopRowAtExactlyTheWheelSpeed) {
   EXPECT_NE(canonical_case_text(c).find("drive=kinematic"), std::string::npos);
 }
 
+// A grain's top row and its state after the previous step, for the drag tests' step-by-step
+// checks.
+struct TopRow {
+  std::vector<std::size_t> sites;
+  std::vector<double> x0, vx0, fx0;
+  explicit TopRow(const Body& g) {
+    for (int i = 0; i < g.nx; ++i)
+      sites.push_back(g.site(i, g.ny - 1));
+    x0.resize(sites.size());
+    vx0.resize(sites.size());
+    fx0.resize(sites.size());
+  }
+  bool whole(const Lattice& lat) const {
+    for (std::size_t s : sites)
+      if (!lat.active[s])
+        return false;
+    return true;
+  }
+  void remember(const Lattice& lat) {
+    for (std::size_t k = 0; k < sites.size(); ++k) {
+      x0[k] = lat.x[sites[k]];
+      vx0[k] = lat.vx[sites[k]];
+      fx0[k] = lat.fx[sites[k]];
+    }
+  }
+};
+
+// One grain under the given frictional drag, its load ramped in over 20 spacings, watched at
+// every step.
+G65Case friction_case(const std::string& name, const char* drive, double mu) {
+  G65Case c = load(name, small_case("", fmt::format("entry_ramp_spacings = 20.0\ndrive = \"{}\"\n"
+                                                    "friction = {}\n",
+                                                    drive, mu)));
+  c.grains = 1;
+  c.checkpoint_every = 1;
+  EXPECT_EQ(to_string(c.drive), std::string(drive));
+  EXPECT_EQ(c.drag_friction, mu);
+  return c;
+}
+
+// The row friction drive grips the top row as a whole: while held, the row's centre of mass
+// advances by exactly V dt (the grip's force is shared in proportion to the sites' masses, so
+// it changes no site's motion relative to another), and its sites do move relative to one
+// another, which 'friction' (every site at V) does not allow.
+TEST(Abrasion, RowFrictionDriveHoldsTheRowsCentreOfMassAndLetsItsSitesMove) {
+  const double mu = 0.5;
+  G65Case c = friction_case("drag_friction_row", "friction_row", mu);
+  AbrasionSim sim(c);
+  const Lattice& lat = sim.lattice();
+  const Body& g = lat.bodies[1];
+  const double V = c.speed_m_s, dt = sim.dt_s();
+  TopRow top(g);
+  const std::vector<std::size_t>& row = top.sites;
+  const std::vector<double>&x0 = top.x0, &vx0 = top.vx0, &fx0 = top.fx0;
+  double M = 0.0;
+  for (std::size_t r : row)
+    M += lat.mass[r];
+  bool have_before = false;
+  std::size_t held = 0, other = 0, relative = 0;
+  AbrasionCallbacks cb;
+  cb.checkpoint = [&] {
+    const bool whole = sim.current_pass() == 0 && top.whole(lat);
+    if (have_before && whole) {
+      double R = 0.0, v = 0.0;
+      for (std::size_t k = 0; k < row.size(); ++k) {
+        R += fx0[k];
+        v += lat.mass[row[k]] * vx0[k] / M;
+      }
+      if (std::abs(v - V) <= 1e-9 * V && std::abs(R) <= mu * sim.wheel_force_N()) {
+        ++held;
+        double com = 0.0, lo = INFINITY, hi = -INFINITY;
+        for (std::size_t k = 0; k < row.size(); ++k) {
+          const double dx = lat.x[row[k]] - x0[k];
+          com += lat.mass[row[k]] * dx / M;
+          lo = std::min(lo, dx);
+          hi = std::max(hi, dx);
+        }
+        EXPECT_NEAR(com, V * dt, 1e-15) << "step " << sim.total_steps();
+        relative += hi - lo > 1e-3 * V * dt ? 1 : 0;
+      } else {
+        ++other;
+      }
+    }
+    have_before = whole;
+    top.remember(lat);
+  };
+  ASSERT_TRUE(sim.run(cb));
+  std::printf("row friction, mu %.2g: held %zu steps (sites moving apart in %zu), other %zu\n", mu,
+              held, relative, other);
+  EXPECT_GT(held, 100u);
+  EXPECT_GT(relative, 10u);
+  // It is its own drag in the case's fingerprint.
+  const std::uint64_t fp = sim.fingerprint();
+  c.drive = GrainDrive::friction;
+  EXPECT_NE(AbrasionSim(c).fingerprint(), fp);
+}
+
 // The guided drive moves every site of the grain, not only its top row, at exactly the wheel
 // speed horizontally, so the grain cannot shear or tip (the dynamic-versus-static check's
 // counterpart of the static problem's guided grain); vertically it is free and pressed.
@@ -499,6 +608,8 @@ TEST(Abrasion, GuidedDriveMovesEveryGrainSiteAtExactlyTheWheelSpeed) {
   EXPECT_TRUE(sim.run(cb));
   EXPECT_GT(checked, 1000u);
   EXPECT_GT(largest_dy, 0.0); // pressed: it moves vertically
+  // It cannot lean: its rows advance by the same V dt at every step.
+  EXPECT_LT(sim.passes().front().grain_max_lean_spacings, 1e-9);
   const std::uint64_t guided = sim.fingerprint();
   c.drive = GrainDrive::kinematic;
   EXPECT_NE(AbrasionSim(c).fingerprint(), guided);
@@ -511,27 +622,19 @@ TEST(Abrasion, GuidedDriveMovesEveryGrainSiteAtExactlyTheWheelSpeed) {
 // Newton with the sliding force, until the row is back at the wheel's speed. Both happen.
 TEST(Abrasion, FrictionDriveHoldsWithinTheFrictionLimitAndSlidesBeyond) {
   const double mu = 0.5;
-  G65Case c = load("drag_friction", small_case("", "entry_ramp_spacings = 20.0\n"
-                                                   "drive = \"friction\"\nfriction = 0.5\n"));
-  c.grains = 1;
-  ASSERT_EQ(c.drive, GrainDrive::friction);
-  ASSERT_EQ(c.drag_friction, mu);
-  c.checkpoint_every = 1;
+  G65Case c = friction_case("drag_friction", "friction", mu);
   AbrasionSim sim(c);
   const Lattice& lat = sim.lattice();
   const Body& g = lat.bodies[1];
   const double V = c.speed_m_s, dt = sim.dt_s();
-  std::vector<std::size_t> row;
-  for (int i = 0; i < g.nx; ++i)
-    row.push_back(g.site(i, g.ny - 1));
-  std::vector<double> x0(row.size()), vx0(row.size()), fx0(row.size());
+  TopRow top(g);
+  const std::vector<std::size_t>& row = top.sites;
+  const std::vector<double>&x0 = top.x0, &vx0 = top.vx0, &fx0 = top.fx0;
   bool have_before = false;
   std::size_t held = 0, sliding = 0, caught_up = 0;
   AbrasionCallbacks cb;
   cb.checkpoint = [&] {
-    bool whole = sim.current_pass() == 0;
-    for (std::size_t s : row)
-      whole = whole && lat.active[s];
+    const bool whole = sim.current_pass() == 0 && top.whole(lat);
     if (have_before && whole) {
       const double N = sim.wheel_force_N(); // the load of the step just taken
       bool with_wheel = true;
@@ -569,11 +672,7 @@ TEST(Abrasion, FrictionDriveHoldsWithinTheFrictionLimitAndSlidesBeyond) {
       }
     }
     have_before = whole;
-    for (std::size_t k = 0; k < row.size(); ++k) {
-      x0[k] = lat.x[row[k]];
-      vx0[k] = lat.vx[row[k]];
-      fx0[k] = lat.fx[row[k]];
-    }
+    top.remember(lat);
   };
   ASSERT_TRUE(sim.run(cb));
   std::printf("friction drive, mu %.2g: held %zu steps, sliding %zu (caught up %zu times)\n", mu,

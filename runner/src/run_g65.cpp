@@ -162,7 +162,7 @@ CalibrationRecord calibration_of(const G65Case& c) {
   k.dt_safety = c.dt_safety;
   k.entry_ramp_spacings = c.entry_ramp_spacings;
   k.drive = c.drive;
-  if (c.drive == GrainDrive::friction)
+  if (c.drive == GrainDrive::friction || c.drive == GrainDrive::friction_row)
     k.drag_friction = c.drag_friction;
   k.depth_limit = c.depth_limit;
   k.boundary = c.boundary;
@@ -209,7 +209,8 @@ RunRecord g65_record(const SweepRun& run, const AbrasionSim& sim, double seconds
   r.microstructure.seed = microstructure_seed(c);
   for (const PassResult& p : sim.passes())
     r.passes.push_back({p.steps, p.worn_sites, p.worn_isolated_sites, p.above_surface_sites,
-                        p.sand_damage_pct, p.ke_ie_ratio(), p.broken_bonds});
+                        p.sand_damage_pct, p.ke_ie_ratio(), p.broken_bonds,
+                        p.sand_first_break_spacings, p.grain_max_lean_spacings});
   r.seed = c.seed;
 
   // The steady-state rate, and the grains convergence check (issue 14): the rate a run of N

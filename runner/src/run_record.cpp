@@ -240,7 +240,9 @@ template <class Io, class R> void calibration_fields(Io& io, R& r) {
       // Added 2026-12-22: a summary written before used the velocity reset.
       o.later_choice("drive", c.drive);
       // The friction drag's coefficient; null (read back as 0) for the other drags.
-      double mu = c.drive == GrainDrive::friction ? c.drag_friction : kNaN;
+      double mu = (c.drive == GrainDrive::friction || c.drive == GrainDrive::friction_row)
+                      ? c.drag_friction
+                      : kNaN;
       o.later_number_or_null("drag_friction", mu, kNaN);
       if constexpr (Io::reading)
         c.drag_friction = std::isfinite(mu) ? mu : 0.0;
@@ -381,6 +383,8 @@ template <class Io, class R> void record_fields(Io& io, R& r) {
       o.value("sand_damage_pct", p.sand_damage_pct);
       o.value("ke_ie_ratio", p.ke_ie_ratio);
       o.value("broken_bonds", p.broken_bonds);
+      o.later_number_or_null("sand_first_break_spacings", p.sand_first_break_spacings, kNaN);
+      o.later_number_or_null("grain_max_lean_spacings", p.grain_max_lean_spacings, 0.0);
     });
     rate_fields(io, r);
   }

@@ -1,5 +1,7 @@
 #include "run_tables.hpp"
 
+#include <cmath>
+
 namespace msdm::runner {
 
 namespace {
@@ -34,6 +36,15 @@ const std::vector<reports::CsvColumn<PassRow>>& passes_columns() {
        [](const PassRow& r) { return text(r.p->broken_bonds); }},
       {"max_contacts", "", "most grain-specimen contacts at one step",
        [](const PassRow& r) { return text(r.p->max_contacts); }},
+      {"sand_first_break_spacings", "spacings",
+       "wheel travel at the grain's first bond break (empty: none broke)",
+       [](const PassRow& r) {
+         return std::isnan(r.p->sand_first_break_spacings) ? std::string()
+                                                           : g6(r.p->sand_first_break_spacings);
+       }},
+      {"grain_max_lean_spacings", "spacings",
+       "largest lead of the grain's top row over its bottom row while both were whole",
+       [](const PassRow& r) { return g6(r.p->grain_max_lean_spacings); }},
   };
   return cols;
 }

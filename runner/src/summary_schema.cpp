@@ -60,8 +60,8 @@ std::vector<JsonKey> declare() {
       {"calibration.entry_ramp_spacings", kNumber, "spacings",
        "wheel travel over which a new grain's load rises (0: switched on at once)", S::physical},
       {"calibration.drive", kString, "",
-       "the wheel's drag on the grain: `velocity_reset`, `kinematic`, `friction` (its top row) or "
-       "`guided` (the whole grain)",
+       "the wheel's drag on the grain: `velocity_reset`, `kinematic`, `friction`, `friction_row` "
+       "(its top row) or `guided` (the whole grain)",
        S::physical},
       {"calibration.drag_friction", kNumberOrNull, "",
        "rubber-on-grain friction coefficient of the friction drive (null for the others)",
@@ -140,6 +140,10 @@ std::vector<JsonKey> declare() {
       {"passes[].sand_damage_pct", kNumber, "%", "share of the grain's sites it lost"},
       {"passes[].ke_ie_ratio", kNumber, "", "kinetic over bond energy over the pass"},
       {"passes[].broken_bonds", kInteger, "", "bonds that failed in the pass"},
+      {"passes[].sand_first_break_spacings", kNumberOrNull, "spacings",
+       "wheel travel at the grain's first bond break (null: none broke)"},
+      {"passes[].grain_max_lean_spacings", kNumber, "spacings",
+       "largest lead of the grain's top row over its bottom row while both were whole"},
       {"seed", kInteger, "", "the run's seed"},
       {"wear_rate", kObject, "", "steady-state wear rate over the passes (msdm/wear_rate.hpp)"},
       {"wear_rate.rate", kNumber, "mm^3/m (thesis: sites/length)",

@@ -24,6 +24,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,13 @@ struct PassResult {
   double ke_ie_ratio() const { return ie_sum_J > 0.0 ? ke_sum_J / ie_sum_J : 0.0; }
   std::size_t broken_bonds = 0;
   std::size_t max_contacts = 0;
+  // What became of the grain (docs/g65.md, "The snapshot's error taken apart"): the wheel's
+  // travel, in spacings, at the first step that broke one of the grain's bonds (NaN: none did),
+  // and the largest lean of the grain over the pass: how far its top row (by index) ran ahead
+  // of its bottom row, in spacings, while both were whole (a square grain on its corner leans
+  // about one spacing, one turned over by a quarter turn two).
+  double sand_first_break_spacings = std::numeric_limits<double>::quiet_NaN();
+  double grain_max_lean_spacings = 0.0;
 };
 
 struct AbrasionTotals {
@@ -131,7 +139,10 @@ private:
   // The wheel's drag on the top row before a step (wheel.drive); for the friction drive, the
   // direction of the sliding force (0: the row is held) for end_slip after the step.
   double apply_drag();
+  double apply_row_friction(); // apply_drag for drive = "friction_row"
   void end_slip(double towards);
+  // After a step: the grain's first break and lean (PassResult).
+  void watch_grain(bool some_bond_broke);
   std::size_t grain_body() const { return std::size_t(pass_) + 1; }
 
   G65Case c_;

@@ -36,6 +36,10 @@ enum class GrainDrive : std::uint8_t {
                   // that takes is at most drag_friction x the wheel's load on the grain, and
                   // slides on it with that force beyond (Coulomb stick-slip; the physical
                   // preset's default, read_physical)
+  friction_row,   // Coulomb friction as 'friction', but the rubber grips the top row as a
+                  // whole: held, the row's centre of mass moves at the wheel speed and its
+                  // sites move relative to one another as the grain's bonds make them (a
+                  // grain can turn whole); 'friction' holds each site at the wheel speed
   guided,         // every site of the grain moves at exactly the wheel speed horizontally: the
                   // grain can neither shear nor tip, only be pressed. Not a model of the rubber:
                   // the moving counterpart of the static problem's guided grain, for the
@@ -44,7 +48,8 @@ enum class GrainDrive : std::uint8_t {
 const char* to_string(GrainDrive d);
 // Every drive, in the order the reader lists them.
 inline constexpr std::array kGrainDrives = {GrainDrive::velocity_reset, GrainDrive::kinematic,
-                                            GrainDrive::friction, GrainDrive::guided};
+                                            GrainDrive::friction, GrainDrive::friction_row,
+                                            GrainDrive::guided};
 
 enum class DepthLimit : std::uint8_t {
   surface,     // load only while the grain's top row is above the original surface (default): the

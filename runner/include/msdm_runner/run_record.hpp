@@ -11,9 +11,11 @@
 #include "msdm/wear_rate.hpp"
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -31,7 +33,20 @@ struct PassRecord {
   double sand_damage_pct = 0.0;
   double ke_ie_ratio = 0.0; // NaN when the pass stored no internal energy
   std::size_t broken_bonds = 0;
-  bool operator==(const PassRecord&) const = default;
+  // The grain's first bond break (wheel travel, spacings; NaN: none) and its largest lean
+  // (spacings), msdm::PassResult; NaN and 0 in records written before they existed.
+  double sand_first_break_spacings = std::numeric_limits<double>::quiet_NaN();
+  double grain_max_lean_spacings = 0.0;
+  bool operator==(const PassRecord& o) const {
+    auto same = [](double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); };
+    return steps == o.steps && worn_sites == o.worn_sites &&
+           worn_isolated_sites == o.worn_isolated_sites &&
+           above_surface_sites == o.above_surface_sites &&
+           same(sand_damage_pct, o.sand_damage_pct) && same(ke_ie_ratio, o.ke_ie_ratio) &&
+           broken_bonds == o.broken_bonds &&
+           same(sand_first_break_spacings, o.sand_first_break_spacings) &&
+           grain_max_lean_spacings == o.grain_max_lean_spacings;
+  }
 };
 
 // The one global calibration set the run used (docs/g65.md); which fields apply depends on the
