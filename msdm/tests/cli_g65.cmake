@@ -223,11 +223,20 @@ if(NOT rc EQUAL 2 OR NOT err MATCHES "sand.grain_colour" OR EXISTS ${OUT}/bad)
   message(FATAL_ERROR "unknown key: exit code ${rc}\n${err}")
 endif()
 file(MAKE_DIRECTORY ${OUT}/corrupt)
-file(WRITE ${OUT}/corrupt/checkpoint.bin "MSDMCKP1 but nothing after")
+# The case that wrote it, as a resumable folder has it, so the checkpoint itself is read.
+file(COPY ${OUT}/single/resolved_case.txt DESTINATION ${OUT}/corrupt)
+file(WRITE ${OUT}/corrupt/checkpoint.bin "MSDMCKQ2 but nothing after")
 execute_process(COMMAND ${MSDM} run ${OUT}/single.toml --out ${OUT}/corrupt --resume
                 RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
-if(NOT rc EQUAL 2 OR NOT err MATCHES "checkpoint.bin")
+if(NOT rc EQUAL 2 OR NOT err MATCHES "checkpoint.bin" OR NOT err MATCHES "bad header")
   message(FATAL_ERROR "corrupt checkpoint: exit code ${rc}, expected 2\n${err}")
+endif()
+# A checkpoint of the previous format (2026-12-24: the pass records grew) is refused by name.
+file(WRITE ${OUT}/corrupt/checkpoint.bin "MSDMCKP1 written by an older msdm")
+execute_process(COMMAND ${MSDM} run ${OUT}/single.toml --out ${OUT}/corrupt --resume
+                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "checkpoint of format 1, this msdm reads format 2")
+  message(FATAL_ERROR "old checkpoint: exit code ${rc}, expected 2\n${err}")
 endif()
 if(EXISTS ${OUT}/corrupt/summary.json)
   message(FATAL_ERROR "corrupt checkpoint: a summary was written")
