@@ -141,8 +141,7 @@ ConvergenceStudy run_convergence(const ConvergenceSpec& spec, Progress progress)
 Comparison run_dynamic_snapshot(const std::string& name, const std::string& g65_case_file,
                                 FemConstants constants, Progress progress);
 // Samples each side of the contact centre in the grain-frame average: 2 K + 1 samples over 2 K
-// spacings of travel (at 2.39 m/s and 100 um about 250 us, several periods of the specimen's
-// lowest modes at mass scale 250).
+// spacings of travel (at 2.39 m/s and 100 um about 250 us).
 inline constexpr int kGrainFrameHalfSamples = 3;
 // The time window's length in spacings of travel: at 2.39 m/s and 100 um a quarter spacing is
 // 10.5 us, about 14 periods of the grain's contact ringing (0.72-0.78 us on the D2 snapshot),
