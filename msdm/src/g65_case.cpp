@@ -198,13 +198,17 @@ void read_physical(const TomlReader& root, G65Case& c, std::string& material) {
        {DepthLimit::surface, DepthLimit::none, DepthLimit::bands, DepthLimit::worn_surface})
     if (depth == to_string(d))
       c.depth_limit = d;
+  // The physical preset's grain enters a window of a contact that is wider than the specimen,
+  // already under most of its peak load; raising that load over the first 20 spacings stands for
+  // the load a real grain gains as it travels in from the contact's edge (docs/decisions.md,
+  // "How a grain enters and what the rubber holds").
   c.entry_ramp_spacings = w.number(
-      "entry_ramp_spacings", c.entry_ramp_spacings,
+      "entry_ramp_spacings", kPhysicalEntryRampSpacings,
       Range::closed(0.0, 1e4, "wheel travel, in spacings, over which a grain's load rises"));
   std::vector<const char*> drives;
   for (GrainDrive d : kGrainDrives)
     drives.push_back(to_string(d));
-  const std::string drive = w.choice("drive", "friction", drives);
+  const std::string drive = w.choice("drive", "friction_row", drives);
   for (GrainDrive d : kGrainDrives)
     if (drive == to_string(d))
       c.drive = d;

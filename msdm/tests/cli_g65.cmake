@@ -7,7 +7,7 @@ file(MAKE_DIRECTORY ${OUT})
 # The thesis-era numerics (mass scale 4000, uniform surfaces, the fixed boundary, the `surface`
 # depth limit, the velocity-reset drag), named: the interrupt tests below rely on runs of about
 # the lengths they had.
-set(head "problem = \"g65\"\nmaterials = \"${SRC}/cases/materials.toml\"\n[lattice]\nstencil = \"moore\"\nplane = \"strain\"\nspacing_m = 100e-6\nmass_scale = 4000.0\nsurface = \"uniform\"\n[specimen]\nmaterial = \"Al6061\"\nnx = 30\nny = 12\nboundary = \"fixed\"\n[wheel]\ndrive = \"velocity_reset\"\nload_N = 130.0\ndepth_limit = \"surface\"\n")
+set(head "problem = \"g65\"\nmaterials = \"${SRC}/cases/materials.toml\"\n[lattice]\nstencil = \"moore\"\nplane = \"strain\"\nspacing_m = 100e-6\nmass_scale = 4000.0\nsurface = \"uniform\"\n[specimen]\nmaterial = \"Al6061\"\nnx = 30\nny = 12\nboundary = \"fixed\"\n[wheel]\ndrive = \"velocity_reset\"\nentry_ramp_spacings = 0.0\nload_N = 130.0\ndepth_limit = \"surface\"\n")
 
 # Every run of sweep folder 'b' must match the uninterrupted serial sweep bit for bit.
 function(expect_same_runs_as ref b what)

@@ -27,18 +27,22 @@ namespace {
 namespace fs = std::filesystem;
 
 // A small physical case: 24 x 12 specimen, two 3 x 3 grains, a high load so that it wears.
-// The velocity-reset drag unless 'wheel' names a drive: the tests' recorded behaviour predates
-// the friction drag's becoming the physical default.
+// The velocity-reset drag unless 'wheel' names a drive, and the load at once unless it names a
+// ramp: the tests' recorded behaviour predates the physical defaults' friction drag and entry
+// ramp.
 const std::string kResetDrive = "drive = \"velocity_reset\"\n";
+const std::string kLoadAtOnce = "entry_ramp_spacings = 0.0\n";
 std::string small_case(const std::string& extra = "", const std::string& wheel = "") {
   const bool names_drive = wheel.find("drive =") != std::string::npos;
+  const bool names_ramp = wheel.find("entry_ramp_spacings =") != std::string::npos;
   return std::string("problem = \"g65\"\nmaterials = \"") + MSDM_SOURCE_DIR +
          "/cases/materials.toml\"\n"
          "[lattice]\nstencil = \"moore\"\nplane = \"strain\"\nspacing_m = 100e-6\n"
          "[specimen]\nmaterial = \"Al6061\"\nnx = 24\nny = 12\n"
          "[sand]\ngrains = 2\n"
          "[wheel]\nload_N = 130.0\nspeed_m_s = 2.39\n" +
-         (names_drive ? std::string() : kResetDrive) + wheel + extra;
+         (names_drive ? std::string() : kResetDrive) + (names_ramp ? std::string() : kLoadAtOnce) +
+         wheel + extra;
 }
 
 fs::path write_case(const std::string& name, const std::string& text) {
@@ -230,15 +234,18 @@ TEST(Wear, WornSurfaceFollowsTheScarNotAGroove) {
 
 // A physical-preset case that names none of them gets the numerics issue 14's studies chose:
 // mass scale 250, node-based surfaces, the absorbing layer, the load reference on the worn
-// surface, the rubber's friction drag with mu = 1; the thesis preset keeps the thesis's
-// set-up. (Fails if a default reverts.)
+// surface, the rubber's friction gripping the top row as a whole with mu = 1 and the load raised
+// over the first 20 spacings; the thesis preset keeps the thesis's set-up. (Fails if a default
+// reverts.)
 TEST(G65Case, PhysicalPresetDefaultsAreTheFinalNumerics) {
   std::string text = small_case();
   text.erase(text.find(kResetDrive), kResetDrive.size());
+  text.erase(text.find(kLoadAtOnce), kLoadAtOnce.size());
   const G65Case c = load("defaults", text);
   EXPECT_EQ(c.preset, Preset::physical);
-  EXPECT_EQ(c.drive, GrainDrive::friction);
+  EXPECT_EQ(c.drive, GrainDrive::friction_row);
   EXPECT_EQ(c.drag_friction, 1.0);
+  EXPECT_EQ(c.entry_ramp_spacings, 20.0);
   EXPECT_EQ(c.lattice.mass_scale, 250.0);
   EXPECT_EQ(c.lattice.surface, SurfaceRule::node_based);
   EXPECT_EQ(c.boundary, SpecimenBoundary::absorbing);
@@ -254,6 +261,7 @@ TEST(G65Case, PhysicalPresetDefaultsAreTheFinalNumerics) {
   EXPECT_EQ(t.boundary, SpecimenBoundary::fixed);
   EXPECT_EQ(t.depth_limit, DepthLimit::bands);
   EXPECT_EQ(t.drive, GrainDrive::velocity_reset);
+  EXPECT_EQ(t.entry_ramp_spacings, 0.0);
 }
 
 // An absorbing boundary adds the layer around the specimen and leaves the specimen where it was:
@@ -809,7 +817,7 @@ TEST(G65Case, BadInputNamesKeyValueAndRange) {
                "must be > 0");
   // The line of the bad item itself, in an array written over several lines (issue 19 #12).
   expect_error("sweep_line", small_case("[sweep]\nload_N = [50.0,\n  -1.0]\n"),
-               ".toml:19: key 'sweep.load_N' = -1", "must be > 0");
+               ".toml:20: key 'sweep.load_N' = -1", "must be > 0");
   std::string many = small_case();
   many.replace(many.find("grains = 2"), 10, "grains = 300");
   expect_error("grains_range", many, ".toml:12: key 'sand.grains' = 300",

@@ -68,7 +68,7 @@ TEST(CaseDump, DefaultsAreFilledIn) {
       resolved_g65_case_toml(std::string(MSDM_SOURCE_DIR) + "/cases/g65/single_D2.toml");
   for (const char* line :
        {"load_sharing = ", "dt_safety = ", "depth_limit = ", "seed = ", "surface = ", "boundary = ",
-        "mass_scale = ", "drive = 'friction'", "friction = 1"})
+        "mass_scale = ", "drive = 'friction_row'", "friction = 1", "entry_ramp_spacings = 20"})
     EXPECT_NE(text.find(line), std::string::npos) << line << " missing in\n" << text;
   EXPECT_EQ(text.find("[sweep]"), std::string::npos) << "no sweep in the case";
 }

@@ -34,18 +34,20 @@ enum class GrainDrive : std::uint8_t {
                   // step: the limit of velocity_reset as dt -> 0 (docs/g65.md, "The drag")
   friction,       // the rubber holds the top row at the wheel speed while the horizontal force
                   // that takes is at most drag_friction x the wheel's load on the grain, and
-                  // slides on it with that force beyond (Coulomb stick-slip; the physical
-                  // preset's default, read_physical)
+                  // slides on it with that force beyond (Coulomb stick-slip)
   friction_row,   // Coulomb friction as 'friction', but the rubber grips the top row as a
                   // whole: held, the row's centre of mass moves at the wheel speed and its
                   // sites move relative to one another as the grain's bonds make them (a
-                  // grain can turn whole); 'friction' holds each site at the wheel speed
+                  // grain can turn whole); 'friction' holds each site at the wheel speed.
+                  // The physical preset's default (read_physical)
   guided,         // every site of the grain moves at exactly the wheel speed horizontally: the
                   // grain can neither shear nor tip, only be pressed. Not a model of the rubber:
                   // the moving counterpart of the static problem's guided grain, for the
                   // dynamic-versus-static check of the specimen (docs/g65.md)
 };
 const char* to_string(GrainDrive d);
+// The physical preset's default wheel.entry_ramp_spacings (docs/decisions.md).
+inline constexpr double kPhysicalEntryRampSpacings = 20.0;
 // Every drive, in the order the reader lists them.
 inline constexpr std::array kGrainDrives = {GrainDrive::velocity_reset, GrainDrive::kinematic,
                                             GrainDrive::friction, GrainDrive::friction_row,
@@ -105,11 +107,11 @@ struct G65Case {
   // Thesis preset: relative load L; half-width round(29 sqrt(L)) sites, peak 1.2 sqrt(L)/5.
   double relative_load = 1.0;
   DepthLimit depth_limit = DepthLimit::surface;
-  GrainDrive drive = GrainDrive::velocity_reset; // the thesis presets; physical: friction
+  GrainDrive drive = GrainDrive::velocity_reset; // the thesis presets; physical: friction_row
   double drag_friction = 1.0; // rubber-on-grain friction coefficient of the friction drive
   // The wheel's load on a new grain rises smoothly (half cosine) over this much of the wheel's
   // travel, in lattice spacings; 0: switched on at once (docs/g65.md, "Grain entry and the time
-  // step").
+  // step"). The thesis presets: 0; the physical preset: kPhysicalEntryRampSpacings.
   double entry_ramp_spacings = 0.0;
 
   // Wear.
