@@ -5,6 +5,7 @@
 #include "msdm/case_sections.hpp"
 #include "msdm/microstructure.hpp"
 #include "msdm/toml_reader.hpp"
+#include "msdm/wheel_load.hpp"
 
 #include <cctype>
 #include <cmath>
@@ -160,7 +161,12 @@ void read_physical(const TomlReader& root, G65Case& c, std::string& material) {
   sp.allow({"material", "nx", "ny", "boundary", "reinforcement", "reinforcement_fraction",
             "reinforcement_sites", "microstructure_seed", "interface_strength_Pa"});
   read_key("material", sp, c, material);
-  c.nx = int(sp.integer("nx", 109, 8, 100000));
+  // "contact": as wide as the wheel's contact at the case's load, sized once the wheel is read.
+  c.nx_spans_contact = sp.holds_string("nx");
+  if (c.nx_spans_contact)
+    sp.choice("nx", "contact", {"contact"});
+  else
+    c.nx = int(sp.integer("nx", 109, 8, 100000, "or \"contact\": as wide as the wheel's contact"));
   c.ny = int(sp.integer("ny", 57, 4, 100000));
   c.boundary = SpecimenBoundary::absorbing;
   c.absorbing_layer_sites = AbsorbingLayerShape{}.sites;
@@ -378,6 +384,8 @@ void finalize(G65Case& c, const MaterialTable& table, const TomlReader& where,
     c.specimen = lookup_material(table, where, "material", material);
     const std::string sand_name = c.sand.name;
     c.sand = lookup_material(table, where, "material", sand_name);
+    if (c.nx_spans_contact) // at this run's load (a swept one included), before refinement
+      c.nx = contact_spanning_nx(c);
     c.lattice.l0_m /= c.refine;
     c.nx *= c.refine;
     c.ny *= c.refine;

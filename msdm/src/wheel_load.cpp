@@ -31,4 +31,12 @@ double entry_ramp_factor(double travel_m, double ramp_m) {
   return 0.5 * (1.0 - std::cos(std::numbers::pi * travel_m / ramp_m));
 }
 
+int contact_spanning_nx(const G65Case& c) {
+  const double a_sites = wheel_contact(c).half_width_m / c.lattice.l0_m;
+  // The grain's first column starts over specimen column 1, its centre (grain_n - 1) / 2 further
+  // on, plus up to one spacing of jitter: that centre must be at least a from the middle column.
+  const double half = a_sites + 2.0 + 0.5 * double(c.grain_n - 1);
+  return 2 * int(std::ceil(half - 1e-9)) + 1;
+}
+
 } // namespace msdm

@@ -122,6 +122,26 @@ foreach(script rates_table.py pass_blocks.py run_in_check.py)
     message(FATAL_ERROR "scripts/${script}: exit ${rc}, ${nrows} rows\n${table}${err}")
   endif()
 endforeach()
+# Where a run wore (scripts/worn_columns.py, docs/g65.md): its count of the final.vtu's worn
+# specimen sites is the summary's (this fixed-boundary specimen has no absorbing layers), and
+# its bands of 10 columns add up to it.
+execute_process(COMMAND ${PYTHON3} ${SRC}/scripts/worn_columns.py ${OUT}/straight/runs/seed-1 10
+                RESULT_VARIABLE rc OUTPUT_VARIABLE table ERROR_VARIABLE err)
+string(JSON worn GET "${js}" wear worn_sites)
+string(REGEX MATCH "30 columns, ([0-9]+) worn specimen sites \\(0 more" m "${table}")
+set(listed "${CMAKE_MATCH_1}")
+string(REGEX MATCHALL "\n[0-9]+,[0-9]+,[0-9]+,-?[0-9]+" bands "${table}")
+set(band_sum 0)
+foreach(b ${bands})
+  string(REGEX REPLACE "\n[0-9]+,[0-9]+,([0-9]+),.*" "\\1" n "${b}")
+  math(EXPR band_sum "${band_sum} + ${n}")
+endforeach()
+list(LENGTH bands nbands)
+if(NOT rc EQUAL 0 OR NOT worn GREATER 0 OR NOT listed EQUAL worn OR NOT band_sum EQUAL worn
+   OR NOT nbands EQUAL 3)
+  message(FATAL_ERROR "scripts/worn_columns.py: exit ${rc}, ${listed} worn (summary ${worn}), "
+                      "${nbands} bands adding to ${band_sum}\n${table}${err}")
+endif()
 # Interrupted after half a second: inside the first or second of the three runs (each about
 # 0.4-0.8 s of one core since the grains waiting for their pass cost nothing, issue 18).
 execute_process(COMMAND timeout --preserve-status -s INT 0.5 ${MSDM} run ${OUT}/sweep.toml --out ${OUT}/resumed

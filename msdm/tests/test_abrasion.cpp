@@ -264,6 +264,32 @@ TEST(G65Case, PhysicalPresetDefaultsAreTheFinalNumerics) {
   EXPECT_EQ(t.entry_ramp_spacings, 0.0);
 }
 
+// specimen.nx = "contact": the specimen spans the wheel's contact at each run's load, so a grain's
+// centre (its entry jitter of up to one spacing included) starts and ends the pass where the
+// Hertz load is zero, and two sites fewer would start it inside the contact.
+TEST(G65Case, ContactWideSpecimenLoadsTheGrainFromZero) {
+  std::string text = small_case("[sweep]\nload_N = [50.0, 100.0, 150.0]\n");
+  text.replace(text.find("nx = 24\n"), 8, "nx = \"contact\"\n");
+  const G65File f = read_g65_case(write_case("contact_wide", text).string());
+  ASSERT_EQ(f.runs.size(), 3u);
+  int previous_nx = 0;
+  for (const auto& run : f.runs) {
+    const G65Case& c = run.c;
+    const HertzLineContact h = wheel_contact(c);
+    const double l0 = c.lattice.l0_m;
+    EXPECT_EQ(c.nx % 2, 1);
+    EXPECT_GT(c.nx, previous_nx) << "a higher load, a wider contact";
+    previous_nx = c.nx;
+    // The grain's first column over specimen column 1, its centre (grain_n - 1) / 2 further on.
+    auto start_centre_m = [&](int nx, double jitter) {
+      return (-0.5 * (nx - 1) + 1.0 + 0.5 * (c.grain_n - 1) + jitter) * l0;
+    };
+    EXPECT_EQ(grain_load_N(c, h, start_centre_m(c.nx, 1.0)), 0.0) << c.load_N << " N";
+    EXPECT_EQ(grain_load_N(c, h, -start_centre_m(c.nx, 1.0)), 0.0) << c.load_N << " N";
+    EXPECT_GT(grain_load_N(c, h, start_centre_m(c.nx - 2, 1.0)), 0.0) << c.load_N << " N";
+  }
+}
+
 // An absorbing boundary adds the layer around the specimen and leaves the specimen where it was:
 // same surface height, same columns under the grain, damping only in the layer, growing
 // outwards.
@@ -824,6 +850,12 @@ TEST(G65Case, BadInputNamesKeyValueAndRange) {
                "must be an integer in [1, 254]");
   expect_error("sweep_empty", small_case("[sweep]\nload_N = []\n"), "sweep.load_N",
                "non-empty array");
+  std::string auto_nx = small_case();
+  auto_nx.replace(auto_nx.find("nx = 24\n"), 8, "nx = \"auto\"\n");
+  expect_error("nx_word", auto_nx, "specimen.nx", "must be one of \"contact\"");
+  std::string real_nx = small_case();
+  real_nx.replace(real_nx.find("nx = 24\n"), 8, "nx = 24.5\n");
+  expect_error("nx_number", real_nx, "specimen.nx", "or \"contact\"");
   expect_error("material", small_case("[sweep]\nmaterial = [\"Al6061\", \"Adamantium\"]\n"),
                "material", "known: Al6061");
   const std::string thesis = std::string("problem = \"g65\"\npreset = \"thesis\"\nmaterials = \"") +

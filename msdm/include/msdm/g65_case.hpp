@@ -83,6 +83,9 @@ struct G65Case {
   int refine = 1;
   Material specimen, sand;
   int nx = 109, ny = 57; // specimen sites (after refinement)
+  // specimen.nx = "contact" (physical preset): nx is sized to the wheel's contact at the run's
+  // load when the case is finalised (contact_spanning_nx); the resolved nx is what a run uses.
+  bool nx_spans_contact = false;
   // The members' defaults are the thesis-era numerics (fixed boundary, the `surface` depth limit;
   // LatticeSpec's own). A case file of the physical preset defaults to the final numerics
   // instead (read_physical in g65_case.cpp, docs/case-files.md).

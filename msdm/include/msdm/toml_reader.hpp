@@ -51,6 +51,11 @@ public:
   void allow(const std::vector<const char*>& keys) const;
 
   bool has(const char* key) const { return table_.contains(key); }
+  // Whether 'key' is present and holds a string (for a key that takes a number or a word).
+  bool holds_string(const char* key) const {
+    const toml::node* n = table_.get(key);
+    return n && n->is_string();
+  }
   // The value under 'key' as an error message shows it (for a key refused by another key's
   // value, where no getter reads it); "(absent)" when it is not there.
   std::string shown(const char* key) const;

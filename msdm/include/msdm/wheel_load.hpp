@@ -21,4 +21,12 @@ double grain_load_N(const G65Case& c, const HertzLineContact& h, double x_m);
 // without a jolt), 1 beyond it and for ramp_m = 0 (wheel.entry_ramp_spacings; docs/g65.md).
 double entry_ramp_factor(double travel_m, double ramp_m);
 
+// specimen.nx = "contact" (physical preset): the fewest sites (odd, so a column sits on the
+// contact centre) for which a grain's centre starts and ends its pass outside the contact, its
+// seeded entry jitter of up to one spacing included, so the grain is loaded from zero along the
+// Hertz profile instead of entering a window of the contact under most of its peak load
+// (docs/g65.md, "The window's entry against a specimen that spans the contact"). Uses the
+// case's spacing and grain before refinement (the refined specimen is then as wide).
+int contact_spanning_nx(const G65Case& c);
+
 } // namespace msdm
