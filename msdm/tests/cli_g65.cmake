@@ -26,6 +26,17 @@ endfunction()
 
 include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake)
 
+# Runs the command after 'out_var' in the background and sends it SIGINT as soon as the shell
+# test 'ready' holds (the run is then inside the part the test means to cut), so where the cut
+# lands does not depend on the machine's speed. rc_var: the command's own exit code (130 when
+# the interrupt was honoured; 0 if it finished before 'ready' held); out_var: its output.
+function(run_interrupted_when ready rc_var out_var)
+  execute_process(COMMAND sh -c "\"$@\" & pid=$!; until ${ready} || ! kill -0 $pid 2>/dev/null; do sleep 0.01; done; kill -INT $pid 2>/dev/null; wait $pid" sh ${ARGN}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  set(${rc_var} ${rc} PARENT_SCOPE)
+  set(${out_var} "${out}${err}" PARENT_SCOPE)
+endfunction()
+
 # 1. One run with a .pvd movie of its first pass.
 file(WRITE ${OUT}/single.toml "${head}[sand]\ngrains = 2\n[output]\nmovie_pass = 1\nframes_per_pass = 5\n")
 run_ok(${MSDM} run ${OUT}/single.toml --out ${OUT}/single --quiet)
@@ -142,10 +153,11 @@ if(NOT rc EQUAL 0 OR NOT worn GREATER 0 OR NOT listed EQUAL worn OR NOT band_sum
   message(FATAL_ERROR "scripts/worn_columns.py: exit ${rc}, ${listed} worn (summary ${worn}), "
                       "${nbands} bands adding to ${band_sum}\n${table}${err}")
 endif()
-# Interrupted after half a second: inside the first or second of the three runs (each about
-# 0.4-0.8 s of one core since the grains waiting for their pass cost nothing, issue 18).
-execute_process(COMMAND timeout --preserve-status -s INT 0.5 ${MSDM} run ${OUT}/sweep.toml --out ${OUT}/resumed
-                        --jobs 1 --quiet RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+# Interrupted inside the first of the three runs: once its log lists a pass (29 of its 30 passes
+# still to go). A fixed delay landed between runs once the runs took 0.2 s each.
+run_interrupted_when("grep -q '^pass' '${OUT}/resumed/runs/seed-1/log.txt' 2>/dev/null" rc out
+                     ${MSDM} run ${OUT}/sweep.toml --out ${OUT}/resumed --jobs 1 --quiet)
+set(err "")
 if(NOT rc EQUAL 130)
   message(FATAL_ERROR "interrupted sweep: exit code ${rc}, expected 130\n${out}${err}")
 endif()
@@ -180,15 +192,14 @@ if(NOT rc EQUAL 2 OR NOT err MATCHES "inputs that differ: grains")
 endif()
 
 # A run interrupted inside its movie pass and resumed lists every frame, as a straight run does
-# (issue 19 #9). The lattice is large enough that the interrupt lands inside pass 1 (about
-# 2.5 s of the run on an idle 2-core machine; at 150 x 30 the whole run took 1.3 s there).
+# (issue 19 #9): interrupted once the first of pass 1's 20 frames is written.
 string(REPLACE "nx = 30\nny = 12" "nx = 300\nny = 30" movie_head "${head}")
 file(WRITE ${OUT}/movie.toml "${movie_head}[sand]\ngrains = 2\n[output]\nmovie_pass = 1\nframes_per_pass = 20\n")
 run_ok(${MSDM} run ${OUT}/movie.toml --out ${OUT}/movie_straight --quiet)
-execute_process(COMMAND timeout --preserve-status -s INT 1.5 ${MSDM} run ${OUT}/movie.toml
-                        --out ${OUT}/movie_resumed --quiet RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+run_interrupted_when("ls '${OUT}/movie_resumed/movie/'*.vtu > /dev/null 2>&1" rc out
+                     ${MSDM} run ${OUT}/movie.toml --out ${OUT}/movie_resumed --quiet)
 if(NOT rc EQUAL 130)
-  message(FATAL_ERROR "interrupted movie run: exit code ${rc}, expected 130")
+  message(FATAL_ERROR "interrupted movie run: exit code ${rc}, expected 130\n${out}")
 endif()
 run_ok(${MSDM} run ${OUT}/movie.toml --out ${OUT}/movie_resumed --quiet --resume)
 # The history too: the resumed run drops its rows past the checkpoint and repeats them.
