@@ -13,6 +13,7 @@ spans the contact is compared with a window of N columns cut from its middle (do
 "The window's entry against a specimen that spans the contact"). Standard library only.
 """
 
+import argparse
 import json
 import re
 import struct
@@ -58,15 +59,13 @@ def _specimen(folder):
 
 
 def main(argv):
-    args = [a for a in argv[1:] if not a.startswith("--")]
-    centre = None
-    if "--centre" in argv:
-        centre = int(argv[argv.index("--centre") + 1])
-        args.remove(str(centre))
-    if not args:
-        sys.exit(__doc__)
-    folder = Path(args[0])
-    band = int(args[1]) if len(args) > 1 else 20
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("run_folder", type=Path, help="a rubber-wheel run's folder")
+    parser.add_argument("band", type=int, nargs="?", default=20, help="columns per band")
+    parser.add_argument("--centre", type=int, metavar="N",
+                        help="also the worn sites in the central N columns")
+    opts = parser.parse_args(argv[1:])
+    folder, band, centre = opts.run_folder, opts.band, opts.centre
     nx, spacing_m = _specimen(folder)
     a = _appended_arrays(folder / "final.vtu")
     # Specimen sites are body 0, the absorbing layers' sites included, and "Points" holds the
