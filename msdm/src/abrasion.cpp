@@ -124,6 +124,30 @@ AbrasionSim::AbrasionSim(const G65Case& c) : c_(c), lat_(build_g65_lattice(c)), 
   steps_estimate_ = std::size_t(std::ceil(path / (c.speed_m_s * dt_)));
 }
 
+double AbrasionSim::entry_ramp_m() const {
+  // In spacings of lattice.spacing_m: a distance, so a refined lattice ramps over the same travel.
+  return c_.entry_ramp_spacings * c_.lattice.l0_m * double(c_.refine);
+}
+
+double AbrasionSim::entry_offset_m(int pass) const {
+  if (!(c_.entry_spread_spacings > 0.0))
+    return 0.0;
+  // A stream of its own (the jitter uses streams 0-253), so a spread leaves every jitter as it
+  // was.
+  const double u = unit_uniform(c_.seed, (std::uint64_t(1) << 32) + std::uint64_t(pass));
+  return u * c_.entry_spread_spacings * c_.lattice.l0_m * double(c_.refine);
+}
+
+std::size_t AbrasionSim::pass_steps(int pass) const {
+  std::size_t n = steps_estimate_;
+  const double offset = entry_offset_m(pass);
+  if (offset > 0.0) {
+    const double path = (c_.nx - 2.0 - c_.grain_n) * c_.lattice.l0_m - offset;
+    n = std::size_t(std::ceil(path / (c_.speed_m_s * dt_)));
+  }
+  return std::min(n, c_.max_steps_per_pass);
+}
+
 double AbrasionSim::wheel_force_N() const {
   double f = 0.0;
   for (const PointLoad& l : loads_)
@@ -181,8 +205,7 @@ void AbrasionSim::apply_wheel() {
   // The specimen is a window of the contact, narrower than it: a grain enters it already deep
   // in the contact, so its load is raised over the first stretch of travel instead of being
   // switched on at once (docs/g65.md, "Grain entry and the time step").
-  F *= entry_ramp_factor(double(step_in_pass_) * dt_ * c_.speed_m_s,
-                         c_.entry_ramp_spacings * c_.lattice.l0_m);
+  F *= entry_ramp_factor(double(step_in_pass_) * dt_ * c_.speed_m_s, entry_ramp_m());
   if (c_.depth_limit == DepthLimit::surface && yc < surface_y_)
     F = 0.0;
   if (c_.depth_limit == DepthLimit::worn_surface) {
@@ -326,9 +349,9 @@ void AbrasionSim::start_pass() {
   const Body& g = lat_.bodies[grain_body()];
   const double l0 = c_.lattice.l0_m;
   // Seeded jitter of where the grain enters, up to one spacing along the path, so seeds sample
-  // different grain-lattice registrations. No gap in height: a grain dropped from any height
-  // under the full load would hit the specimen at speed.
-  const double jx = l0 * unit_uniform(c_.seed, std::uint64_t(pass_));
+  // different grain-lattice registrations, plus the entry spread's offset, if any. No gap in
+  // height: a grain dropped from any height under the full load would hit the specimen at speed.
+  const double jx = l0 * unit_uniform(c_.seed, std::uint64_t(pass_)) + entry_offset_m(pass_);
   for (std::size_t s = g.first_site; s < g.first_site + g.size(); ++s) {
     lat_.active[s] = 1;
     lat_.fix[s] = 0;
@@ -434,7 +457,6 @@ bool AbrasionSim::run(const AbrasionCallbacks& cb) {
   SymplecticEuler integrator(dt_);
   // The wheel carries the grain across the specimen in this many steps; a grain held back by
   // the specimen is released when the wheel has passed (it never waits for the grain).
-  const std::size_t pass_steps = std::min(steps_estimate_, c_.max_steps_per_pass);
   const std::size_t frame_every =
       std::max<std::size_t>(1, steps_estimate_ / std::size_t(c_.frames_per_pass));
   while (pass_ < c_.grains) {
@@ -477,7 +499,7 @@ bool AbrasionSim::run(const AbrasionCallbacks& cb) {
       }
       const int pass_no = pass_ + 1;
       const bool movie = cb.frame && pass_no == c_.movie_pass;
-      if (driven_.empty() || step_in_pass_ >= pass_steps) {
+      if (driven_.empty() || step_in_pass_ >= pass_steps(pass_)) {
         end_pass();
         if (movie)
           cb.frame(pass_no, step_in_pass_, double(step_in_pass_) * dt_);

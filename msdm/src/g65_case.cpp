@@ -123,6 +123,14 @@ const std::vector<SweepKey>& sweep_keys() {
          c.boundary = absorbing ? SpecimenBoundary::absorbing : SpecimenBoundary::fixed;
          c.absorbing_layer_sites = absorbing ? AbsorbingLayerShape{}.sites : 0;
        }},
+      {"entry_spread_spacings", true, false,
+       [](const TomlReader& r, const char* key, G65Case& c, std::string&) {
+         c.entry_spread_spacings =
+             r.number(key, c.entry_spread_spacings,
+                      Range::closed(0.0, 1e5,
+                                    "spacings past the first free column over which grains start; "
+                                    "below nx - 3 - grain_sites"));
+       }},
       {"refine", true, false,
        [](const TomlReader& r, const char* key, G65Case& c, std::string&) {
          c.refine = int(r.integer(key, c.refine, 1, 8, "lattice spacing divided by it"));
@@ -190,7 +198,7 @@ void read_physical(const TomlReader& root, G65Case& c, std::string& material) {
 
   TomlReader w = root.table("wheel", false);
   w.allow({"radius_m", "width_m", "rubber_E_Pa", "load_N", "speed_m_s", "load_sharing",
-           "depth_limit", "entry_ramp_spacings", "drive", "friction"});
+           "depth_limit", "entry_ramp_spacings", "entry_spread_spacings", "drive", "friction"});
   c.wheel_radius_m = w.number("radius_m", c.wheel_radius_m, Range::closed(1e-3, 10.0));
   c.wheel_width_m = w.number("width_m", c.wheel_width_m, Range::closed(1e-4, 1.0));
   c.rubber_E_Pa = w.number("rubber_E_Pa", c.rubber_E_Pa, Range::closed(1e5, 1e9));
@@ -211,6 +219,9 @@ void read_physical(const TomlReader& root, G65Case& c, std::string& material) {
   c.entry_ramp_spacings = w.number(
       "entry_ramp_spacings", kPhysicalEntryRampSpacings,
       Range::closed(0.0, 1e4, "wheel travel, in spacings, over which a grain's load rises"));
+  // A real grain is caught where the gap under the rubber closes to its size, which its size and
+  // shape spread; the default 0 starts every grain at the same place (docs/decisions.md).
+  read_key("entry_spread_spacings", w, c, material);
   std::vector<const char*> drives;
   for (GrainDrive d : kGrainDrives)
     drives.push_back(to_string(d));
@@ -386,6 +397,14 @@ void finalize(G65Case& c, const MaterialTable& table, const TomlReader& where,
     c.sand = lookup_material(table, where, "material", sand_name);
     if (c.nx_spans_contact) // at this run's load (a swept one included), before refinement
       c.nx = contact_spanning_nx(c);
+    // The last grain to start must still have a path to slide (the pass ends when its leading
+    // column reaches the fixed right column, nx - 2 - grain_sites spacings from the start).
+    if (c.entry_spread_spacings > 0.0 && c.entry_spread_spacings >= c.nx - 3.0 - c.grain_n)
+      throw InputError(where.where("material"), "wheel.entry_spread_spacings",
+                       fmt::format("{:g}", c.entry_spread_spacings),
+                       fmt::format("must be below nx - 3 - grain_sites = {} for this specimen "
+                                   "(nx {}, grain_sites {}): a grain must have a path to slide",
+                                   c.nx - 3 - c.grain_n, c.nx, c.grain_n));
     c.lattice.l0_m /= c.refine;
     c.nx *= c.refine;
     c.ny *= c.refine;
@@ -488,7 +507,7 @@ std::string canonical_case_text(const G65Case& c) {
   // Reminders that a new field needs a place below (sizes on this platform, x86-64 libstdc++).
   static_assert(sizeof(Material) == 136, "Material changed: update material_text()");
   static_assert(sizeof(LatticeSpec) == 56, "LatticeSpec changed: update canonical_case_text()");
-  static_assert(sizeof(G65Case) == 856, "G65Case changed: update canonical_case_text()");
+  static_assert(sizeof(G65Case) == 864, "G65Case changed: update canonical_case_text()");
   const LatticeSpec& l = c.lattice;
   const ThesisCodeSwitches& q = c.thesis_code;
   std::string switches;
@@ -498,7 +517,7 @@ std::string canonical_case_text(const G65Case& c) {
       "preset={}|lattice={},{},{:a},{:a},{:a},{},{},{},{:a},{}|refine={}|specimen={}|sand={}|"
       "reinforcement={}|sites={}x{}|grain={}|grains={}|fraction={:a}|particle_sites={}|"
       "microstructure_seed={}|wheel={:a},{:a},{:a},{:a},{:a},{:a},{:a}|depth={}|wear={},{},{}|"
-      "dt={:a},{:a},{:a}|seed={}|max_steps={}|thesis_code={}{:a},{}|boundary={},{}{}{}",
+      "dt={:a},{:a},{:a}|seed={}|max_steps={}|thesis_code={}{:a},{}|boundary={},{}{}{}{}",
       to_string(c.preset), int(l.stencil), int(l.plane), l.l0_m, l.t_m, l.mass_scale,
       int(l.law.plasticity), int(l.law.yield), int(l.law.fracture), l.interface_strength_Pa,
       int(l.surface), c.refine, material_text(c.specimen), material_text(c.sand),
@@ -512,6 +531,8 @@ std::string canonical_case_text(const G65Case& c) {
       // Only when set, so a case without a ramp keeps the text (and checkpoints) it had before.
       c.entry_ramp_spacings > 0.0 ? fmt::format("|entry_ramp={:a}", c.entry_ramp_spacings)
                                   : std::string(),
+      c.entry_spread_spacings > 0.0 ? fmt::format("|entry_spread={:a}", c.entry_spread_spacings)
+                                    : std::string(),
       c.drive == GrainDrive::velocity_reset ? std::string()
       : c.drive == GrainDrive::friction     ? fmt::format("|drive=friction,{:a}", c.drag_friction)
       : c.drive == GrainDrive::friction_row

@@ -83,6 +83,11 @@ file(READ ${SRC}/cases/g65/single_D2.toml g65)
 string(REPLACE "../materials.toml" "materials.toml" g65 "${g65}")
 string(REPLACE "[wheel]" "[wheel]\nentry_ramp_spacings = -1.0" bad_ramp "${g65}")
 expect_refused(negative_entry_ramp "${bad_ramp}" "key 'wheel.entry_ramp_spacings' = -1: must be in [0, ")
+# The entry spread must leave the last grain a path across the specimen (109 sites, 3-site grains).
+string(REPLACE "[wheel]" "[wheel]\nentry_spread_spacings = 103.0" far_spread "${g65}")
+expect_refused(entry_spread_past_the_path "${far_spread}" "key 'wheel.entry_spread_spacings' = 103: must be below nx - 3 - grain_sites = 103 for this specimen")
+string(REPLACE "[wheel]" "[wheel]\nentry_spread_spacings = -2.0" negative_spread "${g65}")
+expect_refused(negative_entry_spread "${negative_spread}" "key 'wheel.entry_spread_spacings' = -2: must be in [0, ")
 
 # The wheel's drag is one of three rules, named (the case's own drive line dropped first).
 string(REGEX REPLACE "\ndrive = [^\n]*" "" g65 "${g65}")

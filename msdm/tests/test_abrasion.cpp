@@ -419,6 +419,100 @@ TEST(Abrasion, WheelForceFollowsTheEntryRamp) {
   EXPECT_NE(canonical_case_text(c).find("entry_ramp"), std::string::npos);
 }
 
+// wheel.entry_spread_spacings: grain k starts a seeded uniform offset in [0, S) spacings past
+// where it starts without the spread (the one-spacing jitter stays as it was), and its pass
+// still ends when the wheel has carried its leading column to the fixed right column, so its
+// pass is that much shorter. Without the spread every offset is 0 and every pass the same.
+TEST(Abrasion, EntrySpreadStartsEachGrainAtItsOwnOffsetAndEndsItAtTheSameColumn) {
+  G65Case c = load("spread", small_case("", "drive = \"guided\"\n")); // stays whole
+  c.grains = 6;
+  c.checkpoint_every = 1; // the callback below sees every step
+  const AbrasionSim plain(c);
+  for (int k = 0; k < c.grains; ++k) {
+    EXPECT_EQ(plain.entry_offset_m(k), 0.0);
+    EXPECT_EQ(plain.pass_steps(k), plain.steps_per_pass_estimate());
+  }
+  const G65Case without = c;
+  c.entry_spread_spacings = 12.0;
+  AbrasionSim sim(c);
+  const double l0 = c.lattice.l0_m, V = c.speed_m_s, dt = sim.dt_s();
+  const double path_m = (c.nx - 2.0 - c.grain_n) * l0;
+  std::vector<double> start_shift(std::size_t(c.grains), -1.0);
+  AbrasionCallbacks cb;
+  cb.checkpoint = [&] {
+    const int k = sim.current_pass();
+    if (k >= c.grains || start_shift[std::size_t(k)] >= 0.0)
+      return;
+    const Body& g = sim.lattice().bodies[std::size_t(k) + 1];
+    const std::size_t s = g.site(0, 0);
+    if (sim.lattice().active[s]) // the first step of pass k: the grain moved V dt, guided
+      start_shift[std::size_t(k)] = sim.lattice().x[s] - sim.lattice().X[s] - V * dt;
+  };
+  ASSERT_TRUE(sim.run(cb));
+  const AbrasionSim reference(without);
+  double smallest = 1e9, largest = 0.0;
+  for (int k = 0; k < c.grains; ++k) {
+    const double off = sim.entry_offset_m(k);
+    smallest = std::min(smallest, off);
+    largest = std::max(largest, off);
+    EXPECT_GE(off, 0.0);
+    EXPECT_LT(off, 12.0 * l0);
+    // Where it started: the offset past the unspread start, whose jitter is under one spacing.
+    EXPECT_GE(start_shift[std::size_t(k)] - off, -1e-9 * l0) << "grain " << k;
+    EXPECT_LT(start_shift[std::size_t(k)] - off, l0) << "grain " << k;
+    // Where it ended: the same column for every grain, within one step of the wheel's travel.
+    const std::size_t n = sim.passes()[std::size_t(k)].steps;
+    EXPECT_EQ(n, sim.pass_steps(k));
+    EXPECT_GE(double(n) * V * dt, path_m - off - 1e-9 * l0);
+    EXPECT_LT(double(n) * V * dt, path_m - off + V * dt);
+    EXPECT_EQ(sim.passes()[std::size_t(k)].sand_lost_sites, 0u);
+  }
+  EXPECT_GT(largest - smallest, 3.0 * l0); // the grains did not start together
+  // The offsets are uniform over [0, S): 254 of them (the most grains a run can have).
+  double mean = 0.0, lo = 1e9, hi = 0.0;
+  for (int k = 0; k < 254; ++k) {
+    const double u = sim.entry_offset_m(k) / (12.0 * l0);
+    mean += u / 254.0;
+    lo = std::min(lo, u);
+    hi = std::max(hi, u);
+  }
+  EXPECT_NEAR(mean, 0.5, 4.0 / std::sqrt(12.0 * 254.0));
+  EXPECT_LT(lo, 0.02);
+  EXPECT_GT(hi, 0.98);
+  // The spread shapes the run, so it is in the fingerprint; none leaves the case's text as it was.
+  EXPECT_EQ(canonical_case_text(without).find("entry_spread"), std::string::npos);
+  EXPECT_NE(canonical_case_text(c).find("entry_spread"), std::string::npos);
+  EXPECT_NE(sim.fingerprint(), reference.fingerprint());
+}
+
+// The spread and the ramp are given in spacings of lattice.spacing_m: refined, a grain's offset
+// and its ramp are the same distance. And it must leave the last grain a path (below nx - 3 -
+// grain_sites).
+TEST(G65Case, EntrySpreadAndRampAreDistancesAndTheSpreadLeavesAPath) {
+  const std::string text = small_case("", "entry_spread_spacings = 10.0\n");
+  std::string refined = text;
+  refined.replace(refined.find("spacing_m = 100e-6\n"), 19, "spacing_m = 100e-6\nrefine = 2\n");
+  G65Case a = load("spread1", text), b = load("spread2", refined);
+  EXPECT_EQ(a.entry_spread_spacings, 10.0);
+  for (int k = 0; k < 5; ++k)
+    EXPECT_NEAR(AbrasionSim(b).entry_offset_m(k), AbrasionSim(a).entry_offset_m(k), 1e-15);
+  // So is the entry ramp (it was in spacings of the refined lattice before 2026-12-24).
+  a.entry_ramp_spacings = b.entry_ramp_spacings = 20.0;
+  EXPECT_DOUBLE_EQ(AbrasionSim(a).entry_ramp_m(), 20.0 * 100e-6);
+  EXPECT_DOUBLE_EQ(AbrasionSim(b).entry_ramp_m(), 20.0 * 100e-6);
+  // nx 24, grain 3: at most 18 spacings (a value of 18 would leave the last grain no path).
+  EXPECT_NO_THROW(load("spread_ok", small_case("", "entry_spread_spacings = 17.5\n")));
+  try {
+    load("spread_far", small_case("", "entry_spread_spacings = 18.0\n"));
+    ADD_FAILURE() << "a spread of the whole path was accepted";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("wheel.entry_spread_spacings"), std::string::npos) << what;
+    EXPECT_NE(what.find("18"), std::string::npos) << what;
+    EXPECT_NE(what.find("below nx - 3 - grain_sites = 18"), std::string::npos) << what;
+  }
+}
+
 // What the ramp is for: a grain loaded at once under the calibrated load (Al 6061, 130 N) is
 // crushed on entry by its own overshoot; raised over 20 spacings, the same load leaves it whole
 // (docs/g65.md, "Grain entry and the time step": on the thesis-size specimen 89 % against 0 %

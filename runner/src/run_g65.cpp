@@ -161,6 +161,7 @@ CalibrationRecord calibration_of(const G65Case& c) {
   k.rubber_E_Pa = c.rubber_E_Pa;
   k.dt_safety = c.dt_safety;
   k.entry_ramp_spacings = c.entry_ramp_spacings;
+  k.entry_spread_spacings = c.entry_spread_spacings;
   k.drive = c.drive;
   if (c.drive == GrainDrive::friction || c.drive == GrainDrive::friction_row)
     k.drag_friction = c.drag_friction;

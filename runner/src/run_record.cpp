@@ -237,6 +237,8 @@ template <class Io, class R> void calibration_fields(Io& io, R& r) {
       o.value("dt_safety", c.dt_safety);
       // Added 2026-12-22: a summary written before has no ramp (0).
       o.later_number_or_null("entry_ramp_spacings", c.entry_ramp_spacings, 0.0);
+      // Added 2026-12-24: a summary written before started every grain at the same place (0).
+      o.later_number_or_null("entry_spread_spacings", c.entry_spread_spacings, 0.0);
       // Added 2026-12-22: a summary written before used the velocity reset.
       o.later_choice("drive", c.drive);
       // The friction drag's coefficient; null (read back as 0) for the other drags.

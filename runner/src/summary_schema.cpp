@@ -59,6 +59,10 @@ std::vector<JsonKey> declare() {
        S::physical},
       {"calibration.entry_ramp_spacings", kNumber, "spacings",
        "wheel travel over which a new grain's load rises (0: switched on at once)", S::physical},
+      {"calibration.entry_spread_spacings", kNumber, "spacings",
+       "grains start at a seeded uniform offset in [0, this) past the first free column (0: all "
+       "at the same place)",
+       S::physical},
       {"calibration.drive", kString, "",
        "the wheel's drag on the grain: `velocity_reset`, `kinematic`, `friction`, `friction_row` "
        "(its top row) or `guided` (the whole grain)",

@@ -576,9 +576,10 @@ WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions
       const G65Case& c = f.base;
       res.calibration_lines.push_back(fmt::format(
           "physical preset: load_sharing {:g}, mass_scale {:g}, wheel R {:g} m, width {:g} m, "
-          "rubber E {:g} Pa, dt_safety {:g}, entry ramp {:g} spacings, drive {}, sand {}",
+          "rubber E {:g} Pa, dt_safety {:g}, entry ramp {:g} spacings, entry spread {:g} "
+          "spacings, drive {}, sand {}",
           c.load_sharing, c.lattice.mass_scale, c.wheel_radius_m, c.wheel_width_m, c.rubber_E_Pa,
-          c.dt_safety, c.entry_ramp_spacings,
+          c.dt_safety, c.entry_ramp_spacings, c.entry_spread_spacings,
           c.drive == GrainDrive::friction ? fmt::format("friction (mu {:g})", c.drag_friction)
                                           : std::string(to_string(c.drive)),
           c.sand.name));

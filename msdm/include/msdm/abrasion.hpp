@@ -104,6 +104,12 @@ public:
   double dt_s() const { return dt_; }
   const StableStep& stable_step() const { return limit_; }
   std::size_t steps_per_pass_estimate() const { return steps_estimate_; }
+  // How far past the first free column grain `pass` (0-based) starts (m; wheel.entry_spread_
+  // spacings, 0 without), and the steps the wheel takes to carry it to the fixed right column.
+  double entry_offset_m(int pass) const;
+  std::size_t pass_steps(int pass) const;
+  // The wheel travel over which a new grain's load rises (m; wheel.entry_ramp_spacings).
+  double entry_ramp_m() const;
   const std::vector<PassResult>& passes() const { return passes_; }
   AbrasionTotals totals() const;
   int current_pass() const { return pass_; }

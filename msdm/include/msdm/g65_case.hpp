@@ -113,9 +113,15 @@ struct G65Case {
   GrainDrive drive = GrainDrive::velocity_reset; // the thesis presets; physical: friction_row
   double drag_friction = 1.0; // rubber-on-grain friction coefficient of the friction drive
   // The wheel's load on a new grain rises smoothly (half cosine) over this much of the wheel's
-  // travel, in lattice spacings; 0: switched on at once (docs/g65.md, "Grain entry and the time
-  // step"). The thesis presets: 0; the physical preset: kPhysicalEntryRampSpacings.
+  // travel, in spacings of lattice.spacing_m; 0: switched on at once (docs/g65.md, "Grain entry and
+  // the time step"). The thesis presets: 0; the physical preset: kPhysicalEntryRampSpacings.
   double entry_ramp_spacings = 0.0;
+  // Where along the path a grain starts: a seeded uniform offset in [0, this) spacings of
+  // lattice.spacing_m (before refinement) past the specimen's first free column, a fresh one per
+  // grain; the pass still ends at the fixed right column, so offset grains slide less. 0 (the
+  // default): every grain starts within one spacing of the same place (docs/decisions.md,
+  // "Where a grain starts").
+  double entry_spread_spacings = 0.0;
 
   // Wear.
   WearCount wear_count = WearCount::clusters;

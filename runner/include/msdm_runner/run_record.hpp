@@ -55,6 +55,7 @@ struct CalibrationRecord {
   // physical
   double load_sharing = 0.0, mass_scale = 0.0, wheel_radius_m = 0.0, wheel_width_m = 0.0;
   double rubber_E_Pa = 0.0, dt_safety = 0.0, entry_ramp_spacings = 0.0;
+  double entry_spread_spacings = 0.0;
   DepthLimit depth_limit = DepthLimit::surface;
   GrainDrive drive = GrainDrive::velocity_reset;
   double drag_friction = 0.0; // the friction drag's coefficient (0: another drag)
