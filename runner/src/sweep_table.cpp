@@ -181,6 +181,9 @@ const std::vector<ColumnDef>& column_defs() {
        [](const RowSource& r) { return std::string(to_string(r.run.c.boundary)); }},
       {{col::refine, "", "lattice refinement (spacing divided by it)"},
        [](const RowSource& r) { return std::to_string(r.run.c.refine); }},
+      {{col::entry_spread_spacings, "spacings",
+        "grains start at a seeded offset in [0, this) along the path (0: all at one place)"},
+       [](const RowSource& r) { return fmt::format("{:g}", r.run.c.entry_spread_spacings); }},
       {{col::status, "", "done, or not run"},
        [](const RowSource& r) { return std::string(r.record ? "done" : "not run"); }},
   };
