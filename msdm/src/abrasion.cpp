@@ -465,6 +465,9 @@ bool AbrasionSim::run(const AbrasionCallbacks& cb) {
       if (cb.frame && pass_ + 1 == c_.movie_pass)
         cb.frame(pass_ + 1, 0, 0.0);
     }
+    // This pass's budget, once per pass (also after a resume mid-pass): pass_ changes only at
+    // end_pass, which ends this loop.
+    const std::size_t budget = pass_steps(pass_);
     while (in_pass_) {
       if (cb.stop && cb.stop->load())
         return false;
@@ -499,7 +502,7 @@ bool AbrasionSim::run(const AbrasionCallbacks& cb) {
       }
       const int pass_no = pass_ + 1;
       const bool movie = cb.frame && pass_no == c_.movie_pass;
-      if (driven_.empty() || step_in_pass_ >= pass_steps(pass_)) {
+      if (driven_.empty() || step_in_pass_ >= budget) {
         end_pass();
         if (movie)
           cb.frame(pass_no, step_in_pass_, double(step_in_pass_) * dt_);
