@@ -11,6 +11,7 @@
 
 #include <benchmark/benchmark.h>
 #include <cmath>
+#include <vector>
 
 namespace {
 
@@ -90,6 +91,15 @@ void BM_MooreStepFusion(benchmark::State& state) {
   ForceField ff(lat);
   ff.set_fusion(state.range(2) ? ForceField::Fusion::always : ForceField::Fusion::never);
   time_steps(state, lat, ff);
+  // What the fused sweep must move per site-step at the least, once its lattice is larger than
+  // the cache: each site's position, velocity and force read and written back, its mass and fix
+  // flag read; per owned bond the rest length and plastic slip read and written back, the force
+  // coefficient written (its line read first: write-allocate), the flag byte read and written,
+  // the class byte read. Divided into one core's bandwidth (BM_OneCoreBandwidth) it bounds the
+  // rate a memory-bound sweep can reach (bench/run_engine_bench.sh prints the ratio).
+  const double per_site = 6 * 2 * 8.0 + 8.0 + 1.0;
+  const double per_bond = 2 * 8.0 + 2 * 8.0 + 2 * 8.0 + 2.0 + 1.0;
+  state.counters["streamed_bytes_per_site_step"] = per_site + double(lat.nown()) * per_bond;
 }
 BENCHMARK(BM_MooreStepFusion)
     ->ArgNames({"nx", "ny", "fused"})
@@ -115,6 +125,43 @@ BENCHMARK(BM_SpecimenStep)
     ->Arg(1)
     ->Arg(2)
     ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
+
+// What one core can move to and from memory, for the memory-bound goal at 10^6 sites (issue 18):
+// the ceiling of a sweep is this rate over the bytes it moves per site-step. Arrays of 2^25
+// doubles (256 MiB each, far beyond the last-level cache). Kernel 0 is STREAM's triad
+// (a = b + s c), kernel 1 an in-place update (a += s b), the pattern of the lattice's state
+// (positions, velocities, bond states are read and written back). bytes_per_s counts what the
+// core really moves: a written line is read first (write-allocate), so triad moves 32 B per
+// element and the update 24.
+void BM_OneCoreBandwidth(benchmark::State& state) {
+  set_threads(1);
+  const std::size_t n = std::size_t(1) << 25;
+  std::vector<double> a(n, 1.0), b(n, 2.0), c(n, 3.0);
+  double* __restrict pa = a.data();
+  const double* __restrict pb = b.data();
+  const double* __restrict pc = c.data();
+  const double s = 1.0000001;
+  const bool triad = state.range(0) == 0;
+  for (auto _ : state) {
+    if (triad)
+      for (std::size_t i = 0; i < n; ++i)
+        pa[i] = pb[i] + s * pc[i];
+    else
+      for (std::size_t i = 0; i < n; ++i)
+        pa[i] += s * pb[i];
+    benchmark::DoNotOptimize(pa);
+    benchmark::ClobberMemory();
+  }
+  const double bytes_per_element = triad ? 32.0 : 24.0;
+  state.counters["bytes_per_s"] = benchmark::Counter(
+      bytes_per_element * double(n) * double(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_OneCoreBandwidth)
+    ->ArgNames({"kernel"}) // 0 triad, 1 in-place update
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
 // Memory target: a 10^7-site lattice in at most 4 GiB (256 bytes per site). Built once and

@@ -47,8 +47,24 @@ if [ $have_lammps = 1 ]; then
 else
   echo "LAMMPS not installed (apt-get install lammps): no peer ratio"
 fi
-echo "msdm 2000 x 500, 1 thread : $(mega "$(engine_rate 'MooreStep/nx:2000/ny:500/threads:1/')") M site-steps/s"
-echo "msdm 2000 x 500, 2 threads: $(mega "$(engine_rate 'MooreStep/nx:2000/ny:500/threads:2/' 2)") M site-steps/s"
+# 10^6 sites: the fused sweep on 1 and on 2 threads (repeats each, alternating), the 2-thread
+# efficiency (goal >= 85 %), and the memory ceiling of one core: its bandwidth (an in-place
+# update over 256 MiB arrays) over the bytes the fused sweep must move per site-step.
+: > "$tmp/big1"; : > "$tmp/big2"; : > "$tmp/bw"
+for k in $(seq "$repeats"); do
+  engine_rate 'MooreStep/nx:2000/ny:500/threads:1/' >> "$tmp/big1"
+  engine_rate 'MooreStep/nx:2000/ny:500/threads:2/' 2 >> "$tmp/big2"
+  OMP_NUM_THREADS=1 "$engine" --benchmark_filter='OneCoreBandwidth/kernel:1' --benchmark_format=json 2>/dev/null |
+    python3 -c 'import json,sys; print(json.load(sys.stdin)["benchmarks"][0]["bytes_per_s"])' >> "$tmp/bw"
+done
+b1=$(median < "$tmp/big1"); b2=$(median < "$tmp/big2"); bw=$(median < "$tmp/bw")
+streamed=$(OMP_NUM_THREADS=1 "$engine" --benchmark_filter='MooreStepFusion/nx:2000/ny:500/fused:1' \
+  --benchmark_min_time=0.01 --benchmark_format=json 2>/dev/null |
+  python3 -c 'import json,sys; print(json.load(sys.stdin)["benchmarks"][0]["streamed_bytes_per_site_step"])')
+echo "msdm 2000 x 500, 1 thread : $(mega "$b1") M site-steps/s (median of $repeats; goal >= 100)"
+echo "msdm 2000 x 500, 2 threads: $(mega "$b2") M site-steps/s (median of $repeats)"
+awk -v a="$b1" -v b="$b2" 'BEGIN {e = b / (2 * a); printf "  2-thread efficiency: %.0f %% (goal >= 85 %%: %s)\n", 100 * e, (e >= 0.85) ? "met" : "NOT met"}'
+awk -v bw="$bw" -v s="$streamed" -v a="$b1" 'BEGIN {c = bw / s; printf "  one core moves %.1f GB/s; the fused sweep moves at least %.0f B per site-step: memory ceiling %.0f M site-steps/s, reached %.0f %%\n", bw / 1e9, s, c / 1e6, 100 * a / c}'
 "$engine" --benchmark_filter=TenMillion --benchmark_format=json 2>/dev/null | python3 -c '
 import json,sys
 b=json.load(sys.stdin)["benchmarks"][0]

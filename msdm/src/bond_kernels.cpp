@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <omp.h>
 #include <type_traits>
+#include <vector>
 
 namespace msdm {
 
@@ -635,6 +637,88 @@ bool bodies_tile_sites(const Lattice& lat) {
   return next == lat.size();
 }
 
+namespace {
+
+// One thread's share of a body's fused sweep: moves sites [lo, hi) strip by strip, updates the
+// bonds of [lo, update_hi) and gathers the forces of [gather_lo, update_hi), each as soon as
+// every site it reads has moved (a bond's partner is at most nx + 1 sites past its owner; a
+// site's gather reads positions as far and coefficients of owners up to itself). The whole
+// body on one thread is lo = gather_lo = first, hi = update_hi = last.
+std::size_t fused_sweep(Lattice& lat, const BondClassTable& table, std::size_t bi, std::size_t lo,
+                        std::size_t hi, std::size_t update_hi, std::size_t gather_lo,
+                        const SiteMove& move, double& largest_move2) {
+  const Body& b = lat.bodies[bi];
+  const std::size_t lag = std::size_t(b.nx) + 1;
+  const std::size_t strip = std::max<std::size_t>(kFusedStripRows * std::size_t(b.nx), 2 * lag);
+  std::size_t broken = 0, done = lo;
+  for (std::size_t a = lo; a < hi;) {
+    const std::size_t e = std::min(hi, a + strip);
+    largest_move2 = std::max(largest_move2, move(a, e));
+    const std::size_t ready =
+        e == hi ? update_hi : std::min(update_hi, e - lo > lag ? e - lag : lo);
+    if (ready > done) {
+      broken += update_body_bonds(lat, table, bi, done, ready);
+      const std::size_t g = std::max(done, gather_lo);
+      if (ready > g)
+        gather_body(lat, b, g, ready);
+      done = ready;
+    }
+    a = e;
+  }
+  return broken;
+}
+
+// The parts a body's fused sweep is shared in: whole rows, at least kFusedRowsPerPart each, so
+// that the seams' work (two lags of sites around each) never overlaps; 1 = on this thread.
+std::size_t fused_parts(const Body& b) {
+  if (in_parallel())
+    return 1;
+  return std::max<std::size_t>(
+      1, std::min(std::size_t(max_threads()), std::size_t(b.ny) / kFusedRowsPerPart));
+}
+
+// The body's sweep shared among 'parts' threads, each taking a band of rows. A band's last lag
+// sites cannot update their bonds, nor its first lag sites gather, until the next and the
+// previous band have moved; after a barrier each seam's thread finishes them: the bonds of the
+// lag sites below the seam, then the gather of the lag sites on either side of it. Every site
+// and bond still sees the same operations on the same values, so the bits are those of the
+// serial sweep for any number of threads.
+std::size_t fused_sweep_shared(Lattice& lat, const BondClassTable& table, std::size_t bi,
+                               std::size_t parts, const SiteMove& move, double& largest_move2) {
+  const Body& b = lat.bodies[bi];
+  const std::size_t nx = std::size_t(b.nx), first = b.first_site, last = first + b.size();
+  const std::size_t lag = nx + 1;
+  auto seam = [&](std::size_t k) { // the first site of part k; seam(parts) = last
+    return first + nx * ((std::size_t(b.ny) * k) / parts);
+  };
+  std::vector<std::size_t> broken(parts, 0);
+  std::vector<double> largest(parts, 0.0);
+#pragma omp parallel num_threads(int(parts))
+  {
+    const std::size_t k = std::size_t(omp_get_thread_num());
+    if (k < parts) {
+      const std::size_t lo = seam(k), hi = seam(k + 1);
+      const bool top = k + 1 == parts;
+      broken[k] = fused_sweep(lat, table, bi, lo, hi, top ? last : hi - lag,
+                              k == 0 ? first : lo + lag, move, largest[k]);
+    }
+#pragma omp barrier
+    if (k + 1 < parts) {
+      const std::size_t s = seam(k + 1);
+      broken[k] += update_body_bonds(lat, table, bi, s - lag, s);
+      gather_body(lat, b, s - lag, s + lag);
+    }
+  }
+  std::size_t total = 0;
+  for (std::size_t k = 0; k < parts; ++k) {
+    total += broken[k];
+    largest_move2 = std::max(largest_move2, largest[k]);
+  }
+  return total;
+}
+
+} // namespace
+
 std::size_t move_and_update_bonds(Lattice& lat, const BondClassTable& table, const SiteMove& move,
                                   double& largest_move2) {
   std::size_t broken = 0;
@@ -642,29 +726,15 @@ std::size_t move_and_update_bonds(Lattice& lat, const BondClassTable& table, con
   for (std::size_t bi = 0; bi < lat.bodies.size(); ++bi) {
     const Body& b = lat.bodies[bi];
     const std::size_t first = b.first_site, last = b.first_site + b.size();
-    const std::size_t nx = std::size_t(b.nx);
     if (!body_has_active_site(lat, b)) {
       largest_move2 = std::max(largest_move2, move(first, last));
       zero_forces(lat, first, last);
       continue;
     }
-    // A bond's partner is at most nx + 1 sites past its owner, and a site's gather reads
-    // positions as far and coefficients of owners up to itself: sites more than nx + 1 behind
-    // the moved front have everything they need.
-    const std::size_t lag = nx + 1;
-    const std::size_t strip = std::max<std::size_t>(kFusedStripRows * nx, 2 * lag);
-    std::size_t done = first;
-    for (std::size_t a = first; a < last;) {
-      const std::size_t e = std::min(last, a + strip);
-      largest_move2 = std::max(largest_move2, move(a, e));
-      const std::size_t ready = e == last ? last : (e - first > lag ? e - lag : first);
-      if (ready > done) {
-        broken += update_body_bonds(lat, table, bi, done, ready);
-        gather_body(lat, b, done, ready);
-        done = ready;
-      }
-      a = e;
-    }
+    const std::size_t parts = fused_parts(b);
+    broken += parts > 1
+                  ? fused_sweep_shared(lat, table, bi, parts, move, largest_move2)
+                  : fused_sweep(lat, table, bi, first, last, last, first, move, largest_move2);
   }
   return broken;
 }

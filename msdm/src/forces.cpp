@@ -189,7 +189,7 @@ ForceStats ForceField::evaluate(Lattice& lat, const std::vector<PointLoad>& load
 }
 
 bool ForceField::fuses_moves(const Lattice& lat) const {
-  if (fusion_ == Fusion::never || kernel_ != BondKernel::fast || max_threads() != 1 || !tiles_ ||
+  if (fusion_ == Fusion::never || kernel_ != BondKernel::fast || !tiles_ ||
       lat.size() != tiled_size_)
     return false;
   return fusion_ == Fusion::always || lat.size() >= kFuseMinSites;

@@ -134,15 +134,15 @@ TEST_P(BondKernels, FastMatchesReferenceBitForBit) {
   set_threads(1);
 }
 
-// The integrator's update fused with the fast kernel (move_and_update_bonds, one thread) gives
-// the bits of the separate passes: the same lattices and laws, 150 steps of a ringing, yielding,
-// breaking, partly fixed and partly damped specimen, every position, velocity, force and bond
-// state compared.
+// The integrator's update fused with the fast kernel (move_and_update_bonds) gives the bits of
+// the separate passes: the same lattices and laws, 150 steps of a ringing, yielding, breaking,
+// partly fixed and partly damped specimen, every position, velocity, force and bond state
+// compared. On one thread the sweep is serial; on two and three the block's 29 rows are shared
+// in bands (three bands of 9-10 rows are uneven, and a third thread on two cores runs late).
 TEST_P(BondKernels, FusedStepMatchesSeparatePassesBitForBit) {
   const KernelCase kc = GetParam();
   const LatticeSpec spec = spec_of(kc);
   const bool ceramic_phase = has_ceramic(kc);
-  set_threads(1);
   const int anx = kc.nx > 0 ? kc.nx : 37, any = 29; // several strips of rows
   BodyLayout a, b;
   a.body = {"a", anx, any, 0, 0.0, 0.0, true};
@@ -168,7 +168,8 @@ TEST_P(BondKernels, FusedStepMatchesSeparatePassesBitForBit) {
       start.damping_1_s[s] = 1e7; // a damped strip along the left side
   }
   const double dt = 0.5 * estimate_stable_step(start, true).dt_critical_s;
-  auto run = [&](bool fused, std::size_t& broken) {
+  auto run = [&](bool fused, int threads, std::size_t& broken) {
+    set_threads(threads);
     Lattice lat = start;
     ForceField ff(lat);
     ff.set_fusion(fused ? ForceField::Fusion::always : ForceField::Fusion::never);
@@ -177,18 +178,23 @@ TEST_P(BondKernels, FusedStepMatchesSeparatePassesBitForBit) {
     broken = ff.evaluate(lat, {}).newly_broken;
     for (int k = 0; k < 150; ++k)
       broken += step.step(lat, ff, {}).newly_broken;
+    set_threads(1);
     return lat;
   };
-  std::size_t broken_fused = 0, broken_apart = 0;
-  const Lattice f = run(true, broken_fused);
-  const Lattice g = run(false, broken_apart);
-  EXPECT_EQ(broken_fused, broken_apart);
-  EXPECT_GT(broken_fused, 0u);
-  ASSERT_EQ(first_site_difference(f, g, f.size()), "");
-  for (std::size_t k = 0; k < f.rest_m.size(); ++k) {
-    ASSERT_EQ(f.rest_m[k], g.rest_m[k]) << k;
-    ASSERT_EQ(f.alpha_m[k], g.alpha_m[k]) << k;
-    ASSERT_EQ(f.bond_flags[k], g.bond_flags[k]) << k;
+  std::size_t broken_apart = 0;
+  const Lattice g = run(false, 1, broken_apart);
+  EXPECT_GT(broken_apart, 0u);
+  for (int threads : {1, 2, 3}) {
+    SCOPED_TRACE(::testing::Message() << threads << " threads");
+    std::size_t broken_fused = 0;
+    const Lattice f = run(true, threads, broken_fused);
+    EXPECT_EQ(broken_fused, broken_apart);
+    ASSERT_EQ(first_site_difference(f, g, f.size()), "");
+    for (std::size_t k = 0; k < f.rest_m.size(); ++k) {
+      ASSERT_EQ(f.rest_m[k], g.rest_m[k]) << k;
+      ASSERT_EQ(f.alpha_m[k], g.alpha_m[k]) << k;
+      ASSERT_EQ(f.bond_flags[k], g.bond_flags[k]) << k;
+    }
   }
 }
 
@@ -311,9 +317,9 @@ TEST(IdleBodies, TakeNoPartAndChangeNothingElse) {
   EXPECT_GT(moved, 0.0);
 }
 
-// By default the fused sweep runs on one thread for lattices of at least kFuseMinSites sites
-// and not below, nor on two threads (the three passes are shared there).
-TEST(FusedStep, AutomaticFusesLargeLatticesOnOneThreadOnly) {
+// By default the fused sweep runs for lattices of at least kFuseMinSites sites and not below,
+// on one thread or on two (a large body's sweep is then shared in bands of rows).
+TEST(FusedStep, AutomaticFusesLargeLatticesOnAnyThreadCount) {
   LatticeSpec spec;
   spec.l0_m = 1e-5;
   spec.t_m = 1e-5;
@@ -333,7 +339,8 @@ TEST(FusedStep, AutomaticFusesLargeLatticesOnOneThreadOnly) {
   ForceField reference(large, BondKernel::reference);
   EXPECT_FALSE(reference.fuses_moves(large));
   set_threads(2);
-  EXPECT_FALSE(ForceField(large).fuses_moves(large));
+  EXPECT_TRUE(ForceField(large).fuses_moves(large));
+  EXPECT_FALSE(ForceField(small).fuses_moves(small));
   set_threads(1);
 }
 

@@ -64,14 +64,17 @@ bool body_has_active_site(const Lattice& lat, const Body& b);
 std::size_t update_bonds_reference(Lattice& lat);
 std::size_t update_bonds_fast(Lattice& lat, const BondClassTable& table);
 
-// The integrator's update fused with the fast kernel (issue 18), for one thread: per body, a
-// sweep over strips of rows that moves a strip's sites (move(begin, end) advances sites
-// [begin, end) and returns their largest squared move), then updates the bonds and gathers the
-// forces of the sites whose neighbours have all moved. Each site and bond sees the operations
-// of move() followed by update_bonds_fast() in the same order, so the bits are the same; a
-// strip's data is used while it is in cache instead of being streamed three times per step.
-// Needs the bodies to tile the sites in order (bodies_tile_sites). Returns the bonds broken;
-// 'largest_move2' gets the largest squared move of any site.
+// The integrator's update fused with the fast kernel (issue 18): per body, a sweep over strips
+// of rows that moves a strip's sites (move(begin, end) advances sites [begin, end) and returns
+// their largest squared move), then updates the bonds and gathers the forces of the sites whose
+// neighbours have all moved. Each site and bond sees the operations of move() followed by
+// update_bonds_fast() in the same order, so the bits are the same; a strip's data is used while
+// it is in cache instead of being streamed three times per step. On several threads a body of
+// at least 2 kFusedRowsPerPart rows is shared in bands of rows, each swept by one thread, the
+// seams between bands finished after a barrier (same bits for any thread count). 'move' is
+// then called from several threads at once on disjoint ranges. Needs the bodies to tile the
+// sites in order (bodies_tile_sites). Returns the bonds broken; 'largest_move2' gets the
+// largest squared move of any site.
 using SiteMove = std::function<double(std::size_t begin, std::size_t end)>;
 bool bodies_tile_sites(const Lattice& lat);
 std::size_t move_and_update_bonds(Lattice& lat, const BondClassTable& table, const SiteMove& move,
@@ -80,6 +83,9 @@ std::size_t move_and_update_bonds(Lattice& lat, const BondClassTable& table, con
 // about 150 kB, which stays in the second-level cache between the three uses. (2, 4 or 8 rows
 // made no measurable difference at 2000 x 500.)
 inline constexpr std::size_t kFusedStripRows = 8;
+// Fewest rows of a body per thread when its fused sweep is shared: a seam's work reaches one
+// row and a site to either side, so bands this deep never overlap at their seams.
+inline constexpr std::size_t kFusedRowsPerPart = 8;
 // Lattices with fewer sites keep the three passes: their state (about 212 B per site) stays in
 // the last-level cache between passes, and there the fused sweep measured 9 % slower (200 x 50,
 // one thread) while at 10^6 sites it was 1.16x faster (bench/README.md, issue 18). Between the

@@ -68,14 +68,14 @@ public:
   ForceStats evaluate(Lattice& lat, const std::vector<PointLoad>& loads, double largest_move_m);
   // The integrator's update and evaluate() in one sweep (move_and_update_bonds): the same bits
   // as move(0, n) followed by evaluate() with its largest move. Only where fuses_moves() says:
-  // the fast kernel on one thread (the sweep is serial; on several threads the three passes
-  // are shared among them instead) and, by default, at least kFuseMinSites sites.
+  // the fast kernel and, by default, at least kFuseMinSites sites (on any number of threads:
+  // a large body's sweep is shared in bands of rows).
   enum class Fusion { automatic, always, never };
   bool fuses_moves(const Lattice& lat) const;
   ForceStats move_and_evaluate(Lattice& lat, const std::vector<PointLoad>& loads,
                                const SiteMove& move);
   // always / never: regardless of the lattice's size (the tests and the bench compare the two
-  // paths); one thread and the fast kernel are still needed.
+  // paths); the fast kernel is still needed.
   void set_fusion(Fusion f) { fusion_ = f; }
   // Contact is only searched between different bodies, and only if there are several.
   bool has_contact() const { return contact_; }

@@ -13,6 +13,9 @@
 namespace msdm {
 
 int max_threads();
+// Whether the caller runs inside an active parallel region: there a loop runs on the calling
+// thread (a nested region would be a team of one, with its set-up cost and nothing gained).
+bool in_parallel();
 void set_threads(int n);
 
 // Loops too short to pay for waking a thread team run on the calling thread (a team that spins
@@ -26,7 +29,7 @@ inline constexpr std::size_t kParallelMin = 1024;
 // Every loop below gives the same bits on either path: its iterations write only their own
 // indices and its sums are taken in a fixed order.
 inline bool share_loop(std::size_t units, std::size_t min_units) {
-  return units >= min_units && max_threads() > 1;
+  return units >= min_units && max_threads() > 1 && !in_parallel();
 }
 
 // body(i) for i in [0, n), shared among the threads when n >= min_units.
