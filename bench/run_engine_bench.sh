@@ -95,3 +95,5 @@ for name in bond_kernels integrator; do
     echo "$name: $m masked stores (expected 0)"
   fi
 done
+# Spills in the bond kernels' vector loops (stack stores and reads per loop, by instantiation).
+command -v objdump >/dev/null && python3 "$here/kernel_spills.py" "$build"
