@@ -76,13 +76,42 @@ WearSuiteSpec read_wear_suite(const std::string& path) {
     s.claims.push_back(c);
   }
   TomlReader rb = root.table("robustness", false);
-  rb.allow({"seeds", "dt_factor"});
+  rb.allow({"seeds", "dt_factor", "entry_spread_spacings"});
   if (rb.has("seeds"))
     for (const TomlReader::ArrayItem& item : rb.array_items("seeds"))
       s.robustness_seeds.push_back(rb.item_reader(item).integer("seeds", 0, 1L << 62));
   s.robustness_dt_factor =
       rb.number("dt_factor", 0.5, Range::open_closed(0.0, 1.0, "1 leaves the dt variant out"));
+  s.robustness_entry_spread = rb.number("entry_spread_spacings", 0.0,
+                                        Range::closed(0.0, 1e6, "0 leaves the entry variant out"));
+  if (s.robustness_entry_spread > 0.0) {
+    // Checked here, before any run: the spread must leave every run's grain a path, as
+    // wheel.entry_spread_spacings must in a case file.
+    std::set<std::string> robust;
+    for (const WearClaimSpec& c : s.claims)
+      if (c.robustness)
+        robust.insert(c.sweep);
+    for (const WearSweepSpec& w : s.sweeps) {
+      if (!robust.count(w.name))
+        continue;
+      const G65File f = read_g65_case(w.case_file);
+      if (f.base.preset != Preset::physical)
+        continue;
+      for (const SweepRun& run : f.runs)
+        if (s.robustness_entry_spread >= run.c.nx - 3.0 - run.c.grain_n)
+          rb.fail("entry_spread_spacings", fmt::format("{:g}", s.robustness_entry_spread),
+                  fmt::format("below nx - 3 - grain_sites = {} for sweep \"{}\" (run {}), so "
+                              "that a grain started anywhere in the spread still slides",
+                              run.c.nx - 3 - run.c.grain_n, w.name, run.name));
+    }
+  }
   return s;
+}
+
+Verdict entry_verdict(Verdict base, Verdict alternative) {
+  if (base == alternative)
+    return base;
+  return Verdict::unresolved;
 }
 
 std::map<std::string, MeanSeries>
@@ -542,13 +571,15 @@ void judge_with_uncertainty(const WearClaimSpec& c,
   o.detail_u = detail;
 }
 
-G65File sweep_variant(G65File f, long seed, double dt_factor) {
+G65File sweep_variant(G65File f, long seed, double dt_factor, double entry_spread) {
   const bool seeds_swept =
       std::find(f.sweep_keys.begin(), f.sweep_keys.end(), "seed") != f.sweep_keys.end();
   for (SweepRun& r : f.runs) {
     if (seed > 0)
       r.c.seed = seeds_swept ? r.c.seed + 1000 * std::uint64_t(seed) : std::uint64_t(seed);
     r.c.dt_factor *= dt_factor;
+    if (entry_spread > 0.0)
+      r.c.entry_spread_spacings = entry_spread;
   }
   return f;
 }
@@ -559,6 +590,7 @@ WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions
     std::string label, folder;
     long seed;
     double dt;
+    double entry_spread = 0.0; // > 0: the entry variant
   };
   std::map<std::string, std::vector<SweepRow>> data; // folder -> rows
   std::set<std::string> robust_sweeps;
@@ -592,10 +624,13 @@ WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions
       if (spec.robustness_dt_factor < 1.0)
         vs.push_back({fmt::format("dt x {:g}", spec.robustness_dt_factor), sw.name + "_dt", 0,
                       spec.robustness_dt_factor});
+      if (spec.robustness_entry_spread > 0.0 && mass_scaled[sw.name])
+        vs.push_back({fmt::format("entry spread {:g}", spec.robustness_entry_spread),
+                      sw.name + "_entry", 0, 1.0, spec.robustness_entry_spread});
     }
     for (const Variant& v : vs) {
       data[v.folder] = runner::run_sweep(
-          sweep_variant(f, v.seed, v.dt), fs::path(opt.out) / "sweeps" / v.folder,
+          sweep_variant(f, v.seed, v.dt, v.entry_spread), fs::path(opt.out) / "sweeps" / v.folder,
           {opt.quiet, opt.resume, opt.jobs}, fmt::format("sweep {} ({})", sw.name, v.label));
       SweepTiming t{v.folder};
       for (const SweepRow& r : data[v.folder])
@@ -613,7 +648,57 @@ WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions
   for (const WearClaimSpec& c : spec.claims) {
     const std::vector<Variant>& vs = variants.at(c.sweep);
     const std::string key = "wear." + c.sweep + "." + c.id;
+    const bool sand = c.check == "sand_hardness";
+    const std::string column = sand ? col::mean_sand_damage_pct : spec.measure;
+    const bool rates = !sand && spec.measure == col::wear_rate;
+    const std::string u_column = rates ? col::wear_rate_u_stat : "";
+    // The suite's shares were measured on the physical preset's numerics; the thesis presets
+    // reproduce the thesis's own set-up, whose findings are the claim.
+    const double u_num_share = mass_scaled.at(c.sweep) ? spec.u_num_relative() : 0.0;
+    // The claim with uncertainty on replicate sweeps 'reps' (and the dt variant's rows).
+    auto judge_u = [&](ClaimOutcome& o, const std::vector<const std::vector<SweepRow>*>& reps,
+                       const std::vector<SweepRow>* dt_rows) {
+      o.judged_u = true;
+      if (o.verdict == Verdict::untestable) {
+        o.verdict_u = Verdict::untestable;
+        o.p_claim = NAN;
+        o.detail_u = "nothing wore";
+        return;
+      }
+      const auto us = uncertain_series(c, reps, dt_rows, column, u_column, sand ? 0.0 : u_num_share,
+                                       rates ? col::wear_rate_u_run_in : "");
+      std::vector<double> hardness;
+      if (sand)
+        for (const std::string& m : c.materials)
+          for (const SweepRow& r : *reps.front())
+            if (r.text(col::material) == m) {
+              hardness.push_back(r.number(col::hardness_HRC));
+              break;
+            }
+      judge_with_uncertainty(c, us, mean_series(c, *reps.front(), column).begin()->second.x, o,
+                             hardness);
+      if (!u_column.empty()) {
+        // A rate from passes that never settled is a number with a caveat: say how many.
+        int runs = 0, unsettled = 0, long_run_in = 0;
+        for (const auto* rows : reps)
+          for (const SweepRow& r : *rows)
+            if (std::find(c.materials.begin(), c.materials.end(), r.text(c.series)) !=
+                c.materials.end()) {
+              ++runs;
+              unsettled += r.text(col::wear_rate_stationary) == "0";
+              long_run_in += !r.text(col::wear_rate_u_run_in).empty() &&
+                             r.number(col::wear_rate_u_run_in) > 0.0;
+            }
+        o.detail_u += fmt::format("; {} of {} runs not stationary after the run-in ({} with a "
+                                  "run-in past half the run: u_run_in in u_num)",
+                                  unsettled, runs, long_run_in);
+        o.metrics["runs_not_stationary"] = unsettled;
+        o.metrics["runs_run_in_unsettled"] = long_run_in;
+      }
+    };
     bool robust = true;
+    std::size_t base_at = 0, entry_at = 0;
+    bool has_entry = false;
     for (const Variant& v : vs) {
       if (v.label != "base" && !c.robustness)
         continue;
@@ -621,13 +706,6 @@ WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions
       o.variant = v.label;
       if (v.label == "base") {
         // With uncertainty: the base and the seed variants are replicates, dt the numerics.
-        const bool sand = c.check == "sand_hardness";
-        const std::string column = sand ? col::mean_sand_damage_pct : spec.measure;
-        const bool rates = !sand && spec.measure == col::wear_rate;
-        const std::string u_column = rates ? col::wear_rate_u_stat : "";
-        // The suite's shares were measured on the physical preset's numerics; the thesis
-        // presets reproduce the thesis's own set-up, whose findings are the claim.
-        const double u_num_share = mass_scaled.at(c.sweep) ? spec.u_num_relative() : 0.0;
         std::vector<const std::vector<SweepRow>*> reps{&data.at(v.folder)};
         const std::vector<SweepRow>* dt_rows = nullptr;
         if (c.robustness)
@@ -637,53 +715,37 @@ WearSuiteResult run_wear_suite(const WearSuiteSpec& spec, const WearSuiteOptions
             else if (w.dt != 1.0)
               dt_rows = &data.at(w.folder);
           }
-        if (o.verdict == Verdict::untestable) {
-          o.verdict_u = Verdict::untestable;
-          o.p_claim = NAN;
-          o.detail_u = "nothing wore";
-        } else {
-          const auto us =
-              uncertain_series(c, reps, dt_rows, column, u_column, sand ? 0.0 : u_num_share,
-                               rates ? col::wear_rate_u_run_in : "");
-          std::vector<double> hardness;
-          if (sand)
-            for (const std::string& m : c.materials)
-              for (const SweepRow& r : data.at(v.folder))
-                if (r.text(col::material) == m) {
-                  hardness.push_back(r.number(col::hardness_HRC));
-                  break;
-                }
-          judge_with_uncertainty(c, us, mean_series(c, data.at(v.folder), column).begin()->second.x,
-                                 o, hardness);
-          if (!u_column.empty()) {
-            // A rate from passes that never settled is a number with a caveat: say how many.
-            int runs = 0, unsettled = 0, long_run_in = 0;
-            for (const auto* rows : reps)
-              for (const SweepRow& r : *rows)
-                if (std::find(c.materials.begin(), c.materials.end(), r.text(c.series)) !=
-                    c.materials.end()) {
-                  ++runs;
-                  unsettled += r.text(col::wear_rate_stationary) == "0";
-                  long_run_in += !r.text(col::wear_rate_u_run_in).empty() &&
-                                 r.number(col::wear_rate_u_run_in) > 0.0;
-                }
-            o.detail_u += fmt::format("; {} of {} runs not stationary after the run-in ({} with a "
-                                      "run-in past half the run: u_run_in in u_num)",
-                                      unsettled, runs, long_run_in);
-            o.metrics["runs_not_stationary"] = unsettled;
-            o.metrics["runs_run_in_unsettled"] = long_run_in;
-          }
-        }
+        judge_u(o, reps, dt_rows);
         res.metrics[key + ".verdict_u_holds"] = o.verdict_u == Verdict::holds ? 1.0 : 0.0;
         if (std::isfinite(o.p_claim))
           res.metrics[key + ".p_claim"] = o.p_claim;
         res.metrics[key + ".holds"] = o.holds ? 1.0 : 0.0;
         for (const auto& [k, val] : o.metrics)
           res.metrics[key + "." + k] = val;
+        base_at = res.outcomes.size();
       } else {
         robust = robust && (o.holds ? 1.0 : 0.0) == res.metrics[key + ".holds"];
+        if (v.entry_spread > 0.0) // the other entry: its own runs, the same shares of u_num
+          judge_u(o, {&data.at(v.folder)}, nullptr);
+      }
+      if (v.entry_spread > 0.0) {
+        has_entry = true;
+        entry_at = res.outcomes.size();
       }
       res.outcomes.push_back(o);
+    }
+    if (has_entry) {
+      // Judged under both entries: where they differ the entry, not the claim, decides.
+      ClaimOutcome& base = res.outcomes[base_at];
+      const ClaimOutcome* entry = &res.outcomes[entry_at];
+      const Verdict both = entry_verdict(base.verdict_u, entry->verdict_u);
+      base.detail_u +=
+          fmt::format("; under the {}: {}{}", entry->variant, verdict_name(entry->verdict_u),
+                      both != base.verdict_u ? " (so unresolved)" : "");
+      base.verdict_u = both;
+      res.metrics[key + ".verdict_u_holds"] = both == Verdict::holds ? 1.0 : 0.0;
+      if (std::isfinite(entry->p_claim))
+        res.metrics[key + ".p_claim_entry"] = entry->p_claim;
     }
     if (c.robustness)
       res.metrics[key + ".robust"] = robust ? 1.0 : 0.0;

@@ -55,6 +55,15 @@ foreach(g wear_gates wear_gates_robust)
   file(WRITE ${W}/validation/${g}.toml "# reduced for the docs' commands test\n${rest}")
 endforeach()
 
+# A suite's entry variant must leave a grain its path on the reduced 31-site specimens.
+file(GLOB wear_suites ${W}/validation/wear_suite*.toml)
+foreach(f IN LISTS wear_suites)
+  file(READ ${f} text)
+  string(REGEX REPLACE "\nentry_spread_spacings *= *[0-9.]+" "\nentry_spread_spacings = 10" text
+                       "${text}")
+  file(WRITE ${f} "${text}")
+endforeach()
+
 # Reduce the rubber-wheel cases (not cases/g65/ci/, already small, nor the replica's, nor the
 # strain suite's wheel snapshot: its inputs are not reduced).
 file(GLOB g65_cases ${W}/cases/g65/*.toml ${W}/cases/g65/final/*.toml)

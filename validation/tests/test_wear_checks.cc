@@ -313,5 +313,50 @@ TEST(WearChecks, SuiteMeasureIsReadAndChecked) {
   expect_refused("u_num_dt = 1.2", {"u_num_dt", "1.2"});
 }
 
+// The entry variant ([robustness] entry_spread_spacings): a claim holds or does not hold with
+// uncertainty only when it does so under both entries; the spread is read and refused, before
+// any run, where a grain started in it would have no path left on some run's specimen.
+TEST(WearChecks, EntryVariantIsJudgedUnderBothEntriesAndItsSpreadChecked) {
+  EXPECT_EQ(entry_verdict(Verdict::holds, Verdict::holds), Verdict::holds);
+  EXPECT_EQ(entry_verdict(Verdict::does_not_hold, Verdict::does_not_hold), Verdict::does_not_hold);
+  EXPECT_EQ(entry_verdict(Verdict::holds, Verdict::does_not_hold), Verdict::unresolved);
+  EXPECT_EQ(entry_verdict(Verdict::does_not_hold, Verdict::holds), Verdict::unresolved);
+  EXPECT_EQ(entry_verdict(Verdict::holds, Verdict::unresolved), Verdict::unresolved);
+  EXPECT_EQ(entry_verdict(Verdict::unresolved, Verdict::holds), Verdict::unresolved);
+  EXPECT_EQ(entry_verdict(Verdict::holds, Verdict::untestable), Verdict::unresolved);
+  EXPECT_EQ(entry_verdict(Verdict::untestable, Verdict::untestable), Verdict::untestable);
+
+  const std::string src = MSDM_SOURCE_DIR;
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / "msdm_suite_entry.toml";
+  // ch5_loads.toml: 109 sites wide, 3-site grains, so a spread must stay below 103.
+  auto suite = [&](const std::string& robustness) {
+    std::ofstream(file) << "[[sweep]]\nname = \"loads\"\ncase = \"" << src
+                        << "/cases/g65/ch5_loads.toml\"\n\n[[claim]]\nid = \"rank\"\n"
+                        << "sweep = \"loads\"\ncheck = \"ranking\"\nrobustness = true\n"
+                        << "materials = [\"Al6061\", \"D2\"]\n\n[robustness]\n"
+                        << robustness << "\n";
+    return file.string();
+  };
+  EXPECT_EQ(read_wear_suite(suite("seeds = [2]")).robustness_entry_spread, 0.0);
+  EXPECT_EQ(read_wear_suite(suite("entry_spread_spacings = 40")).robustness_entry_spread, 40.0);
+  EXPECT_EQ(read_wear_suite(suite("entry_spread_spacings = 102.5")).robustness_entry_spread, 102.5);
+  for (const std::string bad : {"103", "-1"}) {
+    try {
+      read_wear_suite(suite("entry_spread_spacings = " + bad));
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("msdm_suite_entry.toml"), std::string::npos) << what;
+      EXPECT_NE(what.find("entry_spread_spacings"), std::string::npos) << what;
+      EXPECT_NE(what.find(bad), std::string::npos) << what;
+      if (bad == "103") {
+        EXPECT_NE(what.find("\"loads\""), std::string::npos) << what;
+      }
+    }
+  }
+  std::filesystem::remove(file);
+}
+
 } // namespace
 } // namespace msdm::validation

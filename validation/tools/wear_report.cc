@@ -36,24 +36,28 @@ const std::vector<reports::CsvColumn<ClaimCsvRow>>& claims_columns() {
        [](const R& r) { return r.o.check; }},
       {"sweep", "", "the suite's sweep the claim is checked on",
        [](const R& r) { return r.o.sweep; }},
-      {"variant", "", "base, a robustness variant (seed s, dt x f) or Archard",
+      {"variant", "", "base, a robustness variant (seed s, dt x f, entry spread S) or Archard",
        [](const R& r) { return r.archard ? std::string("Archard") : r.o.variant; }},
       {"holds", "", "1 when the verdict on the point values is holds",
        [](const R& r) { return std::string(r.o.holds ? "1" : "0"); }},
       {"verdict", "", "on the point values: holds, does not hold or untestable",
        [](const R& r) { return verdict(r.o); }},
       {"verdict_with_uncertainty", "",
-       "base rows: holds, does not hold, unresolved or untestable, with uncertainty (else empty)",
-       [](const R& r) { return r.base() ? verdict_name(r.o.verdict_u) : std::string(); }},
-      {"p_claim", "", "base rows: the probability of the claim under the uncertainty (empty: none)",
+       "base and entry-variant rows: holds, does not hold, unresolved or untestable, with "
+       "uncertainty (else empty)",
+       [](const R& r) { return r.judged() ? verdict_name(r.o.verdict_u) : std::string(); }},
+      {"p_claim", "",
+       "base and entry-variant rows: the probability of the claim under the uncertainty "
+       "(empty: none)",
        [](const R& r) {
-         return r.base() && std::isfinite(r.o.p_claim) ? fmt::format("{:.3f}", r.o.p_claim)
-                                                       : std::string();
+         return r.judged() && std::isfinite(r.o.p_claim) ? fmt::format("{:.3f}", r.o.p_claim)
+                                                         : std::string();
        }},
       {"detail", "", "the numbers behind the verdict (commas written as ;)",
        [](const R& r) { return csv_cell(r.o.detail); }},
-      {"detail_with_uncertainty", "", "base rows: the numbers behind the uncertainty verdict",
-       [](const R& r) { return csv_cell(r.base() ? r.o.detail_u : std::string()); }},
+      {"detail_with_uncertainty", "",
+       "base and entry-variant rows: the numbers behind the uncertainty verdict",
+       [](const R& r) { return csv_cell(r.judged() ? r.o.detail_u : std::string()); }},
   };
   return cols;
 }
@@ -82,9 +86,12 @@ const std::vector<runner::JsonKey>& wear_summary_keys() {
       {"claims[].detail", kString, "", "the numbers behind the verdict"},
       {"claims[].metrics", kObject, "", "the claim's metrics by name", S::open},
       {"claims[].verdict_with_uncertainty", kString, "",
-       "base entries: holds, does not hold, unresolved or untestable"},
-      {"claims[].p_claim", kNumberOrNull, "", "base entries: P(claim) (null: no model)"},
-      {"claims[].detail_with_uncertainty", kString, "", "base entries: the numbers behind it"},
+       "base and entry-variant entries: holds, does not hold, unresolved or untestable (the "
+       "base's under both entries when the suite has an entry variant)"},
+      {"claims[].p_claim", kNumberOrNull, "",
+       "base and entry-variant entries: P(claim) (null: no model)"},
+      {"claims[].detail_with_uncertainty", kString, "",
+       "base and entry-variant entries: the numbers behind it"},
       {"metrics", kObject, "", "wear.<sweep>.<claim>.<metric> and archard.* for the gates",
        S::open},
       {"timings", kObjects, "", "the run time by sweep, as the report's table"},
@@ -115,12 +122,18 @@ int write_wear_report(const WearSuiteSpec& spec, const WearSuiteResult& res,
   md += fmt::format(
       "Claims: cases/experiments/findings.csv. Checks: docs/g65.md. Each claim is evaluated on "
       "{} of its sweep (sand damage for sand_hardness); robustness re-runs the sweep with other "
-      "seeds and a smaller dt; Archard is wear ~ load / hardness (HRC of Table 5-1).\n\n"
+      "seeds and a smaller dt{}; Archard is wear ~ load / hardness (HRC of Table 5-1).\n\n"
       "Calibration (one global set, docs/g65.md):\n\n",
       spec.measure == runner::col::wear_rate
           ? "the steady-state wear rate (mm^3/m, after the run-in; each run's batch-means "
             "standard error is its statistical uncertainty)"
-          : "the volume loss");
+          : "the volume loss",
+      spec.robustness_entry_spread > 0
+          ? fmt::format(", and its physical-preset runs with the grains started over {:g} "
+                        "spacings (the entry variant: a verdict with uncertainty that differs "
+                        "between the two entries is unresolved)",
+                        spec.robustness_entry_spread)
+          : "");
   for (const std::string& l : res.calibration_lines)
     md += "- " + l + "\n";
   md += fmt::format(
@@ -146,7 +159,7 @@ int write_wear_report(const WearSuiteSpec& spec, const WearSuiteResult& res,
              {"seconds", seconds}});
   nlohmann::json claims = nlohmann::json::array();
   auto row = [&](const ClaimOutcome& o) {
-    const bool base = o.variant == "base";
+    const bool base = o.judged_u; // judged with uncertainty: the base and the entry variant
     const std::string vu = base ? verdict_name(o.verdict_u) : "";
     const std::string p = base && std::isfinite(o.p_claim) ? fmt::format("{:.3f}", o.p_claim) : "";
     md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", o.id, o.check, o.sweep,

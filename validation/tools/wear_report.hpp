@@ -17,7 +17,8 @@ namespace msdm::validation {
 struct ClaimCsvRow {
   const ClaimOutcome& o;
   bool archard = false;
-  bool base() const { return !archard && o.variant == "base"; }
+  // The rows judged with uncertainty: the base and the entry variant.
+  bool judged() const { return !archard && o.judged_u; }
 };
 const std::vector<reports::CsvColumn<ClaimCsvRow>>& claims_columns();
 

@@ -41,6 +41,12 @@ struct WearSuiteSpec {
   std::vector<WearClaimSpec> claims;
   std::vector<long> robustness_seeds;
   double robustness_dt_factor = 0.5; // 1: no dt variant (u_num then not estimated from dt)
+  // An alternative model of how a grain enters the contact ([robustness]
+  // entry_spread_spacings, 0: none): the robust claims' physical-preset sweeps rerun with every
+  // grain started over this spread (wheel.entry_spread_spacings). The wear depends on the entry,
+  // which the thesis does not fix, so a claim is judged under both entries, and a verdict with
+  // uncertainty that differs between them is unresolved (entry_verdict below).
+  double robustness_entry_spread = 0.0;
   // What the claims judge: "volume_loss" (the volume worn over the run's passes) or "wear_rate"
   // (the steady-state rate after the run-in, mm^3/m, with each run's batch-means standard error
   // as its statistical uncertainty; msdm/wear_rate.hpp). Sand damage for sand_hardness either
@@ -85,7 +91,15 @@ struct ClaimOutcome {
   Verdict verdict_u = Verdict::unresolved;
   double p_claim = 0.0;
   std::string detail_u;
+  // Whether verdict_u, p_claim and detail_u were judged: on the base and the entry variant.
+  bool judged_u = false;
 };
+
+// A claim's verdict with uncertainty under two models of an input the thesis leaves open (the
+// grains' entry): it holds or does not hold only when it does so under both; when the two
+// differ, or either is untestable while the other is not, the claim is unresolved; untestable
+// when both are.
+Verdict entry_verdict(Verdict base, Verdict alternative);
 
 // One curve of a sweep: at each value of c.across the mean over its runs (runs that differ only
 // in seed), their sample standard deviation and count; one curve per value of c.series listed
@@ -128,8 +142,9 @@ void judge_with_uncertainty(const WearClaimSpec& c,
                             const std::vector<double>& hardness_HRC = {});
 
 // A variant of a sweep: every run's seed replaced by 'seed' (> 0; for a sweep over seeds,
-// shifted by 1000 seed so the runs keep distinct seeds) and dt multiplied by dt_factor.
-G65File sweep_variant(G65File f, long seed, double dt_factor);
+// shifted by 1000 seed so the runs keep distinct seeds), dt multiplied by dt_factor and, with
+// entry_spread > 0, every run's wheel.entry_spread_spacings set to it.
+G65File sweep_variant(G65File f, long seed, double dt_factor, double entry_spread = 0.0);
 
 // Evaluates one claim on the rows of its sweep ('wear_column': volume_loss, or sand damage).
 ClaimOutcome check_claim(const WearClaimSpec& claim, const std::vector<SweepRow>& rows,
