@@ -695,15 +695,18 @@ std::size_t fused_sweep_shared(Lattice& lat, const BondClassTable& table, std::s
   std::vector<double> largest(parts, 0.0);
 #pragma omp parallel num_threads(int(parts))
   {
-    const std::size_t k = std::size_t(omp_get_thread_num());
-    if (k < parts) {
+    // The team may be smaller than asked (OMP_DYNAMIC, a thread limit): a thread then takes
+    // several bands, in turn, in either phase.
+    const std::size_t team = std::size_t(omp_get_num_threads());
+    const std::size_t me = std::size_t(omp_get_thread_num());
+    for (std::size_t k = me; k < parts; k += team) {
       const std::size_t lo = seam(k), hi = seam(k + 1);
       const bool top = k + 1 == parts;
       broken[k] = fused_sweep(lat, table, bi, lo, hi, top ? last : hi - lag,
                               k == 0 ? first : lo + lag, move, largest[k]);
     }
 #pragma omp barrier
-    if (k + 1 < parts) {
+    for (std::size_t k = me; k + 1 < parts; k += team) {
       const std::size_t s = seam(k + 1);
       broken[k] += update_body_bonds(lat, table, bi, s - lag, s);
       gather_body(lat, b, s - lag, s + lag);

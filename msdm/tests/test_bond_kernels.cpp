@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <gtest/gtest.h>
+#include <omp.h>
 #include <random>
 #include <set>
 #include <string>
@@ -184,10 +185,16 @@ TEST_P(BondKernels, FusedStepMatchesSeparatePassesBitForBit) {
   std::size_t broken_apart = 0;
   const Lattice g = run(false, 1, broken_apart);
   EXPECT_GT(broken_apart, 0u);
-  for (int threads : {1, 2, 3}) {
+  // The last case asks for three bands with no team to share them (regions made inactive):
+  // one thread sweeps all three in turn.
+  for (int threads : {1, 2, 3, -3}) {
     SCOPED_TRACE(::testing::Message() << threads << " threads");
+    const int max_levels = omp_get_max_active_levels();
+    if (threads < 0)
+      omp_set_max_active_levels(0);
     std::size_t broken_fused = 0;
-    const Lattice f = run(true, threads, broken_fused);
+    const Lattice f = run(true, std::abs(threads), broken_fused);
+    omp_set_max_active_levels(max_levels);
     EXPECT_EQ(broken_fused, broken_apart);
     ASSERT_EQ(first_site_difference(f, g, f.size()), "");
     for (std::size_t k = 0; k < f.rest_m.size(); ++k) {
