@@ -59,6 +59,7 @@ void CellList::build_from(const Lattice& lat, double cell_m, std::vector<std::ui
 
 ForceField::ForceField(const Lattice& lat, BondKernel kernel, double skin_fraction)
     : kernel_(kernel), classes_(lat), skin_m_(skin_fraction * lat.spec.l0_m),
+      region_margin_m_(kContactRegionMarginSpacings * lat.spec.l0_m),
       tiles_(bodies_tile_sites(lat)), tiled_size_(lat.size()) {
   std::size_t contact_bodies = 0;
   for (const Body& b : lat.bodies)
@@ -66,12 +67,8 @@ ForceField::ForceField(const Lattice& lat, BondKernel kernel, double skin_fracti
   contact_ = contact_bodies >= 2;
   if (contact_)
     for (std::size_t s = 0; s < lat.size(); ++s)
-      if (lat.bodies[lat.body[s]].contact) {
-        if (contact_runs_.empty() || contact_runs_.back().last != s)
-          contact_runs_.push_back({s, s, contact_sites_.size()});
-        ++contact_runs_.back().last;
+      if (lat.bodies[lat.body[s]].contact)
         contact_sites_.push_back(std::uint32_t(s));
-      }
 }
 
 namespace {
@@ -94,13 +91,17 @@ std::size_t count_moved(std::size_t n, const double* __restrict x, const double*
 bool ForceField::contact_list_stale(const Lattice& lat) {
   if (!list_valid_)
     return true;
-  // A margin of 1e-9 on the bound keeps rounding in the moves' sum from deciding.
+  // A margin of 1e-9 on the bounds keeps rounding in the moves' sums from deciding.
+  if (!region_valid_ || region_bound_m_ > 0.5 * (skin_m_ + region_built_m_) * (1.0 - 1e-9)) {
+    region_valid_ = false; // a host site left out of the region may have come within range
+    return true;
+  }
   if (use_move_bound_ && moved_bound_m_ <= 0.5 * skin_m_ * (1.0 - 1e-9))
     return false;
   ++scans_;
   const double limit2 = 0.25 * skin_m_ * skin_m_;
   std::size_t moved = 0;
-  for (const SiteRun& r : contact_runs_)
+  for (const SiteRun& r : region_runs_)
     moved += chunked_count(r.first, r.last, [&](std::size_t b, std::size_t e) {
       const std::size_t k = r.k0 + (b - r.first);
       return count_moved(e - b, lat.x.data() + b, lat.y.data() + b, built_x_.data() + k,
@@ -109,45 +110,76 @@ bool ForceField::contact_list_stale(const Lattice& lat) {
   return moved > 0;
 }
 
-void ForceField::rebuild_contact_list(const Lattice& lat) {
-  const double reach = lat.spec.l0_m + skin_m_;
-  const std::size_t nc = contact_sites_.size();
-  built_x_.resize(nc);
-  built_y_.resize(nc);
-  // Pairs are only searched from the sites of the bodies other than the one with the most
-  // sites (the specimen), and mirrored into its sites' lists: the cost follows the grains,
-  // not the specimen.
+void ForceField::rebuild_contact_region(const Lattice& lat, double margin_m) {
+  // The host is the body with the most active sites (the specimen): pairs are searched from
+  // the other bodies' sites and mirrored into the host's lists, so the cost follows the grains.
   std::vector<std::size_t> body_sites(lat.bodies.size(), 0);
-  for (std::size_t k = 0; k < nc; ++k) {
-    const std::size_t p = contact_sites_[k];
-    built_x_[k] = lat.x[p];
-    built_y_[k] = lat.y[p];
+  for (std::uint32_t p : contact_sites_)
     body_sites[lat.body[p]] += lat.active[p];
-  }
-  const std::size_t host =
-      std::size_t(std::max_element(body_sites.begin(), body_sites.end()) - body_sites.begin());
-  // Only the host's sites within reach of the others' bounding box can be partners.
+  host_ = std::size_t(std::max_element(body_sites.begin(), body_sites.end()) - body_sites.begin());
   double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
   for (std::uint32_t p : contact_sites_)
-    if (lat.active[p] && lat.body[p] != host) {
+    if (lat.active[p] && lat.body[p] != host_) {
+      xmin = std::min(xmin, lat.x[p]);
+      xmax = std::max(xmax, lat.x[p]);
+      ymin = std::min(ymin, lat.y[p]);
+      ymax = std::max(ymax, lat.y[p]);
+    }
+  // With an infinite margin every active site is in (xmin - inf is -inf even with no other
+  // body, and such a region is never stale by the bound).
+  const double reach = lat.spec.l0_m + skin_m_ + margin_m;
+  const bool all = std::isinf(margin_m);
+  region_.clear();
+  region_runs_.clear();
+  for (std::uint32_t p : contact_sites_)
+    if (lat.active[p] && (all || lat.body[p] != host_ ||
+                          (lat.x[p] > xmin - reach && lat.x[p] < xmax + reach &&
+                           lat.y[p] > ymin - reach && lat.y[p] < ymax + reach))) {
+      if (region_runs_.empty() || region_runs_.back().last != p)
+        region_runs_.push_back({p, p, region_.size()});
+      ++region_runs_.back().last;
+      region_.push_back(p);
+    }
+  region_built_m_ = margin_m;
+  region_bound_m_ = 0.0;
+  region_valid_ = true;
+  ++region_builds_;
+  region_site_sum_ += region_.size();
+}
+
+void ForceField::rebuild_contact_list(const Lattice& lat) {
+  // A region built for a caller that did not know its moves (every site in) is narrowed again
+  // at the first rebuild for one that does.
+  if (!region_valid_ || (std::isinf(region_built_m_) && last_move_known_))
+    rebuild_contact_region(lat, last_move_known_ ? region_margin_m_ : INFINITY);
+  const double reach = lat.spec.l0_m + skin_m_;
+  const std::size_t nc = region_.size();
+  built_x_.resize(nc);
+  built_y_.resize(nc);
+  for (std::size_t k = 0; k < nc; ++k) {
+    built_x_[k] = lat.x[region_[k]];
+    built_y_[k] = lat.y[region_[k]];
+  }
+  // Only the host's sites within reach of the others' bounding box can be partners.
+  double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
+  for (std::uint32_t p : region_)
+    if (lat.body[p] != host_) {
       xmin = std::min(xmin, lat.x[p]);
       xmax = std::max(xmax, lat.x[p]);
       ymin = std::min(ymin, lat.y[p]);
       ymax = std::max(ymax, lat.y[p]);
     }
   std::vector<std::uint32_t> binned;
-  for (std::uint32_t p : contact_sites_)
-    if (lat.active[p] &&
-        (lat.body[p] != host || (lat.x[p] > xmin - reach && lat.x[p] < xmax + reach &&
-                                 lat.y[p] > ymin - reach && lat.y[p] < ymax + reach)))
+  for (std::uint32_t p : region_)
+    if (lat.body[p] != host_ || (lat.x[p] > xmin - reach && lat.x[p] < xmax + reach &&
+                                 lat.y[p] > ymin - reach && lat.y[p] < ymax + reach))
       binned.push_back(p);
   cells_.build_from(lat, reach, std::move(binned));
   // Pairs as (site << 32 | partner), sorted: the lists come out per site, in site order, each
   // sorted by partner, without a container per site.
   pairs_.clear();
-  for (std::size_t k = 0; k < nc; ++k) {
-    const std::size_t p = contact_sites_[k];
-    if (!lat.active[p] || lat.body[p] == host)
+  for (std::uint32_t p : region_) {
+    if (lat.body[p] == host_)
       continue;
     cells_.for_each_near(lat.x[p], lat.y[p], [&](std::uint32_t q) {
       if (lat.body[q] == lat.body[p])
@@ -156,7 +188,7 @@ void ForceField::rebuild_contact_list(const Lattice& lat) {
       if (dx * dx + dy * dy >= reach * reach)
         return;
       pairs_.push_back(std::uint64_t(p) << 32 | q);
-      if (lat.body[q] == host)
+      if (lat.body[q] == host_)
         pairs_.push_back(std::uint64_t(q) << 32 | p);
     });
   }
@@ -207,6 +239,8 @@ ForceStats ForceField::move_and_evaluate(Lattice& lat, const std::vector<PointLo
 void ForceField::add_contact_and_loads(Lattice& lat, const std::vector<PointLoad>& loads,
                                        double largest_move_m, ForceStats& stats) {
   moved_bound_m_ += largest_move_m;
+  region_bound_m_ += largest_move_m;
+  last_move_known_ = std::isfinite(largest_move_m);
   if (contact_) {
     if (contact_list_stale(lat))
       rebuild_contact_list(lat);

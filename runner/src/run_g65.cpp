@@ -344,6 +344,12 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
                        t.mean_sand_damage_pct, t.ke_ie_ratio, t.steps));
   log.line(fmt::format("seconds: {:.2f} this invocation, {:.2f} per pass", out.seconds,
                        out.seconds / double(std::max(1, c.grains))));
+  const ForceField::ContactCounts cc = sim.contact_counts();
+  log.line(fmt::format("contact list this invocation: {} builds and {} staleness scans over a "
+                       "region of {:.0f} of the {} contact sites on average, {} builds of the "
+                       "region",
+                       cc.list_builds, cc.scans, cc.mean_region_sites, cc.contact_sites,
+                       cc.region_builds));
   log.write(); // before summary.json, which marks the run complete
   write_run_record(dir, rec);
   std::error_code ec;

@@ -114,7 +114,7 @@ public:
   AbrasionTotals totals() const;
   int current_pass() const { return pass_; }
   std::size_t total_steps() const { return total_steps_; }
-  std::size_t contact_builds() const { return ff_.contact_list_builds(); }
+  ForceField::ContactCounts contact_counts() const { return ff_.contact_counts(); }
   // Load on the grain at centre position x (m from the contact centre), before the depth
   // limit (N); the wheel contact (physical preset).
   double grain_load_N(double x_m) const;

@@ -9,7 +9,8 @@
 //
 // Contact uses a pair list with a skin (Verlet list): candidate pairs closer than l0 + skin
 // are found with a cell list and kept until some site has moved more than skin/2 since; only
-// pairs inside l0 act. Each site's candidates are sorted by partner index, so the forces do
+// pairs inside l0 act; the list and its staleness scan cover a region around the grains
+// (set_contact_region_margin). Each site's candidates are sorted by partner index, so the forces do
 // not depend on when the list was last rebuilt (a run resumed from a checkpoint, which
 // rebuilds at once, stays bit-identical to an uninterrupted one).
 
@@ -46,6 +47,11 @@ private:
   std::vector<std::uint32_t> sites_;
 };
 
+// The contact region's margin in spacings (set_contact_region_margin): wider keeps more of the
+// specimen in the region, narrower rebuilds the region more often. At 2 spacings a 3-site grain's
+// region holds about 10 x 8 host sites, and it lasts until the moves' sum reaches 1.15 spacings.
+inline constexpr double kContactRegionMarginSpacings = 2.0;
+
 struct ForceStats {
   std::size_t contacts = 0;     // contacting pairs (each counted once)
   std::size_t newly_broken = 0; // bonds that broke during this evaluation
@@ -81,20 +87,47 @@ public:
   bool has_contact() const { return contact_; }
   // Energy stored in contact overlaps, 1/2 k (l0 - r)^2 per pair (J).
   double contact_energy(const Lattice& lat);
-  // Forces a rebuild of the contact pair list at the next evaluation: call it after sites
-  // were removed or activated, or moved other than by the integrator.
-  void invalidate_contacts() { list_valid_ = false; }
+  // Forces a rebuild of the contact pair list (and of its region) at the next evaluation: call
+  // it after sites were removed or activated, or moved other than by the integrator.
+  void invalidate_contacts() {
+    list_valid_ = false;
+    region_valid_ = false;
+  }
   std::size_t contact_list_builds() const { return builds_; }
   // How often the staleness scan ran; tests and the bench compare it with the steps.
   std::size_t contact_list_scans() const { return scans_; }
   // Off: every evaluation scans, as if no caller knew its moves (for the tests' comparison).
   void use_move_bound(bool on) { use_move_bound_ = on; }
+  // The contact region (issue 18): the sites the pair list is built from and the staleness scan
+  // visits. The sites of every body but the largest (the specimen, the host), and the host's
+  // sites within l0 + skin + margin of their bounding box. A host site left out was farther
+  // than that from every other body's site, so it cannot come within contact range before the
+  // sites together have moved margin + skin since; the moves' sum (the integrator's bound)
+  // says when, and the region is then rebuilt: one pass over the specimen per rebuild of the
+  // region, the pair list's rebuilds and scans over the region only. INFINITY: every contact
+  // site is in the region (what an evaluation whose moves are unknown gets). The same pairs
+  // within range, so the same bits, for any margin (tested).
+  void set_contact_region_margin(double margin_m) { region_margin_m_ = margin_m; }
+  std::size_t contact_region_builds() const { return region_builds_; }
+  std::size_t contact_region_sites() const { return region_.size(); }
+  // The contact bookkeeping's counts since this force field was made, for logs and tests.
+  struct ContactCounts {
+    std::size_t list_builds = 0, scans = 0, region_builds = 0;
+    double mean_region_sites = 0.0; // over the region's builds
+    std::size_t contact_sites = 0;  // of all contact-capable bodies
+  };
+  ContactCounts contact_counts() const {
+    return {builds_, scans_, region_builds_,
+            region_builds_ > 0 ? double(region_site_sum_) / double(region_builds_) : 0.0,
+            contact_sites_.size()};
+  }
 
 private:
   void add_contact_and_loads(Lattice& lat, const std::vector<PointLoad>& loads,
                              double largest_move_m, ForceStats& stats);
   bool contact_list_stale(const Lattice& lat);
   void rebuild_contact_list(const Lattice& lat);
+  void rebuild_contact_region(const Lattice& lat, double margin_m);
 
   BondKernel kernel_;
   BondClassTable classes_;
@@ -102,11 +135,20 @@ private:
   double skin_m_ = 0.0;
   CellList cells_;
   std::vector<std::uint32_t> contact_sites_; // sites of contact-capable bodies
-  // contact_sites_ as runs of consecutive sites: [first, last) starts at contact_sites_[k0].
+  // The contact region (set_contact_region_margin): its active sites in order, and as runs of
+  // consecutive sites ([first, last) starts at region_[k0]) for the staleness scan.
+  std::vector<std::uint32_t> region_;
   struct SiteRun {
     std::size_t first, last, k0;
   };
-  std::vector<SiteRun> contact_runs_;
+  std::vector<SiteRun> region_runs_;
+  double region_margin_m_ = 0.0; // the margin asked for
+  double region_built_m_ = 0.0;  // the margin the region was built with
+  double region_bound_m_ = 0.0;  // sum of the evaluations' largest moves since the region's build
+  bool region_valid_ = false;
+  bool last_move_known_ = true; // the last evaluation's caller knew its largest move
+  std::size_t host_ = 0;        // the body with the most active sites at the region's build
+  std::size_t region_builds_ = 0, region_site_sum_ = 0;
   // The pair list: sites with candidates, and their candidates (CSR, sorted by index).
   bool list_valid_ = false;
   std::size_t builds_ = 0, scans_ = 0;
@@ -115,7 +157,7 @@ private:
   Fusion fusion_ = Fusion::automatic;
   bool tiles_ = false;                    // the bodies tile the sites in order (bodies_tile_sites)
   std::size_t tiled_size_ = 0;            // the lattice's size when that was checked
-  std::vector<double> built_x_, built_y_; // positions of contact_sites_ at the last build
+  std::vector<double> built_x_, built_y_; // positions of region_ at the last build
   std::vector<std::uint32_t> near_sites_, near_start_, near_q_;
   std::vector<std::uint64_t> pairs_;    // rebuild scratch
   std::vector<std::uint32_t> touching_; // contacts per listed site, per evaluation
