@@ -66,20 +66,17 @@ Lattice build_g65_lattice(const G65Case& c) {
           specimen.phase[std::size_t(j + L) * specimen.body.nx + std::size_t(i + L)] = 2;
     phases.push_back(c.reinforcement);
   }
-  std::vector<BodyLayout> layouts{specimen};
-  for (int g = 0; g < c.grains; ++g) {
-    BodyLayout grain;
-    grain.body.name = fmt::format("grain{}", g + 1);
-    grain.body.nx = grain.body.ny = c.grain_n;
-    // Start: over the specimen's first free column, its bottom row one spacing above the
-    // surface (touching, no force yet), so the wheel never presses it beside the specimen.
-    grain.body.i0 = -0.5 * (c.nx - 1) + 1.0;
-    grain.body.j0 = c.ny;
-    grain.phase.assign(std::size_t(c.grain_n) * c.grain_n, 1);
-    layouts.push_back(grain);
-  }
-  if (layouts.size() > 255)
-    throw InputError({c.file, 0}, "sand.grains", std::to_string(c.grains), "at most 254 grains");
+  // One grain body for every pass: each grain is a fresh copy of the same square (start_pass
+  // restores it), so the lattice, and a step's cost, do not grow with the number of grains.
+  BodyLayout grain;
+  grain.body.name = "grain";
+  grain.body.nx = grain.body.ny = c.grain_n;
+  // Start: over the specimen's first free column, its bottom row one spacing above the surface
+  // (touching, no force yet), so the wheel never presses it beside the specimen.
+  grain.body.i0 = -0.5 * (c.nx - 1) + 1.0;
+  grain.body.j0 = c.ny;
+  grain.phase.assign(std::size_t(c.grain_n) * c.grain_n, 1);
+  const std::vector<BodyLayout> layouts{specimen, grain};
   Lattice lat = build_lattice(c.lattice, phases, layouts);
   const Body& b = lat.bodies[AbrasionSim::kSpecimen];
   for (int j = 0; j < b.ny; ++j)
@@ -91,7 +88,7 @@ Lattice build_g65_lattice(const G65Case& c) {
     shape.sites = L;
     add_absorbing_layer(lat, AbrasionSim::kSpecimen, shape);
   }
-  for (std::size_t s = b.size(); s < lat.size(); ++s) { // grains wait for their pass
+  for (std::size_t s = b.size(); s < lat.size(); ++s) { // the grain waits for its pass
     lat.active[s] = 0;
     lat.fix[s] = kFixXY;
   }
@@ -116,6 +113,15 @@ AbrasionSim::AbrasionSim(const G65Case& c) : c_(c), lat_(build_g65_lattice(c)), 
     dt_ = c.dt_safety * limit_.dt_critical_s * c.dt_factor;
   }
   hertz_ = wheel_contact(c);
+  const Body& g = lat_.bodies[kGrain];
+  for (int slot = 0; slot < lat_.nown(); ++slot)
+    for (std::size_t s = g.first_site; s < g.first_site + g.size(); ++s) {
+      const std::size_t bi = lat_.bond(s, slot);
+      fresh_grain_.flags.push_back(lat_.bond_flags[bi]);
+      fresh_grain_.rest_m.push_back(lat_.rest_m[bi]);
+      fresh_grain_.alpha_m.push_back(lat_.alpha_m[bi]);
+      fresh_grain_.coef.push_back(lat_.coef[bi]);
+    }
   const double l0 = c.lattice.l0_m;
   surface_y_ = (c.ny - 1) * l0;
   // The pass ends when the wheel has carried the grain's leading column to the specimen's
@@ -132,8 +138,8 @@ double AbrasionSim::entry_ramp_m() const {
 double AbrasionSim::entry_offset_m(int pass) const {
   if (!(c_.entry_spread_spacings > 0.0))
     return 0.0;
-  // A stream of its own (the jitter uses streams 0-253), so a spread leaves every jitter as it
-  // was.
+  // A stream of its own (the jitter uses streams below 2^32, one per pass), so a spread leaves
+  // every jitter as it was.
   const double u = unit_uniform(c_.seed, (std::uint64_t(1) << 32) + std::uint64_t(pass));
   return u * c_.entry_spread_spacings * c_.lattice.l0_m * double(c_.refine);
 }
@@ -352,6 +358,16 @@ void AbrasionSim::start_pass() {
   // different grain-lattice registrations, plus the entry spread's offset, if any. No gap in
   // height: a grain dropped from any height under the full load would hit the specimen at speed.
   const double jx = l0 * unit_uniform(c_.seed, std::uint64_t(pass_)) + entry_offset_m(pass_);
+  // A new grain: the last one's broken bonds and plastic strain are not this one's.
+  std::size_t k = 0;
+  for (int slot = 0; slot < lat_.nown(); ++slot)
+    for (std::size_t s = g.first_site; s < g.first_site + g.size(); ++s, ++k) {
+      const std::size_t bi = lat_.bond(s, slot);
+      lat_.bond_flags[bi] = fresh_grain_.flags[k];
+      lat_.rest_m[bi] = fresh_grain_.rest_m[k];
+      lat_.alpha_m[bi] = fresh_grain_.alpha_m[k];
+      lat_.coef[bi] = fresh_grain_.coef[k];
+    }
   for (std::size_t s = g.first_site; s < g.first_site + g.size(); ++s) {
     lat_.active[s] = 1;
     lat_.fix[s] = 0;
@@ -595,14 +611,18 @@ private:
 };
 
 // Format 2 (2026-12-24): a pass's record holds the grain's first break and lean.
-constexpr char kMagic[8] = {'M', 'S', 'D', 'M', 'C', 'K', 'P', '2'};
+constexpr char kMagic[8] = {'M', 'S', 'D', 'M', 'C', 'K', 'P', '3'}; // 3: one grain body
 
 } // namespace
 
 std::uint64_t AbrasionSim::fingerprint() const {
   // Everything that shapes the trajectory: the whole resolved case (sweep values applied, every
-  // material property, the microstructure) and the time step chosen from it.
-  const std::string text = canonical_case_text(c_) + fmt::format("|chosen_dt={:a}", dt_);
+  // material property, the microstructure) and the time step chosen from it. All but the number
+  // of grains: pass k does not depend on how many follow it, so a checkpoint (a finished run's
+  // final state too) continues into a case that asks more.
+  G65Case c = c_;
+  c.grains = 0;
+  const std::string text = canonical_case_text(c) + fmt::format("|chosen_dt={:a}", dt_);
   return fnv1a(text.data(), text.size());
 }
 
@@ -632,8 +652,8 @@ void AbrasionSim::restore_checkpoint(const std::string& bytes, const std::string
   };
   const std::size_t head = sizeof kMagic + sizeof(std::uint64_t);
   if (bytes.size() >= 8 && std::memcmp(bytes.data(), kMagic, 7) == 0 && bytes[7] != kMagic[7])
-    refuse(fmt::format("an msdm checkpoint of format {}, this msdm reads format {} (its pass "
-                       "records changed); delete it to start the run afresh",
+    refuse(fmt::format("an msdm checkpoint of format {}, this msdm reads format {} (the state it "
+                       "holds changed); delete it to start the run afresh",
                        bytes[7], kMagic[7]));
   if (bytes.size() < head + sizeof(std::uint64_t) || std::memcmp(bytes.data(), kMagic, 8) != 0)
     refuse("not an msdm checkpoint (bad header); delete it to start the run afresh");
@@ -664,10 +684,14 @@ void AbrasionSim::restore_checkpoint(const std::string& bytes, const std::string
     std::uint64_t nd = 0;
     ok = peek.pod(nd) && nd <= n && r.vec(driven, nd);
   }
+  if (ok && pass > c_.grains)
+    refuse(fmt::format("it holds {} finished passes and this case asks {} grains: a run is "
+                       "continued, never cut",
+                       pass, c_.grains));
   if (ok) {
     Reader peek = r;
-    ok = peek.pod(npass) && pass >= 0 && pass <= c_.grains && npass == std::uint64_t(pass) + 1 &&
-         r.vec(all, npass) && r.at_end();
+    ok = peek.pod(npass) && pass >= 0 && npass == std::uint64_t(pass) + 1 && r.vec(all, npass) &&
+         r.at_end();
   }
   if (!ok)
     refuse("its contents do not match this lattice (sizes or counters); delete it");

@@ -192,8 +192,8 @@ void read_physical(const TomlReader& root, G65Case& c, std::string& material) {
   TomlReader sa = root.table("sand", false);
   sa.allow({"material", "grain_sites", "grains"});
   c.grain_n = int(sa.integer("grain_sites", 3, 1, 100, "edge of a square grain in sites"));
-  // A site's body index is one byte and the specimen is body 0: at most 254 grains.
-  c.grains = int(sa.integer("grains", 6, 1, 254, "grains passing one after another"));
+  // One grain body serves every pass, so the bound is only the pass records' size.
+  c.grains = int(sa.integer("grains", 6, 1, 100000, "grains passing one after another"));
   c.sand.name = sa.string("material", "silica_sand");
 
   TomlReader w = root.table("wheel", false);

@@ -45,7 +45,7 @@ MemoryEstimate estimate_memory(const G65Case& c) {
   const std::size_t specimen = std::size_t(std::max(c.nx, 0)) * std::size_t(std::max(c.ny, 0));
   const std::size_t grain =
       std::size_t(std::max(c.grain_n, 0)) * std::size_t(std::max(c.grain_n, 0));
-  return estimate(specimen + std::size_t(std::max(c.grains, 0)) * grain, c.lattice.stencil);
+  return estimate(specimen + grain, c.lattice.stencil); // one grain body serves every pass
 }
 
 MemoryEstimate estimate_memory(const PressedSandCase& c) {

@@ -165,13 +165,24 @@ file(GLOB partial ${OUT}/resumed/runs/*/checkpoint.bin)
 if(NOT partial)
   message(FATAL_ERROR "interrupted sweep left no checkpoint\n${out}${err}")
 endif()
-# Resuming with an edited case (issue 19 #2): refused before any run, naming what differs.
-file(WRITE ${OUT}/sweep_edited.toml "${head}[sand]\ngrains = 29\n[sweep]\nseed = [1, 2, 3]\n")
-execute_process(COMMAND ${MSDM} run ${OUT}/sweep_edited.toml --out ${OUT}/resumed --jobs 1 --quiet
-                --resume RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 2 OR NOT err MATCHES "another case \\(inputs that differ: grains\\)")
-  message(FATAL_ERROR "resume with an edited case: exit code ${rc}, expected 2\n${out}${err}")
-endif()
+# Resuming with an edited case (issue 19 #2): refused before any run, naming what differs. Fewer
+# grains too: a run is continued, never cut.
+string(REPLACE "load_N = 130.0" "load_N = 131.0" edited_head "${head}")
+file(WRITE ${OUT}/sweep_edited.toml "${edited_head}[sand]\ngrains = 30\n[sweep]\nseed = [1, 2, 3]\n")
+# `--resume` of 'case' into 'folder' must exit 2 with 'pattern' in its message.
+function(expect_resume_refused case folder pattern what)
+  execute_process(COMMAND ${MSDM} run ${case} --out ${folder} --jobs 1 --quiet --resume
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 2 OR NOT err MATCHES "${pattern}")
+    message(FATAL_ERROR "${what}: exit code ${rc}, expected 2\n${out}${err}")
+  endif()
+endfunction()
+expect_resume_refused(${OUT}/sweep_edited.toml ${OUT}/resumed
+                      "another case \\(inputs that differ: wheel\\)" "resume with an edited case")
+file(WRITE ${OUT}/sweep_fewer.toml "${head}[sand]\ngrains = 29\n[sweep]\nseed = [1, 2, 3]\n")
+expect_resume_refused(${OUT}/sweep_fewer.toml ${OUT}/resumed
+                      "grains and the case asks 29: a run is extended, never cut"
+                      "resume with fewer grains")
 # A killed writer's temporary file is cleaned when the run starts again: left in the folder of
 # a run the interrupt cut short (the first run may have finished within the second).
 list(GET partial 0 partial_checkpoint)
@@ -184,11 +195,37 @@ if(stale)
   message(FATAL_ERROR "temporary files left after the resumed sweep: ${stale}")
 endif()
 # A finished run is "already complete" only for the case that wrote it.
-file(WRITE ${OUT}/single_edited.toml "${head}[sand]\ngrains = 3\n[output]\nmovie_pass = 1\nframes_per_pass = 5\n")
-execute_process(COMMAND ${MSDM} run ${OUT}/single_edited.toml --out ${OUT}/single --quiet --resume
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 2 OR NOT err MATCHES "inputs that differ: grains")
-  message(FATAL_ERROR "'already complete' for an edited case: exit code ${rc}\n${out}${err}")
+file(WRITE ${OUT}/single_edited.toml "${edited_head}[sand]\ngrains = 2\n[output]\nmovie_pass = 1\nframes_per_pass = 5\n")
+expect_resume_refused(${OUT}/single_edited.toml ${OUT}/single "inputs that differ: wheel"
+                      "'already complete' for an edited case")
+# A case that asks more grains of a finished run extends it from the final state it kept
+# (checkpoint.bin): the same passes and history as a straight run of as many grains.
+file(WRITE ${OUT}/single3.toml "${head}[sand]\ngrains = 3\n[output]\nmovie_pass = 1\nframes_per_pass = 5\n")
+run_ok(${MSDM} run ${OUT}/single3.toml --out ${OUT}/single3_straight --quiet)
+file(COPY ${OUT}/single/ DESTINATION ${OUT}/extended) # the 2-grain run, kept for the tests below
+if(NOT EXISTS ${OUT}/extended/checkpoint.bin)
+  message(FATAL_ERROR "a finished run kept no final state (checkpoint.bin)")
+endif()
+run_ok(${MSDM} run ${OUT}/single3.toml --out ${OUT}/extended --quiet --resume)
+foreach(f passes.csv history.csv)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/single3_straight/${f}
+                          ${OUT}/extended/${f} RESULT_VARIABLE diff)
+  if(NOT diff EQUAL 0)
+    message(FATAL_ERROR "the run extended from 2 to 3 grains: ${f} differs from a straight run")
+  endif()
+endforeach()
+file(READ ${OUT}/extended/log.txt log)
+if(NOT log MATCHES "\nresumed .* \\(pass 3 of 3 grains\\)\npass 3/3: ")
+  message(FATAL_ERROR "the extended run's log.txt\n${log}")
+endif()
+# Without its final state a finished run cannot be extended: refused by name, left as it was.
+file(REMOVE ${OUT}/extended/checkpoint.bin)
+string(REPLACE "grains = 3" "grains = 4" single4 "${head}[sand]\ngrains = 3\n")
+file(WRITE ${OUT}/single4.toml "${single4}")
+expect_resume_refused(${OUT}/single4.toml ${OUT}/extended "without its final state"
+                      "extending a run without its final state")
+if(NOT EXISTS ${OUT}/extended/summary.json)
+  message(FATAL_ERROR "a refused extension removed the finished run's summary.json")
 endif()
 
 # A run interrupted inside its movie pass and resumed lists every frame, as a straight run does
@@ -214,7 +251,8 @@ endforeach()
 file(READ ${OUT}/movie_resumed/log.txt log)
 string(REGEX MATCHALL "pass 2/2: " twice "${log}")
 list(LENGTH twice n2)
-if(NOT log MATCHES "\nresumed .* from the checkpoint at step [0-9]+\n" OR NOT n2 EQUAL 1)
+if(NOT log MATCHES "\nresumed .* from the checkpoint at step [0-9]+ \\(pass 1 of 2 grains\\)\n"
+   OR NOT n2 EQUAL 1)
   message(FATAL_ERROR "resumed movie run: log.txt\n${log}")
 endif()
 
@@ -262,11 +300,11 @@ execute_process(COMMAND ${MSDM} run ${OUT}/single.toml --out ${OUT}/corrupt --re
 if(NOT rc EQUAL 2 OR NOT err MATCHES "checkpoint.bin" OR NOT err MATCHES "bad header")
   message(FATAL_ERROR "corrupt checkpoint: exit code ${rc}, expected 2\n${err}")
 endif()
-# A checkpoint of the previous format (2026-12-24: the pass records grew) is refused by name.
-file(WRITE ${OUT}/corrupt/checkpoint.bin "MSDMCKP1 written by an older msdm")
+# A checkpoint of the previous format (2026-12-25: one grain body) is refused by name.
+file(WRITE ${OUT}/corrupt/checkpoint.bin "MSDMCKP2 written by an older msdm")
 execute_process(COMMAND ${MSDM} run ${OUT}/single.toml --out ${OUT}/corrupt --resume
                 RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
-if(NOT rc EQUAL 2 OR NOT err MATCHES "checkpoint of format 1, this msdm reads format 2")
+if(NOT rc EQUAL 2 OR NOT err MATCHES "checkpoint of format 2, this msdm reads format 3")
   message(FATAL_ERROR "old checkpoint: exit code ${rc}, expected 2\n${err}")
 endif()
 if(EXISTS ${OUT}/corrupt/summary.json)

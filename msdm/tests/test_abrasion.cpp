@@ -353,6 +353,60 @@ TEST(Abrasion, WearsAndReportsDiagnostics) {
   EXPECT_NEAR(t.volume_loss_mm3, double(t.worn_sites) * 1e-3, 1e-12); // (100 um)^3 per site
 }
 
+// One grain body serves every pass: the lattice does not grow with the grains, and each pass
+// starts with a whole, unstrained grain even after the last one was crushed (a grain whose
+// bonds were not restored would start this pass broken, and the test fails).
+TEST(Abrasion, EveryPassMeetsAFreshGrainFromOneBody) {
+  G65Case c = load("fresh_grain", small_case()); // the load at once: pass 1 crushes its grain
+  G65Case many = c;
+  many.grains = 300;
+  const Lattice fresh = build_g65_lattice(c);
+  EXPECT_EQ(fresh.bodies.size(), 2u);
+  EXPECT_EQ(build_g65_lattice(many).size(), fresh.size());
+  const Body& g = fresh.bodies[AbrasionSim::kGrain];
+
+  c.movie_pass = 2;
+  AbrasionSim sim(c);
+  std::atomic<bool> stop{false};
+  AbrasionCallbacks cb;
+  cb.stop = &stop;
+  int checked = 0;
+  cb.frame = [&](int pass, std::size_t step, double) {
+    if (pass != 2 || step != 0)
+      return;
+    const Lattice& lat = sim.lattice();
+    for (std::size_t s = g.first_site; s < g.first_site + g.size(); ++s) {
+      EXPECT_EQ(lat.active[s], 1) << "site " << s;
+      EXPECT_EQ(lat.y[s], lat.Y[s]);
+      for (int slot = 0; slot < lat.nown(); ++slot) {
+        const std::size_t bi = lat.bond(s, slot);
+        EXPECT_EQ(lat.bond_flags[bi], fresh.bond_flags[bi]) << "site " << s << " slot " << slot;
+        EXPECT_EQ(lat.rest_m[bi], fresh.rest_m[bi]);
+        EXPECT_EQ(lat.alpha_m[bi], fresh.alpha_m[bi]);
+      }
+    }
+    ++checked;
+    stop = true;
+  };
+  EXPECT_FALSE(sim.run(cb));
+  EXPECT_EQ(checked, 1);
+  ASSERT_GE(sim.passes().size(), 1u);
+  EXPECT_GT(sim.passes()[0].sand_lost_sites, 0u) << "pass 1 must break its grain for the check";
+}
+
+// Runs are not bounded by a per-grain body any more: 300 passes on a tiny, fast specimen.
+TEST(Abrasion, RunsPastTwoHundredAndFiftyFourGrains) {
+  std::string text = small_case();
+  text.replace(text.find("nx = 24\nny = 12\n"), 16, "nx = 12\nny = 6\n");
+  text.replace(text.find("grains = 2"), 10, "grains = 300");
+  text.replace(text.find("spacing_m = 100e-6\n"), 19, "spacing_m = 100e-6\nmass_scale = 16000\n");
+  AbrasionSim sim(load("many_grains", text));
+  ASSERT_TRUE(sim.run({}));
+  EXPECT_EQ(sim.passes().size(), 300u);
+  EXPECT_EQ(sim.current_pass(), 300);
+  EXPECT_EQ(sim.lattice().bodies.size(), 2u);
+}
+
 // The entry ramp's share of the load: a half cosine from 0 to 1 over the ramp, flat (zero
 // slope) at both ends, 1 beyond the ramp and without one.
 TEST(Hertz, EntryRampIsASmoothHalfCosine) {
@@ -443,7 +497,7 @@ TEST(Abrasion, EntrySpreadStartsEachGrainAtItsOwnOffsetAndEndsItAtTheSameColumn)
     const int k = sim.current_pass();
     if (k >= c.grains || start_shift[std::size_t(k)] >= 0.0)
       return;
-    const Body& g = sim.lattice().bodies[std::size_t(k) + 1];
+    const Body& g = sim.lattice().bodies[AbrasionSim::kGrain];
     const std::size_t s = g.site(0, 0);
     if (sim.lattice().active[s]) // the first step of pass k: the grain moved V dt, guided
       start_shift[std::size_t(k)] = sim.lattice().x[s] - sim.lattice().X[s] - V * dt;
@@ -468,7 +522,7 @@ TEST(Abrasion, EntrySpreadStartsEachGrainAtItsOwnOffsetAndEndsItAtTheSameColumn)
     EXPECT_EQ(sim.passes()[std::size_t(k)].sand_lost_sites, 0u);
   }
   EXPECT_GT(largest - smallest, 3.0 * l0); // the grains did not start together
-  // The offsets are uniform over [0, S): 254 of them (the most grains a run can have).
+  // The offsets are uniform over [0, S): 254 of them.
   double mean = 0.0, lo = 1e9, hi = 0.0;
   for (int k = 0; k < 254; ++k) {
     const double u = sim.entry_offset_m(k) / (12.0 * l0);
@@ -853,6 +907,38 @@ TEST(Abrasion, ResumeFromCheckpointIsBitIdentical) {
   expect_same(snapshot(straight), snapshot(resumed));
 }
 
+// A finished run's final state continues into a case that asks more grains, to the bits of a
+// straight run of as many; a state with more passes than a case asks is refused.
+TEST(Abrasion, FinishedRunExtendsToMoreGrainsBitIdentical) {
+  const G65Case two = load("extend", small_case());
+  G65Case three = two;
+  three.grains = 3;
+  AbrasionSim straight(three);
+  ASSERT_TRUE(straight.run({}));
+
+  AbrasionSim first(two);
+  ASSERT_TRUE(first.run({}));
+  EXPECT_EQ(first.fingerprint(), straight.fingerprint());
+  AbrasionSim extended(three);
+  extended.restore_checkpoint(first.checkpoint_bytes(), "final.ckpt");
+  EXPECT_EQ(extended.current_pass(), 2);
+  ASSERT_TRUE(extended.run({}));
+  expect_same(snapshot(straight), snapshot(extended));
+  ASSERT_EQ(extended.passes().size(), 3u);
+  EXPECT_EQ(extended.passes()[2].worn_sites, straight.passes()[2].worn_sites);
+  EXPECT_EQ(extended.passes()[2].broken_bonds, straight.passes()[2].broken_bonds);
+
+  AbrasionSim shorter(two);
+  try {
+    shorter.restore_checkpoint(straight.checkpoint_bytes(), "long.ckpt");
+    ADD_FAILURE() << "a 3-pass state restored into a 2-grain case";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("holds 3 finished passes and this case asks 2 grains"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Abrasion, DamagedOrForeignCheckpointRefused) {
   const G65Case c = load("refuse", small_case());
   AbrasionSim sim(c);
@@ -939,9 +1025,9 @@ TEST(G65Case, BadInputNamesKeyValueAndRange) {
   expect_error("sweep_line", small_case("[sweep]\nload_N = [50.0,\n  -1.0]\n"),
                ".toml:20: key 'sweep.load_N' = -1", "must be > 0");
   std::string many = small_case();
-  many.replace(many.find("grains = 2"), 10, "grains = 300");
-  expect_error("grains_range", many, ".toml:12: key 'sand.grains' = 300",
-               "must be an integer in [1, 254]");
+  many.replace(many.find("grains = 2"), 10, "grains = 100001");
+  expect_error("grains_range", many, ".toml:12: key 'sand.grains' = 100001",
+               "must be an integer in [1, 100000]");
   expect_error("sweep_empty", small_case("[sweep]\nload_N = []\n"), "sweep.load_N",
                "non-empty array");
   std::string auto_nx = small_case();

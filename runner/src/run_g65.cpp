@@ -22,6 +22,7 @@
 #include <atomic>
 #include <cmath>
 #include <csignal>
+#include <cstdlib>
 #include <fmt/format.h>
 #include <fstream>
 #include <map>
@@ -62,22 +63,30 @@ std::map<std::string, std::string> record_fields(const std::string& text) {
   return m;
 }
 
-// Why the results in 'dir' cannot be reused for this case, or empty when they can (or there are
-// none).
-std::string reuse_mismatch(const fs::path& dir, const G65Case& c) {
-  const char* found = fs::exists(dir / "summary.json")     ? "summary.json"
-                      : fs::exists(dir / "checkpoint.bin") ? "checkpoint.bin"
-                                                           : nullptr;
-  if (!found)
+// What 'dir' holds for this case under --resume: nothing to reuse, a finished run of this very
+// case (skipped), a run to continue (an unfinished one, or a finished one the case asks more
+// grains of: pass k does not depend on how many grains follow it, so the final state a finished
+// run keeps continues it), or results another case wrote (why: the reason).
+struct Reuse {
+  enum Kind { none, finished, resume, refused } kind = none;
+  std::string why;
+};
+
+Reuse check_reuse(const fs::path& dir, const G65Case& c) {
+  const bool finished = fs::exists(dir / "summary.json");
+  const bool state = fs::exists(dir / "checkpoint.bin");
+  if (!finished && !state)
     return {};
+  const char* found = finished ? "summary.json" : "checkpoint.bin";
   const fs::path rec = dir / kCaseRecord;
   if (!fs::is_regular_file(rec))
-    return (dir / found).string() + " has no " + kCaseRecord +
-           " beside it (written by an older msdm): which case wrote it is unknown";
+    return {Reuse::refused, (dir / found).string() + " has no " + kCaseRecord +
+                                " beside it (written by an older msdm): which case wrote it is "
+                                "unknown"};
   const std::string old_text = read_text(rec);
   const std::string new_text = case_record(c);
   if (old_text == new_text)
-    return {};
+    return {finished ? Reuse::finished : Reuse::resume, {}};
   const auto a = record_fields(old_text), b = record_fields(new_text);
   std::vector<std::string> differ;
   for (const auto& [k, v] : b)
@@ -86,10 +95,26 @@ std::string reuse_mismatch(const fs::path& dir, const G65Case& c) {
   for (const auto& [k, v] : a)
     if (!b.count(k))
       differ.push_back(k);
+  if (differ == std::vector<std::string>{"grains"}) {
+    const long had = std::atol(a.at("grains").c_str());
+    if (had > c.grains)
+      return {Reuse::refused,
+              fmt::format("{} holds a run of {} grains and the case asks {}: a run is extended, "
+                          "never cut (ask {} or more, or use another --out)",
+                          dir.string(), had, c.grains, had)};
+    if (!state)
+      return {Reuse::refused,
+              fmt::format("{} holds a finished run of {} grains without its final state "
+                          "(checkpoint.bin: the thesis-code replica and runs finished before "
+                          "2026-12-25 keep none), so it cannot be extended to {}",
+                          dir.string(), had, c.grains)};
+    return {Reuse::resume, {}};
+  }
   std::string list;
   for (const std::string& k : differ)
     list += (list.empty() ? "" : ", ") + k;
-  return dir.string() + " was written for another case (inputs that differ: " + list + ")";
+  return {Reuse::refused,
+          dir.string() + " was written for another case (inputs that differ: " + list + ")"};
 }
 
 struct RunOutcome {
@@ -172,7 +197,9 @@ CalibrationRecord calibration_of(const G65Case& c) {
 
 // The run's record once it has finished: inputs, totals, passes and the steady-state rate
 // (msdm/include/msdm/wear_rate.hpp).
-RunRecord g65_record(const SweepRun& run, const AbrasionSim& sim, double seconds) {
+// seconds: this invocation's wall time, over passes_run passes (a resumed run's first pass may
+// have been begun by the invocation before).
+RunRecord g65_record(const SweepRun& run, const AbrasionSim& sim, double seconds, int passes_run) {
   const G65Case& c = run.c;
   const AbrasionTotals t = sim.totals();
   RunRecord r = record_of_case(run);
@@ -236,8 +263,9 @@ RunRecord g65_record(const SweepRun& run, const AbrasionSim& sim, double seconds
                                {s.distance.begin(), s.distance.begin() + long(n)})));
   w.by_passes.push_back(entry(w.rate));
   r.total_s = seconds;
-  r.per_pass_s = seconds / double(std::max(1, c.grains));
-  r.files = {"summary.json", "passes.csv", "final.vtu", kCaseRecord, kHistoryFile, kLogFile};
+  r.per_pass_s = seconds / double(std::max(1, passes_run));
+  r.files = {"summary.json", "passes.csv", "final.vtu",     kCaseRecord,
+             kHistoryFile,   kLogFile,     "checkpoint.bin"};
   if (c.movie_pass > 0) {
     r.files.push_back(fmt::format("pass{}.pvd", c.movie_pass));
     r.files.push_back("movie/");
@@ -250,6 +278,10 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
                    bool show_progress) {
   fs::create_directories(dir);
   remove_stale_temporaries(dir);
+  // A finished run asked for more grains: it is unfinished again until the last of them has
+  // passed (an interrupt leaves a checkpoint, not the shorter run's summary).
+  if (resume)
+    fs::remove(dir / "summary.json");
   reports::write_text_atomically(dir / kCaseRecord, case_record(run.c));
   if (run.c.preset == Preset::thesis_code) { // seconds per run: no checkpoints, no progress bar
     const ReplicaRun r = run_thesis_code(run, dir);
@@ -267,6 +299,7 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
     fs::remove(ckpt); // a fresh run: an old checkpoint must not be picked up later
 
   const bool resumed = resume && fs::exists(ckpt);
+  const int first_pass = sim.current_pass();
   TerminalProgress progress(quiet || !show_progress);
   MovieIndex movie(dir, resumed);
   HistoryFile history(dir / kHistoryFile, resumed, sim.total_steps());
@@ -326,7 +359,8 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
   log.passes_done(sim);
   history.write();
 
-  const RunRecord rec = g65_record(run, sim, out.seconds);
+  const int passes_run = sim.current_pass() - first_pass;
+  const RunRecord rec = g65_record(run, sim, out.seconds, passes_run);
   const G65Case& c = run.c;
   const WearRate& rate = rec.wear_rate->rate;
   const bool thesis_units = c.preset == Preset::thesis;
@@ -343,7 +377,7 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
                                          : std::string(" (not stationary)"),
                        t.mean_sand_damage_pct, t.ke_ie_ratio, t.steps));
   log.line(fmt::format("seconds: {:.2f} this invocation, {:.2f} per pass", out.seconds,
-                       out.seconds / double(std::max(1, c.grains))));
+                       out.seconds / double(std::max(1, passes_run))));
   const ForceField::ContactCounts cc = sim.contact_counts();
   log.line(fmt::format("contact list this invocation: {} builds and {} staleness scans over a "
                        "region of {:.0f} of the {} contact sites on average, {} builds of the "
@@ -351,9 +385,9 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
                        cc.list_builds, cc.scans, cc.mean_region_sites, cc.contact_sites,
                        cc.region_builds));
   log.write(); // before summary.json, which marks the run complete
+  // The final state stays: `--resume` with more grains continues the run from it.
+  reports::write_text_atomically(ckpt, sim.checkpoint_bytes());
   write_run_record(dir, rec);
-  std::error_code ec;
-  fs::remove(ckpt, ec);
   out.finished = true;
   out.worn_sites = t.worn_sites;
   return out;
@@ -377,9 +411,9 @@ int run_g65(const G65File& f, const G65RunOptions& opt) {
     std::string why;
     std::size_t bad = 0;
     for (const SweepRun& r : f.runs) {
-      const std::string m = reuse_mismatch(f.has_sweep ? opt.out / "runs" / r.name : opt.out, r.c);
-      if (!m.empty() && ++bad <= 3) // the first few say enough
-        why += (why.empty() ? "" : "; ") + m;
+      const Reuse u = check_reuse(f.has_sweep ? opt.out / "runs" / r.name : opt.out, r.c);
+      if (u.kind == Reuse::refused && ++bad <= 3) // the first few say enough
+        why += (why.empty() ? "" : "; ") + u.why;
     }
     if (bad > 3)
       why += fmt::format("; and {} more run folders", bad - 3);
@@ -393,7 +427,7 @@ int run_g65(const G65File& f, const G65RunOptions& opt) {
 
   if (!f.has_sweep) {
     const SweepRun& r = f.runs.front();
-    if (opt.resume && fs::exists(opt.out / "summary.json")) {
+    if (opt.resume && check_reuse(opt.out, r.c).kind == Reuse::finished) {
       fmt::print("{}: already complete (summary.json present); nothing to resume\n",
                  opt.out.string());
       return 0;
@@ -440,8 +474,8 @@ int run_g65(const G65File& f, const G65RunOptions& opt) {
   std::size_t skipped = 0; // this rank's runs already finished (--resume)
   for (std::size_t i = 0; i < f.runs.size(); ++i)
     if (int(i % std::size_t(opt.ranks)) == opt.rank) {
-      const fs::path done = opt.out / "runs" / f.runs[i].name / "summary.json";
-      if (opt.resume && fs::exists(done))
+      if (opt.resume &&
+          check_reuse(opt.out / "runs" / f.runs[i].name, f.runs[i].c).kind == Reuse::finished)
         ++skipped;
       else
         mine.push_back(i);

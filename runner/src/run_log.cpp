@@ -65,7 +65,9 @@ RunLog::RunLog(fs::path file, const G65Case& c, const std::string& run_name, boo
   if (resume && fs::exists(file_)) {
     logged_passes_ = passes_before;
     text_ = read_text(file_);
-    text_ += fmt::format("resumed {} from the checkpoint at step {}\n", utc_now(), resumed_step);
+    // An extended run (more grains asked of a finished one) resumes at its next pass.
+    text_ += fmt::format("resumed {} from the checkpoint at step {} (pass {} of {} grains)\n",
+                         utc_now(), resumed_step, passes_before + 1, c.grains);
     return;
   }
   text_ = fmt::format("msdm run {}\ncase: {}\nrun: {}\nresolved inputs: resolved_case.txt\n"

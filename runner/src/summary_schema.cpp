@@ -184,7 +184,8 @@ std::vector<JsonKey> declare() {
       {"wear_rate.by_passes[].stationary", kBoolean, "", "its stationarity flag"},
       {"timings_s", kObject, "s", "wall time of this invocation"},
       {"timings_s.total", kNumber, "s", "the whole run"},
-      {"timings_s.per_pass", kNumber, "s", "total over grain passes"},
+      {"timings_s.per_pass", kNumber, "s",
+       "total over the passes this invocation ran (a pass resumed mid-way counts as one)"},
       {"files", kStrings, "", "the files the run wrote into its folder"},
   };
   k.insert(k.end(), more.begin(), more.end());

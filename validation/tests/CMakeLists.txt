@@ -3,7 +3,7 @@ add_executable(msdm_validation_tests test_metrics_gates.cc test_wear_checks.cc
 target_link_libraries(msdm_validation_tests PRIVATE msdm_validation GTest::gtest GTest::gtest_main
                                                     msdm_build_flags)
 target_compile_definitions(msdm_validation_tests PRIVATE MSDM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(msdm_validation_tests PROPERTIES LABELS unit)
+gtest_discover_tests(msdm_validation_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # The default validation suite with its gates (label 'validation', part of `make test`): the
 # tool must exit 0 (no regression gate failed), write its report, and, with a display

@@ -82,8 +82,8 @@ struct AbrasionCallbacks {
   const std::atomic<bool>* stop = nullptr;
 };
 
-// The specimen (body 0, fixed sides and bottom, centred on the contact) and one body per grain,
-// parked (inactive) until its pass.
+// The specimen (body 0, fixed sides and bottom, centred on the contact) and the grain (body 1),
+// parked (inactive) until a pass; every pass's grain is a fresh copy of it.
 Lattice build_g65_lattice(const G65Case& c);
 
 // Refuses (InputError) a case whose lattice has no stable explicit step or whose run.dt_s
@@ -93,6 +93,7 @@ void check_g65_time_step(const G65Case& c);
 class AbrasionSim {
 public:
   static constexpr std::size_t kSpecimen = 0;
+  static constexpr std::size_t kGrain = 1;
   explicit AbrasionSim(const G65Case& c); // throws InputError (e.g. dt above the limit)
 
   // Runs the remaining passes; false if stopped through callbacks.stop (state is consistent:
@@ -149,7 +150,7 @@ private:
   void end_slip(double towards);
   // After a step: the grain's first break and lean (PassResult).
   void watch_grain(bool some_bond_broke);
-  std::size_t grain_body() const { return std::size_t(pass_) + 1; }
+  std::size_t grain_body() const { return kGrain; }
 
   G65Case c_;
   Lattice lat_;
@@ -160,6 +161,11 @@ private:
   double surface_y_ = 0.0;
   std::size_t steps_estimate_ = 0;
   std::vector<PointLoad> loads_;
+  // The grain's owned bonds as built (slot-major over its sites), restored at each pass start.
+  struct GrainBonds {
+    std::vector<std::uint8_t> flags;
+    std::vector<double> rest_m, alpha_m, coef;
+  } fresh_grain_;
 
   // State (all of it goes into a checkpoint).
   int pass_ = 0;         // index of the grain now passing (== grains when done)
