@@ -4,8 +4,11 @@ limit"): the default mass scale is the largest one whose rate differs from the n
 one's by less than the statistical uncertainty.
 
 Usage: scripts/mass_scale_rule.py [--by mass_scale|dt_factor] [--only KEY=VALUE ...]
-                                  SWEEP_FOLDER [SWEEP_FOLDER ...]
-Each folder holds a sweep.csv (`msdm run CASE --out FOLDER`); rows are grouped by mass scale
+                                  SWEEP_FOLDER|RECORD.csv [...]
+Each folder holds a sweep.csv (`msdm run CASE --out FOLDER`). A .csv file given instead is a
+record of finished runs with sweep.csv's columns (cases/g65/studies/records/): run folders do
+not outlive the machine they ran on, a record does. Its `run_in_settled` column (yes, no or
+unknown) stands in for `wear_rate_u_run_in` where the record kept only the flag. Rows are grouped by mass scale
 (all rows must be one material, load, speed and dt factor) or, with `--by dt_factor`, by the
 time step's factor (one material, load, speed and mass scale: the same rule under halving dt,
 and no default is named). `--only mass_scale=250` keeps the rows whose column has that value
@@ -17,7 +20,15 @@ the mean, two standard errors of the mean and the one used:
   more than that (a different grain-lattice registration wears a different scar), the seeds'
   scatter is the uncertainty of the scale's rate, and one seed alone cannot show it.
 Then each scale against the next smaller: the difference, its uncertainty sqrt(u1^2 + u2^2),
-their ratio, and whether the rule holds (difference below that uncertainty); and the default.
+their ratio, the smallest change the pair resolves (2 u over the pair's mean rate), and the
+rule's outcome:
+- does not hold: the difference is at least its uncertainty (the issue's rule);
+- holds: the difference is below its uncertainty and the pair resolves a change of half the
+  rate (RESOLVE below);
+- unresolved: the difference is below an uncertainty too wide to resolve that. Seeds that fall
+  into different wear regimes (a pit at the entry, or a torn surface) scatter so much that any
+  difference "holds"; that says nothing about the mass scale.
+The default is the largest scale whose step to the next smaller one holds.
 u_run_in (a run whose run-in outlasts half of it) is a numerical share and not used here; the
 count of such runs is shown.
 """
@@ -27,6 +38,11 @@ import os
 import statistics
 import sys
 
+
+# The largest relative change a pair may leave unresolved and still hold: the claims the suites
+# judge rest on rates that differ by factors of 1.5 to 2 between neighbours (docs/g65.md), so a
+# mass scale whose effect is not bounded below half the rate cannot support them.
+RESOLVE = 0.5
 
 KEYS = {"mass_scale": ("mass scale", "dt_factor"), "dt_factor": ("dt factor", "mass_scale")}
 
@@ -45,9 +61,10 @@ def column(row, key):
 def read_rows(folders, by, only):
     rows = []
     for folder in folders:
-        path = os.path.join(folder, "sweep.csv")
+        path = folder if folder.endswith(".csv") else os.path.join(folder, "sweep.csv")
         if not os.path.isfile(path):
-            sys.exit(f"mass_scale_rule.py: {path} does not exist (a sweep's folder holds one)")
+            what = "no such record" if path == folder else "a sweep's folder holds one"
+            sys.exit(f"mass_scale_rule.py: {path} does not exist ({what})")
         with open(path, newline="") as f:
             rows.extend(csv.DictReader(f))
     for key, value in only:
@@ -67,6 +84,17 @@ def read_rows(folders, by, only):
     return rows
 
 
+def run_in_settled(row):
+    # True, False, or None where a record kept neither the share nor the flag.
+    if row.get("wear_rate_u_run_in") not in (None, ""):
+        return float(row["wear_rate_u_run_in"]) == 0.0
+    flag = row.get("run_in_settled", "")
+    if flag not in ("yes", "no", "unknown"):
+        sys.exit(f"mass_scale_rule.py: run {row.get('run', '?')} has neither wear_rate_u_run_in "
+                 f"nor run_in_settled (yes, no or unknown), got '{flag}'")
+    return {"yes": True, "no": False, "unknown": None}[flag]
+
+
 def by_scale(rows, by):
     scales = {}
     for r in rows:
@@ -80,11 +108,23 @@ def by_scale(rows, by):
         within = math.sqrt(sum(u * u for u in u_stats)) / n
         between = statistics.stdev(rates) / math.sqrt(n) if n > 1 else float("nan")
         u = within if n == 1 else max(within, between)
-        unsettled = sum(1 for r in runs if float(r["wear_rate_u_run_in"] or 0.0) > 0.0)
+        settled = [run_in_settled(r) for r in runs]
         out.append({"scale": scale, "seeds": [int(r["seed"]) for r in runs], "rates": rates,
                     "mean": statistics.fmean(rates), "within": within, "between": between,
-                    "u": u, "unsettled": unsettled})
+                    "u": u, "unsettled": settled.count(False), "unknown": settled.count(None)})
     return out
+
+
+def step(a, b):
+    """One scale against the next smaller: difference, its uncertainty, the smallest relative
+    change the pair resolves at 95 %, and the rule's outcome."""
+    diff = abs(a["mean"] - b["mean"])
+    u = math.hypot(a["u"], b["u"])
+    pair_mean = 0.5 * (a["mean"] + b["mean"])
+    resolves = 2.0 * u / pair_mean if pair_mean > 0.0 else math.inf
+    if diff >= u:
+        return diff, u, resolves, "does not hold"
+    return diff, u, resolves, "holds" if resolves <= RESOLVE else "unresolved"
 
 
 def main(folders, by, only):
@@ -101,29 +141,30 @@ def main(folders, by, only):
         between = "-" if math.isnan(s["between"]) else f"{s['between']:.3f}"
         print(f"| {s['scale']:g} | {', '.join(map(str, s['seeds']))} | "
               f"{', '.join(f'{x:.3f}' for x in s['rates'])} | {s['mean']:.3f} | "
-              f"{s['within']:.3f} | {between} | {s['u']:.3f} | {s['unsettled']} |")
+              f"{s['within']:.3f} | {between} | {s['u']:.3f} | {s['unsettled']}"
+              f"{f' ({unknown} unknown)' if (unknown := s['unknown']) else ''} |")
     print()
-    print(f"| {name} -> next smaller | difference | its uncertainty | ratio | rule |")
-    print("|---|---|---|---|---|")
+    print(f"| {name} -> next smaller | difference | its uncertainty | ratio | resolves | rule |")
+    print("|---|---|---|---|---|---|")
     default = None
+    outcomes = []
     for a, b in zip(scales, scales[1:]):
-        diff = abs(a["mean"] - b["mean"])
-        u = math.hypot(a["u"], b["u"])
-        holds = diff < u
-        if holds and default is None:
+        diff, u, resolves, outcome = step(a, b)
+        outcomes.append(outcome)
+        if outcome == "holds" and default is None:
             default = a["scale"]
         print(f"| {a['scale']:g} -> {b['scale']:g} | {diff:.3f} | {u:.3f} | {diff / u:.2f} | "
-              f"{'holds' if holds else 'does not hold'} |")
+              f"{resolves:.0%} | {outcome} |")
     print()
     if by == "dt_factor":
-        if len(scales) > 1:
+        if outcomes:
             a, b = scales[-2], scales[-1]
-            holds = abs(a["mean"] - b["mean"]) < math.hypot(a["u"], b["u"])
             print(f"invariance under the last halving ({a['scale']:g} -> {b['scale']:g}): "
-                  f"{'holds' if holds else 'does not hold'}")
+                  f"{outcomes[-1]}")
         return
     if default is None:
-        print("default: none of the measured scales (no pair within its uncertainty)")
+        why = "a step unresolved: more seeds needed" if "unresolved" in outcomes else "no step holds"
+        print(f"default: none of the measured scales ({why})")
     else:
         print(f"default: {default:g} (the largest scale within its uncertainty of the next smaller)")
 

@@ -194,6 +194,43 @@ file(GLOB_RECURSE stale ${OUT}/resumed/*.tmp-*)
 if(stale)
   message(FATAL_ERROR "temporary files left after the resumed sweep: ${stale}")
 endif()
+# A sweep killed outright (SIGKILL: no checkpoint, no end) once its second run is under way
+# still has a sweep.csv, written when the first run finished: its row carries the straight
+# sweep's rate, the two unfinished rows none.
+execute_process(COMMAND sh -c "\"$@\" & pid=$!; until grep -q '^pass' '${OUT}/killed/runs/seed-2/log.txt' 2>/dev/null || ! kill -0 $pid 2>/dev/null; do sleep 0.01; done; kill -KILL $pid 2>/dev/null; wait $pid" sh
+                        ${MSDM} run ${OUT}/sweep.toml --out ${OUT}/killed --jobs 1 --quiet
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+# One sweep.csv's wear_rate cell of the run named 'run', into 'out_var'.
+function(sweep_rate folder run out_var)
+  file(STRINGS ${folder}/sweep.csv lines)
+  list(GET lines 0 header)
+  string(REPLACE "," ";" columns "${header}")
+  list(FIND columns wear_rate k)
+  set(found "")
+  foreach(line IN LISTS lines)
+    # Empty cells kept: a ',' between two is one list element each.
+    string(REPLACE ",," ",<empty>," line "${line}")
+    string(REPLACE ",," ",<empty>," line "${line}")
+    string(REPLACE "," ";" cells "${line}")
+    list(GET cells 0 name)
+    if(name STREQUAL run)
+      list(GET cells ${k} found)
+    endif()
+  endforeach()
+  set(${out_var} "${found}" PARENT_SCOPE)
+endfunction()
+if(NOT EXISTS ${OUT}/killed/sweep.csv)
+  message(FATAL_ERROR "a sweep killed in its second run left no sweep.csv (exit ${rc})\n${out}${err}")
+endif()
+sweep_rate(${OUT}/straight seed-1 straight_rate)
+sweep_rate(${OUT}/killed seed-1 killed_rate)
+sweep_rate(${OUT}/killed seed-2 killed_rate_2)
+sweep_rate(${OUT}/killed seed-3 killed_rate_3)
+if(killed_rate STREQUAL "" OR NOT killed_rate STREQUAL straight_rate
+   OR NOT killed_rate_2 STREQUAL "<empty>" OR NOT killed_rate_3 STREQUAL "<empty>")
+  message(FATAL_ERROR "killed sweep's sweep.csv: seed-1 rate '${killed_rate}' (straight "
+                      "'${straight_rate}'), seed-2 '${killed_rate_2}', seed-3 '${killed_rate_3}'")
+endif()
 # A finished run is "already complete" only for the case that wrote it.
 file(WRITE ${OUT}/single_edited.toml "${edited_head}[sand]\ngrains = 2\n[output]\nmovie_pass = 1\nframes_per_pass = 5\n")
 expect_resume_refused(${OUT}/single_edited.toml ${OUT}/single "inputs that differ: wheel"

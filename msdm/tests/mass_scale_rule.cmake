@@ -23,13 +23,60 @@ execute_process(COMMAND ${PYTHON3} ${SRC}/scripts/mass_scale_rule.py ${OUT}/a ${
 foreach(expected
     "\\| 250 \\| 1, 2 \\| 0.300, 0.320 \\| 0.310 \\| 0.004 \\| 0.010 \\| 0.010 \\| 0 \\|"
     "\\| 125 \\| 1, 2 \\| 0.220, 0.340 \\| 0.280 \\| 0.004 \\| 0.060 \\| 0.060 \\| 1 \\|"
-    "\\| 1000 -> 250 \\| 0.200 \\| [0-9.]+ \\| [0-9.]+ \\| does not hold \\|"
-    "\\| 250 -> 125 \\| 0.030 \\| 0.061 \\| 0.49 \\| holds \\|"
+    "\\| 1000 -> 250 \\| 0.200 \\| [0-9.]+ \\| [0-9.]+ \\| [0-9]+% \\| does not hold \\|"
+    "\\| 250 -> 125 \\| 0.030 \\| 0.061 \\| 0.49 \\| 41% \\| holds \\|"
     "default: 250 ")
   if(NOT rc EQUAL 0 OR NOT table MATCHES "${expected}")
     message(FATAL_ERROR "mass_scale_rule.py: exit ${rc}, expected '${expected}' in\n${table}${err}")
   endif()
 endforeach()
+# Seeds in two wear regimes at 125 (0.05 and 0.60, mean 0.325): the difference to 250 (0.015) is
+# far below its uncertainty (0.275), but that uncertainty is 173 % of the rate, so the step is
+# unresolved and no default is named, where the difference alone would have let 250 hold.
+file(MAKE_DIRECTORY ${OUT}/wide)
+file(WRITE ${OUT}/wide/sweep.csv "${header}
+r1,Al6061,100,2.39,1,250,0.30,0.005,0
+r2,Al6061,100,2.39,2,250,0.32,0.005,0
+r3,Al6061,100,2.39,1,125,0.05,0.005,0
+r4,Al6061,100,2.39,2,125,0.60,0.005,0
+")
+execute_process(COMMAND ${PYTHON3} ${SRC}/scripts/mass_scale_rule.py ${OUT}/wide
+                RESULT_VARIABLE rc OUTPUT_VARIABLE table ERROR_VARIABLE err)
+foreach(expected
+    "\\| 250 -> 125 \\| 0.015 \\| 0.275 \\| 0.05 \\| 173% \\| unresolved \\|"
+    "default: none of the measured scales \\(a step unresolved: more seeds needed\\)")
+  if(NOT rc EQUAL 0 OR NOT table MATCHES "${expected}")
+    message(FATAL_ERROR "two regimes: exit ${rc}, expected '${expected}' in\n${table}${err}")
+  endif()
+endforeach()
+# A record of finished runs (a .csv file, cases/g65/studies/records/) reads like a sweep
+# folder, beside one; its run_in_settled flag counts the unsettled runs, and unknown ones are
+# shown as such. A flag outside yes/no/unknown is an error naming the run.
+set(record_header "run,study,material,load_N,speed_m_s,seed,mass_scale,wear_rate,wear_rate_u_stat,run_in_settled")
+file(WRITE ${OUT}/record.csv "${record_header}
+k1,old.toml,Al6061,100,2.39,1,125,0.22,0.005,no
+k2,old.toml,Al6061,100,2.39,2,125,0.34,0.005,unknown
+")
+execute_process(COMMAND ${PYTHON3} ${SRC}/scripts/mass_scale_rule.py ${OUT}/a ${OUT}/record.csv
+                RESULT_VARIABLE rc OUTPUT_VARIABLE table ERROR_VARIABLE err)
+foreach(expected
+    "\\| 125 \\| 1, 2 \\| 0.220, 0.340 \\| 0.280 \\| 0.004 \\| 0.060 \\| 0.060 \\| 1 \\(1 unknown\\) \\|"
+    "\\| 1000 -> 250 \\|" "\\| 250 -> 125 \\|")
+  if(NOT rc EQUAL 0 OR NOT table MATCHES "${expected}")
+    message(FATAL_ERROR "a record: exit ${rc}, expected '${expected}' in\n${table}${err}")
+  endif()
+endforeach()
+file(WRITE ${OUT}/bad_record.csv "${record_header}\nk3,old.toml,Al6061,100,2.39,1,125,0.22,0.005,maybe\n")
+execute_process(COMMAND ${PYTHON3} ${SRC}/scripts/mass_scale_rule.py ${OUT}/bad_record.csv
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "run k3 has neither wear_rate_u_run_in nor run_in_settled \\(yes, no or unknown\\), got 'maybe'")
+  message(FATAL_ERROR "a bad flag: exit ${rc}\n${out}${err}")
+endif()
+execute_process(COMMAND ${PYTHON3} ${SRC}/scripts/mass_scale_rule.py ${OUT}/missing.csv
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "missing.csv does not exist \\(no such record\\)")
+  message(FATAL_ERROR "a missing record: exit ${rc}\n${out}${err}")
+endif()
 # Runs of another point mixed in are refused.
 file(WRITE ${OUT}/other/sweep.csv "${header}\nr7,D2,100,2.39,1,250,0.30,0.005,0\n")
 execute_process(COMMAND ${PYTHON3} ${SRC}/scripts/mass_scale_rule.py ${OUT}/a ${OUT}/other
@@ -64,7 +111,7 @@ foreach(expected
     "\\(1 unfinished run left out\\)"
     "mass scale 250, 4 runs"
     "\\| 0.5 \\| 1, 2 \\| 0.310, 0.370 \\| 0.340 \\| 0.004 \\| 0.030 \\| 0.030 \\| 0 \\|"
-    "\\| 1 -> 0.5 \\| 0.030 \\| 0.032 \\| 0.95 \\| holds \\|"
+    "\\| 1 -> 0.5 \\| 0.030 \\| 0.032 \\| 0.95 \\| 19% \\| holds \\|"
     "invariance under the last halving \\(1 -> 0.5\\): holds")
   if(NOT rc EQUAL 0 OR NOT table MATCHES "${expected}")
     message(FATAL_ERROR "--by dt_factor: exit ${rc}, expected '${expected}' in\n${table}${err}")

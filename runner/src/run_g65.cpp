@@ -506,9 +506,14 @@ int run_g65(const G65File& f, const G65RunOptions& opt) {
         const RunOutcome o =
             run_one(r, opt.out / "runs" / r.name, opt.resume, opt.quiet, jobs == 1);
         std::lock_guard<std::mutex> lock(print_mutex);
-        if (o.finished)
+        if (o.finished) {
           fmt::print("  [{}/{}] {}: worn {} sites, {:.1f} s\n", ++finished, mine.size(), r.name,
                      o.worn_sites, o.seconds);
+          // Rewritten as each run finishes, so a sweep killed outright (no SIGINT, no end)
+          // still leaves a table of what finished; the last write, below, is the whole sweep's.
+          if (opt.rank == 0)
+            write_sweep_table(f, opt.out);
+        }
         std::fflush(stdout);
       } catch (...) {
         std::lock_guard<std::mutex> lock(print_mutex);
