@@ -7,7 +7,8 @@ SWEEP_FOLDER holds a sweep.csv (`msdm run CASE --out SWEEP_FOLDER`, or a wear re
 sweeps/<name>/). Prints material, load, speed and mass scale, the rate with its standard uncertainty and
 95 % half-width, the run-in's numerical uncertainty u_run_in (0 when the run-in settled within
 half the run), whether the rate is stationary after the run-in, the volume worn over the whole
-run, the mean sand damage and the run's wall time.
+run, the mean sand damage and the run's wall time. Runs not finished yet (a sweep under way or
+interrupted writes their rows without wear) are left out and counted.
 """
 import csv
 import os
@@ -21,6 +22,10 @@ def number(cell, fmt):
 def main(folder):
     with open(os.path.join(folder, "sweep.csv"), newline="") as f:
         rows = list(csv.DictReader(f))
+    unfinished = sum(1 for r in rows if not r["wear_rate"])
+    rows = [r for r in rows if r["wear_rate"]]
+    if unfinished:
+        print(f"({unfinished} unfinished run{'s' if unfinished > 1 else ''} left out)")
     print("| material | load (N) | speed (m/s) | mass scale | rate (mm^3/m) | u_stat "
           "| 95 % half-width | u_run_in | stationary | worn (mm^3) | sand damage (%) | s per run |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")

@@ -231,6 +231,14 @@ if(killed_rate STREQUAL "" OR NOT killed_rate STREQUAL straight_rate
   message(FATAL_ERROR "killed sweep's sweep.csv: seed-1 rate '${killed_rate}' (straight "
                       "'${straight_rate}'), seed-2 '${killed_rate_2}', seed-3 '${killed_rate_3}'")
 endif()
+# The docs' rates table of such a folder: the finished run, the others counted.
+execute_process(COMMAND ${PYTHON3} ${SRC}/scripts/rates_table.py ${OUT}/killed
+                RESULT_VARIABLE rc OUTPUT_VARIABLE table ERROR_VARIABLE err)
+string(REGEX MATCHALL "\n\\| Al6061 \\|" rows "${table}")
+list(LENGTH rows nrows)
+if(NOT rc EQUAL 0 OR NOT nrows EQUAL 1 OR NOT table MATCHES "\\(2 unfinished runs left out\\)")
+  message(FATAL_ERROR "scripts/rates_table.py on the killed sweep: exit ${rc}, ${nrows} rows\n${table}${err}")
+endif()
 # A finished run is "already complete" only for the case that wrote it.
 file(WRITE ${OUT}/single_edited.toml "${edited_head}[sand]\ngrains = 2\n[output]\nmovie_pass = 1\nframes_per_pass = 5\n")
 expect_resume_refused(${OUT}/single_edited.toml ${OUT}/single "inputs that differ: wheel"
