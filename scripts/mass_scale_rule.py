@@ -85,9 +85,10 @@ def read_rows(folders, by, only):
 
 
 def run_in_settled(row):
-    # True, False, or None where a record kept neither the share nor the flag.
-    if row.get("wear_rate_u_run_in") not in (None, ""):
-        return float(row["wear_rate_u_run_in"]) == 0.0
+    # True, False, or None where a record kept only "unknown". A sweep.csv always has the share
+    # (empty, as before, counts as settled); a record without it has the flag.
+    if "wear_rate_u_run_in" in row:
+        return float(row["wear_rate_u_run_in"] or 0.0) == 0.0
     flag = row.get("run_in_settled", "")
     if flag not in ("yes", "no", "unknown"):
         sys.exit(f"mass_scale_rule.py: run {row.get('run', '?')} has neither wear_rate_u_run_in "

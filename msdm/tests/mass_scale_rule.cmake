@@ -32,17 +32,19 @@ foreach(expected
 endforeach()
 # Seeds in two wear regimes at 125 (0.05 and 0.60, mean 0.325): the difference to 250 (0.015) is
 # far below its uncertainty (0.275), but that uncertainty is 173 % of the rate, so the step is
-# unresolved and no default is named, where the difference alone would have let 250 hold.
+# unresolved and no default is named, where the difference alone would have let 250 hold. An
+# empty u_run_in cell in a sweep.csv counts as settled.
 file(MAKE_DIRECTORY ${OUT}/wide)
 file(WRITE ${OUT}/wide/sweep.csv "${header}
 r1,Al6061,100,2.39,1,250,0.30,0.005,0
 r2,Al6061,100,2.39,2,250,0.32,0.005,0
-r3,Al6061,100,2.39,1,125,0.05,0.005,0
+r3,Al6061,100,2.39,1,125,0.05,0.005,
 r4,Al6061,100,2.39,2,125,0.60,0.005,0
 ")
 execute_process(COMMAND ${PYTHON3} ${SRC}/scripts/mass_scale_rule.py ${OUT}/wide
                 RESULT_VARIABLE rc OUTPUT_VARIABLE table ERROR_VARIABLE err)
 foreach(expected
+    "\\| 125 \\| 1, 2 \\| 0.050, 0.600 \\| 0.325 \\| 0.004 \\| 0.275 \\| 0.275 \\| 0 \\|"
     "\\| 250 -> 125 \\| 0.015 \\| 0.275 \\| 0.05 \\| 173% \\| unresolved \\|"
     "default: none of the measured scales \\(a step unresolved: more seeds needed\\)")
   if(NOT rc EQUAL 0 OR NOT table MATCHES "${expected}")
