@@ -27,7 +27,10 @@ rule's outcome:
   rate (RESOLVE below);
 - unresolved: the difference is below an uncertainty too wide to resolve that. Seeds that fall
   into different wear regimes (a pit at the entry, or a torn surface) scatter so much that any
-  difference "holds"; that says nothing about the mass scale.
+  difference "holds"; that says nothing about the mass scale. Such a step also prints the seeds
+  per scale that would resolve it at the scatter measured (a seed's variance: the larger of the
+  seeds' variance and the runs' mean u_stat^2; both scales as many seeds), where both scales
+  have two or more.
 The default is the largest scale whose step to the next smaller one holds.
 u_run_in (a run whose run-in outlasts half of it) is a numerical share and not used here; the
 count of such runs is shown.
@@ -109,23 +112,38 @@ def by_scale(rows, by):
         within = math.sqrt(sum(u * u for u in u_stats)) / n
         between = statistics.stdev(rates) / math.sqrt(n) if n > 1 else float("nan")
         u = within if n == 1 else max(within, between)
+        # One seed's variance, to project how u falls with more seeds: the seeds' scatter or,
+        # where the runs' own errors are larger, those.
+        seed_var = (max(statistics.variance(rates), statistics.fmean(x * x for x in u_stats))
+                    if n > 1 else float("nan"))
         settled = [run_in_settled(r) for r in runs]
         out.append({"scale": scale, "seeds": [int(r["seed"]) for r in runs], "rates": rates,
                     "mean": statistics.fmean(rates), "within": within, "between": between,
-                    "u": u, "unsettled": settled.count(False), "unknown": settled.count(None)})
+                    "u": u, "seed_var": seed_var, "unsettled": settled.count(False), "unknown": settled.count(None)})
     return out
+
+
+def seeds_to_resolve(a, b, pair_mean):
+    """Seeds per scale at which 2 u falls to RESOLVE of the pair's mean, u^2 = (var_a + var_b) / n;
+    None where a scale has one seed (no scatter measured) or the rates are zero."""
+    if math.isnan(a["seed_var"]) or math.isnan(b["seed_var"]) or pair_mean <= 0.0:
+        return None
+    return math.ceil((2.0 / (RESOLVE * pair_mean)) ** 2 * (a["seed_var"] + b["seed_var"]))
 
 
 def step(a, b):
     """One scale against the next smaller: difference, its uncertainty, the smallest relative
-    change the pair resolves at 95 %, and the rule's outcome."""
+    change the pair resolves at 95 %, the rule's outcome and, for an unresolved step, the seeds
+    per scale that would resolve it."""
     diff = abs(a["mean"] - b["mean"])
     u = math.hypot(a["u"], b["u"])
     pair_mean = 0.5 * (a["mean"] + b["mean"])
     resolves = 2.0 * u / pair_mean if pair_mean > 0.0 else math.inf
     if diff >= u:
-        return diff, u, resolves, "does not hold"
-    return diff, u, resolves, "holds" if resolves <= RESOLVE else "unresolved"
+        return diff, u, resolves, "does not hold", None
+    if resolves <= RESOLVE:
+        return diff, u, resolves, "holds", None
+    return diff, u, resolves, "unresolved", seeds_to_resolve(a, b, pair_mean)
 
 
 def main(folders, by, only):
@@ -145,17 +163,21 @@ def main(folders, by, only):
               f"{s['within']:.3f} | {between} | {s['u']:.3f} | {s['unsettled']}"
               f"{f' ({unknown} unknown)' if (unknown := s['unknown']) else ''} |")
     print()
-    print(f"| {name} -> next smaller | difference | its uncertainty | ratio | resolves | rule |")
-    print("|---|---|---|---|---|---|")
+    print(f"| {name} -> next smaller | difference | its uncertainty | ratio | resolves | rule | "
+          "seeds per scale to resolve |")
+    print("|---|---|---|---|---|---|---|")
     default = None
     outcomes = []
+    needed = []
     for a, b in zip(scales, scales[1:]):
-        diff, u, resolves, outcome = step(a, b)
+        diff, u, resolves, outcome, seeds = step(a, b)
         outcomes.append(outcome)
+        if seeds is not None:
+            needed.append(seeds)
         if outcome == "holds" and default is None:
             default = a["scale"]
         print(f"| {a['scale']:g} -> {b['scale']:g} | {diff:.3f} | {u:.3f} | {diff / u:.2f} | "
-              f"{resolves:.0%} | {outcome} |")
+              f"{resolves:.0%} | {outcome} | {'-' if seeds is None else seeds} |")
     print()
     if by == "dt_factor":
         if outcomes:
@@ -164,7 +186,11 @@ def main(folders, by, only):
                   f"{outcomes[-1]}")
         return
     if default is None:
-        why = "a step unresolved: more seeds needed" if "unresolved" in outcomes else "no step holds"
+        why = "no step holds"
+        if "unresolved" in outcomes:
+            why = "a step unresolved: more seeds needed"
+            if needed:
+                why += f", about {max(needed)} per scale at the scatter measured"
         print(f"default: none of the measured scales ({why})")
     else:
         print(f"default: {default:g} (the largest scale within its uncertainty of the next smaller)")

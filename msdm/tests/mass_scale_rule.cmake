@@ -23,8 +23,8 @@ execute_process(COMMAND ${PYTHON3} ${SRC}/scripts/mass_scale_rule.py ${OUT}/a ${
 foreach(expected
     "\\| 250 \\| 1, 2 \\| 0.300, 0.320 \\| 0.310 \\| 0.004 \\| 0.010 \\| 0.010 \\| 0 \\|"
     "\\| 125 \\| 1, 2 \\| 0.220, 0.340 \\| 0.280 \\| 0.004 \\| 0.060 \\| 0.060 \\| 1 \\|"
-    "\\| 1000 -> 250 \\| 0.200 \\| [0-9.]+ \\| [0-9.]+ \\| [0-9]+% \\| does not hold \\|"
-    "\\| 250 -> 125 \\| 0.030 \\| 0.061 \\| 0.49 \\| 41% \\| holds \\|"
+    "\\| 1000 -> 250 \\| 0.200 \\| [0-9.]+ \\| [0-9.]+ \\| [0-9]+% \\| does not hold \\| - \\|"
+    "\\| 250 -> 125 \\| 0.030 \\| 0.061 \\| 0.49 \\| 41% \\| holds \\| - \\|"
     "default: 250 ")
   if(NOT rc EQUAL 0 OR NOT table MATCHES "${expected}")
     message(FATAL_ERROR "mass_scale_rule.py: exit ${rc}, expected '${expected}' in\n${table}${err}")
@@ -33,7 +33,9 @@ endforeach()
 # Seeds in two wear regimes at 125 (0.05 and 0.60, mean 0.325): the difference to 250 (0.015) is
 # far below its uncertainty (0.275), but that uncertainty is 173 % of the rate, so the step is
 # unresolved and no default is named, where the difference alone would have let 250 hold. An
-# empty u_run_in cell in a sweep.csv counts as settled.
+# empty u_run_in cell in a sweep.csv counts as settled. Seeds that would resolve it: 2 u at n
+# seeds per scale is 2 sqrt((0.0002 + 0.15125) / n), at most half of 0.3175 from n = 24.04 on,
+# so 25. A step that holds or does not names none.
 file(MAKE_DIRECTORY ${OUT}/wide)
 file(WRITE ${OUT}/wide/sweep.csv "${header}
 r1,Al6061,100,2.39,1,250,0.30,0.005,0
@@ -45,8 +47,8 @@ execute_process(COMMAND ${PYTHON3} ${SRC}/scripts/mass_scale_rule.py ${OUT}/wide
                 RESULT_VARIABLE rc OUTPUT_VARIABLE table ERROR_VARIABLE err)
 foreach(expected
     "\\| 125 \\| 1, 2 \\| 0.050, 0.600 \\| 0.325 \\| 0.004 \\| 0.275 \\| 0.275 \\| 0 \\|"
-    "\\| 250 -> 125 \\| 0.015 \\| 0.275 \\| 0.05 \\| 173% \\| unresolved \\|"
-    "default: none of the measured scales \\(a step unresolved: more seeds needed\\)")
+    "\\| 250 -> 125 \\| 0.015 \\| 0.275 \\| 0.05 \\| 173% \\| unresolved \\| 25 \\|"
+    "default: none of the measured scales \\(a step unresolved: more seeds needed, about 25 per scale")
   if(NOT rc EQUAL 0 OR NOT table MATCHES "${expected}")
     message(FATAL_ERROR "two regimes: exit ${rc}, expected '${expected}' in\n${table}${err}")
   endif()
