@@ -259,6 +259,17 @@ foreach(f passes.csv history.csv)
     message(FATAL_ERROR "the run extended from 2 to 3 grains: ${f} differs from a straight run")
   endif()
 endforeach()
+# Its wall time is the whole run's: the 2-grain run's total and this invocation's (a summary
+# that gave the last invocation alone fails it).
+execute_process(COMMAND ${PYTHON3} -c "import json, sys
+a, b = (json.load(open(f))['timings_s'] for f in sys.argv[1:])
+ok = b['this_invocation'] > 0 and b['total'] == a['total'] + b['this_invocation']
+sys.exit(0 if ok else f'2 grains {a}, extended to 3 {b}')"
+                        ${OUT}/single/summary.json ${OUT}/extended/summary.json
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the extended run's timings_s: ${err}")
+endif()
 file(READ ${OUT}/extended/log.txt log)
 if(NOT log MATCHES "\nresumed .* \\(pass 3 of 3 grains\\)\npass 3/3: ")
   message(FATAL_ERROR "the extended run's log.txt\n${log}")

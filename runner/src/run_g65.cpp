@@ -46,6 +46,9 @@ extern "C" void on_signal(int) {
 // The resolved case a run folder was written for, one canonical field per line: a finished run
 // or a checkpoint is reused only for the case that wrote it (issue 19 #2).
 constexpr const char* kCaseRecord = "resolved_case.txt";
+// The wall time of the invocations that led to checkpoint.bin, written beside it each time, so
+// a resumed or extended run's summary gives the whole run's time and not its last piece's.
+constexpr const char* kWallRecord = "checkpoint_wall_s.txt";
 
 std::string case_record(const G65Case& c) {
   std::string s = canonical_case_text(c);
@@ -198,8 +201,9 @@ CalibrationRecord calibration_of(const G65Case& c) {
 // The run's record once it has finished: inputs, totals, passes and the steady-state rate
 // (msdm/include/msdm/wear_rate.hpp).
 // seconds: this invocation's wall time, over passes_run passes (a resumed run's first pass may
-// have been begun by the invocation before).
-RunRecord g65_record(const SweepRun& run, const AbrasionSim& sim, double seconds, int passes_run) {
+// have been begun by the invocation before); earlier_s: the invocations' before it.
+RunRecord g65_record(const SweepRun& run, const AbrasionSim& sim, double seconds, double earlier_s,
+                     int passes_run) {
   const G65Case& c = run.c;
   const AbrasionTotals t = sim.totals();
   RunRecord r = record_of_case(run);
@@ -262,10 +266,11 @@ RunRecord g65_record(const SweepRun& run, const AbrasionSim& sim, double seconds
         entry(steady_wear_rate({s.loss.begin(), s.loss.begin() + long(n)},
                                {s.distance.begin(), s.distance.begin() + long(n)})));
   w.by_passes.push_back(entry(w.rate));
-  r.total_s = seconds;
+  r.total_s = earlier_s + seconds;
+  r.this_invocation_s = seconds;
   r.per_pass_s = seconds / double(std::max(1, passes_run));
-  r.files = {"summary.json", "passes.csv", "final.vtu",     kCaseRecord,
-             kHistoryFile,   kLogFile,     "checkpoint.bin"};
+  r.files = {"summary.json", "passes.csv", "final.vtu",      kCaseRecord,
+             kHistoryFile,   kLogFile,     "checkpoint.bin", kWallRecord};
   if (c.movie_pass > 0) {
     r.files.push_back(fmt::format("pass{}.pvd", c.movie_pass));
     r.files.push_back("movie/");
@@ -290,13 +295,28 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
   const auto t0 = Clock::now();
   AbrasionSim sim(run.c);
   const fs::path ckpt = dir / "checkpoint.bin";
+  const fs::path wall = dir / kWallRecord;
+  double earlier_s = 0.0;
+  bool earlier_known = true;
   if (resume && fs::exists(ckpt)) {
     if (!fs::is_regular_file(ckpt)) // a FIFO would block the read forever
       throw InputError({ckpt.string(), 0}, "--resume", "\"" + ckpt.string() + "\"",
                        "a checkpoint must be a regular file (delete it to start the run afresh)");
     sim.restore_checkpoint(read_text(ckpt), ckpt.string());
-  } else if (fs::exists(ckpt))
-    fs::remove(ckpt); // a fresh run: an old checkpoint must not be picked up later
+    // Checkpoints written before the record existed have none: the summary then counts this
+    // invocation alone, and the log says so.
+    earlier_known = fs::is_regular_file(wall);
+    if (earlier_known)
+      earlier_s = std::stod(read_text(wall));
+  } else {
+    if (fs::exists(ckpt))
+      fs::remove(ckpt); // a fresh run: an old checkpoint must not be picked up later
+    fs::remove(wall);
+  }
+  auto write_checkpoint = [&](double total_s) {
+    reports::write_text_atomically(ckpt, sim.checkpoint_bytes());
+    reports::write_text_atomically(wall, fmt::format("{:.17g}\n", total_s));
+  };
 
   const bool resumed = resume && fs::exists(ckpt);
   const int first_pass = sim.current_pass();
@@ -328,8 +348,12 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
       movie.add(name, t);
     };
   }
+  if (resumed && !earlier_known)
+    log.line(fmt::format("no {} beside the checkpoint: timings_s.total counts this invocation "
+                         "only",
+                         kWallRecord));
   auto save = [&] {
-    reports::write_text_atomically(ckpt, sim.checkpoint_bytes());
+    write_checkpoint(earlier_s + seconds_since(t0));
     history.write();
     log.passes_done(sim);
     log.write();
@@ -360,7 +384,7 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
   history.write();
 
   const int passes_run = sim.current_pass() - first_pass;
-  const RunRecord rec = g65_record(run, sim, out.seconds, passes_run);
+  const RunRecord rec = g65_record(run, sim, out.seconds, earlier_s, passes_run);
   const G65Case& c = run.c;
   const WearRate& rate = rec.wear_rate->rate;
   const bool thesis_units = c.preset == Preset::thesis;
@@ -376,8 +400,8 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
                        : rate.stationary ? std::string()
                                          : std::string(" (not stationary)"),
                        t.mean_sand_damage_pct, t.ke_ie_ratio, t.steps));
-  log.line(fmt::format("seconds: {:.2f} this invocation, {:.2f} per pass", out.seconds,
-                       out.seconds / double(std::max(1, passes_run))));
+  log.line(fmt::format("seconds: {:.2f} this invocation, {:.2f} per pass, {:.2f} the whole run",
+                       out.seconds, out.seconds / double(std::max(1, passes_run)), rec.total_s));
   const ForceField::ContactCounts cc = sim.contact_counts();
   log.line(fmt::format("contact list this invocation: {} builds and {} staleness scans over a "
                        "region of {:.0f} of the {} contact sites on average, {} builds of the "
@@ -385,8 +409,9 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
                        cc.list_builds, cc.scans, cc.mean_region_sites, cc.contact_sites,
                        cc.region_builds));
   log.write(); // before summary.json, which marks the run complete
-  // The final state stays: `--resume` with more grains continues the run from it.
-  reports::write_text_atomically(ckpt, sim.checkpoint_bytes());
+  // The final state stays: `--resume` with more grains continues the run from it, and the
+  // extension's total starts from this summary's.
+  write_checkpoint(rec.total_s);
   write_run_record(dir, rec);
   out.finished = true;
   out.worn_sites = t.worn_sites;

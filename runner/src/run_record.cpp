@@ -393,8 +393,15 @@ template <class Io, class R> void record_fields(Io& io, R& r) {
   io.value("seed", r.seed);
   io.object("timings_s", [&](Io& o) {
     o.value("total", r.total_s);
-    if (!replica)
+    if (!replica) {
+      o.later("this_invocation", r.this_invocation_s);
       o.value("per_pass", r.per_pass_s);
+    }
+    // Summaries before this_invocation counted the last invocation alone as the total (a wall
+    // time is never 0, so 0 is an absent key).
+    if constexpr (Io::reading)
+      if (!replica && r.this_invocation_s == 0.0)
+        r.this_invocation_s = r.total_s;
   });
   io.optional_document("thesis_code", r.thesis_code);
   io.value("files", r.files);

@@ -182,10 +182,12 @@ std::vector<JsonKey> declare() {
        "its 95 % half-width"},
       {"wear_rate.by_passes[].run_in_passes", kInteger, "", "its run-in"},
       {"wear_rate.by_passes[].stationary", kBoolean, "", "its stationarity flag"},
-      {"timings_s", kObject, "s", "wall time of this invocation"},
-      {"timings_s.total", kNumber, "s", "the whole run"},
+      {"timings_s", kObject, "s", "wall times"},
+      {"timings_s.total", kNumber, "s",
+       "the whole run: every invocation of a resumed or extended run summed"},
+      {"timings_s.this_invocation", kNumber, "s", "the last invocation"},
       {"timings_s.per_pass", kNumber, "s",
-       "total over the passes this invocation ran (a pass resumed mid-way counts as one)"},
+       "this_invocation over the passes it ran (a pass resumed mid-way counts as one)"},
       {"files", kStrings, "", "the files the run wrote into its folder"},
   };
   k.insert(k.end(), more.begin(), more.end());

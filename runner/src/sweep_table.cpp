@@ -133,7 +133,7 @@ const std::vector<ColumnDef>& column_defs() {
        from_record([](const RunRecord& s) {
          return optional_number(s.diagnostics.speed_over_wave_speed);
        })},
-      {{col::seconds, "s", "wall time of the run"},
+      {{col::seconds, "s", "wall time of the run (a resumed run's invocations summed)"},
        from_record([](const RunRecord& s) { return fmt::format("{:.3f}", s.total_s); })},
       {{col::reinforcement, "", "the particles' material (empty: a plain specimen)"},
        from_record([](const RunRecord& s) { return s.microstructure.reinforcement; })},

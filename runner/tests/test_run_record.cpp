@@ -82,7 +82,8 @@ RunRecord physical_record() {
   w.method = "the test's";
   w.by_passes = {{6, 2, 1.08, std::numeric_limits<double>::infinity(), true},
                  {240, 47, 0.227, 0.066, false}};
-  r.total_s = 3665.9;
+  r.total_s = 3665.9; // a resumed run: 1200.4 s in its last invocation
+  r.this_invocation_s = 1200.4;
   r.per_pass_s = 15.27;
   r.files = {"summary.json", "passes.csv"};
   return r;
@@ -156,6 +157,7 @@ TEST(RunRecord, TheReplicasRecordHasItsOwnKeys) {
   r.passes.clear();
   r.wear_rate.reset();
   r.per_pass_s = 0.0;
+  r.this_invocation_s = 0.0; // no resume: the total alone
   r.thesis_code = {{"ed", 12}, {"end", "E1"}};
   const json j = to_summary_json(r);
   EXPECT_FALSE(j.contains("passes"));
@@ -169,6 +171,16 @@ TEST(RunRecord, TheReplicasRecordHasItsOwnKeys) {
   EXPECT_TRUE(to_summary_json(back)["diagnostics"]["ke_ie_ratio"].is_null());
   r.diagnostics = back.diagnostics = {};
   EXPECT_TRUE(back == r);
+}
+
+// A summary written before timings_s.this_invocation existed gave the last invocation as the
+// total: read back, the last invocation is that total.
+TEST(RunRecord, ASummaryWithoutThisInvocationReadsTheTotalAsIt) {
+  json j = to_summary_json(physical_record());
+  j["timings_s"].erase("this_invocation");
+  const RunRecord back = from_summary_json(j, "summary.json");
+  EXPECT_EQ(back.total_s, 3665.9);
+  EXPECT_EQ(back.this_invocation_s, 3665.9);
 }
 
 // A summary.json the engine wrote reads into a record that writes the same document again: no

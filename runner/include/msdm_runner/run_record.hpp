@@ -153,7 +153,9 @@ struct RunRecord {
   std::vector<PassRecord> passes; // none in the replica's
   std::uint64_t seed = 0;
   std::optional<RateRecord> wear_rate; // none in the replica's
-  double total_s = 0.0, per_pass_s = 0.0;
+  // total_s: every invocation of the run (a resumed or extended run's pieces summed);
+  // this_invocation_s and per_pass_s: the last one's.
+  double total_s = 0.0, this_invocation_s = 0.0, per_pass_s = 0.0;
   nlohmann::json thesis_code; // the replica's own counters (shared/spec/thesis_code.md), else null
   std::vector<std::string> files;
   bool operator==(const RunRecord&) const = default;
