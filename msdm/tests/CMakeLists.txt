@@ -53,8 +53,13 @@ add_test(NAME msdm_script_mass_scale_rule
   COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/mass_scale_rule
           -P ${CMAKE_CURRENT_SOURCE_DIR}/mass_scale_rule.cmake)
+# scripts/record_runs.py on a constructed sweep.
+add_test(NAME msdm_script_record_runs
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/record_runs
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/record_runs.cmake)
 set_tests_properties(msdm_cli_bad_input_exit_code msdm_cli_run_pressed_sand
-                     msdm_script_mass_scale_rule PROPERTIES LABELS unit)
+                     msdm_script_mass_scale_rule msdm_script_record_runs PROPERTIES LABELS unit)
 set_tests_properties(msdm_cli_g65 PROPERTIES LABELS unit PROCESSORS 2)
 set_tests_properties(msdm_cli_thesis_code PROPERTIES LABELS verification PROCESSORS 2)
 
