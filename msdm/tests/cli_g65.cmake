@@ -274,6 +274,19 @@ file(READ ${OUT}/extended/log.txt log)
 if(NOT log MATCHES "\nresumed .* \\(pass 3 of 3 grains\\)\npass 3/3: ")
   message(FATAL_ERROR "the extended run's log.txt\n${log}")
 endif()
+# A damaged wall-time record does not stop the extension: the log says the total is the last
+# invocation's, and the summary's total is that invocation's.
+file(COPY ${OUT}/single/ DESTINATION ${OUT}/extended_damaged)
+file(WRITE ${OUT}/extended_damaged/checkpoint_wall_s.txt "not a time\n")
+run_ok(${MSDM} run ${OUT}/single3.toml --out ${OUT}/extended_damaged --quiet --resume)
+file(READ ${OUT}/extended_damaged/log.txt log)
+execute_process(COMMAND ${PYTHON3} -c "import json, sys
+t = json.load(open(sys.argv[1]))['timings_s']
+sys.exit(0 if t['total'] == t['this_invocation'] > 0 else str(t))"
+                        ${OUT}/extended_damaged/summary.json RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT log MATCHES "no readable checkpoint_wall_s.txt beside the checkpoint")
+  message(FATAL_ERROR "extension with a damaged checkpoint_wall_s.txt: ${err}\n${log}")
+endif()
 # Without its final state a finished run cannot be extended: refused by name, left as it was.
 file(REMOVE ${OUT}/extended/checkpoint.bin)
 string(REPLACE "grains = 3" "grains = 4" single4 "${head}[sand]\ngrains = 3\n")

@@ -303,11 +303,17 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
       throw InputError({ckpt.string(), 0}, "--resume", "\"" + ckpt.string() + "\"",
                        "a checkpoint must be a regular file (delete it to start the run afresh)");
     sim.restore_checkpoint(read_text(ckpt), ckpt.string());
-    // Checkpoints written before the record existed have none: the summary then counts this
-    // invocation alone, and the log says so.
-    earlier_known = fs::is_regular_file(wall);
-    if (earlier_known)
-      earlier_s = std::stod(read_text(wall));
+    // Checkpoints written before the record existed have none (and a damaged one is no
+    // better): the summary then counts this invocation alone, and the log says so.
+    earlier_known = false;
+    if (fs::is_regular_file(wall)) {
+      const std::string text = read_text(wall);
+      char* end = nullptr;
+      earlier_s = std::strtod(text.c_str(), &end);
+      earlier_known = end != text.c_str() && std::isfinite(earlier_s) && earlier_s >= 0.0;
+      if (!earlier_known)
+        earlier_s = 0.0;
+    }
   } else {
     if (fs::exists(ckpt))
       fs::remove(ckpt); // a fresh run: an old checkpoint must not be picked up later
@@ -349,8 +355,8 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
     };
   }
   if (resumed && !earlier_known)
-    log.line(fmt::format("no {} beside the checkpoint: timings_s.total counts this invocation "
-                         "only",
+    log.line(fmt::format("no readable {} beside the checkpoint: timings_s.total counts this "
+                         "invocation only",
                          kWallRecord));
   auto save = [&] {
     write_checkpoint(earlier_s + seconds_since(t0));
