@@ -124,7 +124,7 @@ if(NOT nby EQUAL 5 OR NOT first EQUAL 6 OR NOT last_n EQUAL 30 OR NOT last EQUAL
 endif()
 # The docs' tables from a sweep folder (docs/g65.md): one row per run.
 find_program(PYTHON3 python3 REQUIRED)
-foreach(script rates_table.py pass_blocks.py run_in_check.py)
+foreach(script rates_table.py pass_blocks.py run_in_check.py run_rows.py)
   execute_process(COMMAND ${PYTHON3} ${SRC}/scripts/${script} ${OUT}/straight
                   RESULT_VARIABLE rc OUTPUT_VARIABLE table ERROR_VARIABLE err)
   string(REGEX MATCHALL "\n\\| (Al6061|seed-[123]) \\|" rows "${table}")
@@ -152,6 +152,22 @@ if(NOT rc EQUAL 0 OR NOT worn GREATER 0 OR NOT listed EQUAL worn OR NOT band_sum
    OR NOT nbands EQUAL 3)
   message(FATAL_ERROR "scripts/worn_columns.py: exit ${rc}, ${listed} worn (summary ${worn}), "
                       "${nbands} bands adding to ${band_sum}\n${table}${err}")
+endif()
+# run_rows.py's worn sites from column 10 on are the last two bands' sum, and a run the sweep
+# does not have is exit 2.
+string(REGEX REPLACE "\n[0-9]+,[0-9]+,([0-9]+),-?[0-9]+.*" "\\1" first_band "${bands}")
+math(EXPR beyond "${worn} - ${first_band}")
+execute_process(COMMAND ${PYTHON3} ${SRC}/scripts/run_rows.py ${OUT}/straight seed-1
+                        --beyond-column 10
+                RESULT_VARIABLE rc OUTPUT_VARIABLE table ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT table MATCHES "\n\\| seed-1 \\| [^\n]*\\| ${worn} \\| ${beyond} \\| ")
+  message(FATAL_ERROR "scripts/run_rows.py: exit ${rc}, expected ${worn} worn, ${beyond} from "
+                      "column 10\n${table}${err}")
+endif()
+execute_process(COMMAND ${PYTHON3} ${SRC}/scripts/run_rows.py ${OUT}/straight seed-9
+                RESULT_VARIABLE rc OUTPUT_VARIABLE table ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "no run named seed-9")
+  message(FATAL_ERROR "scripts/run_rows.py on a run the sweep lacks: exit ${rc}\n${err}")
 endif()
 # Interrupted inside the first of the three runs: once its log lists a pass (29 of its 30 passes
 # still to go). A fixed delay landed between runs once the runs took 0.2 s each.

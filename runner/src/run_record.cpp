@@ -60,6 +60,9 @@ public:
 
   template <class T> void value(const char* key, const T& v) { j_[key] = v; }
   template <class T> void later(const char* key, const T& v) { value(key, v); }
+  template <class T> void later_or(const char* key, const T& v, const T& /*absent_means*/) {
+    value(key, v);
+  }
   void number_or_null(const char* key, const double& v, double /*null_means*/) {
     j_[key] = std::isfinite(v) ? json(v) : json();
   }
@@ -119,6 +122,13 @@ public:
   template <class T> void later(const char* key, T& v) {
     if (j_.contains(key))
       value(key, v);
+  }
+  // A key earlier versions did not write, whose absence means 'absent_means'.
+  template <class T> void later_or(const char* key, T& v, const T& absent_means) {
+    if (j_.contains(key))
+      value(key, v);
+    else
+      v = absent_means;
   }
   void number_or_null(const char* key, double& v, double null_means) {
     const json& x = at(key);
@@ -393,15 +403,11 @@ template <class Io, class R> void record_fields(Io& io, R& r) {
   io.value("seed", r.seed);
   io.object("timings_s", [&](Io& o) {
     o.value("total", r.total_s);
+    // Summaries before this_invocation counted the last invocation alone as the total.
     if (!replica) {
-      o.later("this_invocation", r.this_invocation_s);
+      o.later_or("this_invocation", r.this_invocation_s, r.total_s);
       o.value("per_pass", r.per_pass_s);
     }
-    // Summaries before this_invocation counted the last invocation alone as the total (a wall
-    // time is never 0, so 0 is an absent key).
-    if constexpr (Io::reading)
-      if (!replica && r.this_invocation_s == 0.0)
-        r.this_invocation_s = r.total_s;
   });
   io.optional_document("thesis_code", r.thesis_code);
   io.value("files", r.files);

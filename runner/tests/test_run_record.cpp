@@ -181,6 +181,9 @@ TEST(RunRecord, ASummaryWithoutThisInvocationReadsTheTotalAsIt) {
   const RunRecord back = from_summary_json(j, "summary.json");
   EXPECT_EQ(back.total_s, 3665.9);
   EXPECT_EQ(back.this_invocation_s, 3665.9);
+  // The key's presence decides, not its value: a written 0 stays 0.
+  j["timings_s"]["this_invocation"] = 0.0;
+  EXPECT_EQ(from_summary_json(j, "summary.json").this_invocation_s, 0.0);
 }
 
 // A summary.json the engine wrote reads into a record that writes the same document again: no
