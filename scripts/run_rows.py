@@ -13,7 +13,8 @@ it cut and the rate's u_run_in). The first worn pass is the first row of passes.
 specimen site; the worn sites from column C on (default 40; column 0 is where the grains enter)
 are counted from final.vtu by scripts/worn_columns.py, and tell a run that tore its surface along
 the contact from one that wore only the pit where the grains are first loaded. Unfinished runs
-(no wear_rate in sweep.csv) are left out and counted. Standard library only.
+(no wear_rate in sweep.csv, or no summary.json: a run being extended) are left out and counted.
+Standard library only.
 """
 
 import argparse
@@ -28,15 +29,7 @@ import worn_columns  # noqa: E402  (a sibling script, imported for its final.vtu
 
 def worn_from_column(run_folder, first_column):
     """Worn specimen sites in columns first_column and beyond, from final.vtu."""
-    nx, spacing_m = worn_columns._specimen(run_folder)
-    a = worn_columns._appended_arrays(run_folder / "final.vtu")
-    specimen = [(p[0], active) for p, body, active in zip(a["Points"], a["body"], a["active"])
-                if body == 0]
-    x0 = min(x for x, _ in specimen)
-    columns = round((max(x for x, _ in specimen) - x0) / spacing_m) + 1
-    layer = (columns - nx) // 2
-    return sum(1 for x, active in specimen if not active
-               and first_column <= round((x - x0) / spacing_m) - layer < nx)
+    return sum(worn_columns.worn_by_column(run_folder)[0][first_column:])
 
 
 def first_worn_pass(passes_csv):
@@ -87,7 +80,9 @@ def main(argv):
     if unknown:
         fail(f"{sweep_csv}: no run named {', '.join(unknown)} (runs: {', '.join(rows)})")
     names = opts.runs or list(rows)
-    finished = [name for name in names if rows[name]["wear_rate"]]
+    # A row of a run being extended keeps its earlier wear while its summary.json is away.
+    finished = [name for name in names if rows[name]["wear_rate"]
+                and (opts.sweep_folder / "runs" / name / "summary.json").exists()]
     if len(finished) < len(names):
         left = len(names) - len(finished)
         print(f"({left} unfinished run{'s' if left > 1 else ''} left out)")

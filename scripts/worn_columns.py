@@ -58,14 +58,9 @@ def _specimen(folder):
     return int(summary["lattice"]["specimen_sites"][0]), float(summary["lattice"]["spacing_m"])
 
 
-def main(argv):
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("run_folder", type=Path, help="a rubber-wheel run's folder")
-    parser.add_argument("band", type=int, nargs="?", default=20, help="columns per band")
-    parser.add_argument("--centre", type=int, metavar="N",
-                        help="also the worn sites in the central N columns")
-    opts = parser.parse_args(argv[1:])
-    folder, band, centre = opts.run_folder, opts.band, opts.centre
+def worn_by_column(folder):
+    """Worn specimen sites per column of final.vtu (column 0 where the grains enter), the
+    deepest worn row of each (-1: none) and the worn sites of the absorbing layers."""
     nx, spacing_m = _specimen(folder)
     a = _appended_arrays(folder / "final.vtu")
     # Specimen sites are body 0, the absorbing layers' sites included, and "Points" holds the
@@ -77,28 +72,41 @@ def main(argv):
     y_top = max(y for _, y, _ in specimen)
     columns = round((max(x for x, _, _ in specimen) - x0) / spacing_m) + 1
     layer = (columns - nx) // 2
-    worn_by_column = [0] * nx
-    deepest_by_column = [-1] * nx
+    worn = [0] * nx
+    deepest = [-1] * nx
     worn_in_layers = 0
     for x, y, active in specimen:
         if active:
             continue
         c = round((x - x0) / spacing_m) - layer
         if 0 <= c < nx:
-            worn_by_column[c] += 1
-            deepest_by_column[c] = max(deepest_by_column[c], round((y_top - y) / spacing_m))
+            worn[c] += 1
+            deepest[c] = max(deepest[c], round((y_top - y) / spacing_m))
         else:
             worn_in_layers += 1
-    print(f"{folder}: {nx} columns, {sum(worn_by_column)} worn specimen sites"
+    return worn, deepest, worn_in_layers
+
+
+def main(argv):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("run_folder", type=Path, help="a rubber-wheel run's folder")
+    parser.add_argument("band", type=int, nargs="?", default=20, help="columns per band")
+    parser.add_argument("--centre", type=int, metavar="N",
+                        help="also the worn sites in the central N columns")
+    opts = parser.parse_args(argv[1:])
+    folder, band, centre = opts.run_folder, opts.band, opts.centre
+    worn, deepest, worn_in_layers = worn_by_column(folder)
+    nx = len(worn)
+    print(f"{folder}: {nx} columns, {sum(worn)} worn specimen sites"
           f" ({worn_in_layers} more in the absorbing layers beside it)")
     print("first_column,last_column,worn_sites,deepest_row_below_top")
     for c0 in range(0, nx, band):
         c1 = min(c0 + band, nx)
-        print(f"{c0},{c1 - 1},{sum(worn_by_column[c0:c1])},{max(deepest_by_column[c0:c1])}")
+        print(f"{c0},{c1 - 1},{sum(worn[c0:c1])},{max(deepest[c0:c1])}")
     if centre:
         c0 = (nx - centre) // 2
         print(f"central {centre} columns ({c0}-{c0 + centre - 1}): "
-              f"{sum(worn_by_column[c0:c0 + centre])} worn sites")
+              f"{sum(worn[c0:c0 + centre])} worn sites")
 
 
 if __name__ == "__main__":

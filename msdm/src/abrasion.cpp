@@ -418,6 +418,13 @@ void AbrasionSim::wear_check() {
       c_.wear_count == WearCount::clusters ? detached_from_anchors(lat_, kSpecimen) : iso;
   current_.worn_sites += worn.size();
   current_.worn_isolated_sites += iso.size();
+  // Columns from the specimen's entry edge: the absorbing layers are as wide on both sides.
+  const int layer = (sp.nx - c_.nx) / 2;
+  for (std::size_t s : worn) {
+    const int k = int(s - sp.first_site);
+    worn_since_report_.push_back(
+        {pass_ + 1, total_steps_, k % sp.nx - layer, sp.ny - 1 - k / sp.nx});
+  }
   remove_sites(lat_, worn);
   removed = removed || !worn.empty();
 
@@ -449,6 +456,13 @@ void AbrasionSim::wear_check() {
   last_ie_J_ = bond_energy(lat_, sp.first_site, sp.size());
   current_.ke_sum_J += last_ke_J_;
   current_.ie_sum_J += last_ie_J_;
+}
+
+void AbrasionSim::report_worn(const AbrasionCallbacks& cb) {
+  if (cb.worn)
+    for (const WornSite& w : worn_since_report_)
+      cb.worn(w);
+  worn_since_report_.clear();
 }
 
 void AbrasionSim::end_pass() {
@@ -525,6 +539,7 @@ bool AbrasionSim::run(const AbrasionCallbacks& cb) {
       } else if (movie && step_in_pass_ % frame_every == 0) {
         cb.frame(pass_no, step_in_pass_, double(step_in_pass_) * dt_);
       }
+      report_worn(cb); // before a checkpoint, which does not hold them
       if (cb.progress && total_steps_ % 1000 == 0)
         cb.progress(pass_no, step_in_pass_, steps_estimate_);
       if (cb.checkpoint && c_.checkpoint_every > 0 &&

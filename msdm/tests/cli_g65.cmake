@@ -12,12 +12,14 @@ set(head "problem = \"g65\"\nmaterials = \"${SRC}/cases/materials.toml\"\n[latti
 # Every run of sweep folder 'b' must match the uninterrupted serial sweep bit for bit.
 function(expect_same_runs_as ref b what)
   foreach(s 1 2 3)
-    execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files
-                            ${OUT}/${ref}/runs/seed-${s}/passes.csv
-                            ${OUT}/${b}/runs/seed-${s}/passes.csv RESULT_VARIABLE diff)
-    if(NOT diff EQUAL 0)
-      message(FATAL_ERROR "seed ${s}: ${what} differs from the uninterrupted serial sweep")
-    endif()
+    foreach(f passes.csv worn_sites.csv)
+      execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files
+                              ${OUT}/${ref}/runs/seed-${s}/${f}
+                              ${OUT}/${b}/runs/seed-${s}/${f} RESULT_VARIABLE diff)
+      if(NOT diff EQUAL 0)
+        message(FATAL_ERROR "seed ${s}: ${what}'s ${f} differs from the uninterrupted serial sweep")
+      endif()
+    endforeach()
   endforeach()
 endfunction()
 function(expect_same_runs b what)
@@ -40,7 +42,7 @@ endfunction()
 # 1. One run with a .pvd movie of its first pass.
 file(WRITE ${OUT}/single.toml "${head}[sand]\ngrains = 2\n[output]\nmovie_pass = 1\nframes_per_pass = 5\n")
 run_ok(${MSDM} run ${OUT}/single.toml --out ${OUT}/single --quiet)
-foreach(f summary.json passes.csv final.vtu pass1.pvd history.csv log.txt)
+foreach(f summary.json passes.csv final.vtu pass1.pvd history.csv worn_sites.csv log.txt)
   if(NOT EXISTS ${OUT}/single/${f})
     message(FATAL_ERROR "single run: ${f} missing")
   endif()
@@ -52,6 +54,7 @@ expect_as_declared(${MSDM} summary.json ${OUT}/single/summary.json)
 expect_as_declared(${MSDM} lattice.vtu ${OUT}/single/final.vtu)
 expect_declared_header(${MSDM} passes.csv ${OUT}/single/passes.csv ncols)
 expect_declared_header(${MSDM} history.csv ${OUT}/single/history.csv ncols)
+expect_declared_header(${MSDM} worn_sites.csv ${OUT}/single/worn_sites.csv ncols)
 # The run's own record: a log with one line per pass and the outcome, a time history with a
 # row per wear check (issue 16).
 file(READ ${OUT}/single/log.txt log)
@@ -152,6 +155,49 @@ if(NOT rc EQUAL 0 OR NOT worn GREATER 0 OR NOT listed EQUAL worn OR NOT band_sum
    OR NOT nbands EQUAL 3)
   message(FATAL_ERROR "scripts/worn_columns.py: exit ${rc}, ${listed} worn (summary ${worn}), "
                       "${nbands} bands adding to ${band_sum}\n${table}${err}")
+endif()
+# worn_sites.csv lists the same sites: per pass as passes.csv counts them, per band of columns
+# as final.vtu holds them.
+execute_process(COMMAND ${PYTHON3} -c "import csv, collections, sys
+d = sys.argv[1]
+rows = list(csv.DictReader(open(d + '/worn_sites.csv')))
+by_pass = collections.Counter(int(r['pass']) for r in rows)
+passes = {int(r['pass']): int(r['worn_sites']) for r in csv.DictReader(open(d + '/passes.csv'))}
+bands = collections.Counter(int(r['column']) // 10 for r in rows)
+print(';'.join(str(bands[b]) for b in range(3)))
+sys.exit(0 if all(by_pass[k] == n for k, n in passes.items()) and len(rows) == sum(passes.values())
+         else f'per pass {dict(by_pass)}, passes.csv {passes}')"
+                        ${OUT}/straight/runs/seed-1
+                RESULT_VARIABLE rc OUTPUT_VARIABLE csv_bands ERROR_VARIABLE err)
+string(REGEX REPLACE "\n[0-9]+,[0-9]+,([0-9]+),-?[0-9]+" "\\1;" vtu_bands "${bands}")
+string(REGEX REPLACE ";+$" "" vtu_bands "${vtu_bands}")
+string(REGEX REPLACE ";;" ";" vtu_bands "${vtu_bands}")
+string(STRIP "${csv_bands}" csv_bands)
+if(NOT rc EQUAL 0 OR NOT csv_bands STREQUAL vtu_bands)
+  message(FATAL_ERROR "worn_sites.csv: ${err}; bands ${csv_bands}, final.vtu's ${vtu_bands}")
+endif()
+# scripts/region_blocks.py over blocks of 10 passes (the run's 30): seed 1's entry cells (columns
+# 0-9) add up to the first band, its contact cells to the other two.
+execute_process(COMMAND ${PYTHON3} ${SRC}/scripts/region_blocks.py ${OUT}/straight 10
+                        --from-column 10
+                RESULT_VARIABLE rc OUTPUT_VARIABLE table ERROR_VARIABLE err)
+string(REGEX MATCH "\n\\| seed-1 \\| ([^\n]*) \\|\n" row "${table}")
+string(REGEX MATCHALL "[0-9.]+ / [0-9.]+" cells "${CMAKE_MATCH_1}")
+set(entry_sum 0)
+set(contact_sum 0)
+foreach(cell ${cells})
+  string(REGEX REPLACE "([0-9]+)\\.([0-9]) / ([0-9]+)\\.([0-9])" "\\1\\2;\\3\\4" pair "${cell}")
+  list(GET pair 0 e)
+  list(GET pair 1 c)
+  math(EXPR entry_sum "${entry_sum} + ${e}")
+  math(EXPR contact_sum "${contact_sum} + ${c}")
+endforeach()
+list(LENGTH cells ncells)
+list(GET csv_bands 0 band0)
+math(EXPR rest "${worn} - ${band0}")
+if(NOT rc EQUAL 0 OR NOT ncells EQUAL 3 OR NOT entry_sum EQUAL band0 OR NOT contact_sum EQUAL rest)
+  message(FATAL_ERROR "scripts/region_blocks.py: exit ${rc}, entry ${entry_sum} (band ${band0}), "
+                      "contact ${contact_sum} (${rest})\n${table}${err}")
 endif()
 # run_rows.py's worn sites from column 10 on are the last two bands' sum, and a run the sweep
 # does not have is exit 2.
@@ -268,7 +314,7 @@ if(NOT EXISTS ${OUT}/extended/checkpoint.bin)
   message(FATAL_ERROR "a finished run kept no final state (checkpoint.bin)")
 endif()
 run_ok(${MSDM} run ${OUT}/single3.toml --out ${OUT}/extended --quiet --resume)
-foreach(f passes.csv history.csv)
+foreach(f passes.csv history.csv worn_sites.csv)
   execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/single3_straight/${f}
                           ${OUT}/extended/${f} RESULT_VARIABLE diff)
   if(NOT diff EQUAL 0)
@@ -303,6 +349,19 @@ sys.exit(0 if t['total'] == t['this_invocation'] > 0 else str(t))"
 if(NOT rc EQUAL 0 OR NOT log MATCHES "no readable checkpoint_wall_s.txt beside the checkpoint")
   message(FATAL_ERROR "extension with a damaged checkpoint_wall_s.txt: ${err}\n${log}")
 endif()
+# A run begun by an msdm that wrote no worn_sites.csv is extended all the same: its file holds the
+# new passes' sites, those of the straight run's pass 3, and the log says where it starts.
+file(COPY ${OUT}/single/ DESTINATION ${OUT}/extended_late)
+file(REMOVE ${OUT}/extended_late/worn_sites.csv)
+run_ok(${MSDM} run ${OUT}/single3.toml --out ${OUT}/extended_late --quiet --resume)
+file(STRINGS ${OUT}/single3_straight/worn_sites.csv straight_worn)
+list(FILTER straight_worn INCLUDE REGEX "^(pass,|3,)")
+file(STRINGS ${OUT}/extended_late/worn_sites.csv late_worn)
+file(READ ${OUT}/extended_late/log.txt log)
+if(NOT late_worn STREQUAL straight_worn OR NOT log MATCHES "worn_sites.csv starts at step [0-9]+")
+  message(FATAL_ERROR "extension without worn_sites.csv: ${late_worn} (straight pass 3: "
+                      "${straight_worn})\n${log}")
+endif()
 # Without its final state a finished run cannot be extended: refused by name, left as it was.
 file(REMOVE ${OUT}/extended/checkpoint.bin)
 string(REPLACE "grains = 3" "grains = 4" single4 "${head}[sand]\ngrains = 3\n")
@@ -325,7 +384,7 @@ if(NOT rc EQUAL 130)
 endif()
 run_ok(${MSDM} run ${OUT}/movie.toml --out ${OUT}/movie_resumed --quiet --resume)
 # The history too: the resumed run drops its rows past the checkpoint and repeats them.
-foreach(f pass1.pvd passes.csv history.csv)
+foreach(f pass1.pvd passes.csv history.csv worn_sites.csv)
   execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/movie_straight/${f}
                           ${OUT}/movie_resumed/${f} RESULT_VARIABLE diff)
   if(NOT diff EQUAL 0)

@@ -17,6 +17,7 @@ const std::vector<std::string>& schema_files() {
   static const std::vector<std::string> files = {"sweep.csv",
                                                  "passes.csv",
                                                  "history.csv",
+                                                 "worn_sites.csv",
                                                  "summary.json",
                                                  "lattice.vtu",
                                                  "frame.vtu",
@@ -33,6 +34,8 @@ std::string schema_markdown(std::string_view file) {
     return reports::csv_markdown(passes_columns());
   if (file == "history.csv")
     return reports::csv_markdown(history_columns());
+  if (file == "worn_sites.csv")
+    return reports::csv_markdown(worn_site_columns());
   if (file == "thesis_code/summary.json")
     return summary_markdown(thesis_code_summary_keys());
   if (file == "pressed_sand/summary.json")

@@ -269,8 +269,8 @@ RunRecord g65_record(const SweepRun& run, const AbrasionSim& sim, double seconds
   r.total_s = earlier_s + seconds;
   r.this_invocation_s = seconds;
   r.per_pass_s = seconds / double(std::max(1, passes_run));
-  r.files = {"summary.json", "passes.csv", "final.vtu",      kCaseRecord,
-             kHistoryFile,   kLogFile,     "checkpoint.bin", kWallRecord};
+  r.files = {"summary.json", "passes.csv", "final.vtu",      kCaseRecord, kHistoryFile,
+             kWornSitesFile, kLogFile,     "checkpoint.bin", kWallRecord};
   if (c.movie_pass > 0) {
     r.files.push_back(fmt::format("pass{}.pvd", c.movie_pass));
     r.files.push_back("movie/");
@@ -328,7 +328,10 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
   const int first_pass = sim.current_pass();
   TerminalProgress progress(quiet || !show_progress);
   MovieIndex movie(dir, resumed);
-  HistoryFile history(dir / kHistoryFile, resumed, sim.total_steps());
+  StepRowsFile history(dir / kHistoryFile, reports::csv_header(history_columns()), 2, resumed,
+                       sim.total_steps());
+  StepRowsFile worn(dir / kWornSitesFile, reports::csv_header(worn_site_columns()), 1, resumed,
+                    sim.total_steps());
   RunLog log(dir / kLogFile, run.c, run.name, resumed, sim.total_steps(), sim.passes().size());
   if (!resumed)
     log.line(fmt::format("threads: {}; dt {:.6g} s (stable limit {:.6g} s), about {} steps per "
@@ -342,10 +345,15 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
         fmt::format("{}: pass {}/{}  step {:>8} of ~{}", run.name, pass, run.c.grains, step, est));
   };
   cb.history = [&](const HistoryRow& h) {
-    history.add(h);
+    history.add(reports::csv_line(history_columns(), h));
     if (log.passes_done(sim))
       log.write();
   };
+  cb.worn = [&](const WornSite& w) { worn.add(reports::csv_line(worn_site_columns(), w)); };
+  if (worn.starts_late())
+    log.line(fmt::format("{} starts at step {}: the run's earlier steps were run by an msdm "
+                         "that did not write it",
+                         kWornSitesFile, sim.total_steps()));
   if (run.c.movie_pass > 0) {
     fs::create_directories(dir / "movie");
     cb.frame = [&](int pass, std::size_t step, double t) {
@@ -361,6 +369,7 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
   auto save = [&] {
     write_checkpoint(earlier_s + seconds_since(t0));
     history.write();
+    worn.write();
     log.passes_done(sim);
     log.write();
   };
@@ -388,6 +397,7 @@ RunOutcome run_one(const SweepRun& run, const fs::path& dir, bool resume, bool q
   reports::write_text_atomically(dir / "passes.csv", passes_csv(sim.passes()));
   log.passes_done(sim);
   history.write();
+  worn.write();
 
   const int passes_run = sim.current_pass() - first_pass;
   const RunRecord rec = g65_record(run, sim, out.seconds, earlier_s, passes_run);
@@ -493,7 +503,8 @@ int run_g65(const G65File& f, const G65RunOptions& opt) {
     fmt::print("  dt {:.4g} (limit {:.4g}), {} steps, KE/IE {:.3g}, v/c {:.3g}, {:.1f} s\n",
                s.time.dt_s, s.time.dt_critical_s, s.time.steps, s.diagnostics.ke_ie_ratio,
                s.diagnostics.speed_over_wave_speed, o.seconds);
-    fmt::print("  wrote {}/{{summary.json, passes.csv, final.vtu, history.csv, log.txt{}}}\n",
+    fmt::print("  wrote {}/{{summary.json, passes.csv, final.vtu, history.csv, worn_sites.csv, "
+               "log.txt{}}}\n",
                opt.out.string(),
                r.c.movie_pass > 0 ? fmt::format(", pass{}.pvd", r.c.movie_pass) : "");
     return 0;

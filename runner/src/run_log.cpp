@@ -1,6 +1,5 @@
 #include "run_log.hpp"
 #include "read_text.hpp"
-#include "run_tables.hpp"
 
 #include "msdm/version.hpp"
 #include "msdm_reports/atomic_file.hpp"
@@ -29,34 +28,40 @@ double seconds_between(std::chrono::steady_clock::time_point a,
 }
 } // namespace
 
-const std::string& HistoryFile::header() {
-  static const std::string h = reports::csv_header(history_columns());
-  return h;
-}
-
-HistoryFile::HistoryFile(fs::path file, bool resume, std::size_t resumed_step)
-    : file_(std::move(file)) {
-  if (!resume || !fs::exists(file_))
+StepRowsFile::StepRowsFile(fs::path file, std::string header, std::size_t step_column, bool resume,
+                           std::size_t resumed_step)
+    : file_(std::move(file)), header_(std::move(header)) {
+  if (!resume)
     return;
-  // Keep the rows up to the checkpoint: the run repeats everything after it.
+  if (!fs::exists(file_)) {
+    starts_late_ = resumed_step > 0;
+    return;
+  }
   std::istringstream in(read_text(file_));
   std::string line;
   std::getline(in, line); // header
   while (std::getline(in, line)) {
-    const std::size_t a = line.find(','), b = line.find(',', a + 1), c = line.find(',', b + 1);
-    if (c == std::string::npos)
+    // The step is the field after step_column commas.
+    std::size_t a = 0;
+    bool whole = true;
+    for (std::size_t k = 0; k < step_column && whole; ++k) {
+      const std::size_t comma = line.find(',', a);
+      whole = comma != std::string::npos;
+      a = comma + 1;
+    }
+    if (!whole || a >= line.size())
       continue;
-    if (std::stoull(line.substr(b + 1, c - b - 1)) <= resumed_step)
+    if (std::stoull(line.substr(a, line.find(',', a) - a)) <= resumed_step)
       rows_ += line + "\n";
   }
 }
 
-void HistoryFile::add(const HistoryRow& h) {
-  rows_ += reports::csv_line(history_columns(), h);
+void StepRowsFile::add(const std::string& line) {
+  rows_ += line;
 }
 
-void HistoryFile::write() const {
-  reports::write_text_atomically(file_, header() + rows_);
+void StepRowsFile::write() const {
+  reports::write_text_atomically(file_, header_ + rows_);
 }
 
 RunLog::RunLog(fs::path file, const G65Case& c, const std::string& run_name, bool resume,

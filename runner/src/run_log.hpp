@@ -2,12 +2,13 @@
 // A rubber-wheel run's own record of itself, beside its results:
 // - history.csv: the time history (one row per wear check: energies, wear, sand damage), as
 //   LAMMPS's thermo output, for a spreadsheet or a plot;
+// - worn_sites.csv: every specimen site worn, with its pass, step, column and depth;
 // - log.txt: what was run (version, case, run, threads, start), one line per finished pass,
 //   the outcome and the timings.
 // Both are rewritten whole (atomically) at every checkpoint and at the end, the log also after
 // every pass (a sweep's workers print nothing until a run ends, so the log is what a user
-// follows), so an interrupted run keeps them up to its checkpoint; a resumed run drops the history
-// rows past the checkpoint it continues from and notes the resume in the log.
+// follows), so an interrupted run keeps them up to its checkpoint; a resumed run drops the two
+// CSVs' rows past the checkpoint it continues from and notes the resume in the log.
 
 #include "msdm/abrasion.hpp"
 
@@ -19,20 +20,26 @@
 namespace msdm::runner {
 
 inline constexpr const char* kHistoryFile = "history.csv";
+inline constexpr const char* kWornSitesFile = "worn_sites.csv";
 inline constexpr const char* kLogFile = "log.txt";
 
-class HistoryFile {
+// A per-run CSV whose rows carry the step they were taken at (history.csv, worn_sites.csv). A
+// resumed run keeps the rows up to its checkpoint's step: it repeats everything after it.
+class StepRowsFile {
 public:
-  // resumed_step: the step a resumed run continues from (rows after it are dropped); ignored
-  // when resume is false (an old file is replaced).
-  HistoryFile(std::filesystem::path file, bool resume, std::size_t resumed_step);
-  void add(const HistoryRow& row);
+  // step_column: the 0-based column holding the step. resume false replaces an old file.
+  StepRowsFile(std::filesystem::path file, std::string header, std::size_t step_column, bool resume,
+               std::size_t resumed_step);
+  void add(const std::string& line); // one line, its newline included
   void write() const;
-  static const std::string& header();
+  // Resumed where no such file was (the run began under an msdm that did not write it): the
+  // file holds the steps after the resume only.
+  bool starts_late() const { return starts_late_; }
 
 private:
   std::filesystem::path file_;
-  std::string rows_;
+  std::string header_, rows_;
+  bool starts_late_ = false;
 };
 
 class RunLog {

@@ -75,6 +75,19 @@ const std::vector<reports::CsvColumn<HistoryRow>>& history_columns() {
   return cols;
 }
 
+const std::vector<reports::CsvColumn<WornSite>>& worn_site_columns() {
+  static const std::vector<reports::CsvColumn<WornSite>> cols = {
+      {"pass", "", "grain pass, from 1", [](const WornSite& w) { return text(w.pass); }},
+      {"step", "", "steps since the run began (the wear check that took the site out)",
+       [](const WornSite& w) { return text(w.step); }},
+      {"column", "", "from the specimen's entry edge, 0 to nx - 1 (outside: an absorbing layer)",
+       [](const WornSite& w) { return text(w.column); }},
+      {"row_below_top", "", "rows below the specimen's top row (0: the top row)",
+       [](const WornSite& w) { return text(w.row_below_top); }},
+  };
+  return cols;
+}
+
 std::string passes_csv(const std::vector<PassResult>& passes) {
   std::string s = reports::csv_header(passes_columns());
   for (std::size_t k = 0; k < passes.size(); ++k)

@@ -1,6 +1,7 @@
 #pragma once
 // The per-run CSV files of a rubber-wheel run, declared once (csv_table.hpp):
-// passes.csv (one row per grain pass) and history.csv (one row per wear check).
+// passes.csv (one row per grain pass), history.csv (one row per wear check) and worn_sites.csv
+// (one row per specimen site worn).
 
 #include "msdm/abrasion.hpp"
 #include "msdm_reports/csv_table.hpp"
@@ -16,6 +17,7 @@ struct PassRow {
 
 const std::vector<reports::CsvColumn<PassRow>>& passes_columns();
 const std::vector<reports::CsvColumn<HistoryRow>>& history_columns();
+const std::vector<reports::CsvColumn<WornSite>>& worn_site_columns();
 
 std::string passes_csv(const std::vector<PassResult>& passes);
 

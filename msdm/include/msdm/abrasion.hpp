@@ -74,11 +74,22 @@ struct HistoryRow {
   std::size_t broken_bonds = 0;    // bonds broken in this pass so far
 };
 
+// A specimen site worn away, reported at the wear check that took it out: where along the
+// contact a run wears, pass by pass (the per-pass counts alone cannot tell the pit a grain's
+// entry digs from wear along the contact; docs/g65.md, "Where the window wears").
+struct WornSite {
+  int pass = 0;          // 1-based
+  std::size_t step = 0;  // steps since the run began
+  int column = 0;        // from the specimen's entry edge (0 .. nx-1; outside: an absorbing layer)
+  int row_below_top = 0; // 0: the specimen's top row
+};
+
 struct AbrasionCallbacks {
   std::function<void(int pass, std::size_t step, std::size_t steps_estimate)> progress;
   std::function<void(const HistoryRow&)> history;                       // every wear check
   std::function<void(int pass, std::size_t step, double time_s)> frame; // movie frames
-  std::function<void()> checkpoint; // every checkpoint_every steps
+  std::function<void()> checkpoint;          // every checkpoint_every steps
+  std::function<void(const WornSite&)> worn; // every specimen site worn, in site order per check
   const std::atomic<bool>* stop = nullptr;
 };
 
@@ -140,7 +151,8 @@ private:
   void start_pass();
   void end_pass();
   void check_finite() const; // throws std::runtime_error naming the first non-finite value
-  void wear_check();
+  void wear_check();         // the sites it counts as worn go to worn_since_report_ as well
+  void report_worn(const AbrasionCallbacks& cb);
   void update_driven_row();
   void apply_wheel();
   // The wheel's drag on the top row before a step (wheel.drive); for the friction drive, the
@@ -175,6 +187,9 @@ private:
   std::vector<std::size_t> driven_;          // the grain's top surviving row
   std::vector<PassResult> passes_;
   PassResult current_;
+  // Sites worn by the last wear check, for callbacks.worn: reported in the same step, so
+  // never part of a checkpoint's state.
+  std::vector<WornSite> worn_since_report_;
 };
 
 } // namespace msdm
