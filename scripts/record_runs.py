@@ -5,7 +5,8 @@ their numbers outlive the run folders and are copied by a script, never typed.
 Usage: scripts/record_runs.py RECORD.csv SWEEP_FOLDER --study STUDY [--tag TAG] [--date DATE]
 
 SWEEP_FOLDER holds the sweep.csv `msdm run CASE --out SWEEP_FOLDER` writes (rewritten as each
-run finishes). Each finished run (one with a wear rate) that the record does not yet hold is
+run finishes). Each finished run (one with a wear rate and a runs/<run>/summary.json: a run
+being extended keeps its earlier row until it is done) that the record does not yet hold is
 appended as a row named TAG-RUN (TAG: STUDY's file name without .toml unless given), with
 STUDY as written (the case file, and any edit of it the runs were made with), DATE (default:
 today, UTC) as `recorded`, and `run_in_settled` yes or no from the run's `wear_rate_u_run_in`
@@ -63,7 +64,9 @@ def main(argv):
     added = []
     for r in runs:
         name = f"{tag}-{r['run']}"
-        if not r["wear_rate"] or name in held:
+        # A run being extended keeps its earlier row in sweep.csv while its summary.json is away.
+        finished = os.path.isfile(os.path.join(opts.sweep_folder, "runs", r["run"], "summary.json"))
+        if not r["wear_rate"] or not finished or name in held:
             continue
         row = {k: r[v] for k, v in FROM_SWEEP.items()}
         row.update(run=name, study=opts.study, recorded=opts.date,

@@ -1,7 +1,7 @@
 # scripts/record_runs.py on a constructed sweep: finished runs are appended to a record once
-# (named TAG-RUN, the sweep's digits kept, run_in_settled from u_run_in), unfinished ones are
-# not, a second call adds nothing, and mass_scale_rule.py reads the record it made. A record
-# with other columns and a folder without sweep.csv are errors.
+# (named TAG-RUN, the sweep's digits kept, run_in_settled from u_run_in), unfinished ones (and
+# one being extended) are not, a second call adds nothing, and mass_scale_rule.py reads the
+# record it made. A record with other columns and a folder without sweep.csv are errors.
 find_program(PYTHON3 python3 REQUIRED)
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT}/sweep)
@@ -9,7 +9,13 @@ file(WRITE ${OUT}/sweep/sweep.csv "run,material,hardness_HRC,load_N,speed_m_s,se
 mass_scale-125_seed-6,Al6061,21,100,2.39,6,1,970,38.0556,0.103021,0.0164288,0.0287211,125,done
 mass_scale-125_seed-7,Al6061,21,100,2.39,7,1,1046,32.2222,0.124721,0.0194342,0,125,done
 mass_scale-62.5_seed-6,Al6061,21,100,2.39,6,1,,,,,,62.5,not run
+mass_scale-62.5_seed-7,Al6061,21,100,2.39,7,1,864,29.2593,0.108248,0.0139224,0.0155913,62.5,done
 ")
+# Finished runs have a summary.json; 62.5's seed 7 is being extended (its row is the earlier
+# run's, its summary away until it ends) and is not recorded.
+foreach(run mass_scale-125_seed-6 mass_scale-125_seed-7)
+  file(WRITE ${OUT}/sweep/runs/${run}/summary.json "{}")
+endforeach()
 set(record ${OUT}/record.csv)
 set(study "study.toml (with seed = [6; 7])")
 foreach(call first second)
