@@ -144,6 +144,10 @@ double AbrasionSim::entry_offset_m(int pass) const {
   return u * c_.entry_spread_spacings * c_.lattice.l0_m * double(c_.refine);
 }
 
+double AbrasionSim::grain_shift_m(int pass) const {
+  return c_.lattice.l0_m * unit_uniform(c_.seed, std::uint64_t(pass)) + entry_offset_m(pass);
+}
+
 std::size_t AbrasionSim::pass_steps(int pass) const {
   std::size_t n = steps_estimate_;
   const double offset = entry_offset_m(pass);
@@ -196,10 +200,10 @@ void AbrasionSim::update_driven_row() {
         driven_.push_back(g.site(i, j));
 }
 
-void AbrasionSim::apply_wheel() {
+bool AbrasionSim::apply_wheel() {
   loads_.clear();
   if (driven_.empty())
-    return;
+    return false;
   double xc = 0.0, yc = 0.0;
   for (std::size_t s : driven_) {
     xc += lat_.x[s];
@@ -212,6 +216,7 @@ void AbrasionSim::apply_wheel() {
   // in the contact, so its load is raised over the first stretch of travel instead of being
   // switched on at once (docs/g65.md, "Grain entry and the time step").
   F *= entry_ramp_factor(double(step_in_pass_) * dt_ * c_.speed_m_s, entry_ramp_m());
+  const double F_asked = F;
   if (c_.depth_limit == DepthLimit::surface && yc < surface_y_)
     F = 0.0;
   if (c_.depth_limit == DepthLimit::worn_surface) {
@@ -231,6 +236,7 @@ void AbrasionSim::apply_wheel() {
   const double per_site = -F / double(c_.grain_n);
   for (std::size_t s : driven_)
     loads_.push_back({s, 0.0, per_site});
+  return F_asked > 0.0 && F == 0.0;
 }
 
 double AbrasionSim::apply_drag() {
@@ -353,11 +359,10 @@ void AbrasionSim::end_slip(double towards) {
 
 void AbrasionSim::start_pass() {
   const Body& g = lat_.bodies[grain_body()];
-  const double l0 = c_.lattice.l0_m;
   // Seeded jitter of where the grain enters, up to one spacing along the path, so seeds sample
   // different grain-lattice registrations, plus the entry spread's offset, if any. No gap in
   // height: a grain dropped from any height under the full load would hit the specimen at speed.
-  const double jx = l0 * unit_uniform(c_.seed, std::uint64_t(pass_)) + entry_offset_m(pass_);
+  const double jx = grain_shift_m(pass_);
   // A new grain: the last one's broken bonds and plastic strain are not this one's.
   std::size_t k = 0;
   for (int slot = 0; slot < lat_.nown(); ++slot)
@@ -474,6 +479,14 @@ void AbrasionSim::end_pass() {
   for (std::size_t s = g.first_site; s < g.first_site + g.size(); ++s)
     if (lat_.active[s])
       rest.push_back(s);
+  if (!rest.empty()) {
+    // From the centre of what is left of the grain where it started to where it is now.
+    double moved = 0.0;
+    for (std::size_t s : rest)
+      moved += lat_.x[s] - lat_.X[s];
+    current_.grain_travel_spacings =
+        (moved / double(rest.size()) - grain_shift_m(pass_)) / c_.lattice.l0_m;
+  }
   remove_sites(lat_, rest); // the grain leaves with the wheel
   passes_.push_back(current_);
   ++pass_;
@@ -501,7 +514,8 @@ bool AbrasionSim::run(const AbrasionCallbacks& cb) {
     while (in_pass_) {
       if (cb.stop && cb.stop->load())
         return false;
-      apply_wheel();
+      if (apply_wheel())
+        ++current_.unloaded_steps;
       const double slip = apply_drag();
       const ForceStats st = integrator.step(lat_, ff_, loads_);
       if (slip != 0.0)
@@ -625,8 +639,9 @@ private:
   std::size_t pos_, end_;
 };
 
-// Format 2 (2026-12-24): a pass's record holds the grain's first break and lean.
-constexpr char kMagic[8] = {'M', 'S', 'D', 'M', 'C', 'K', 'P', '3'}; // 3: one grain body
+// Format 2 (2026-12-24): a pass's record holds the grain's first break and lean. 3: one grain
+// body. 4 (2026-12-25): and the grain's travel and its unloaded steps.
+constexpr char kMagic[8] = {'M', 'S', 'D', 'M', 'C', 'K', 'P', '4'};
 
 } // namespace
 

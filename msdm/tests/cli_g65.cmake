@@ -136,6 +136,23 @@ foreach(script rates_table.py pass_blocks.py run_in_check.py run_rows.py)
     message(FATAL_ERROR "scripts/${script}: exit ${rc}, ${nrows} rows\n${table}${err}")
   endif()
 endforeach()
+# Where the grains went, by blocks (docs/g65.md, "Grains caught in the entry's pit"): a number
+# per run and block of 10 passes; a column passes.csv does not have is refused, naming it.
+execute_process(COMMAND ${PYTHON3} ${SRC}/scripts/pass_blocks.py ${OUT}/straight 10 --column
+                        grain_travel_spacings
+                RESULT_VARIABLE rc OUTPUT_VARIABLE table ERROR_VARIABLE err)
+string(REGEX MATCHALL "\n\\| seed-[123] \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\|" rows "${table}")
+list(LENGTH rows nrows)
+if(NOT rc EQUAL 0 OR NOT nrows EQUAL 3)
+  message(FATAL_ERROR "pass_blocks.py --column grain_travel_spacings: exit ${rc}, ${nrows} "
+                      "rows of 3 blocks\n${table}${err}")
+endif()
+execute_process(COMMAND ${PYTHON3} ${SRC}/scripts/pass_blocks.py ${OUT}/straight --column
+                        no_such_column
+                RESULT_VARIABLE rc OUTPUT_VARIABLE table ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "has no column 'no_such_column'; it has: pass, steps")
+  message(FATAL_ERROR "pass_blocks.py --column no_such_column: exit ${rc}\n${err}")
+endif()
 # Where a run wore (scripts/worn_columns.py, docs/g65.md): its count of the final.vtu's worn
 # specimen sites is the summary's (this fixed-boundary specimen has no absorbing layers), and
 # its bands of 10 columns add up to it.
@@ -448,7 +465,7 @@ endif()
 file(WRITE ${OUT}/corrupt/checkpoint.bin "MSDMCKP2 written by an older msdm")
 execute_process(COMMAND ${MSDM} run ${OUT}/single.toml --out ${OUT}/corrupt --resume
                 RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
-if(NOT rc EQUAL 2 OR NOT err MATCHES "checkpoint of format 2, this msdm reads format 3")
+if(NOT rc EQUAL 2 OR NOT err MATCHES "checkpoint of format 2, this msdm reads format 4")
   message(FATAL_ERROR "old checkpoint: exit code ${rc}, expected 2\n${err}")
 endif()
 if(EXISTS ${OUT}/corrupt/summary.json)

@@ -801,6 +801,60 @@ TEST(Abrasion, GuidedDriveMovesEveryGrainSiteAtExactlyTheWheelSpeed) {
 // every step of a pass (the grain whole): a row moving with the wheel stays with it (advances by
 // exactly V dt) while the force that takes is within mu N, N the wheel's load on the grain;
 // otherwise every site's velocity changes by dt (f + mu N / n towards the wheel's speed) / m,
+
+// Where the grain went: a guided grain advances exactly V dt per step, so its centre travels
+// the pass's steps times V dt (to rounding), and on an intact specimen the worn-surface depth
+// limit never takes its load off.
+TEST(Abrasion, GrainTravelIsTheWheelsTravelForAGuidedGrain) {
+  G65Case c =
+      load("travel_guided", small_case("", "entry_ramp_spacings = 20.0\ndrive = \"guided\"\n"));
+  c.grains = 1;
+  c.load_N = 20.0; // light enough to stay whole
+  AbrasionSim sim(c);
+  ASSERT_TRUE(sim.run({}));
+  const PassResult& p = sim.passes().front();
+  ASSERT_EQ(p.sand_lost_sites, 0u);
+  const double wheel = double(p.steps) * c.speed_m_s * sim.dt_s() / c.lattice.l0_m;
+  EXPECT_NEAR(p.grain_travel_spacings, wheel, 1e-9 * wheel);
+  EXPECT_GE(wheel, double(c.nx - 2 - c.grain_n)); // the path: to the fixed right column
+  EXPECT_EQ(p.unloaded_steps, 0u);
+  EXPECT_EQ(p.unloaded_pct(), 0.0);
+}
+
+// The depth limit's unloaded steps are the steps at which the wheel pressed the grain with
+// nothing although its load there is not zero: here every step at which its top row is below
+// the original surface (depth_limit = "surface"), the specimen's top four rows removed first
+// so that the grain, loaded at once, is pressed down past it.
+TEST(Abrasion, UnloadedStepsAreTheStepsTheDepthLimitTookTheLoadOff) {
+  G65Case c = load("unloaded", small_case("", "depth_limit = \"surface\"\n"));
+  c.grains = 1;
+  c.checkpoint_every = 1;
+  AbrasionSim sim(c);
+  auto& lat = const_cast<Lattice&>(sim.lattice()); // the test's way in, as above
+  const Body& b = lat.bodies[0];
+  std::vector<std::size_t> top_rows;
+  for (int j = b.ny - 4; j < b.ny; ++j)
+    for (int i = 0; i < b.nx; ++i)
+      top_rows.push_back(b.site(i, j));
+  remove_sites(lat, top_rows);
+  std::size_t zero_force = 0, steps = 0;
+  AbrasionCallbacks cb;
+  cb.checkpoint = [&] {
+    if (sim.current_pass() == 0) { // the pass's steps; the last one ends it
+      ++steps;
+      zero_force += sim.wheel_force_N() == 0.0;
+    }
+  };
+  ASSERT_TRUE(sim.run(cb));
+  const PassResult& p = sim.passes().front();
+  EXPECT_EQ(steps + 1, p.steps);
+  EXPECT_GT(p.unloaded_steps, p.steps / 2);
+  // The last step ends the pass before the callback can see its force.
+  EXPECT_GE(p.unloaded_steps, zero_force);
+  EXPECT_LE(p.unloaded_steps, zero_force + 1);
+  EXPECT_DOUBLE_EQ(p.unloaded_pct(), 100.0 * double(p.unloaded_steps) / double(p.steps));
+  EXPECT_TRUE(std::isfinite(p.grain_travel_spacings));
+}
 // Newton with the sliding force, until the row is back at the wheel's speed. Both happen.
 TEST(Abrasion, FrictionDriveHoldsWithinTheFrictionLimitAndSlidesBeyond) {
   const double mu = 0.5;

@@ -242,7 +242,8 @@ RunRecord g65_record(const SweepRun& run, const AbrasionSim& sim, double seconds
   for (const PassResult& p : sim.passes())
     r.passes.push_back({p.steps, p.worn_sites, p.worn_isolated_sites, p.above_surface_sites,
                         p.sand_damage_pct, p.ke_ie_ratio(), p.broken_bonds,
-                        p.sand_first_break_spacings, p.grain_max_lean_spacings});
+                        p.sand_first_break_spacings, p.grain_max_lean_spacings,
+                        p.grain_travel_spacings, p.unloaded_pct()});
   r.seed = c.seed;
 
   // The steady-state rate, and the grains convergence check (issue 14): the rate a run of N

@@ -397,6 +397,10 @@ template <class Io, class R> void record_fields(Io& io, R& r) {
       o.value("broken_bonds", p.broken_bonds);
       o.later_number_or_null("sand_first_break_spacings", p.sand_first_break_spacings, kNaN);
       o.later_number_or_null("grain_max_lean_spacings", p.grain_max_lean_spacings, 0.0);
+      // Added 2026-12-25: null in a summary written before, and where nothing of the grain
+      // was left at the pass's end.
+      o.later_number_or_null("grain_travel_spacings", p.grain_travel_spacings, kNaN);
+      o.later_number_or_null("unloaded_pct", p.unloaded_pct, kNaN);
     });
     rate_fields(io, r);
   }

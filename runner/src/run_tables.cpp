@@ -45,6 +45,15 @@ const std::vector<reports::CsvColumn<PassRow>>& passes_columns() {
       {"grain_max_lean_spacings", "spacings",
        "largest lead of the grain's top row over its bottom row while both were whole",
        [](const PassRow& r) { return g6(r.p->grain_max_lean_spacings); }},
+      {"grain_travel_spacings", "spacings",
+       "how far the grain's centre moved along the path from its start (empty: nothing of it "
+       "left)",
+       [](const PassRow& r) {
+         return std::isnan(r.p->grain_travel_spacings) ? std::string()
+                                                       : g6(r.p->grain_travel_spacings);
+       }},
+      {"unloaded_pct", "%", "share of the pass's steps at which the depth limit took the load off",
+       [](const PassRow& r) { return g6(r.p->unloaded_pct()); }},
   };
   return cols;
 }

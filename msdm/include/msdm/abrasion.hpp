@@ -48,6 +48,15 @@ struct PassResult {
   // about one spacing, one turned over by a quarter turn two).
   double sand_first_break_spacings = std::numeric_limits<double>::quiet_NaN();
   double grain_max_lean_spacings = 0.0;
+  // Where the grain went (docs/g65.md, "Grains caught in the entry's pit"): how far its centre
+  // moved along the path from its start to the pass's end, in spacings (NaN: no site of it
+  // left), and the steps at which the depth limit took the wheel's load off it (the rubber at
+  // the wheel's scale above it): a grain without load has no grip either, and stays behind.
+  double grain_travel_spacings = std::numeric_limits<double>::quiet_NaN();
+  std::size_t unloaded_steps = 0;
+  double unloaded_pct() const {
+    return steps > 0 ? 100.0 * double(unloaded_steps) / double(steps) : 0.0;
+  }
 };
 
 struct AbrasionTotals {
@@ -119,6 +128,8 @@ public:
   // How far past the first free column grain `pass` (0-based) starts (m; wheel.entry_spread_
   // spacings, 0 without), and the steps the wheel takes to carry it to the fixed right column.
   double entry_offset_m(int pass) const;
+  // Where pass 'pass' puts its grain along the path: the seed's jitter and the entry offset.
+  double grain_shift_m(int pass) const;
   std::size_t pass_steps(int pass) const;
   // The wheel travel over which a new grain's load rises (m; wheel.entry_ramp_spacings).
   double entry_ramp_m() const;
@@ -154,7 +165,7 @@ private:
   void wear_check();         // the sites it counts as worn go to worn_since_report_ as well
   void report_worn(const AbrasionCallbacks& cb);
   void update_driven_row();
-  void apply_wheel();
+  bool apply_wheel(); // true: the depth limit took the load off the grain
   // The wheel's drag on the top row before a step (wheel.drive); for the friction drive, the
   // direction of the sliding force (0: the row is held) for end_slip after the step.
   double apply_drag();

@@ -37,6 +37,11 @@ struct PassRecord {
   // (spacings), msdm::PassResult; NaN and 0 in records written before they existed.
   double sand_first_break_spacings = std::numeric_limits<double>::quiet_NaN();
   double grain_max_lean_spacings = 0.0;
+  // How far the grain's centre travelled (spacings; NaN: nothing left of it, or a record
+  // written before 2026-12-25) and the share of the pass's steps without the wheel's load (%;
+  // NaN in records written before).
+  double grain_travel_spacings = std::numeric_limits<double>::quiet_NaN();
+  double unloaded_pct = std::numeric_limits<double>::quiet_NaN();
   bool operator==(const PassRecord& o) const {
     auto same = [](double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); };
     return steps == o.steps && worn_sites == o.worn_sites &&
@@ -45,7 +50,9 @@ struct PassRecord {
            same(sand_damage_pct, o.sand_damage_pct) && same(ke_ie_ratio, o.ke_ie_ratio) &&
            broken_bonds == o.broken_bonds &&
            same(sand_first_break_spacings, o.sand_first_break_spacings) &&
-           grain_max_lean_spacings == o.grain_max_lean_spacings;
+           grain_max_lean_spacings == o.grain_max_lean_spacings &&
+           same(grain_travel_spacings, o.grain_travel_spacings) &&
+           same(unloaded_pct, o.unloaded_pct);
   }
 };
 
