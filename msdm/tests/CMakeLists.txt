@@ -58,8 +58,14 @@ add_test(NAME msdm_script_record_runs
   COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/record_runs
           -P ${CMAKE_CURRENT_SOURCE_DIR}/record_runs.cmake)
+# scripts/grain_track.py on a one-pass movie run.
+add_test(NAME msdm_script_grain_track
+  COMMAND ${CMAKE_COMMAND} -DMSDM=$<TARGET_FILE:msdm> -DSRC=${PROJECT_SOURCE_DIR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/grain_track
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/grain_track.cmake)
 set_tests_properties(msdm_cli_bad_input_exit_code msdm_cli_run_pressed_sand
-                     msdm_script_mass_scale_rule msdm_script_record_runs PROPERTIES LABELS unit)
+                     msdm_script_mass_scale_rule msdm_script_record_runs msdm_script_grain_track
+                     PROPERTIES LABELS unit)
 set_tests_properties(msdm_cli_g65 PROPERTIES LABELS unit PROCESSORS 2)
 set_tests_properties(msdm_cli_thesis_code PROPERTIES LABELS verification PROCESSORS 2)
 
