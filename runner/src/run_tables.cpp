@@ -14,6 +14,10 @@ std::string g6(double v) {
 std::string g9(double v) {
   return fmt::format("{:.9g}", v);
 }
+// An empty cell for "none" (NaN), as a spreadsheet reads a missing value.
+std::string g6_or_empty(double v) {
+  return std::isnan(v) ? std::string() : g6(v);
+}
 } // namespace
 
 const std::vector<reports::CsvColumn<PassRow>>& passes_columns() {
@@ -38,20 +42,14 @@ const std::vector<reports::CsvColumn<PassRow>>& passes_columns() {
        [](const PassRow& r) { return text(r.p->max_contacts); }},
       {"sand_first_break_spacings", "spacings",
        "wheel travel at the grain's first bond break (empty: none broke)",
-       [](const PassRow& r) {
-         return std::isnan(r.p->sand_first_break_spacings) ? std::string()
-                                                           : g6(r.p->sand_first_break_spacings);
-       }},
+       [](const PassRow& r) { return g6_or_empty(r.p->sand_first_break_spacings); }},
       {"grain_max_lean_spacings", "spacings",
        "largest lead of the grain's top row over its bottom row while both were whole",
        [](const PassRow& r) { return g6(r.p->grain_max_lean_spacings); }},
       {"grain_travel_spacings", "spacings",
        "how far the grain's centre moved along the path from its start (empty: nothing of it "
        "left)",
-       [](const PassRow& r) {
-         return std::isnan(r.p->grain_travel_spacings) ? std::string()
-                                                       : g6(r.p->grain_travel_spacings);
-       }},
+       [](const PassRow& r) { return g6_or_empty(r.p->grain_travel_spacings); }},
       {"unloaded_pct", "%", "share of the pass's steps at which the depth limit took the load off",
        [](const PassRow& r) { return g6(r.p->unloaded_pct()); }},
   };
