@@ -72,6 +72,10 @@ PressedSandCase static_counterpart(const G65Case& g, double force_N) {
   if (g.preset != Preset::physical)
     throw InputError({g.file, 0}, "preset", std::string("\"") + to_string(g.preset) + "\"",
                      "a rubber-wheel snapshot needs the physical preset");
+  if (g.sides == SpecimenSides::periodic)
+    throw InputError({g.file, 0}, "specimen.sides", "\"periodic\"",
+                     "a rubber-wheel snapshot's static counterpart has fixed sides (\"fixed\"); "
+                     "take the snapshot on the fixed-sided case");
   if ((g.nx - g.grain_n) % 2 != 0)
     throw InputError({g.file, 0}, "specimen.nx", std::to_string(g.nx),
                      "must have the parity of sand.grain_sites so a grain can sit centred");

@@ -82,6 +82,18 @@ execute_process(COMMAND ${TOOL} ${SRC}/cases/g65/snapshot_D2_low_load.toml --out
 if(NOT rc EQUAL 2 OR NOT err MATCHES "1.2" OR NOT err MATCHES "\\(-1, 1\\)" OR EXISTS ${OUT}/badpos)
   message(FATAL_ERROR "bad positions: exit ${rc}\n${err}")
 endif()
+# A periodic specimen has no fixed-sided static counterpart: refused, naming the key.
+file(READ ${SRC}/cases/g65/snapshot_D2_low_load.toml snap)
+string(REPLACE "../materials.toml" "materials.toml" snap "${snap}")
+string(REPLACE "[specimen]" "[specimen]\nsides = \"periodic\"" snap "${snap}")
+file(WRITE ${OUT}/periodic_snapshot.toml "${snap}")
+configure_file(${SRC}/cases/materials.toml ${OUT}/materials.toml COPYONLY)
+execute_process(COMMAND ${TOOL} ${OUT}/periodic_snapshot.toml --out ${OUT}/badper
+                RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "specimen.sides" OR NOT err MATCHES "fixed sides"
+   OR EXISTS ${OUT}/badper)
+  message(FATAL_ERROR "periodic snapshot: exit ${rc}\n${err}")
+endif()
 file(READ ${SRC}/cases/pressed_sand.toml base)
 file(WRITE ${OUT}/bad_adaptive.toml "${base}\n[fem]\nadaptive_cycles = 11\n")
 configure_file(${SRC}/cases/materials.toml ${OUT}/materials.toml COPYONLY)

@@ -47,12 +47,16 @@ Lattice build_g65_lattice(const G65Case& c) {
   // The specimen (nx x ny sites, its surface at y = (ny - 1) l0 and its
   // columns centred on x = 0) and, with an absorbing boundary, L more columns on each side and
   // L more rows below: the same matrix material, its outer edges fixed.
+  // A periodic specimen has no sides: its layer, if any, is under it only.
   const int L = c.boundary == SpecimenBoundary::absorbing ? c.absorbing_layer_sites : 0;
+  const bool periodic = c.sides == SpecimenSides::periodic;
+  const int Lx = periodic ? 0 : L;
   BodyLayout specimen;
   specimen.body.name = "specimen";
-  specimen.body.nx = c.nx + 2 * L;
+  specimen.body.nx = c.nx + 2 * Lx;
   specimen.body.ny = c.ny + L;
-  specimen.body.i0 = -0.5 * (c.nx - 1) - L; // contact centre at x = 0
+  specimen.body.i0 = -0.5 * (c.nx - 1) - Lx; // contact centre at x = 0
+  specimen.body.periodic_x = periodic;
   specimen.body.j0 = -double(L);
   specimen.phase.assign(specimen.body.size(), 0);
   std::vector<Material> phases{c.specimen, c.sand}; // phase 0 matrix, 1 sand, 2 particles
@@ -63,7 +67,7 @@ Lattice build_g65_lattice(const G65Case& c) {
     for (int j = 0; j < c.ny; ++j)
       for (int i = 0; i < c.nx; ++i)
         if (layout.is_particle[std::size_t(j) * c.nx + i])
-          specimen.phase[std::size_t(j + L) * specimen.body.nx + std::size_t(i + L)] = 2;
+          specimen.phase[std::size_t(j + L) * specimen.body.nx + std::size_t(i + Lx)] = 2;
     phases.push_back(c.reinforcement);
   }
   // One grain body for every pass: each grain is a fresh copy of the same square (start_pass
@@ -81,11 +85,12 @@ Lattice build_g65_lattice(const G65Case& c) {
   const Body& b = lat.bodies[AbrasionSim::kSpecimen];
   for (int j = 0; j < b.ny; ++j)
     for (int i = 0; i < b.nx; ++i)
-      if (i == 0 || i == b.nx - 1 || j == 0)
+      if (j == 0 || (!periodic && (i == 0 || i == b.nx - 1)))
         lat.fix[b.site(i, j)] = kFixXY;
   if (L > 0) {
     AbsorbingLayerShape shape;
     shape.sites = L;
+    shape.sides = !periodic;
     add_absorbing_layer(lat, AbrasionSim::kSpecimen, shape);
   }
   for (std::size_t s = b.size(); s < lat.size(); ++s) { // the grain waits for its pass
@@ -145,7 +150,15 @@ double AbrasionSim::entry_offset_m(int pass) const {
 }
 
 double AbrasionSim::grain_shift_m(int pass) const {
-  return c_.lattice.l0_m * unit_uniform(c_.seed, std::uint64_t(pass)) + entry_offset_m(pass);
+  // Periodic: anywhere along the period (the same stream as the jitter, which it replaces).
+  const double u = unit_uniform(c_.seed, std::uint64_t(pass));
+  if (c_.sides == SpecimenSides::periodic)
+    return u * lat_.period_x_m;
+  return c_.lattice.l0_m * u + entry_offset_m(pass);
+}
+
+double AbrasionSim::load_position_m(double x_m) const {
+  return c_.sides == SpecimenSides::periodic ? x_m - grain_shift_m(pass_) : x_m;
 }
 
 std::size_t AbrasionSim::pass_steps(int pass) const {
@@ -173,10 +186,10 @@ double AbrasionSim::achieved_reinforcement_fraction() const {
   // Over the specimen proper: an absorbing layer (matrix only, beyond the sides and the bottom)
   // is not part of the composite the fraction describes.
   const Body& sp = lat_.bodies[kSpecimen];
-  const int L = c_.absorbing_layer_sites;
+  const int L = sp.ny - c_.ny, Lx = (sp.nx - c_.nx) / 2;
   std::size_t n = 0, sites = 0;
   for (int j = L; j < sp.ny; ++j)
-    for (int i = L; i < sp.nx - L; ++i) {
+    for (int i = Lx; i < sp.nx - Lx; ++i) {
       n += lat_.phase[sp.site(i, j)] == 2 ? 1 : 0;
       ++sites;
     }
@@ -211,7 +224,7 @@ bool AbrasionSim::apply_wheel() {
   }
   xc /= double(driven_.size());
   yc /= double(driven_.size());
-  double F = grain_load_N(xc);
+  double F = grain_load_N(load_position_m(xc));
   // The specimen is a window of the contact, narrower than it: a grain enters it already deep
   // in the contact, so its load is raised over the first stretch of travel instead of being
   // switched on at once (docs/g65.md, "Grain entry and the time step").
@@ -220,7 +233,7 @@ bool AbrasionSim::apply_wheel() {
   if (c_.depth_limit == DepthLimit::surface && yc < surface_y_)
     F = 0.0;
   if (c_.depth_limit == DepthLimit::worn_surface) {
-    const int L = c_.boundary == SpecimenBoundary::absorbing ? c_.absorbing_layer_sites : 0;
+    const int L = (lat_.bodies[kSpecimen].nx - c_.nx) / 2; // side layers' columns, if any
     if (yc < worn_surface_y(lat_, kSpecimen, L, L + c_.nx - 1, xc, hertz_.half_width_m))
       F = 0.0;
   }
@@ -357,6 +370,27 @@ void AbrasionSim::end_slip(double towards) {
       lat_.vx[s] = row ? lat_.vx[s] + (c_.speed_m_s - v) : c_.speed_m_s;
 }
 
+double AbrasionSim::start_lift_m() const {
+  // Each grain site must be at least l0 (the contact range) from every active specimen site:
+  // over a specimen site dx away along x (its nearest image) that is a height of
+  // sqrt(l0^2 - dx^2) above it. Below a thousandth of a spacing is rounding of the touching
+  // start over an intact surface, not an overlap.
+  const Body& g = lat_.bodies[grain_body()];
+  const Body& sp = lat_.bodies[kSpecimen];
+  const double l0 = c_.lattice.l0_m;
+  double lift = 0.0;
+  for (std::size_t p = g.first_site; p < g.first_site + g.size(); ++p)
+    for (std::size_t q = sp.first_site; q < sp.first_site + sp.size(); ++q) {
+      if (!lat_.active[q])
+        continue;
+      const double dx = lat_.nearest_image_dx(lat_.x[p] - lat_.x[q]);
+      if (std::abs(dx) >= l0)
+        continue;
+      lift = std::max(lift, lat_.y[q] + std::sqrt(l0 * l0 - dx * dx) - lat_.y[p]);
+    }
+  return lift > 1e-3 * l0 ? lift : 0.0;
+}
+
 void AbrasionSim::start_pass() {
   const Body& g = lat_.bodies[grain_body()];
   // Seeded jitter of where the grain enters, up to one spacing along the path, so seeds sample
@@ -374,14 +408,23 @@ void AbrasionSim::start_pass() {
       lat_.coef[bi] = fresh_grain_.coef[k];
     }
   for (std::size_t s = g.first_site; s < g.first_site + g.size(); ++s) {
-    lat_.active[s] = 1;
-    lat_.fix[s] = 0;
     lat_.x[s] = lat_.X[s] + jx;
     lat_.y[s] = lat_.Y[s];
+  }
+  // Never inside the specimen: where earlier passes raised its surface (a groove's ridge, a
+  // pile-up) the grain is lifted until no site of it is within contact range of a specimen
+  // site, so it starts touching, not overlapping (an overlap is a blow of k times the overlap
+  // at once, which broke most grains at their start on a periodic window).
+  const double lift = start_lift_m();
+  for (std::size_t s = g.first_site; s < g.first_site + g.size(); ++s) {
+    lat_.active[s] = 1;
+    lat_.fix[s] = 0;
+    lat_.y[s] += lift;
     lat_.vx[s] = c_.speed_m_s;
     lat_.vy[s] = 0.0;
   }
   current_ = {};
+  current_.start_lift_spacings = lift / c_.lattice.l0_m;
   step_in_pass_ = 0;
   in_pass_ = true;
   update_driven_row();
@@ -640,8 +683,8 @@ private:
 };
 
 // Format 2 (2026-12-24): a pass's record holds the grain's first break and lean. 3: one grain
-// body. 4 (2026-12-25): and the grain's travel and its unloaded steps.
-constexpr char kMagic[8] = {'M', 'S', 'D', 'M', 'C', 'K', 'P', '4'};
+// body. 4 (2026-12-25): and the grain's travel and its unloaded steps. 5: and its start lift.
+constexpr char kMagic[8] = {'M', 'S', 'D', 'M', 'C', 'K', 'P', '5'};
 
 } // namespace
 

@@ -30,7 +30,7 @@ void add_absorbing_layer(Lattice& lat, std::size_t body, const AbsorbingLayerSha
   for (int j = 0; j < b.ny; ++j)
     for (int i = 0; i < b.nx; ++i) {
       // Depth into the layer in sites: L at the fixed edge, 0 at the layer's inner edge.
-      const int to_edge = std::min({i, b.nx - 1 - i, j});
+      const int to_edge = shape.sides ? std::min({i, b.nx - 1 - i, j}) : j;
       const double depth = L - double(to_edge);
       if (depth <= 0.0)
         continue;

@@ -152,6 +152,50 @@ inline std::size_t update_one_bond(Lattice& lat, const BondLawOptions& law, std:
   return (lat.bond_flags[b] & kBondBroken) ? 1 : 0;
 }
 
+// The seam's bonds (Lattice::seam) with update_bond(), their partner one period away: a short
+// serial loop in a fixed order after the grid pass, which left them alone (kBondSeam). Their
+// force / length goes to seam_coef, never to coef, so the grid gather adds nothing for them.
+std::size_t update_seam_bonds(Lattice& lat) {
+  if (lat.seam.empty() || !body_has_active_site(lat, lat.bodies[lat.body[lat.seam[0].owner]]))
+    return 0;
+  const BondLawOptions law = lat.spec.law;
+  std::size_t broken = 0;
+  for (std::size_t k = 0; k < lat.seam.size(); ++k) {
+    const SeamBond& sb = lat.seam[k];
+    std::uint8_t& flags = lat.bond_flags[sb.bond];
+    if (!bond_is_live(flags)) {
+      lat.seam_coef[k] = 0.0;
+      continue;
+    }
+    const double dx = (lat.x[sb.partner] + sb.shift_x_m) - lat.x[sb.owner];
+    const double dy = lat.y[sb.partner] - lat.y[sb.owner];
+    const double l = std::sqrt(dx * dx + dy * dy);
+    const double f = update_bond(lat.bond_classes[lat.bond_class[sb.bond]], law, l,
+                                 lat.rest_m[sb.bond], lat.alpha_m[sb.bond], flags);
+    lat.seam_coef[k] = f / l;
+    broken += (flags & kBondBroken) ? 1 : 0;
+  }
+  return broken;
+}
+
+// Adds the seam bonds' forces to both ends, after the gather has written fx, fy.
+void add_seam_forces(Lattice& lat) {
+  if (lat.seam.empty() || !body_has_active_site(lat, lat.bodies[lat.body[lat.seam[0].owner]]))
+    return;
+  for (std::size_t k = 0; k < lat.seam.size(); ++k) {
+    const double c = lat.seam_coef[k];
+    if (c == 0.0)
+      continue;
+    const SeamBond& sb = lat.seam[k];
+    const double gx = c * ((lat.x[sb.partner] + sb.shift_x_m) - lat.x[sb.owner]);
+    const double gy = c * (lat.y[sb.partner] - lat.y[sb.owner]);
+    lat.fx[sb.owner] += gx;
+    lat.fy[sb.owner] += gy;
+    lat.fx[sb.partner] -= gx;
+    lat.fy[sb.partner] -= gy;
+  }
+}
+
 } // namespace
 
 bool body_has_active_site(const Lattice& lat, const Body& b) {
@@ -203,12 +247,14 @@ std::size_t update_bonds_reference(Lattice& lat) {
     for (std::size_t p = 0; p < n; ++p)
       broken += site(p);
   }
+  broken += update_seam_bonds(lat);
   parallel_for(n, [&](std::size_t p) {
     if (part[p])
       gather_site(lat, p);
     else
       lat.fx[p] = lat.fy[p] = 0.0;
   });
+  add_seam_forces(lat);
   return broken;
 }
 
@@ -618,12 +664,14 @@ std::size_t update_bonds_fast(Lattice& lat, const BondClassTable& table) {
     if (body_has_active_site(lat, b))
       broken += update_body_bonds(lat, table, bi, b.first_site, b.first_site + b.size());
   }
+  broken += update_seam_bonds(lat);
   for (const Body& b : lat.bodies) {
     if (body_has_active_site(lat, b))
       gather_body(lat, b, b.first_site, b.first_site + b.size());
     else
       zero_forces(lat, b.first_site, b.first_site + b.size());
   }
+  add_seam_forces(lat);
   return broken;
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace msdm {
 
@@ -15,12 +16,14 @@ void CellList::build(const Lattice& lat, double cell_m) {
   build_from(lat, cell_m, std::move(sites));
 }
 
-void CellList::build_from(const Lattice& lat, double cell_m, std::vector<std::uint32_t> sites) {
+void CellList::build_from(const Lattice& lat, double cell_m, std::vector<std::uint32_t> sites,
+                          const std::vector<double>* x_m) {
   sites_ = std::move(sites);
+  const std::vector<double>& X = x_m ? *x_m : lat.x;
   double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
   for (std::uint32_t s : sites_) {
-    xmin = std::min(xmin, lat.x[s]);
-    xmax = std::max(xmax, lat.x[s]);
+    xmin = std::min(xmin, X[s]);
+    xmax = std::max(xmax, X[s]);
     ymin = std::min(ymin, lat.y[s]);
     ymax = std::max(ymax, lat.y[s]);
   }
@@ -43,7 +46,7 @@ void CellList::build_from(const Lattice& lat, double cell_m, std::vector<std::ui
   start_.assign(std::size_t(nx_) * ny_ + 1, 0);
   for (std::size_t k = 0; k < sites_.size(); ++k) {
     const std::size_t s = sites_[k];
-    const int ci = std::min(nx_ - 1, int((lat.x[s] - x0_) / h_));
+    const int ci = std::min(nx_ - 1, int((X[s] - x0_) / h_));
     const int cj = std::min(ny_ - 1, int((lat.y[s] - y0_) / h_));
     cell_of[k] = std::uint32_t(std::size_t(cj) * nx_ + ci);
     ++start_[cell_of[k] + 1];
@@ -84,6 +87,26 @@ std::size_t count_moved(std::size_t n, const double* __restrict x, const double*
     c += dx * dx + dy * dy > limit2 ? 1 : 0;
   }
   return c;
+}
+
+} // namespace
+
+namespace {
+
+// Whether a host site at x lies within 'reach' of [xmin, xmax] along x: directly, or on a
+// periodic lattice by its nearest image to the box's middle. The box and its reach must then
+// fit in half a period, so that the nearest image is the only one near.
+auto near_in_x(const Lattice& lat, double xmin, double xmax, double reach) {
+  const double P = lat.period_x_m;
+  const double mid = 0.5 * (xmin + xmax), half = 0.5 * (xmax - xmin) + reach;
+  if (P > 0.0 && std::isfinite(half) && half >= 0.5 * P)
+    throw std::runtime_error(
+        "contact: the bodies over the periodic specimen spread over more than half its period");
+  return [=, &lat](double x) {
+    if (P > 0.0)
+      return std::abs(lat.nearest_image_dx(x - mid)) < half;
+    return x > xmin - reach && x < xmax + reach;
+  };
 }
 
 } // namespace
@@ -129,12 +152,13 @@ void ForceField::rebuild_contact_region(const Lattice& lat, double margin_m) {
   // body, and such a region is never stale by the bound).
   const double reach = lat.spec.l0_m + skin_m_ + margin_m;
   const bool all = std::isinf(margin_m);
+  const auto near_x = near_in_x(lat, xmin, xmax, reach);
   region_.clear();
   region_runs_.clear();
   for (std::uint32_t p : contact_sites_)
-    if (lat.active[p] && (all || lat.body[p] != host_ ||
-                          (lat.x[p] > xmin - reach && lat.x[p] < xmax + reach &&
-                           lat.y[p] > ymin - reach && lat.y[p] < ymax + reach))) {
+    if (lat.active[p] &&
+        (all || lat.body[p] != host_ ||
+         (near_x(lat.x[p]) && lat.y[p] > ymin - reach && lat.y[p] < ymax + reach))) {
       if (region_runs_.empty() || region_runs_.back().last != p)
         region_runs_.push_back({p, p, region_.size()});
       ++region_runs_.back().last;
@@ -170,21 +194,31 @@ void ForceField::rebuild_contact_list(const Lattice& lat) {
       ymax = std::max(ymax, lat.y[p]);
     }
   std::vector<std::uint32_t> binned;
+  const auto near_x = near_in_x(lat, xmin, xmax, reach);
   for (std::uint32_t p : region_)
-    if (lat.body[p] != host_ || (lat.x[p] > xmin - reach && lat.x[p] < xmax + reach &&
-                                 lat.y[p] > ymin - reach && lat.y[p] < ymax + reach))
+    if (lat.body[p] != host_ ||
+        (near_x(lat.x[p]) && lat.y[p] > ymin - reach && lat.y[p] < ymax + reach))
       binned.push_back(p);
-  cells_.build_from(lat, reach, std::move(binned));
+  const bool periodic = lat.period_x_m > 0.0;
+  if (periodic) {
+    // The host's sites at their images nearest the middle of the other bodies' box.
+    image_x_.resize(lat.size());
+    const double mid = 0.5 * (xmin + xmax);
+    for (std::uint32_t p : binned)
+      image_x_[p] = lat.body[p] == host_ ? mid + lat.nearest_image_dx(lat.x[p] - mid) : lat.x[p];
+  }
+  const std::vector<double>& X = periodic ? image_x_ : lat.x;
+  cells_.build_from(lat, reach, std::move(binned), periodic ? &image_x_ : nullptr);
   // Pairs as (site << 32 | partner), sorted: the lists come out per site, in site order, each
   // sorted by partner, without a container per site.
   pairs_.clear();
   for (std::uint32_t p : region_) {
     if (lat.body[p] == host_)
       continue;
-    cells_.for_each_near(lat.x[p], lat.y[p], [&](std::uint32_t q) {
+    cells_.for_each_near(X[p], lat.y[p], [&](std::uint32_t q) {
       if (lat.body[q] == lat.body[p])
         return;
-      const double dx = lat.x[p] - lat.x[q], dy = lat.y[p] - lat.y[q];
+      const double dx = X[p] - X[q], dy = lat.y[p] - lat.y[q];
       if (dx * dx + dy * dy >= reach * reach)
         return;
       pairs_.push_back(std::uint64_t(p) << 32 | q);
@@ -222,7 +256,7 @@ ForceStats ForceField::evaluate(Lattice& lat, const std::vector<PointLoad>& load
 
 bool ForceField::fuses_moves(const Lattice& lat) const {
   if (fusion_ == Fusion::never || kernel_ != BondKernel::fast || !tiles_ ||
-      lat.size() != tiled_size_)
+      lat.size() != tiled_size_ || !lat.seam.empty())
     return false;
   return fusion_ == Fusion::always || lat.size() >= kFuseMinSites;
 }
@@ -245,6 +279,7 @@ void ForceField::add_contact_and_loads(Lattice& lat, const std::vector<PointLoad
     if (contact_list_stale(lat))
       rebuild_contact_list(lat);
     const double range = lat.spec.l0_m;
+    const bool periodic = lat.period_x_m > 0.0;
     touching_.assign(near_sites_.size(), 0);
     std::vector<std::uint32_t>& touching = touching_;
     parallel_for(near_sites_.size(), [&](std::size_t k) {
@@ -253,7 +288,8 @@ void ForceField::add_contact_and_loads(Lattice& lat, const std::vector<PointLoad
       std::uint32_t count = 0;
       for (std::uint32_t c = near_start_[k]; c < near_start_[k + 1]; ++c) {
         const std::size_t q = near_q_[c];
-        const double dx = lat.x[p] - lat.x[q];
+        const double dx =
+            periodic ? lat.nearest_image_dx(lat.x[p] - lat.x[q]) : lat.x[p] - lat.x[q];
         const double dy = lat.y[p] - lat.y[q];
         const double r2 = dx * dx + dy * dy;
         if (r2 >= range * range)
@@ -298,10 +334,12 @@ double bond_energy(const Lattice& lat, std::size_t first, std::size_t count) {
     double e = 0.0;
     for (int slot = 0; slot < nown; ++slot) {
       const std::size_t b = lat.bond(p, slot);
-      if (lat.bond_flags[b] != kBondLive)
+      if (!bond_is_live(lat.bond_flags[b]))
         continue;
-      const std::size_t q = std::size_t(lat.neighbour[p * ndir + kSlotDirection[slot]]);
-      const double l = std::hypot(lat.x[q] - lat.x[p], lat.y[q] - lat.y[p]);
+      const int d = kSlotDirection[slot];
+      const std::size_t q = std::size_t(lat.neighbour[p * ndir + d]);
+      const double l =
+          std::hypot((lat.x[q] + lat.seam_shift_x(p, d)) - lat.x[p], lat.y[q] - lat.y[p]);
       const double u = l - lat.rest_m[b];
       e += 0.5 * lat.bond_classes[lat.bond_class[b]].k_e_N_m * u * u;
     }
@@ -320,6 +358,24 @@ double ForceField::contact_energy(const Lattice& lat) {
   if (!contact_)
     return 0.0;
   const double range = lat.spec.l0_m;
+  if (lat.period_x_m > 0.0) {
+    // Every pair of contact sites of different bodies, at their nearest images (a diagnostic:
+    // its cost does not matter, and a cell list would need the images).
+    return deterministic_sum(contact_sites_.size(), [&](std::size_t k) {
+      const std::size_t p = contact_sites_[k];
+      double e = 0.0;
+      if (!lat.active[p])
+        return e;
+      for (std::uint32_t q : contact_sites_) {
+        if (lat.body[q] == lat.body[p] || !lat.active[q])
+          continue;
+        const double r = std::hypot(lat.nearest_image_dx(lat.x[p] - lat.x[q]), lat.y[p] - lat.y[q]);
+        if (r < range)
+          e += 0.25 * lat.contact_k(p, q) * (range - r) * (range - r);
+      }
+      return e;
+    });
+  }
   cells_.build(lat, range);
   return deterministic_sum(contact_sites_.size(), [&](std::size_t k) {
     const std::size_t p = contact_sites_[k];

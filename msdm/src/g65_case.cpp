@@ -123,6 +123,12 @@ const std::vector<SweepKey>& sweep_keys() {
          c.boundary = absorbing ? SpecimenBoundary::absorbing : SpecimenBoundary::fixed;
          c.absorbing_layer_sites = absorbing ? AbsorbingLayerShape{}.sites : 0;
        }},
+      {"sides", true, false,
+       [](const TomlReader& r, const char* key, G65Case& c, std::string&) {
+         c.sides = r.choice(key, to_string(c.sides), {"fixed", "periodic"}) == "periodic"
+                       ? SpecimenSides::periodic
+                       : SpecimenSides::fixed;
+       }},
       {"entry_spread_spacings", true, false,
        [](const TomlReader& r, const char* key, G65Case& c, std::string&) {
          c.entry_spread_spacings =
@@ -166,7 +172,7 @@ void read_physical(const TomlReader& root, G65Case& c, std::string& material) {
   read_bond_law_section(root, c.lattice.law);
 
   TomlReader sp = root.table("specimen", true);
-  sp.allow({"material", "nx", "ny", "boundary", "reinforcement", "reinforcement_fraction",
+  sp.allow({"material", "nx", "ny", "boundary", "sides", "reinforcement", "reinforcement_fraction",
             "reinforcement_sites", "microstructure_seed", "interface_strength_Pa"});
   read_key("material", sp, c, material);
   // "contact": as wide as the wheel's contact at the case's load, sized once the wheel is read.
@@ -179,6 +185,7 @@ void read_physical(const TomlReader& root, G65Case& c, std::string& material) {
   c.boundary = SpecimenBoundary::absorbing;
   c.absorbing_layer_sites = AbsorbingLayerShape{}.sites;
   read_key("boundary", sp, c, material);
+  read_key("sides", sp, c, material);
   c.reinforcement.name = sp.string("reinforcement", "");
   read_key("reinforcement_fraction", sp, c, material);
   read_key("reinforcement_sites", sp, c, material);
@@ -405,6 +412,17 @@ void finalize(G65Case& c, const MaterialTable& table, const TomlReader& where,
                        fmt::format("must be below nx - 3 - grain_sites = {} for this specimen "
                                    "(nx {}, grain_sites {}): a grain must have a path to slide",
                                    c.nx - 3 - c.grain_n, c.nx, c.grain_n));
+    if (c.sides == SpecimenSides::periodic && c.entry_spread_spacings > 0.0)
+      throw InputError(where.where("material"), "wheel.entry_spread_spacings",
+                       fmt::format("{:g}", c.entry_spread_spacings),
+                       "must be 0 with specimen.sides = \"periodic\": every grain starts at its "
+                       "own place along the period already");
+    if (c.sides == SpecimenSides::periodic && c.nx < 4 * c.grain_n + 8)
+      throw InputError(where.where("material"), "specimen.nx", fmt::format("{}", c.nx),
+                       fmt::format("must be at least 4 grain_sites + 8 = {} with specimen.sides = "
+                                   "\"periodic\": a grain and its contact reach must fit in "
+                                   "half the period",
+                                   4 * c.grain_n + 8));
     c.lattice.l0_m /= c.refine;
     c.nx *= c.refine;
     c.ny *= c.refine;
@@ -496,6 +514,10 @@ const char* to_string(SpecimenBoundary b) {
   return b == SpecimenBoundary::absorbing ? "absorbing" : "fixed";
 }
 
+const char* to_string(SpecimenSides s) {
+  return s == SpecimenSides::periodic ? "periodic" : "fixed";
+}
+
 std::vector<std::string> g65_sweep_key_names() {
   std::vector<std::string> names;
   for (const SweepKey& k : sweep_keys())
@@ -517,7 +539,7 @@ std::string canonical_case_text(const G65Case& c) {
       "preset={}|lattice={},{},{:a},{:a},{:a},{},{},{},{:a},{}|refine={}|specimen={}|sand={}|"
       "reinforcement={}|sites={}x{}|grain={}|grains={}|fraction={:a}|particle_sites={}|"
       "microstructure_seed={}|wheel={:a},{:a},{:a},{:a},{:a},{:a},{:a}|depth={}|wear={},{},{}|"
-      "dt={:a},{:a},{:a}|seed={}|max_steps={}|thesis_code={}{:a},{}|boundary={},{}{}{}{}",
+      "dt={:a},{:a},{:a}|seed={}|max_steps={}|thesis_code={}{:a},{}|boundary={},{}{}{}{}{}",
       to_string(c.preset), int(l.stencil), int(l.plane), l.l0_m, l.t_m, l.mass_scale,
       int(l.law.plasticity), int(l.law.yield), int(l.law.fracture), l.interface_strength_Pa,
       int(l.surface), c.refine, material_text(c.specimen), material_text(c.sand),
@@ -533,6 +555,7 @@ std::string canonical_case_text(const G65Case& c) {
                                   : std::string(),
       c.entry_spread_spacings > 0.0 ? fmt::format("|entry_spread={:a}", c.entry_spread_spacings)
                                     : std::string(),
+      c.sides == SpecimenSides::periodic ? std::string("|sides=periodic") : std::string(),
       c.drive == GrainDrive::velocity_reset ? std::string()
       : c.drive == GrainDrive::friction     ? fmt::format("|drive=friction,{:a}", c.drag_friction)
       : c.drive == GrainDrive::friction_row

@@ -24,7 +24,7 @@ StableStep estimate_stable_step(const Lattice& lat, bool with_contact) {
       if (lat.neighbour[p * ndir + d] == kNoSite)
         continue;
       const std::size_t b = lat.bond_index(p, d);
-      if (lat.bond_flags[b] != kBondLive)
+      if (!bond_is_live(lat.bond_flags[b]))
         continue;
       const double k = lat.bond_classes[lat.bond_class[b]].k_e_N_m;
       const double nx = kDirections[d].di, ny = kDirections[d].dj;

@@ -16,6 +16,14 @@ std::size_t Lattice::bond_index(std::size_t site, int dir) const {
   return bond(std::size_t(q), kOwnedSlot[dir]);
 }
 
+double Lattice::seam_shift_x(std::size_t p, int dir) const {
+  const Body& b = bodies[body[p]];
+  if (!b.periodic_x)
+    return 0.0;
+  const int i = int((p - b.first_site) % std::size_t(b.nx)) + kDirections[dir].di;
+  return i < 0 ? -period_x_m : i >= b.nx ? period_x_m : 0.0;
+}
+
 namespace {
 
 // The isotropic hardening modulus that gives the loading tangent k_p after yield.
@@ -104,9 +112,12 @@ Lattice build_lattice(const LatticeSpec& spec, std::vector<Material> phases,
   const std::size_t nph = lat.phases.size();
 
   std::size_t n = 0;
+  int periodic_bodies = 0;
   for (const BodyLayout& bl : layouts) {
     if (bl.phase.size() != bl.body.size())
       throw std::invalid_argument("build_lattice: phase map does not match body " + bl.body.name);
+    if (bl.body.periodic_x && (++periodic_bodies > 1 || bl.body.nx < 3))
+      throw std::invalid_argument("build_lattice: one periodic body of at least 3 columns");
     Body b = bl.body;
     b.first_site = n;
     lat.bodies.push_back(b);
@@ -135,18 +146,23 @@ Lattice build_lattice(const LatticeSpec& spec, std::vector<Material> phases,
         if (lat.phase[s] >= nph)
           throw std::invalid_argument("build_lattice: phase index out of range");
         lat.body[s] = std::uint8_t(bi);
+        if (b.periodic_x)
+          lat.period_x_m = b.nx * spec.l0_m;
         // node_based: the site's share of the cells around it (1, 1/2 on an edge, 1/4 at a
         // corner).
         double share = 1.0;
         if (spec.surface == SurfaceRule::node_based) {
-          if (b.nx > 1 && (i == 0 || i + 1 == b.nx))
+          if (b.nx > 1 && !b.periodic_x && (i == 0 || i + 1 == b.nx))
             share *= 0.5;
           if (b.ny > 1 && (j == 0 || j + 1 == b.ny))
             share *= 0.5;
         }
         lat.mass[s] = share * lat.phases[lat.phase[s]].rho_kg_m3 * cell_volume * spec.mass_scale;
         for (int d = 0; d < ndir; ++d) {
-          const int qi = i + kDirections[d].di, qj = j + kDirections[d].dj;
+          int qi = i + kDirections[d].di;
+          const int qj = j + kDirections[d].dj;
+          if (b.periodic_x)
+            qi = (qi + b.nx) % b.nx;
           if (qi >= 0 && qi < b.nx && qj >= 0 && qj < b.ny)
             lat.neighbour[s * ndir + d] = std::int32_t(b.site(qi, qj));
         }
@@ -180,7 +196,8 @@ Lattice build_lattice(const LatticeSpec& spec, std::vector<Material> phases,
         const Body& b = lat.bodies[lat.body[s]];
         const std::size_t local = s - b.first_site;
         const int i = int(local % std::size_t(b.nx)), j = int(local / std::size_t(b.nx));
-        edge = kDirections[d].dj == 0 ? (j == 0 || j + 1 == b.ny) : (i == 0 || i + 1 == b.nx);
+        edge = kDirections[d].dj == 0 ? (j == 0 || j + 1 == b.ny)
+                                      : !b.periodic_x && (i == 0 || i + 1 == b.nx);
       }
       const std::size_t key =
           ((lat.phase[s] * nph + lat.phase[q]) * 2 + (diag ? 1 : 0)) * 2 + (edge ? 1 : 0);
@@ -193,9 +210,13 @@ Lattice build_lattice(const LatticeSpec& spec, std::vector<Material> phases,
       }
       const std::size_t bi = lat.bond(s, slot);
       lat.bond_class[bi] = std::uint8_t(class_of[key]);
-      lat.bond_flags[bi] = kBondPresent;
+      const double shift = lat.seam_shift_x(s, d);
+      lat.bond_flags[bi] = shift != 0.0 ? kBondPresent | kBondSeam : kBondPresent;
       lat.rest_m[bi] = lat.bond_classes[class_of[key]].L_m;
+      if (shift != 0.0)
+        lat.seam.push_back({bi, s, std::size_t(q), shift});
     }
+  lat.seam_coef.assign(lat.seam.size(), 0.0);
   if (lat.bond_classes.size() > 255)
     throw std::invalid_argument("build_lattice: too many bond classes");
 

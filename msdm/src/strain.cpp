@@ -20,9 +20,9 @@ SiteStrain site_volumetric_strain(const Lattice& lat) {
     double a11 = 0, a12 = 0, a21 = 0, a22 = 0, b11 = 0, b12 = 0, b22 = 0;
     for (int d = 0; d < ndir; ++d) {
       const std::int32_t q = lat.neighbour[p * ndir + d];
-      if (q == kNoSite || lat.bond_flags[lat.bond_index(p, d)] != kBondLive)
+      if (q == kNoSite || !bond_is_live(lat.bond_flags[lat.bond_index(p, d)]))
         continue;
-      const double Xx = lat.X[q] - lat.X[p], Xy = lat.Y[q] - lat.Y[p];
+      const double Xx = (lat.X[q] + lat.seam_shift_x(p, d)) - lat.X[p], Xy = lat.Y[q] - lat.Y[p];
       const double xx = (lat.x[q] - lat.X[q]) - (lat.x[p] - lat.X[p]);
       const double xy = (lat.y[q] - lat.Y[q]) - (lat.y[p] - lat.Y[p]);
       a11 += xx * Xx;

@@ -10,7 +10,7 @@ bool live_link(const Lattice& lat, std::size_t p, int d, std::size_t& q) {
   if (n == kNoSite || !lat.active[std::size_t(n)])
     return false;
   q = std::size_t(n);
-  return lat.bond_flags[lat.bond_index(p, d)] == kBondLive;
+  return bond_is_live(lat.bond_flags[lat.bond_index(p, d)]);
 }
 } // namespace
 
@@ -80,7 +80,7 @@ void remove_sites(Lattice& lat, const std::vector<std::size_t>& sites) {
     for (int d = 0; d < ndir; ++d)
       if (lat.neighbour[p * ndir + d] != kNoSite) {
         const std::size_t bi = lat.bond_index(p, d);
-        if (lat.bond_flags[bi] == kBondLive)
+        if (bond_is_live(lat.bond_flags[bi]))
           lat.bond_flags[bi] |= kBondBroken | kBondRemoved;
         lat.coef[bi] = 0.0;
       }
@@ -105,7 +105,9 @@ double worn_surface_y(const Lattice& lat, std::size_t b, int i_first, int i_last
     return lat.Y[body.site(i, 0)];
   };
   for (int i = i_first; i <= i_last; ++i) {
-    const double d = std::abs((i + body.i0) * l0 - x_m);
+    // Periodic: the nearest image (lat.period_x_m is that body's period).
+    const double dx = (i + body.i0) * l0 - x_m;
+    const double d = std::abs(body.periodic_x ? lat.nearest_image_dx(dx) : dx);
     if (d < nearest_d) {
       nearest_d = d;
       nearest = i;

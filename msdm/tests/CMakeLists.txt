@@ -26,6 +26,7 @@ msdm_test(msdm_abrasion_tests verification 2
 )
 msdm_test(msdm_verification_tests verification 2
   test_patch.cpp
+  test_periodic.cpp
   test_surface.cpp
   test_effective_constants.cpp
   test_energy.cpp

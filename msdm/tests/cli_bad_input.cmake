@@ -88,6 +88,15 @@ string(REPLACE "[wheel]" "[wheel]\nentry_spread_spacings = 103.0" far_spread "${
 expect_refused(entry_spread_past_the_path "${far_spread}" "key 'wheel.entry_spread_spacings' = 103: must be below nx - 3 - grain_sites = 103 for this specimen")
 string(REPLACE "[wheel]" "[wheel]\nentry_spread_spacings = -2.0" negative_spread "${g65}")
 expect_refused(negative_entry_spread "${negative_spread}" "key 'wheel.entry_spread_spacings' = -2: must be in [0, ")
+# A periodic specimen: a named choice, no entry spread (its grains start along the whole period),
+# and a period that holds a grain and its contact reach twice.
+string(REPLACE "[specimen]" "[specimen]\nsides = \"open\"" bad_sides "${g65}")
+expect_refused(unknown_sides "${bad_sides}" "key 'specimen.sides' = \"open\": must be one of \"fixed\", \"periodic\"")
+string(REPLACE "[specimen]" "[specimen]\nsides = \"periodic\"" periodic "${g65}")
+string(REPLACE "[wheel]" "[wheel]\nentry_spread_spacings = 10.0" periodic_spread "${periodic}")
+expect_refused(periodic_with_entry_spread "${periodic_spread}" "key 'wheel.entry_spread_spacings' = 10: must be 0 with specimen.sides = \"periodic\"")
+string(REPLACE "nx = 109" "nx = 19" periodic_narrow "${periodic}")
+expect_refused(periodic_too_narrow "${periodic_narrow}" "key 'specimen.nx' = 19: must be at least 4 grain_sites + 8 = 20 with specimen.sides = \"periodic\"")
 
 # The wheel's drag is one of three rules, named (the case's own drive line dropped first).
 string(REGEX REPLACE "\ndrive = [^\n]*" "" g65 "${g65}")

@@ -465,7 +465,7 @@ endif()
 file(WRITE ${OUT}/corrupt/checkpoint.bin "MSDMCKP2 written by an older msdm")
 execute_process(COMMAND ${MSDM} run ${OUT}/single.toml --out ${OUT}/corrupt --resume
                 RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
-if(NOT rc EQUAL 2 OR NOT err MATCHES "checkpoint of format 2, this msdm reads format 4")
+if(NOT rc EQUAL 2 OR NOT err MATCHES "checkpoint of format 2, this msdm reads format 5")
   message(FATAL_ERROR "old checkpoint: exit code ${rc}, expected 2\n${err}")
 endif()
 if(EXISTS ${OUT}/corrupt/summary.json)

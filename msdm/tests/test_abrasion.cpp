@@ -935,15 +935,9 @@ TEST(Abrasion, NonFiniteStateStopsTheRunNamingIt) {
   }
 }
 
-TEST(Abrasion, ResumeFromCheckpointIsBitIdentical) {
-  const G65Case c = load("resume", small_case());
-  AbrasionSim straight(c);
-  ASSERT_TRUE(straight.run({}));
-
-  // Stop mid-way through the second pass, checkpoint, restore into a fresh simulation.
-  G65Case cc = c;
-  cc.checkpoint_every = long(straight.steps_per_pass_estimate() + 333);
-  AbrasionSim first(cc);
+// Runs the case until its first checkpoint, stops it there and returns that checkpoint.
+std::string checkpoint_of_stopped_run(const G65Case& c) {
+  AbrasionSim first(c);
   std::atomic<bool> stop{false};
   std::string bytes;
   AbrasionCallbacks cb;
@@ -952,10 +946,21 @@ TEST(Abrasion, ResumeFromCheckpointIsBitIdentical) {
     bytes = first.checkpoint_bytes();
     stop = true;
   };
-  ASSERT_FALSE(first.run(cb));
-  ASSERT_FALSE(bytes.empty());
+  EXPECT_FALSE(first.run(cb));
+  EXPECT_FALSE(bytes.empty());
+  return bytes;
+}
+
+TEST(Abrasion, ResumeFromCheckpointIsBitIdentical) {
+  const G65Case c = load("resume", small_case());
+  AbrasionSim straight(c);
+  ASSERT_TRUE(straight.run({}));
+
+  // Stop mid-way through the second pass, checkpoint, restore into a fresh simulation.
+  G65Case cc = c;
+  cc.checkpoint_every = long(straight.steps_per_pass_estimate() + 333);
   AbrasionSim resumed(cc);
-  resumed.restore_checkpoint(bytes, "test.ckpt");
+  resumed.restore_checkpoint(checkpoint_of_stopped_run(cc), "test.ckpt");
   EXPECT_EQ(resumed.current_pass(), 1);
   ASSERT_TRUE(resumed.run({}));
   expect_same(snapshot(straight), snapshot(resumed));
@@ -1019,17 +1024,149 @@ TEST(Abrasion, DamagedOrForeignCheckpointRefused) {
   }
 }
 
+// The case run to its end on 'threads' threads.
+Snapshot run_on_threads(const G65Case& c, int threads) {
+  const int before = max_threads();
+  set_threads(threads);
+  AbrasionSim sim(c);
+  sim.run({});
+  set_threads(before);
+  return snapshot(sim);
+}
+
 TEST(Abrasion, SameResultForAnyThreadCount) {
   const G65Case c = load("threads", small_case());
-  const int before = max_threads();
-  set_threads(1);
-  AbrasionSim one(c);
-  one.run({});
-  set_threads(2);
-  AbrasionSim two(c);
-  two.run({});
-  set_threads(before);
-  expect_same(snapshot(one), snapshot(two));
+  expect_same(run_on_threads(c, 1), run_on_threads(c, 2));
+}
+
+// A periodic specimen (specimen.sides = "periodic"): no side columns are fixed, its seam's bonds
+// close every row, each grain starts at its own seeded place along the period, and the load is
+// taken where the grain would be on a fixed-sided window (load_position_m).
+TEST(Abrasion, PeriodicSpecimenHasNoSidesAndSpreadsTheStarts) {
+  std::string text = small_case();
+  text.replace(text.find("ny = 12\n"), 8, "ny = 12\nsides = \"periodic\"\n");
+  const G65Case c = load("periodic_build", text);
+  ASSERT_EQ(c.sides, SpecimenSides::periodic);
+  AbrasionSim sim(c);
+  const Lattice& lat = sim.lattice();
+  const Body& sp = lat.bodies[AbrasionSim::kSpecimen];
+  EXPECT_EQ(sp.nx, c.nx); // no side layers
+  EXPECT_EQ(sp.ny, c.ny + c.absorbing_layer_sites);
+  EXPECT_TRUE(sp.periodic_x);
+  EXPECT_DOUBLE_EQ(lat.period_x_m, c.nx * c.lattice.l0_m);
+  for (int j = 1; j < sp.ny; ++j)
+    EXPECT_EQ(lat.fix[sp.site(0, j)] | lat.fix[sp.site(sp.nx - 1, j)], 0) << "row " << j;
+  for (int i = 0; i < sp.nx; ++i)
+    EXPECT_EQ(lat.fix[sp.site(i, 0)], kFixXY);
+  // The absorbing layer under it only: a middle row's first and middle columns alike.
+  ASSERT_FALSE(lat.damping_1_s.empty());
+  EXPECT_EQ(lat.damping_1_s[sp.site(0, 20)], 0.0);
+  EXPECT_GT(lat.damping_1_s[sp.site(0, 2)], 0.0);
+  EXPECT_EQ(lat.damping_1_s[sp.site(0, 2)], lat.damping_1_s[sp.site(c.nx / 2, 2)]);
+  double lo = INFINITY, hi = -INFINITY;
+  for (int k = 0; k < 50; ++k) {
+    const double s = sim.grain_shift_m(k);
+    EXPECT_GE(s, 0.0);
+    EXPECT_LT(s, lat.period_x_m);
+    lo = std::min(lo, s);
+    hi = std::max(hi, s);
+  }
+  EXPECT_GT(hi - lo, 0.8 * lat.period_x_m) << "the starts spread over the period";
+}
+
+// On a periodic specimen a guided grain travels the wheel's travel across the seam, the wheel
+// presses it all the way (the worn-surface reference of an intact specimen), and a heavier
+// run wears: the same checks as on fixed sides.
+TEST(Abrasion, PeriodicGuidedGrainCrossesTheSeam) {
+  std::string text = small_case("", "entry_ramp_spacings = 20.0\ndrive = \"guided\"\n");
+  text.replace(text.find("ny = 12\n"), 8, "ny = 12\nsides = \"periodic\"\n");
+  G65Case c = load("periodic_travel", text);
+  c.grains = 3;
+  c.load_N = 20.0;
+  AbrasionSim sim(c);
+  ASSERT_TRUE(sim.run({}));
+  const double P = sim.lattice().period_x_m, l0 = c.lattice.l0_m;
+  int crossed = 0;
+  for (int k = 0; k < c.grains; ++k) {
+    const PassResult& p = sim.passes()[std::size_t(k)];
+    ASSERT_EQ(p.sand_lost_sites, 0u);
+    const double wheel = double(p.steps) * c.speed_m_s * sim.dt_s() / l0;
+    EXPECT_NEAR(p.grain_travel_spacings, wheel, 1e-9 * wheel);
+    EXPECT_EQ(p.unloaded_steps, 0u);
+    // The grain's first column starts over column 1 plus the shift; past the period's right
+    // edge (column nx - 1 plus half a spacing) it is over the seam.
+    const double start = (-0.5 * (c.nx - 1) + 1.0) * l0 + sim.grain_shift_m(k);
+    crossed += start + (wheel + c.grain_n) * l0 > 0.5 * P;
+  }
+  EXPECT_GE(crossed, 1) << "some grain must cross the seam";
+}
+
+TEST(Abrasion, PeriodicRunIsTheSameForAnyThreadCountAndResumes) {
+  std::string text = small_case();
+  text.replace(text.find("ny = 12\n"), 8, "ny = 12\nsides = \"periodic\"\n");
+  const G65Case c = load("periodic_threads", text);
+  const Snapshot one = run_on_threads(c, 1);
+  expect_same(one, run_on_threads(c, 2));
+  EXPECT_GT(one.worn, 0u) << "130 N on Al 6061 must wear";
+
+  G65Case cc = c;
+  cc.checkpoint_every = long(AbrasionSim(c).steps_per_pass_estimate() + 333);
+  AbrasionSim resumed(cc);
+  resumed.restore_checkpoint(checkpoint_of_stopped_run(cc), "periodic.ckpt");
+  ASSERT_TRUE(resumed.run({}));
+  expect_same(one, snapshot(resumed));
+}
+
+// A grain never starts inside the specimen: over a site raised by earlier passes it is lifted
+// until its nearest specimen site is exactly at the contact range (touching), and over an
+// intact surface it is not lifted at all. On fixed and on periodic sides alike.
+TEST(Abrasion, AGrainNeverStartsInsideTheSpecimen) {
+  for (const char* sides : {"fixed", "periodic"}) {
+    std::string text = small_case();
+    text.replace(text.find("ny = 12\n"), 8, std::string("ny = 12\nsides = \"") + sides + "\"\n");
+    for (const double raise : {0.0, 0.45}) {
+      G65Case c = load(std::string("start_lift_") + sides, text);
+      c.grains = 1;
+      c.max_steps_per_pass = 5;
+      c.movie_pass = 1;
+      AbrasionSim sim(c);
+      auto& lat = const_cast<Lattice&>(sim.lattice()); // the test's way in, as above
+      const Body& sp = lat.bodies[AbrasionSim::kSpecimen];
+      const Body& g = lat.bodies[AbrasionSim::kGrain];
+      // Raise the top site under the grain's middle column where it will start.
+      const double xg = lat.X[g.site(1, 0)] + sim.grain_shift_m(0);
+      int under = 0;
+      double best = INFINITY;
+      for (int i = 0; i < sp.nx; ++i) {
+        const double d = std::abs(lat.nearest_image_dx(lat.X[sp.site(i, sp.ny - 1)] - xg));
+        if (d < best) {
+          best = d;
+          under = i;
+        }
+      }
+      lat.y[sp.site(under, sp.ny - 1)] += raise * c.lattice.l0_m;
+      double nearest = INFINITY;
+      AbrasionCallbacks cb;
+      cb.frame = [&](int, std::size_t step, double) {
+        if (step != 0)
+          return;
+        for (std::size_t p = g.first_site; p < g.first_site + g.size(); ++p)
+          for (std::size_t q = sp.first_site; q < sp.first_site + sp.size(); ++q)
+            nearest = std::min(nearest, std::hypot(lat.nearest_image_dx(lat.x[p] - lat.x[q]),
+                                                   lat.y[p] - lat.y[q]));
+      };
+      ASSERT_TRUE(sim.run(cb));
+      const double lift = sim.passes().front().start_lift_spacings;
+      if (raise == 0.0) {
+        EXPECT_EQ(lift, 0.0) << sides;
+      } else {
+        EXPECT_GT(lift, 0.0) << sides;
+        EXPECT_LE(lift, raise + 1e-12) << sides;
+        EXPECT_NEAR(nearest, c.lattice.l0_m, 1e-9 * c.lattice.l0_m) << sides;
+      }
+      EXPECT_GE(nearest, c.lattice.l0_m * (1.0 - 1e-9)) << sides;
+    }
+  }
 }
 
 TEST(Abrasion, SeedChangesTheEntryButIsReproducible) {

@@ -4,6 +4,7 @@
 #include "msdm/input_error.hpp"
 #include "msdm/integrator.hpp"
 
+#include "support/leapfrog_energy.hpp"
 #include "support/test_materials.hpp"
 
 #include <cmath>
@@ -48,16 +49,7 @@ TEST(Energy, UndampedRunAtHalfStableStepConservesEnergy) {
   ff.evaluate(lat, {});
   const StableStep limit = estimate_stable_step(lat, false);
   SymplecticEuler integ(0.5 * limit.dt_critical_s);
-  // Leapfrog's conserved energy: bond energy at x_n plus 1/2 m v_{n-1/2} . v_{n+1/2}.
-  auto step_energy = [&]() {
-    const std::vector<double> vx = lat.vx, vy = lat.vy;
-    const double pe = bond_energy(lat);
-    integ.step(lat, ff, {});
-    double ke = 0.0;
-    for (std::size_t s = 0; s < lat.size(); ++s)
-      ke += 0.5 * lat.mass[s] * (vx[s] * lat.vx[s] + vy[s] * lat.vy[s]);
-    return pe + ke;
-  };
+  auto step_energy = [&]() { return testing::leapfrog_step_energy(lat, ff, integ); };
   const double e0 = step_energy();
   double worst = 0.0, max_ke = 0.0;
   for (int k = 1; k < 10000; ++k) {

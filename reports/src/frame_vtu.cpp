@@ -25,6 +25,18 @@ void write_frame_vtu(const std::filesystem::path& path, const Lattice& lat) {
   for (std::size_t s = 0; s < lat.size(); ++s)
     if (lat.active[s])
       id[s] = n++;
+  // Over a periodic specimen the grains move on past its seam: each is drawn at its image over
+  // the specimen (a grain across the seam in two pieces).
+  double period_left = 0.0;
+  for (const Body& b : lat.bodies)
+    if (b.periodic_x)
+      period_left = (b.i0 - 0.5) * lat.spec.l0_m;
+  const double P = lat.period_x_m;
+  auto drawn_x = [&](std::size_t s) {
+    if (!(P > 0.0) || lat.bodies[lat.body[s]].periodic_x)
+      return lat.x[s];
+    return lat.x[s] - P * std::floor((lat.x[s] - period_left) / P);
+  };
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(n);
@@ -46,7 +58,7 @@ void write_frame_vtu(const std::filesystem::path& path, const Lattice& lat) {
   for (std::size_t s = 0; s < lat.size(); ++s) {
     if (id[s] < 0)
       continue;
-    points->SetPoint(id[s], lat.x[s], lat.y[s], 0.0);
+    points->SetPoint(id[s], drawn_x(s), lat.y[s], 0.0);
     site_id->SetValue(id[s], int(s));
     body->SetValue(id[s], lat.body[s]);
     phase->SetValue(id[s], lat.phase[s]);
@@ -68,10 +80,11 @@ void write_frame_vtu(const std::filesystem::path& path, const Lattice& lat) {
   for (std::size_t p = 0; p < lat.size(); ++p)
     for (int slot = 0; slot < nown; ++slot) {
       const std::size_t b = lat.bond(p, slot);
-      if (!(lat.bond_flags[b] & kBondPresent) || id[p] < 0)
+      // A seam bond, or a grain's bond drawn across the seam, would be a line over the window.
+      if (!(lat.bond_flags[b] & kBondPresent) || (lat.bond_flags[b] & kBondSeam) || id[p] < 0)
         continue;
       const std::size_t q = std::size_t(lat.neighbour[p * ndir + kSlotDirection[slot]]);
-      if (id[q] < 0)
+      if (id[q] < 0 || (P > 0.0 && std::abs(drawn_x(q) - drawn_x(p)) > 0.5 * P))
         continue;
       const vtkIdType ids[2] = {id[p], id[q]};
       grid->InsertNextCell(VTK_LINE, 2, ids);

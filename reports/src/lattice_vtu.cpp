@@ -82,7 +82,8 @@ void write_lattice_vtu(const std::filesystem::path& path, const Lattice& lat,
   for (std::size_t p = 0; p < lat.size(); ++p)
     for (int slot = 0; slot < nown; ++slot) {
       const std::size_t b = lat.bond(p, slot);
-      if (!(lat.bond_flags[b] & kBondPresent))
+      // A periodic body's seam bonds would be lines across it: not drawn.
+      if (!(lat.bond_flags[b] & kBondPresent) || (lat.bond_flags[b] & kBondSeam))
         continue;
       bonds.emplace_back(vtkIdType(p), lat.neighbour[p * ndir + kSlotDirection[slot]]);
       bond_ids.push_back(b);

@@ -182,5 +182,52 @@ TEST(FinalVtu, CompositePhasesAndFailedBondsByKind) {
   }
 }
 
+// Over a periodic specimen a movie frame draws the grain at its image over the specimen, even
+// after it has travelled periods away, and draws no line across the window: no seam bond, and
+// no grain bond split by the seam.
+TEST(FrameVtu, PeriodicSpecimenDrawsTheGrainOverIt) {
+  const auto dir = std::filesystem::temp_directory_path() / "msdm_frame_vtu_periodic";
+  std::filesystem::create_directories(dir);
+  const auto toml = dir / "periodic.toml";
+  std::ofstream(toml) << "problem = \"g65\"\nmaterials = \"" MSDM_SOURCE_DIR
+                         "/cases/materials.toml\"\n[lattice]\nstencil = \"moore\"\n"
+                         "plane = \"strain\"\nspacing_m = 100e-6\n[specimen]\n"
+                         "material = \"Al6061\"\nnx = 24\nny = 12\nsides = \"periodic\"\n"
+                         "[sand]\ngrains = 1\n[wheel]\nload_N = 20.0\n";
+  const G65Case c = read_g65_case(toml.string()).runs.front().c;
+  AbrasionSim sim(c);
+  auto& lat = const_cast<Lattice&>(sim.lattice()); // the test's way in
+  const Body& sp = lat.bodies[AbrasionSim::kSpecimen];
+  const Body& g = lat.bodies[AbrasionSim::kGrain];
+  const double l0 = c.lattice.l0_m, P = lat.period_x_m;
+  const double left = (sp.i0 - 0.5) * l0;
+  // The grain, active, three periods and a bit to the right: its middle column over the seam.
+  for (std::size_t s = g.first_site; s < g.first_site + g.size(); ++s) {
+    lat.active[s] = 1;
+    lat.x[s] = lat.X[s] + 3.0 * P + (left + P - lat.X[g.site(1, 0)]);
+  }
+  const auto frame = dir / "frame.vtu";
+  reports::write_frame_vtu(frame, lat);
+  const auto f = read_vtu(frame);
+  auto* body = vtkDataArray::SafeDownCast(f->GetPointData()->GetArray("body"));
+  ASSERT_NE(body, nullptr);
+  int grain_points = 0;
+  for (vtkIdType p = 0; p < f->GetNumberOfPoints(); ++p) {
+    double xyz[3];
+    f->GetPoint(p, xyz);
+    EXPECT_GE(xyz[0], left - 0.5 * l0) << "point " << p;
+    EXPECT_LT(xyz[0], left + P + 0.5 * l0) << "point " << p;
+    grain_points += body->GetTuple1(p) == 1.0;
+  }
+  EXPECT_EQ(grain_points, int(g.size()));
+  for (vtkIdType k = 0; k < f->GetNumberOfCells(); ++k) {
+    double a[3], b[3];
+    f->GetPoint(f->GetCell(k)->GetPointId(0), a);
+    f->GetPoint(f->GetCell(k)->GetPointId(1), b);
+    ASSERT_LT(std::abs(a[0] - b[0]), 2.0 * l0) << "line " << k << " crosses the window";
+  }
+  std::filesystem::remove_all(dir);
+}
+
 } // namespace
 } // namespace msdm

@@ -195,6 +195,7 @@ CalibrationRecord calibration_of(const G65Case& c) {
     k.drag_friction = c.drag_friction;
   k.depth_limit = c.depth_limit;
   k.boundary = c.boundary;
+  k.sides = c.sides;
   return k;
 }
 
@@ -243,7 +244,7 @@ RunRecord g65_record(const SweepRun& run, const AbrasionSim& sim, double seconds
     r.passes.push_back({p.steps, p.worn_sites, p.worn_isolated_sites, p.above_surface_sites,
                         p.sand_damage_pct, p.ke_ie_ratio(), p.broken_bonds,
                         p.sand_first_break_spacings, p.grain_max_lean_spacings,
-                        p.grain_travel_spacings, p.unloaded_pct()});
+                        p.grain_travel_spacings, p.unloaded_pct(), p.start_lift_spacings});
   r.seed = c.seed;
 
   // The steady-state rate, and the grains convergence check (issue 14): the rate a run of N

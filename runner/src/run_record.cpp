@@ -28,6 +28,7 @@ constexpr std::array kPresets = {Preset::physical, Preset::thesis, Preset::thesi
 constexpr std::array kDepthLimits = {DepthLimit::surface, DepthLimit::none, DepthLimit::bands,
                                      DepthLimit::worn_surface};
 constexpr std::array kBoundaries = {SpecimenBoundary::fixed, SpecimenBoundary::absorbing};
+constexpr std::array kSides = {SpecimenSides::fixed, SpecimenSides::periodic};
 constexpr std::array kStencils = {Stencil::von_neumann, Stencil::moore};
 constexpr std::array kPlanes = {PlaneMode::stress, PlaneMode::strain};
 constexpr std::array kSurfaces = {SurfaceRule::uniform, SurfaceRule::node_based};
@@ -40,6 +41,8 @@ template <class E> const auto& values_of() {
     return kDepthLimits;
   else if constexpr (std::is_same_v<E, SpecimenBoundary>)
     return kBoundaries;
+  else if constexpr (std::is_same_v<E, SpecimenSides>)
+    return kSides;
   else if constexpr (std::is_same_v<E, Stencil>)
     return kStencils;
   else if constexpr (std::is_same_v<E, PlaneMode>)
@@ -260,6 +263,8 @@ template <class Io, class R> void calibration_fields(Io& io, R& r) {
         c.drag_friction = std::isfinite(mu) ? mu : 0.0;
       o.choice("depth_limit", c.depth_limit);
       o.choice("boundary", c.boundary);
+      // Added 2026-12-25: a summary written before had fixed sides.
+      o.later_choice("sides", c.sides);
     } else if (p == Preset::thesis) {
       o.value("units", c.units);
       o.value("grain_load", c.grain_load);
@@ -401,6 +406,8 @@ template <class Io, class R> void record_fields(Io& io, R& r) {
       // was left at the pass's end.
       o.later_number_or_null("grain_travel_spacings", p.grain_travel_spacings, kNaN);
       o.later_number_or_null("unloaded_pct", p.unloaded_pct, kNaN);
+      // Added 2026-12-25 (evening): null in a summary written before.
+      o.later_number_or_null("start_lift_spacings", p.start_lift_spacings, kNaN);
     });
     rate_fields(io, r);
   }

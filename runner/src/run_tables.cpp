@@ -52,6 +52,9 @@ const std::vector<reports::CsvColumn<PassRow>>& passes_columns() {
        [](const PassRow& r) { return g6_or_empty(r.p->grain_travel_spacings); }},
       {"unloaded_pct", "%", "share of the pass's steps at which the depth limit took the load off",
        [](const PassRow& r) { return g6(r.p->unloaded_pct()); }},
+      {"start_lift_spacings", "spacings",
+       "how far the grain was raised at its start so as not to start inside the specimen",
+       [](const PassRow& r) { return g6(r.p->start_lift_spacings); }},
   };
   return cols;
 }

@@ -179,6 +179,8 @@ const std::vector<ColumnDef>& column_defs() {
        [](const RowSource& r) { return fmt::format("{:g}", r.run.c.lattice.mass_scale); }},
       {{col::boundary, "", "the specimen's sides and bottom: fixed or absorbing"},
        [](const RowSource& r) { return std::string(to_string(r.run.c.boundary)); }},
+      {{col::sides, "", "the specimen's left and right sides: fixed or periodic"},
+       [](const RowSource& r) { return std::string(to_string(r.run.c.sides)); }},
       {{col::refine, "", "lattice refinement (spacing divided by it)"},
        [](const RowSource& r) { return std::to_string(r.run.c.refine); }},
       {{col::entry_spread_spacings, "spacings",

@@ -98,7 +98,12 @@ WearSuiteSpec read_wear_suite(const std::string& path) {
       if (f.base.preset != Preset::physical)
         continue;
       for (const SweepRun& run : f.runs)
-        if (s.robustness_entry_spread >= run.c.nx - 3.0 - run.c.grain_n)
+        if (run.c.sides == SpecimenSides::periodic)
+          rb.fail("entry_spread_spacings", fmt::format("{:g}", s.robustness_entry_spread),
+                  fmt::format("sweep \"{}\" (run {}) has a periodic specimen, whose grains "
+                              "start along the whole period already: no entry spread applies",
+                              w.name, run.name));
+        else if (s.robustness_entry_spread >= run.c.nx - 3.0 - run.c.grain_n)
           rb.fail("entry_spread_spacings", fmt::format("{:g}", s.robustness_entry_spread),
                   fmt::format("below nx - 3 - grain_sites = {} for sweep \"{}\" (run {}), so "
                               "that a grain started anywhere in the spread still slides",

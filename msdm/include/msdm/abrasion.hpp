@@ -54,6 +54,9 @@ struct PassResult {
   // the wheel's scale above it): a grain without load has no grip either, and stays behind.
   double grain_travel_spacings = std::numeric_limits<double>::quiet_NaN();
   std::size_t unloaded_steps = 0;
+  // How far the grain was raised at its start so as not to start inside the specimen (where
+  // earlier passes raised its surface), in spacings; 0 over an intact surface.
+  double start_lift_spacings = 0.0;
   double unloaded_pct() const {
     return steps > 0 ? 100.0 * double(unloaded_steps) / double(steps) : 0.0;
   }
@@ -128,8 +131,13 @@ public:
   // How far past the first free column grain `pass` (0-based) starts (m; wheel.entry_spread_
   // spacings, 0 without), and the steps the wheel takes to carry it to the fixed right column.
   double entry_offset_m(int pass) const;
-  // Where pass 'pass' puts its grain along the path: the seed's jitter and the entry offset.
+  // Where pass 'pass' puts its grain along the path: the seed's jitter and the entry offset; on
+  // a periodic specimen a seeded place anywhere along the period.
   double grain_shift_m(int pass) const;
+  // Where along the contact the wheel's load is taken for a grain whose top row's centre is at
+  // x_m: x_m itself, or on a periodic specimen x_m less the pass's shift, so each grain meets
+  // the same stretch of the contact as on a fixed-sided one (from the first free column on).
+  double load_position_m(double x_m) const;
   std::size_t pass_steps(int pass) const;
   // The wheel travel over which a new grain's load rises (m; wheel.entry_ramp_spacings).
   double entry_ramp_m() const;
@@ -160,6 +168,9 @@ public:
 
 private:
   void start_pass();
+  // How far the new grain, placed touching the original surface, must be raised so that none
+  // of its sites is within contact range of a specimen site (m; 0 over an intact surface).
+  double start_lift_m() const;
   void end_pass();
   void check_finite() const; // throws std::runtime_error naming the first non-finite value
   void wear_check();         // the sites it counts as worn go to worn_since_report_ as well

@@ -23,6 +23,7 @@ struct AbsorbingLayerShape {
   int sites = 16;
   double peak_rate_cp_per_thickness = 8.0;
   double power = 2.0; // rate ~ (depth into the layer / thickness)^power
+  bool sides = true;  // false: the bottom only (a body periodic along x has no sides)
 };
 
 // P-wave speed of a like-site moore or von Neumann lattice of 'm' (m/s), from the same lumped
@@ -31,7 +32,8 @@ struct AbsorbingLayerShape {
 double lattice_p_wave_speed_m_s(const Lattice& lat, std::size_t phase);
 
 // Sets lat.damping_1_s for the sites of body 'body' that lie within shape.sites of its left,
-// right or bottom edge (the top is the free surface, where the layer's top is free too).
+// right (unless shape.sides is false) or bottom edge (the top is the free surface, where the
+// layer's top is free too).
 void add_absorbing_layer(Lattice& lat, std::size_t body, const AbsorbingLayerShape& shape);
 
 } // namespace msdm

@@ -6,7 +6,9 @@
 //   law (return mapping or the thesis update, total-strain fracture, like and unlike bonds) a
 //   branch-free (select) form that the compiler vectorizes.
 // Both perform the same floating-point operations in the same order, so they agree to the
-// bit (tested); the fast one is the default.
+// bit (tested); the fast one is the default. Both leave a periodic body's seam bonds to one
+// shared serial pass (Lattice::seam): updated after the grid's bonds, their forces added after
+// the gather.
 
 #include "msdm/lattice.hpp"
 
@@ -73,7 +75,8 @@ std::size_t update_bonds_fast(Lattice& lat, const BondClassTable& table);
 // at least 2 kFusedRowsPerPart rows is shared in bands of rows, each swept by one thread, the
 // seams between bands finished after a barrier (same bits for any thread count). 'move' is
 // then called from several threads at once on disjoint ranges. Needs the bodies to tile the
-// sites in order (bodies_tile_sites). Returns the bonds broken; 'largest_move2' gets the
+// sites in order (bodies_tile_sites) and no seam bonds (the seam's partners lie a row apart,
+// beyond a strip's lag). Returns the bonds broken; 'largest_move2' gets the
 // largest squared move of any site.
 using SiteMove = std::function<double(std::size_t begin, std::size_t end)>;
 bool bodies_tile_sites(const Lattice& lat);

@@ -61,6 +61,14 @@ inline constexpr std::uint8_t kBondPresent = 1;
 inline constexpr std::uint8_t kBondBroken = 2;
 inline constexpr std::uint8_t kBondLive = kBondPresent; // present and not broken
 inline constexpr std::uint8_t kBondRemoved = 4;         // cut because a worn piece was taken out
+// Crosses the seam of a body periodic along x (lattice.hpp, Body::periodic_x): its partner is at
+// the other end of the row, one period away. The grid-offset kernels never see such a bond as
+// live (its flags are not kBondLive) and leave its force to the seam pass (Lattice::seam).
+inline constexpr std::uint8_t kBondSeam = 8;
+// Present and not broken, on the seam or not.
+constexpr bool bond_is_live(std::uint8_t flags) {
+  return (flags & std::uint8_t(~kBondSeam)) == kBondLive;
+}
 
 // Advances one bond to the current length l (m) and returns its tensile force (N, positive in
 // tension). Updates the rest length, the accumulated plastic stretch and the broken flag.

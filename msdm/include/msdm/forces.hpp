@@ -7,6 +7,9 @@
 // mirror-paired direction order, coef * (r_q - r_p). Contact is also gathered per site (each
 // pair is evaluated from both ends, symmetrically). Any thread count gives the same bits.
 //
+// On a lattice periodic along x, contact takes every x distance to its nearest image: the other
+// bodies (the grains) move on unwrapped, and meet the host (the specimen) across its seam.
+//
 // Contact uses a pair list with a skin (Verlet list): candidate pairs closer than l0 + skin
 // are found with a cell list and kept until some site has moved more than skin/2 since; only
 // pairs inside l0 act; the list and its staleness scan cover a region around the grains
@@ -34,8 +37,9 @@ class CellList {
 public:
   // Bins the active sites of contact-capable bodies.
   void build(const Lattice& lat, double cell_m);
-  // Bins the given sites.
-  void build_from(const Lattice& lat, double cell_m, std::vector<std::uint32_t> sites);
+  // Bins the given sites; at x_m[site] instead of lat.x when given (a periodic lattice's images).
+  void build_from(const Lattice& lat, double cell_m, std::vector<std::uint32_t> sites,
+                  const std::vector<double>* x_m = nullptr);
   // Calls visit(q) for every site in the 3x3 cells around (x, y).
   template <class Visit> void for_each_near(double x, double y, Visit&& visit) const;
   bool empty() const { return sites_.empty(); }
@@ -158,6 +162,9 @@ private:
   bool tiles_ = false;                    // the bodies tile the sites in order (bodies_tile_sites)
   std::size_t tiled_size_ = 0;            // the lattice's size when that was checked
   std::vector<double> built_x_, built_y_; // positions of region_ at the last build
+  // Periodic along x (Lattice::period_x_m): the host sites' x images nearest the other bodies,
+  // per site, for the pair search.
+  std::vector<double> image_x_;
   std::vector<std::uint32_t> near_sites_, near_start_, near_q_;
   std::vector<std::uint64_t> pairs_;    // rebuild scratch
   std::vector<std::uint32_t> touching_; // contacts per listed site, per evaluation

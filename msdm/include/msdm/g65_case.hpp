@@ -71,6 +71,13 @@ const char* to_string(DepthLimit d);
 enum class SpecimenBoundary : std::uint8_t { fixed, absorbing };
 const char* to_string(SpecimenBoundary b);
 
+// The specimen's left and right sides (docs/decisions.md, "A window periodic along the sliding
+// direction"): fixed (the thesis; with an absorbing boundary behind a layer) or periodic, its
+// last column bonded to its first, so the window has no entry edge; the absorbing layer is then
+// under it only. Each grain starts at its own seeded place along the period.
+enum class SpecimenSides : std::uint8_t { fixed, periodic };
+const char* to_string(SpecimenSides s);
+
 // The case's set-up (see the top of this file); parsed once where the case is read.
 enum class Preset : std::uint8_t { physical, thesis, thesis_code };
 const char* to_string(Preset p);
@@ -90,6 +97,7 @@ struct G65Case {
   // LatticeSpec's own). A case file of the physical preset defaults to the final numerics
   // instead (read_physical in g65_case.cpp, docs/case-files.md).
   SpecimenBoundary boundary = SpecimenBoundary::fixed;
+  SpecimenSides sides = SpecimenSides::fixed;
   int absorbing_layer_sites = 0; // extra sites beyond each side and the bottom (after refinement)
   int grain_n = 3;               // grain edge in sites (after refinement)
   int grains = 6;                // grains passing one after another

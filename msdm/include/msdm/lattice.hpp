@@ -7,6 +7,7 @@
 #include "msdm/material.hpp"
 #include "msdm/stencil.hpp"
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -32,6 +33,10 @@ struct Body {
   // metres, so that a body centred on x = 0 (i0 = -(nx-1)/2) is mirror-exact in floating point.
   double i0 = 0.0, j0 = 0.0;
   bool contact = true; // takes part in contact with other bodies
+  // Periodic along x (docs/decisions.md, "A window periodic along the sliding direction"): the
+  // last column is bonded to the first as if the row went on, one period nx l0 away, so the
+  // body has no left or right edge. At most one body of a lattice; needs nx >= 3.
+  bool periodic_x = false;
   std::size_t site(int i, int j) const { return first_site + std::size_t(j) * nx + i; }
   std::size_t size() const { return std::size_t(nx) * ny; }
 };
@@ -57,6 +62,13 @@ struct LatticeSpec {
   // is sigma_i (c: the direction's calibration constant). kNever: no interface criterion.
   double interface_strength_Pa = kNever;
   SurfaceRule surface = SurfaceRule::uniform;
+};
+
+// A bond across a periodic body's seam: the owner's partner lies one period away, so its
+// length is computed from x[partner] + shift_x_m - x[owner] (bond_index 'bond').
+struct SeamBond {
+  std::size_t bond = 0, owner = 0, partner = 0;
+  double shift_x_m = 0.0;
 };
 
 struct Lattice {
@@ -89,6 +101,14 @@ struct Lattice {
   // Contact stiffness per ordered phase pair, phases.size()^2 entries.
   std::vector<double> contact_k_N_m;
 
+  // The period along x of the periodic body (0: none). Contact measures x distances between any
+  // two sites by their nearest images, so a grain meets the specimen across the seam.
+  double period_x_m = 0.0;
+  // The seam's bonds, in owner order, and their force / length of the last evaluation (N/m, 0
+  // when broken); their coef entries stay 0 so that the grid kernels add nothing for them.
+  std::vector<SeamBond> seam;
+  std::vector<double> seam_coef;
+
   int ndir() const { return direction_count(spec.stencil); }
   int nown() const { return owned_count(spec.stencil); }
   std::size_t size() const { return X.size(); }
@@ -97,6 +117,13 @@ struct Lattice {
   // Index of the bond from 'site' along stencil direction 'dir' (owned by it or by the
   // neighbour); the neighbour must exist.
   std::size_t bond_index(std::size_t site, int dir) const;
+  // The shift (m) to add to the partner's x along direction 'dir' of site p: +-period_x_m for a
+  // bond across a periodic body's seam, 0 otherwise.
+  double seam_shift_x(std::size_t p, int dir) const;
+  // dx reduced to its nearest image along a periodic x (unchanged without a period).
+  double nearest_image_dx(double dx) const {
+    return period_x_m > 0.0 ? dx - period_x_m * std::nearbyint(dx / period_x_m) : dx;
+  }
   double contact_k(std::size_t p, std::size_t q) const {
     return contact_k_N_m[phase[p] * phases.size() + phase[q]];
   }

@@ -26,7 +26,8 @@ std::vector<std::size_t> isolated_sites(const Lattice& lat, std::size_t b);
 // presses at x_m: the mean, over the columns i_first..i_last of body b whose reference x lies
 // within the half-width of x_m, of the reference height of each column's topmost active site
 // (a column worn through counts its bottom row). The window is clipped to those columns and
-// never narrower than the nearest column.
+// never narrower than the nearest column. On a body periodic along x, distances are to the
+// columns' nearest images (a half-width over half the period takes every column).
 double worn_surface_y(const Lattice& lat, std::size_t b, int i_first, int i_last, double x_m,
                       double half_width_m);
 

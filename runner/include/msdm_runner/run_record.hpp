@@ -42,6 +42,7 @@ struct PassRecord {
   // NaN in records written before).
   double grain_travel_spacings = std::numeric_limits<double>::quiet_NaN();
   double unloaded_pct = std::numeric_limits<double>::quiet_NaN();
+  double start_lift_spacings = std::numeric_limits<double>::quiet_NaN();
   bool operator==(const PassRecord& o) const {
     auto same = [](double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); };
     return steps == o.steps && worn_sites == o.worn_sites &&
@@ -52,7 +53,7 @@ struct PassRecord {
            same(sand_first_break_spacings, o.sand_first_break_spacings) &&
            grain_max_lean_spacings == o.grain_max_lean_spacings &&
            same(grain_travel_spacings, o.grain_travel_spacings) &&
-           same(unloaded_pct, o.unloaded_pct);
+           same(unloaded_pct, o.unloaded_pct) && same(start_lift_spacings, o.start_lift_spacings);
   }
 };
 
@@ -67,6 +68,7 @@ struct CalibrationRecord {
   GrainDrive drive = GrainDrive::velocity_reset;
   double drag_friction = 0.0; // the friction drag's coefficient (0: another drag)
   SpecimenBoundary boundary = SpecimenBoundary::fixed;
+  SpecimenSides sides = SpecimenSides::fixed;
   // thesis and thesis_code: the normalised units in words
   std::string units;
   // thesis

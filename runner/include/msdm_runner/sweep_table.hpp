@@ -57,6 +57,7 @@ inline constexpr const char* wear_rate_stationary = "wear_rate_stationary";
 inline constexpr const char* wear_rate_u_run_in = "wear_rate_u_run_in";
 inline constexpr const char* mass_scale = "mass_scale";
 inline constexpr const char* boundary = "boundary";
+inline constexpr const char* sides = "sides";
 inline constexpr const char* refine = "refine";
 inline constexpr const char* entry_spread_spacings = "entry_spread_spacings";
 inline constexpr const char* status = "status";
