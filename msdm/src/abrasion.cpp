@@ -415,7 +415,8 @@ void AbrasionSim::start_pass() {
   // pile-up) the grain is lifted until no site of it is within contact range of a specimen
   // site, so it starts touching, not overlapping (an overlap is a blow of k times the overlap
   // at once, which broke most grains at their start on a periodic window).
-  const double lift = start_lift_m();
+  // The thesis presets place their grains as the thesis did.
+  const double lift = c_.preset == Preset::physical ? start_lift_m() : 0.0;
   for (std::size_t s = g.first_site; s < g.first_site + g.size(); ++s) {
     lat_.active[s] = 1;
     lat_.fix[s] = 0;
