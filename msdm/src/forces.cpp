@@ -279,7 +279,6 @@ void ForceField::add_contact_and_loads(Lattice& lat, const std::vector<PointLoad
     if (contact_list_stale(lat))
       rebuild_contact_list(lat);
     const double range = lat.spec.l0_m;
-    const bool periodic = lat.period_x_m > 0.0;
     touching_.assign(near_sites_.size(), 0);
     std::vector<std::uint32_t>& touching = touching_;
     parallel_for(near_sites_.size(), [&](std::size_t k) {
@@ -288,8 +287,7 @@ void ForceField::add_contact_and_loads(Lattice& lat, const std::vector<PointLoad
       std::uint32_t count = 0;
       for (std::uint32_t c = near_start_[k]; c < near_start_[k + 1]; ++c) {
         const std::size_t q = near_q_[c];
-        const double dx =
-            periodic ? lat.nearest_image_dx(lat.x[p] - lat.x[q]) : lat.x[p] - lat.x[q];
+        const double dx = lat.nearest_image_dx(lat.x[p] - lat.x[q]);
         const double dy = lat.y[p] - lat.y[q];
         const double r2 = dx * dx + dy * dy;
         if (r2 >= range * range)

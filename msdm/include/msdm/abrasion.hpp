@@ -185,6 +185,8 @@ private:
   // After a step: the grain's first break and lean (PassResult).
   void watch_grain(bool some_bond_broke);
   std::size_t grain_body() const { return kGrain; }
+  // Columns of absorbing layer on each side of the specimen proper (0 without, or periodic).
+  int side_layer_columns() const;
 
   G65Case c_;
   Lattice lat_;
